@@ -1,0 +1,70 @@
+# Helpers that give every module the same shape: one library per folder with a
+# public include/, our warnings as errors, and tests registered with labels.
+
+add_library(hilrig_warnings INTERFACE)
+target_compile_options(hilrig_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  -Wshadow -Wnon-virtual-dtor)
+
+# hilrig_module(NAME <target> [SOURCES ...] [DEPENDS ...] [PRIVATE_DEPENDS ...])
+# Declares the library of the calling folder: sources in src/, headers in include/.
+function(hilrig_module)
+  cmake_parse_arguments(M "" "NAME" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  if(M_SOURCES)
+    add_library(${M_NAME} STATIC ${M_SOURCES})
+    target_include_directories(${M_NAME} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${M_NAME} PUBLIC ${M_DEPENDS} PRIVATE hilrig_warnings ${M_PRIVATE_DEPENDS})
+  else()
+    add_library(${M_NAME} INTERFACE)
+    target_include_directories(${M_NAME} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${M_NAME} INTERFACE ${M_DEPENDS})
+  endif()
+endfunction()
+
+# hilrig_program(NAME <exe> SOURCES ... DEPENDS ...)
+function(hilrig_program)
+  cmake_parse_arguments(P "" "NAME" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${P_NAME} ${P_SOURCES})
+  target_link_libraries(${P_NAME} PRIVATE hilrig_warnings ${P_DEPENDS})
+  set_target_properties(${P_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endfunction()
+
+# hilrig_test(NAME <exe> SOURCES ... DEPENDS ... LABELS unit|integration|slow [TIMEOUT s])
+# GoogleTest discovery; every discovered test carries the labels. Tests run
+# with the source tree's models/ and the binary folder in the environment so
+# integration tests can find programs and data without guessing.
+function(hilrig_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE hilrig_warnings ${T_DEPENDS} GTest::gtest GTest::gmock GTest::gtest_main)
+  set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${T_NAME}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+      ENVIRONMENT "HILRIG_SOURCE_DIR=${PROJECT_SOURCE_DIR};HILRIG_BINARY_DIR=${CMAKE_BINARY_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# hilrig_benchmark(NAME <exe> SOURCES ... DEPENDS ...): Google Benchmark, not in ctest.
+function(hilrig_benchmark)
+  cmake_parse_arguments(B "" "NAME" "SOURCES;DEPENDS" ${ARGN})
+  if(NOT HILRIG_BUILD_BENCHMARKS)
+    return()
+  endif()
+  add_executable(${B_NAME} ${B_SOURCES})
+  target_link_libraries(${B_NAME} PRIVATE hilrig_warnings ${B_DEPENDS} benchmark::benchmark benchmark::benchmark_main)
+  set_target_properties(${B_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endfunction()
+
+# hilrig_add_module_folders(): adds every direct subfolder that has a
+# CMakeLists.txt, in name order, so a new module needs no edit of its parent.
+function(hilrig_add_module_folders)
+  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT children)
+  foreach(child ${children})
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    endif()
+  endforeach()
+endfunction()

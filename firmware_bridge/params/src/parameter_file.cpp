@@ -1,0 +1,192 @@
+#include "firmware_bridge/params/parameter_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace firmware_bridge::params {
+namespace {
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
+  return "a map";
+}
+
+std::string line_of(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? std::string("?") : std::to_string(mark.line + 1);
+}
+
+// A map with a `value` key is a parameter written with its metadata.
+bool has_metadata(const YAML::Node& node) { return node.IsMap() && node["value"]; }
+
+}  // namespace
+
+ParameterNode::ParameterNode(YAML::Node node, std::shared_ptr<const std::string> file,
+                             std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+ParameterNode ParameterNode::load_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw ParameterError(path.string() + ": cannot open parameter file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_text(text.str(), path.string());
+}
+
+ParameterNode ParameterNode::load_text(const std::string& text, const std::string& origin) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    return ParameterNode(root, std::make_shared<const std::string>(origin), "");
+  } catch (const YAML::ParserException& e) {
+    throw ParameterError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " +
+                         e.msg);
+  }
+}
+
+std::string ParameterNode::where() const { return file() + ":" + line_of(node_); }
+
+std::string ParameterNode::child_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+void ParameterNode::fail(const std::string& key, const std::string& expected) const {
+  YAML::Node at = node_.IsMap() && node_[key] ? node_[key] : node_;
+  throw ParameterError(file() + ":" + line_of(at) + ": " + (key.empty() ? path_ : child_path(key)) +
+                       ": expected " + expected + ", got " + describe(node_[key]));
+}
+
+bool ParameterNode::has(const std::string& key) const {
+  return node_.IsMap() && static_cast<bool>(node_[key]);
+}
+
+ParameterNode ParameterNode::child(const std::string& key) const {
+  if (!node_.IsMap()) {
+    throw ParameterError(where() + ": " + (path_.empty() ? "document" : path_) +
+                         ": expected a map containing '" + key + "', got " + describe(node_));
+  }
+  YAML::Node c = node_[key];
+  if (!c) {
+    throw ParameterError(where() + ": " + child_path(key) + ": missing (required key)");
+  }
+  return ParameterNode(c, file_, child_path(key));
+}
+
+ParameterNode ParameterNode::element(std::size_t index) const {
+  if (!node_.IsSequence() || index >= node_.size()) {
+    throw ParameterError(where() + ": " + path_ + ": expected a list with an element " +
+                         std::to_string(index) + ", got " + describe(node_));
+  }
+  return ParameterNode(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+std::size_t ParameterNode::size() const { return node_.size(); }
+bool ParameterNode::is_map() const { return node_.IsMap(); }
+bool ParameterNode::is_sequence() const { return node_.IsSequence(); }
+
+std::vector<std::string> ParameterNode::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& entry : node_) out.push_back(entry.first.as<std::string>());
+  return out;
+}
+
+YAML::Node ParameterNode::value_node(const std::string& key) const {
+  YAML::Node c = child(key).node_;
+  return has_metadata(c) ? c["value"] : c;
+}
+
+double ParameterNode::as_number() const {
+  YAML::Node v = has_metadata(node_) ? node_["value"] : node_;
+  double out = 0.0;
+  if (!v.IsScalar() || !YAML::convert<double>::decode(v, out) || !std::isfinite(out)) {
+    throw ParameterError(file() + ":" + line_of(v) + ": " + path_ + ": expected a finite number, got " +
+                         describe(v));
+  }
+  return out;
+}
+
+double ParameterNode::number(const std::string& key) const {
+  ParameterNode c = child(key);
+  const double value = c.as_number();
+  if (has_metadata(c.node_)) {
+    const YAML::Node& meta = c.node_;
+    double lo = -INFINITY;
+    double hi = INFINITY;
+    if (meta["min"]) lo = meta["min"].as<double>();
+    if (meta["max"]) hi = meta["max"].as<double>();
+    if (value < lo || value > hi) {
+      std::ostringstream m;
+      m << c.where() << ": " << c.path() << ": value " << value << " outside its range [" << lo
+        << ", " << hi << "]";
+      throw ParameterError(m.str());
+    }
+  }
+  return value;
+}
+
+double ParameterNode::number(const std::string& key, double min, double max) const {
+  const double value = number(key);
+  if (value < min || value > max) {
+    std::ostringstream m;
+    m << child(key).where() << ": " << child_path(key) << ": expected a number in [" << min << ", "
+      << max << "], got " << value;
+    throw ParameterError(m.str());
+  }
+  return value;
+}
+
+double ParameterNode::number_or(const std::string& key, double fallback) const {
+  return has(key) ? number(key) : fallback;
+}
+
+std::int64_t ParameterNode::integer(const std::string& key, std::int64_t min,
+                                    std::int64_t max) const {
+  const double value = number(key);
+  if (std::floor(value) != value || value < static_cast<double>(min) ||
+      value > static_cast<double>(max)) {
+    fail(key, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  return static_cast<std::int64_t>(value);
+}
+
+bool ParameterNode::boolean(const std::string& key) const {
+  YAML::Node v = value_node(key);
+  bool out = false;
+  if (!v.IsScalar() || !YAML::convert<bool>::decode(v, out)) fail(key, "true or false");
+  return out;
+}
+
+std::string ParameterNode::text(const std::string& key) const {
+  YAML::Node v = value_node(key);
+  if (!v.IsScalar()) fail(key, "a string");
+  return v.Scalar();
+}
+
+std::string ParameterNode::choice(const std::string& key,
+                                  const std::vector<std::string>& allowed) const {
+  const std::string value = text(key);
+  for (const auto& a : allowed) {
+    if (a == value) return value;
+  }
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "one of " + list);
+}
+
+std::vector<double> ParameterNode::numbers(const std::string& key, std::size_t count) const {
+  ParameterNode c = child(key);
+  YAML::Node v = has_metadata(c.node_) ? c.node_["value"] : c.node_;
+  if (!v.IsSequence() || (count != 0 && v.size() != count)) {
+    fail(key, count ? "a list of " + std::to_string(count) + " numbers" : "a list of numbers");
+  }
+  ParameterNode list(v, file_, c.path());
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(list.element(i).as_number());
+  return out;
+}
+
+}  // namespace firmware_bridge::params

@@ -1,0 +1,2 @@
+# Each subfolder is one library (or program) target; see cmake/HilrigTargets.cmake.
+hilrig_add_module_folders()

@@ -1,0 +1,4 @@
+# One subfolder per module under test, mirroring the source tree.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+hilrig_add_module_folders()

@@ -1,0 +1,4 @@
+hilrig_test(NAME params_test
+  SOURCES parameter_file_test.cpp models_lint_test.cpp
+  DEPENDS firmware_bridge_params
+  LABELS unit)
