@@ -198,13 +198,13 @@ void MovementControl::encode(ByteWriter& w) const {
 
 std::optional<MovementControl> MovementControl::decode(std::span<const std::uint8_t> payload) {
   return exact<MovementControl>(payload, 17, [](ByteReader& r, MovementControl& m) {
-    const auto mode = MovementMode::from_byte(r.get<std::uint8_t>());
+    const auto parsed_mode = MovementMode::from_byte(r.get<std::uint8_t>());
     m.x = r.get<float>();
     m.y = r.get<float>();
     m.z = r.get<float>();
     m.yaw = r.get<float>();
-    if (!mode) return false;
-    m.mode = *mode;
+    if (!parsed_mode) return false;
+    m.mode = *parsed_mode;
     return true;
   });
 }
