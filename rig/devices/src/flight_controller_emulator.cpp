@@ -83,9 +83,11 @@ void FlightControllerEmulator::handle(const dji::FrameView& frame, std::int64_t 
     if (frame.header.encryption == dji::Encryption::aes) {
       // Decrypted with our key into nonsense: the sender's key is not the one
       // registered for this app. The N1 answers that with "encode error".
+      // The answer goes in plaintext: the sender could not read our cipher.
       ++counters_.undecodable_encrypted;
-      reply_code(frame.header, static_cast<std::uint16_t>(dji::ActivationResult::encode_error),
-                 t_ns);
+      dji::FrameHeader plain = frame.header;
+      plain.encryption = dji::Encryption::none;
+      reply_code(plain, static_cast<std::uint16_t>(dji::ActivationResult::encode_error), t_ns);
     } else {
       ++counters_.unknown_commands;
     }
