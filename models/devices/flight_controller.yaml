@@ -53,3 +53,4 @@ driver:
   control_period_s: {value: 0.02, unit: s, min: 0.005, max: 0.2, description: movement-control send period (50 Hz)}
   broadcast_timeout_s: {value: 0.2, unit: s, min: 0.01, max: 5.0, description: no broadcast for this long marks the link stale}
   reconnect_interval_s: {value: 0.2, unit: s, min: 0.01, max: 10.0, description: delay between reopen attempts after a hang-up}
+  frequency_codes: {value: [4, 4, 4, 4, 4, 4, 0, 3, 0, 2, 1, 2, 5, 5, 5, 5], unit: code, description: "broadcast frequency command sent at handshake, one code per item slot (0 off, 1 = 1 Hz, 2 = 10 Hz, 3 = 50 Hz, 4 = 100 Hz, 5 keep)"}

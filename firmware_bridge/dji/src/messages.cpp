@@ -27,7 +27,8 @@ void put_text(ByteWriter& w, const std::string& s, std::size_t field) {
 std::string get_text(ByteReader& r, std::size_t field) {
   std::array<std::uint8_t, 64> buf{};
   r.bytes({buf.data(), field});
-  const auto end = std::find(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(field), std::uint8_t{0});
+  const auto end =
+      std::find(buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(field), std::uint8_t{0});
   return std::string(buf.begin(), end);
 }
 

@@ -46,10 +46,14 @@ FrameParser::FrameParser(std::size_t max_frame_size)
     : max_frame_size_(std::clamp<std::size_t>(max_frame_size, kHeaderSize, kMaxFrameSize)) {}
 
 void FrameParser::reset() {
+  discard_buffer();
+  counters_ = {};
+}
+
+void FrameParser::discard_buffer() {
   len_ = 0;
   want_ = kHeaderSize;
   consumed_ = 0;
-  counters_ = {};
 }
 
 // Drops `count` bytes from the front, then everything up to the next SOF

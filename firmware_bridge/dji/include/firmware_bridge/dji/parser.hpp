@@ -85,6 +85,8 @@ class FrameParser {
   const ParserCounters& counters() const { return counters_; }
   //! Drops buffered bytes and clears the counters.
   void reset();
+  //! Drops buffered bytes only (e.g. after the link was reopened).
+  void discard_buffer();
   //! Bytes buffered for an incomplete candidate.
   std::size_t buffered() const { return len_; }
 
