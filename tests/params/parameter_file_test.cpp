@@ -30,7 +30,8 @@ TEST(ParameterFile, ReadsPlainAndMetadataValues) {
 
 TEST(ParameterFile, OutOfRangeNamesFileLineKeyAndRange) {
   auto root = ParameterNode::load_text(
-      "vehicle:\n  mass_kg: {value: 9.0, unit: kg, min: 0.5, max: 3.6, description: m}\n", "v.yaml");
+      "vehicle:\n  mass_kg: {value: 9.0, unit: kg, min: 0.5, max: 3.6, description: m}\n",
+      "v.yaml");
   const std::string msg = error_of([&] { root.child("vehicle").number("mass_kg"); });
   EXPECT_THAT(msg, HasSubstr("v.yaml:2"));
   EXPECT_THAT(msg, HasSubstr("vehicle.mass_kg"));
@@ -48,7 +49,9 @@ TEST(ParameterFile, MissingKeyAndWrongTypeAreReported) {
 
 TEST(ParameterFile, ChoiceListsTheAllowedValues) {
   auto root = ParameterNode::load_text("clock: sideways\n", "s.yaml");
-  EXPECT_THAT(error_of([&] { root.choice("clock", {"lockstep", "realtime"}); }),
+  EXPECT_THAT(error_of([&] {
+                root.choice("clock", {"lockstep", "realtime"});
+              }),
               HasSubstr("one of lockstep, realtime"));
 }
 

@@ -20,7 +20,9 @@ std::string line_of(const YAML::Node& node) {
 }
 
 // A map with a `value` key is a parameter written with its metadata.
-bool has_metadata(const YAML::Node& node) { return node.IsMap() && node["value"]; }
+bool has_metadata(const YAML::Node& node) {
+  return node.IsMap() && node["value"];
+}
 
 }  // namespace
 
@@ -42,12 +44,14 @@ ParameterNode ParameterNode::load_text(const std::string& text, const std::strin
     if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     return ParameterNode(root, std::make_shared<const std::string>(origin), "");
   } catch (const YAML::ParserException& e) {
-    throw ParameterError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax: " +
-                         e.msg);
+    throw ParameterError(origin + ":" + std::to_string(e.mark.line + 1) +
+                         ": YAML syntax: " + e.msg);
   }
 }
 
-std::string ParameterNode::where() const { return file() + ":" + line_of(node_); }
+std::string ParameterNode::where() const {
+  return file() + ":" + line_of(node_);
+}
 
 std::string ParameterNode::child_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
@@ -83,9 +87,15 @@ ParameterNode ParameterNode::element(std::size_t index) const {
   return ParameterNode(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
 }
 
-std::size_t ParameterNode::size() const { return node_.size(); }
-bool ParameterNode::is_map() const { return node_.IsMap(); }
-bool ParameterNode::is_sequence() const { return node_.IsSequence(); }
+std::size_t ParameterNode::size() const {
+  return node_.size();
+}
+bool ParameterNode::is_map() const {
+  return node_.IsMap();
+}
+bool ParameterNode::is_sequence() const {
+  return node_.IsSequence();
+}
 
 std::vector<std::string> ParameterNode::keys() const {
   std::vector<std::string> out;
@@ -103,8 +113,8 @@ double ParameterNode::as_number() const {
   YAML::Node v = has_metadata(node_) ? node_["value"] : node_;
   double out = 0.0;
   if (!v.IsScalar() || !YAML::convert<double>::decode(v, out) || !std::isfinite(out)) {
-    throw ParameterError(file() + ":" + line_of(v) + ": " + path_ + ": expected a finite number, got " +
-                         describe(v));
+    throw ParameterError(file() + ":" + line_of(v) + ": " + path_ +
+                         ": expected a finite number, got " + describe(v));
   }
   return out;
 }
