@@ -22,7 +22,7 @@
 namespace firmware_bridge::transport {
 
 struct SerialPortConfig {
-  std::string path;                  //!< device path, e.g. /dev/ttyUSB0 or a rig symlink
+  std::string path{};                //!< device path, e.g. /dev/ttyUSB0 or a rig symlink
   std::uint32_t baud_rate = 230400;  //!< one of the standard termios rates
   std::chrono::milliseconds reopen_interval{200};   //!< retry period after a hang-up
   std::size_t max_pending_write_bytes = 64 * 1024;  //!< beyond this, writes are dropped and counted
