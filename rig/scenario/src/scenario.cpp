@@ -1,0 +1,145 @@
+#include "rig/scenario/scenario.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace rig::scenario {
+
+using firmware_bridge::params::ParameterError;
+using firmware_bridge::params::ParameterNode;
+
+namespace {
+
+bool is_hex(const std::string& s) {
+  for (char c : s) {
+    if (!std::isxdigit(static_cast<unsigned char>(c))) return false;
+  }
+  return true;
+}
+
+Eigen::Vector3d vector3(const ParameterNode& node, const std::string& key) {
+  const auto v = node.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+FlightControllerSetup load_flight_controller(const ParameterNode& node) {
+  FlightControllerSetup fc;
+  fc.app_id = static_cast<std::uint32_t>(node.integer("app_id", 0, 0xFFFFFFFF));
+  fc.app_key_hex = node.text("app_key");
+  if (fc.app_key_hex.size() != 64 || !is_hex(fc.app_key_hex)) {
+    node.fail("app_key", "64 hexadecimal digits (the 32-byte AES key)");
+  }
+  const std::string mode = node.has("rc_mode") ? node.choice("rc_mode", {"p", "a", "f"}) : "f";
+  fc.rc_mode = mode == "p" ? RcSwitch::p : mode == "a" ? RcSwitch::a : RcSwitch::f;
+  return fc;
+}
+
+VehicleSetup load_vehicle(const ParameterNode& node) {
+  VehicleSetup v;
+  v.id = node.text("id");
+  if (v.id.empty() ||
+      v.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
+    node.fail("id", "a name of lower-case letters, digits, '-' and '_' (it names a folder)");
+  }
+  v.model = node.text("model");
+  v.role = node.choice("role", {"landing", "picking"});
+  v.start_p_world_m = vector3(node, "start_p_world_m");
+  v.start_yaw_rad = node.number_or("start_yaw_rad", 0.0);
+  v.flight_controller = load_flight_controller(node.child("flight_controller"));
+  v.mission = node.text("mission");
+  if (node.has("start_autonomy")) v.start_autonomy = node.boolean("start_autonomy");
+  return v;
+}
+
+}  // namespace
+
+ClockMode ClockMode::parse(const std::string& text) {
+  if (text == "lockstep") return {Kind::lockstep, 1.0};
+  if (text == "realtime") return {Kind::realtime, 1.0};
+  if (text.rfind("scaled:", 0) == 0) {
+    const std::string number = text.substr(7);
+    double scale = 0.0;
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), scale);
+    if (ec == std::errc() && end == number.data() + number.size() && scale > 0 &&
+        std::isfinite(scale)) {
+      return {Kind::scaled, scale};
+    }
+  }
+  throw std::invalid_argument("clock '" + text +
+                              "': expected lockstep, realtime or scaled:N with N > 0");
+}
+
+std::string ClockMode::to_string() const {
+  switch (kind) {
+    case Kind::lockstep:
+      return "lockstep";
+    case Kind::realtime:
+      return "realtime";
+    case Kind::scaled: {
+      std::string s = std::to_string(scale);
+      s.erase(s.find_last_not_of('0') + 1);
+      if (!s.empty() && s.back() == '.') s.pop_back();
+      return "scaled:" + s;
+    }
+  }
+  return "?";
+}
+
+Scenario Scenario::load(const std::filesystem::path& file) {
+  const auto root = ParameterNode::load_file(file);
+  Scenario s;
+  s.file = file;
+  s.name = root.text("name");
+  if (root.has("description")) s.description = root.text("description");
+  s.arena = root.text("arena");
+  s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, std::int64_t{1} << 53));
+  try {
+    s.clock = ClockMode::parse(root.has("clock") ? root.text("clock") : "lockstep");
+  } catch (const std::invalid_argument&) {
+    root.fail("clock", "lockstep, realtime or scaled:N with N > 0");
+  }
+  s.time_limit_s = root.number("time_limit_s", 1.0, 86400.0);
+  s.control_period_s =
+      root.has("control_period_s") ? root.number("control_period_s", 0.001, 1.0) : 0.02;
+  s.reply_timeout_s =
+      root.has("reply_timeout_s") ? root.number("reply_timeout_s", 0.001, 60.0) : 0.5;
+  if (root.has("basestation")) s.basestation = root.boolean("basestation");
+
+  if (root.has("landing_vehicle")) {
+    const auto lv = root.child("landing_vehicle");
+    s.landing_vehicle.enabled = lv.boolean("enabled");
+    if (lv.has("start_s_m")) s.landing_vehicle.start_s_m = lv.number("start_s_m", 0.0, 1.0e6);
+  }
+  if (root.has("wind")) {
+    const auto w = root.child("wind");
+    s.wind.steady_world_m_s = vector3(w, "steady_world_m_s");
+    s.wind.gust_std_m_s = w.number_or("gust_std_m_s", 0.0);
+    s.wind.gust_correlation_time_s = w.number_or("gust_correlation_time_s", 2.0);
+    if (s.wind.steady_world_m_s.norm() > 20.0) w.fail("steady_world_m_s", "a wind below 20 m/s");
+  }
+
+  const auto vehicles = root.child("vehicles");
+  if (!vehicles.is_sequence() || vehicles.size() == 0)
+    root.fail("vehicles", "a non-empty list of vehicles");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    const auto node = vehicles.element(i);
+    s.vehicles.push_back(load_vehicle(node));
+    if (!ids.insert(s.vehicles.back().id).second)
+      node.fail("id", "an id not used by another vehicle");
+  }
+
+  if (root.has("faults")) {
+    const auto faults = root.child("faults");
+    if (!faults.is_sequence()) root.fail("faults", "a list of fault entries");
+    for (std::size_t i = 0; i < faults.size(); ++i) {
+      const auto node = faults.element(i);
+      s.faults.push_back({node.text("device"), node.text("kind"), node});
+    }
+  }
+  return s;
+}
+
+}  // namespace rig::scenario

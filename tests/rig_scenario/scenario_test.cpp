@@ -1,0 +1,116 @@
+#include "rig/scenario/scenario.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+
+namespace rig::scenario {
+namespace {
+
+using firmware_bridge::params::ParameterError;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const std::string kKey(64, 'a');
+
+std::string good_text() {
+  return "name: test\n"
+         "arena: mbzirc2017\n"
+         "seed: 7\n"
+         "clock: scaled:2.5\n"
+         "time_limit_s: 60\n"
+         "landing_vehicle: {enabled: true, start_s_m: 12.5}\n"
+         "wind: {steady_world_m_s: [3, 0, 0], gust_std_m_s: 1.5}\n"
+         "vehicles:\n"
+         "  - id: mav1\n"
+         "    model: matrice100\n"
+         "    role: landing\n"
+         "    start_p_world_m: [-30, -20, 0]\n"
+         "    flight_controller: {app_id: 1022384, app_key: " +
+         kKey +
+         ", rc_mode: f}\n"
+         "    mission: search_point\n"
+         "faults:\n"
+         "  - {device: mav1/lidar, kind: lidar_sunlight, start_s: 10}\n";
+}
+
+fs::path write(const std::string& text) {
+  static int n = 0;
+  const auto path = fs::temp_directory_path() / ("hilrig-scenario-" + std::to_string(::getpid()) +
+                                                 "-" + std::to_string(n++) + ".yaml");
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    Scenario::load(write(text));
+  } catch (const ParameterError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(Scenario, LoadsEveryField) {
+  const auto s = Scenario::load(write(good_text()));
+  EXPECT_EQ(s.name, "test");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.clock.kind, ClockMode::Kind::scaled);
+  EXPECT_DOUBLE_EQ(s.clock.scale, 2.5);
+  EXPECT_EQ(s.clock.to_string(), "scaled:2.5");
+  EXPECT_DOUBLE_EQ(s.time_limit_s, 60.0);
+  EXPECT_TRUE(s.landing_vehicle.enabled);
+  EXPECT_DOUBLE_EQ(*s.landing_vehicle.start_s_m, 12.5);
+  EXPECT_DOUBLE_EQ(s.wind.steady_world_m_s.x(), 3.0);
+  ASSERT_EQ(s.vehicles.size(), 1u);
+  EXPECT_EQ(s.vehicles[0].id, "mav1");
+  EXPECT_EQ(s.vehicles[0].flight_controller.app_id, 1022384u);
+  EXPECT_EQ(s.vehicles[0].start_p_world_m.y(), -20.0);
+  ASSERT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.faults[0].kind, "lidar_sunlight");
+}
+
+TEST(Scenario, ErrorsNameFileLineAndKey) {
+  std::string msg = error_of(replace(good_text(), "clock: scaled:2.5", "clock: fast"));
+  EXPECT_THAT(msg, HasSubstr(":4: clock: expected lockstep, realtime or scaled:N"));
+  msg = error_of(replace(good_text(), "app_key: " + kKey, "app_key: 1234"));
+  EXPECT_THAT(
+      msg, HasSubstr(":13: vehicles[0].flight_controller.app_key: expected 64 hexadecimal digits"));
+  msg = error_of(replace(good_text(), "role: landing", "role: racing"));
+  EXPECT_THAT(msg, HasSubstr("vehicles[0].role: expected one of landing, picking"));
+  msg = error_of(
+      replace(good_text(), "start_p_world_m: [-30, -20, 0]", "start_p_world_m: [-30, -20]"));
+  EXPECT_THAT(msg, HasSubstr("a list of 3 numbers"));
+  msg = error_of(replace(good_text(), "time_limit_s: 60", "time_limit_s: -1"));
+  EXPECT_THAT(msg, HasSubstr("time_limit_s: expected a number in [1, 86400]"));
+  msg = error_of(replace(good_text(), "seed: 7\n", ""));
+  EXPECT_THAT(msg, HasSubstr("seed: missing"));
+}
+
+TEST(Scenario, DuplicateVehicleIdsAreRejected) {
+  std::string text = good_text();
+  const auto start = text.find("  - id: mav1");
+  const auto end = text.find("faults:");
+  text.insert(end, text.substr(start, end - start));
+  EXPECT_THAT(error_of(text), HasSubstr("an id not used by another vehicle"));
+}
+
+TEST(ClockMode, ParsesAndRejects) {
+  EXPECT_EQ(ClockMode::parse("lockstep").kind, ClockMode::Kind::lockstep);
+  EXPECT_EQ(ClockMode::parse("realtime").kind, ClockMode::Kind::realtime);
+  EXPECT_DOUBLE_EQ(ClockMode::parse("scaled:10").scale, 10.0);
+  EXPECT_THROW(ClockMode::parse("scaled:0"), std::invalid_argument);
+  EXPECT_THROW(ClockMode::parse("scaled:x"), std::invalid_argument);
+  EXPECT_THROW(ClockMode::parse("warp"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rig::scenario
