@@ -1,0 +1,128 @@
+#include "firmware_bridge/telemetry/downlink.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace firmware_bridge::telemetry {
+
+using nlohmann::json;
+
+namespace {
+
+// A decoding failure that names the field.
+struct FieldError {
+  std::string what;
+};
+
+const json& field(const json& object, const char* key) {
+  const auto it = object.find(key);
+  if (it == object.end()) throw FieldError{std::string(key) + ": missing"};
+  return *it;
+}
+
+double number(const json& object, const char* key) {
+  const json& v = field(object, key);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw FieldError{std::string(key) + ": expected a finite number"};
+  return v.get<double>();
+}
+
+template <std::size_t N>
+std::array<double, N> numbers(const json& object, const char* key) {
+  const json& v = field(object, key);
+  if (!v.is_array() || v.size() != N)
+    throw FieldError{std::string(key) + ": expected " + std::to_string(N) + " numbers"};
+  std::array<double, N> out{};
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+      throw FieldError{std::string(key) + ": expected finite numbers"};
+    out[i] = v[i].get<double>();
+  }
+  return out;
+}
+
+std::string text(const json& object, const char* key) {
+  const json& v = field(object, key);
+  if (!v.is_string()) throw FieldError{std::string(key) + ": expected a string"};
+  return v.get<std::string>();
+}
+
+DownlinkMessage parse(const json& j) {
+  if (!j.is_object()) throw FieldError{"datagram: expected a JSON object"};
+  if (text(j, "type") != "downlink") throw FieldError{"type: expected \"downlink\""};
+  if (number(j, "version") != kDownlinkVersion) throw FieldError{"version: expected 1"};
+  DownlinkMessage m;
+  m.vehicle = text(j, "vehicle");
+  const double seq = number(j, "seq");
+  if (seq < 0 || std::floor(seq) != seq) throw FieldError{"seq: expected a non-negative integer"};
+  m.seq = static_cast<std::uint64_t>(seq);
+  m.t_fc_s = number(j, "t_fc_s");
+  m.mission_state = text(j, "mission_state");
+  m.p_world_m = numbers<3>(j, "p_world_m");
+  m.v_world_m_s = numbers<3>(j, "v_world_m_s");
+  m.yaw_rad = number(j, "yaw_rad");
+  const json& sp = field(j, "setpoint");
+  if (!sp.is_object()) throw FieldError{"setpoint: expected an object"};
+  m.setpoint = {number(sp, "roll_rad"), number(sp, "pitch_rad"), number(sp, "climb_m_s"),
+                number(sp, "yaw_rate_rad_s")};
+  if (j.contains("target")) {
+    const json& t = j["target"];
+    if (!t.is_object()) throw FieldError{"target: expected an object"};
+    const json& visible = field(t, "visible");
+    if (!visible.is_boolean()) throw FieldError{"target.visible: expected true or false"};
+    m.target = DownlinkTarget{numbers<2>(t, "p_world_m"), numbers<2>(t, "v_world_m_s"),
+                              visible.get<bool>()};
+  }
+  if (j.contains("events")) {
+    const json& e = j["events"];
+    if (!e.is_array()) throw FieldError{"events: expected a list of strings"};
+    for (const auto& item : e) {
+      if (!item.is_string()) throw FieldError{"events: expected a list of strings"};
+      m.events.push_back(item.get<std::string>());
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+std::string encode(const DownlinkMessage& m) {
+  json j = {{"type", "downlink"},
+            {"version", kDownlinkVersion},
+            {"vehicle", m.vehicle},
+            {"seq", m.seq},
+            {"t_fc_s", m.t_fc_s},
+            {"mission_state", m.mission_state},
+            {"p_world_m", m.p_world_m},
+            {"v_world_m_s", m.v_world_m_s},
+            {"yaw_rad", m.yaw_rad},
+            {"setpoint",
+             {{"roll_rad", m.setpoint.roll_rad},
+              {"pitch_rad", m.setpoint.pitch_rad},
+              {"climb_m_s", m.setpoint.climb_m_s},
+              {"yaw_rate_rad_s", m.setpoint.yaw_rate_rad_s}}}};
+  if (m.target) {
+    j["target"] = {{"p_world_m", m.target->p_world_m},
+                   {"v_world_m_s", m.target->v_world_m_s},
+                   {"visible", m.target->visible}};
+  }
+  if (!m.events.empty()) j["events"] = m.events;
+  return j.dump();
+}
+
+std::optional<DownlinkMessage> decode_downlink(std::span<const std::uint8_t> datagram,
+                                               std::string* error) {
+  const json j = json::parse(datagram.begin(), datagram.end(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) {
+    if (error) *error = "datagram: not valid JSON";
+    return std::nullopt;
+  }
+  try {
+    return parse(j);
+  } catch (const FieldError& e) {
+    if (error) *error = e.what;
+    return std::nullopt;
+  }
+}
+
+}  // namespace firmware_bridge::telemetry

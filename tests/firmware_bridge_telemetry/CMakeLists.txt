@@ -1,0 +1,4 @@
+hilrig_test(NAME telemetry_test
+  SOURCES downlink_test.cpp
+  DEPENDS firmware_bridge_telemetry
+  LABELS unit)
