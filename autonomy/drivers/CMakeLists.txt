@@ -4,4 +4,5 @@ hilrig_module(NAME autonomy_drivers
   SOURCES
     src/dji_driver.cpp
     src/dji_driver_config.cpp
-  DEPENDS firmware_bridge_dji firmware_bridge_params)
+    src/dji_serial_port.cpp
+  DEPENDS firmware_bridge_dji firmware_bridge_params firmware_bridge_transport)
