@@ -1,0 +1,2 @@
+hilrig_module(NAME firmware_bridge_gnss
+  SOURCES src/fix.cpp src/nmea.cpp src/ubx.cpp src/stream_decoder.cpp src/geodetic.cpp)
