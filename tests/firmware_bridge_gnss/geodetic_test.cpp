@@ -16,8 +16,8 @@ TEST(Geodetic, EquatorAndPoleOnTheEllipsoid) {
 }
 
 TEST(Geodetic, EcefRoundTrip) {
-  for (const Geodetic g : {Geodetic{24.4, 54.4, 10.0}, Geodetic{-33.9, 151.2, 1000.0},
-                           Geodetic{78.2, -15.6, -30.0}}) {
+  for (const Geodetic g :
+       {Geodetic{24.4, 54.4, 10.0}, Geodetic{-33.9, 151.2, 1000.0}, Geodetic{78.2, -15.6, -30.0}}) {
     const Geodetic r = geodetic_from_ecef(ecef_from_geodetic(g));
     EXPECT_NEAR(r.latitude_deg, g.latitude_deg, 1e-11);
     EXPECT_NEAR(r.longitude_deg, g.longitude_deg, 1e-11);

@@ -25,7 +25,7 @@ std::optional<NmeaSentence> read_one(const std::string& text, NmeaReadStatus* la
 GnssFix sample_fix() {
   GnssFix f;
   f.fix_type = FixType::kFix3D;
-  f.latitude_deg = 24.4230567;   // Abu Dhabi, the MBZIRC arena
+  f.latitude_deg = 24.4230567;  // Abu Dhabi, the MBZIRC arena
   f.longitude_deg = 54.4346789;
   f.altitude_msl_m = 12.345;
   f.geoid_separation_m = -31.2;
@@ -82,7 +82,8 @@ TEST(NmeaEncode, MinutesThatRoundToSixtyCarryIntoDegrees) {
   f.longitude_deg = -0.5;
   const auto g = parse_gga(*read_one(encode_gga(f)));
   ASSERT_TRUE(g);
-  EXPECT_NE(encode_gga(f).find(",1100.0000000,S,00030.0000000,W,"), std::string::npos) << encode_gga(f);
+  EXPECT_NE(encode_gga(f).find(",1100.0000000,S,00030.0000000,W,"), std::string::npos)
+      << encode_gga(f);
   EXPECT_NEAR(g->latitude_deg, -11.0, 1e-9);
   EXPECT_NEAR(g->longitude_deg, -0.5, 1e-12);
 }
@@ -194,11 +195,15 @@ TEST(NmeaReader, OverlongAndBinaryGarbageAreDroppedWithoutCrashing) {
 }
 
 TEST(NmeaParse, FieldsThatAreNotNumbersAreRejected) {
-  EXPECT_FALSE(parse_gga(*read_one(nmea_frame("GPGGA,12x519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"))));
-  EXPECT_FALSE(parse_gga(*read_one(nmea_frame("GPGGA,123519,4807.038,Q,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"))));
-  EXPECT_FALSE(parse_gga(*read_one(nmea_frame("GPGGA,123519,4867.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"))));
+  EXPECT_FALSE(parse_gga(
+      *read_one(nmea_frame("GPGGA,12x519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"))));
+  EXPECT_FALSE(parse_gga(
+      *read_one(nmea_frame("GPGGA,123519,4807.038,Q,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"))));
+  EXPECT_FALSE(parse_gga(
+      *read_one(nmea_frame("GPGGA,123519,4867.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"))));
   EXPECT_FALSE(parse_gga(*read_one(nmea_frame("GPGGA,123519,4807.038,N"))));
-  EXPECT_FALSE(parse_rmc(*read_one(nmea_frame("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,991394,,,A"))));
+  EXPECT_FALSE(parse_rmc(
+      *read_one(nmea_frame("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,991394,,,A"))));
 }
 
 }  // namespace

@@ -34,7 +34,9 @@ std::string nmea_epoch(const GnssFix& f) {
   return s;
 }
 
-std::vector<std::uint8_t> bytes(const std::string& s) { return {s.begin(), s.end()}; }
+std::vector<std::uint8_t> bytes(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 
 TEST(GnssStreamDecoder, NmeaEpochGivesOneCompleteFix) {
   GnssStreamDecoder d;

@@ -38,8 +38,10 @@ GnssFix sample_fix() {
 
 TEST(UbxChecksum, PublishedPollMessages) {
   // CFG-PRT poll B5 62 06 00 00 00 -> 06 18; MON-VER poll B5 62 0A 04 00 00 -> 0E 34.
-  EXPECT_EQ(ubx_frame(0x06, 0x00, {}), (std::vector<std::uint8_t>{0xB5, 0x62, 0x06, 0x00, 0x00, 0x00, 0x06, 0x18}));
-  EXPECT_EQ(ubx_frame(0x0A, 0x04, {}), (std::vector<std::uint8_t>{0xB5, 0x62, 0x0A, 0x04, 0x00, 0x00, 0x0E, 0x34}));
+  EXPECT_EQ(ubx_frame(0x06, 0x00, {}),
+            (std::vector<std::uint8_t>{0xB5, 0x62, 0x06, 0x00, 0x00, 0x00, 0x06, 0x18}));
+  EXPECT_EQ(ubx_frame(0x0A, 0x04, {}),
+            (std::vector<std::uint8_t>{0xB5, 0x62, 0x0A, 0x04, 0x00, 0x00, 0x0E, 0x34}));
 }
 
 TEST(UbxNavPvt, FrameHeaderLengthAndFieldOffsets) {
@@ -49,22 +51,22 @@ TEST(UbxNavPvt, FrameHeaderLengthAndFieldOffsets) {
   EXPECT_EQ(frame[3], 0x07);
   EXPECT_EQ(frame[4], 92);
   EXPECT_EQ(frame[5], 0);
-  EXPECT_EQ(i32_at(frame, 0), 561'618'400);       // iTOW of 2017-03-18 12:00:00.4 UTC
+  EXPECT_EQ(i32_at(frame, 0), 561'618'400);  // iTOW of 2017-03-18 12:00:00.4 UTC
   EXPECT_EQ(frame[6 + 4] | (frame[6 + 5] << 8), 2017);
   EXPECT_EQ(frame[6 + 6], 3);
   EXPECT_EQ(frame[6 + 7], 18);
   EXPECT_EQ(frame[6 + 8], 12);
-  EXPECT_EQ(i32_at(frame, 16), 400'000'000);      // nano
-  EXPECT_EQ(frame[6 + 20], 3);                    // fixType 3D
-  EXPECT_EQ(frame[6 + 21] & 0x01, 0x01);          // gnssFixOK
-  EXPECT_EQ(frame[6 + 23], 11);                   // numSV
-  EXPECT_EQ(i32_at(frame, 24), -544346789);       // lon
-  EXPECT_EQ(i32_at(frame, 28), 244230567);        // lat
-  EXPECT_EQ(i32_at(frame, 32), 12345 - 31200);    // height above ellipsoid
-  EXPECT_EQ(i32_at(frame, 36), 12345);            // hMSL
-  EXPECT_EQ(i32_at(frame, 48), 1500);             // velN
-  EXPECT_EQ(i32_at(frame, 52), -2250);            // velE
-  EXPECT_EQ(i32_at(frame, 56), 125);              // velD
+  EXPECT_EQ(i32_at(frame, 16), 400'000'000);             // nano
+  EXPECT_EQ(frame[6 + 20], 3);                           // fixType 3D
+  EXPECT_EQ(frame[6 + 21] & 0x01, 0x01);                 // gnssFixOK
+  EXPECT_EQ(frame[6 + 23], 11);                          // numSV
+  EXPECT_EQ(i32_at(frame, 24), -544346789);              // lon
+  EXPECT_EQ(i32_at(frame, 28), 244230567);               // lat
+  EXPECT_EQ(i32_at(frame, 32), 12345 - 31200);           // height above ellipsoid
+  EXPECT_EQ(i32_at(frame, 36), 12345);                   // hMSL
+  EXPECT_EQ(i32_at(frame, 48), 1500);                    // velN
+  EXPECT_EQ(i32_at(frame, 52), -2250);                   // velE
+  EXPECT_EQ(i32_at(frame, 56), 125);                     // velD
   EXPECT_EQ(frame[6 + 76] | (frame[6 + 77] << 8), 161);  // pDOP
 }
 

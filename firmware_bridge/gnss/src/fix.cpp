@@ -54,7 +54,9 @@ std::uint32_t gps_time_of_week_ms(std::int64_t unix_ns, int leap_seconds) {
   return static_cast<std::uint32_t>(tow);
 }
 
-double GnssFix::ground_speed_m_s() const { return std::hypot(vel_north_m_s, vel_east_m_s); }
+double GnssFix::ground_speed_m_s() const {
+  return std::hypot(vel_north_m_s, vel_east_m_s);
+}
 
 double GnssFix::course_deg() const {
   double c = std::atan2(vel_east_m_s, vel_north_m_s) * 180.0 / std::numbers::pi;

@@ -6,9 +6,9 @@
 namespace firmware_bridge::gnss {
 
 namespace {
-constexpr double kA = 6378137.0;                // WGS84 semi-major axis [m]
-constexpr double kF = 1.0 / 298.257223563;      // WGS84 flattening
-constexpr double kE2 = kF * (2.0 - kF);         // first eccentricity squared
+constexpr double kA = 6378137.0;            // WGS84 semi-major axis [m]
+constexpr double kF = 1.0 / 298.257223563;  // WGS84 flattening
+constexpr double kE2 = kF * (2.0 - kF);     // first eccentricity squared
 constexpr double kDeg = std::numbers::pi / 180.0;
 }  // namespace
 
@@ -61,7 +61,8 @@ Geodetic LocalTangentFrame::to_geodetic(const Ned& p) const {
 
 Ned LocalTangentFrame::to_ned(const Geodetic& g) const {
   const Ecef e = ecef_from_geodetic(g);
-  const double d[3] = {e.x_m - origin_ecef_.x_m, e.y_m - origin_ecef_.y_m, e.z_m - origin_ecef_.z_m};
+  const double d[3] = {e.x_m - origin_ecef_.x_m, e.y_m - origin_ecef_.y_m,
+                       e.z_m - origin_ecef_.z_m};
   Ned n;
   n.north_m = r_[0][0] * d[0] + r_[0][1] * d[1] + r_[0][2] * d[2];
   n.east_m = r_[1][0] * d[0] + r_[1][1] * d[1] + r_[1][2] * d[2];

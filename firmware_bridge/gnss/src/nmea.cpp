@@ -114,7 +114,9 @@ std::optional<double> parse_angle(const std::string& v, const std::string& hemi,
   return std::nullopt;
 }
 
-std::string opt_field(double v, const char* fmt) { return format(fmt, v); }
+std::string opt_field(double v, const char* fmt) {
+  return format(fmt, v);
+}
 
 }  // namespace
 
@@ -135,7 +137,8 @@ std::string nmea_frame(std::string_view body) {
 
 std::string encode_gga(const GnssFix& f, std::string_view talker) {
   const bool pos = has_position(f);
-  const int quality = !pos ? 0 : (f.fix_type == FixType::kDeadReckoning ? 6 : (f.differential ? 2 : 1));
+  const int quality =
+      !pos ? 0 : (f.fix_type == FixType::kDeadReckoning ? 6 : (f.differential ? 2 : 1));
   std::string body = std::string(talker) + "GGA," + time_field(f) + "," + position_fields(f) + "," +
                      format("%d,%02d,", quality, f.satellites_used) +
                      (pos ? opt_field(f.hdop, "%.2f") : "") + ",";
@@ -196,8 +199,7 @@ std::vector<std::string> encode_gsv(const GnssFix& f, std::string_view talker) {
   const std::size_t count = n == 0 ? 1 : (n + 3) / 4;
   std::vector<std::string> out;
   for (std::size_t m = 0; m < count; ++m) {
-    std::string body =
-        std::string(talker) + format("GSV,%zu,%zu,%02zu", count, m + 1, n);
+    std::string body = std::string(talker) + format("GSV,%zu,%zu,%02zu", count, m + 1, n);
     for (std::size_t i = m * 4; i < std::min(n, m * 4 + 4); ++i) {
       const SatelliteInView& s = f.in_view[i];
       body += format(",%02u,%02d,%03u,", static_cast<unsigned>(s.prn), s.elevation_deg,
@@ -237,7 +239,8 @@ NmeaReadStatus NmeaSentenceReader::finish(NmeaSentence& out) {
   }
   unsigned sent = 0;
   const auto r = std::from_chars(line_.data() + star + 1, line_.data() + line_.size(), sent, 16);
-  if (r.ec != std::errc{} || r.ptr != line_.data() + line_.size()) return NmeaReadStatus::kMalformed;
+  if (r.ec != std::errc{} || r.ptr != line_.data() + line_.size())
+    return NmeaReadStatus::kMalformed;
   const std::string_view body(line_.data(), star);
   if (nmea_checksum(body) != sent) return NmeaReadStatus::kBadChecksum;
   out.fields.clear();
@@ -246,8 +249,8 @@ NmeaReadStatus NmeaSentenceReader::finish(NmeaSentence& out) {
   bool first = true;
   while (true) {
     const auto comma = body.find(',', start);
-    const auto piece = body.substr(start, comma == std::string_view::npos ? body.size() - start
-                                                                          : comma - start);
+    const auto piece =
+        body.substr(start, comma == std::string_view::npos ? body.size() - start : comma - start);
     if (first) {
       address = std::string(piece);
       first = false;

@@ -1,7 +1,7 @@
 #include "firmware_bridge/gnss/ubx.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace firmware_bridge::gnss {
@@ -13,7 +13,8 @@ template <typename T>
 void put(std::uint8_t* buf, std::size_t off, T v) {
   using U = std::make_unsigned_t<T>;
   const U u = static_cast<U>(v);
-  for (std::size_t i = 0; i < sizeof(T); ++i) buf[off + i] = static_cast<std::uint8_t>(u >> (8 * i));
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    buf[off + i] = static_cast<std::uint8_t>(u >> (8 * i));
 }
 
 template <typename T>
@@ -160,7 +161,7 @@ NavPvt nav_pvt_from_fix(const GnssFix& f, int leap_seconds) {
     p.minute = static_cast<std::uint8_t>(u.minute);
     p.second = static_cast<std::uint8_t>(u.second);
     p.nano_ns = static_cast<std::int32_t>(u.nanosecond);
-    p.valid = 0x07;  // date, time, fully resolved
+    p.valid = 0x07;   // date, time, fully resolved
     p.flags2 = 0xC0;  // date and time confirmed
     p.t_acc_ns = 30;
   }
@@ -225,7 +226,8 @@ UbxReadStatus UbxFrameReader::push(std::uint8_t byte, UbxFrame& out) {
       if (byte == kUbxSync1) state_ = State::kSync2;
       return UbxReadStatus::kNeedMore;
     case State::kSync2:
-      state_ = byte == kUbxSync2 ? State::kClass : (byte == kUbxSync1 ? State::kSync2 : State::kSync1);
+      state_ =
+          byte == kUbxSync2 ? State::kClass : (byte == kUbxSync1 ? State::kSync2 : State::kSync1);
       return UbxReadStatus::kNeedMore;
     case State::kClass:
       cls_ = byte;

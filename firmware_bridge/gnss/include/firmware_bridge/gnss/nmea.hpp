@@ -59,10 +59,10 @@ struct NmeaSentence {
 
 //! Outcome of one byte fed to the reader.
 enum class NmeaReadStatus {
-  kNeedMore,       //!< nothing complete yet
-  kSentence,       //!< a checked sentence is available
-  kBadChecksum,    //!< a sentence ended with a wrong checksum (dropped)
-  kMalformed,      //!< no "*hh", bad characters or too long (dropped)
+  kNeedMore,     //!< nothing complete yet
+  kSentence,     //!< a checked sentence is available
+  kBadChecksum,  //!< a sentence ended with a wrong checksum (dropped)
+  kMalformed,    //!< no "*hh", bad characters or too long (dropped)
 };
 
 //! Assembles sentences from a byte stream. Bytes outside "$...\n" are ignored
@@ -113,11 +113,11 @@ struct NmeaRmc {
 };
 
 struct NmeaGsa {
-  int fix_dimension = 1;                //!< 1 none, 2 2D, 3 3D
-  std::vector<std::uint16_t> prns;      //!< PRNs used
-  std::optional<double> pdop;           //!< position DOP
-  std::optional<double> hdop;           //!< horizontal DOP
-  std::optional<double> vdop;           //!< vertical DOP
+  int fix_dimension = 1;            //!< 1 none, 2 2D, 3 3D
+  std::vector<std::uint16_t> prns;  //!< PRNs used
+  std::optional<double> pdop;       //!< position DOP
+  std::optional<double> hdop;       //!< horizontal DOP
+  std::optional<double> vdop;       //!< vertical DOP
 };
 
 struct NmeaVtg {
@@ -127,10 +127,10 @@ struct NmeaVtg {
 };
 
 struct NmeaGsv {
-  int message_count = 0;                   //!< sentences in this GSV group
-  int message_index = 0;                   //!< 1-based index of this sentence
-  int satellites_in_view = 0;              //!< total in view
-  std::vector<SatelliteInView> satellites; //!< up to four
+  int message_count = 0;                    //!< sentences in this GSV group
+  int message_index = 0;                    //!< 1-based index of this sentence
+  int satellites_in_view = 0;               //!< total in view
+  std::vector<SatelliteInView> satellites;  //!< up to four
 };
 
 //! Typed parsers; nullopt when a field that must be there is missing or unparseable.

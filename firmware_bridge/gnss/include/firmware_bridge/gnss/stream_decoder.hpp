@@ -20,17 +20,17 @@ namespace firmware_bridge::gnss {
 
 //! What the decoder has seen; bad input is counted here, never thrown.
 struct GnssDecoderCounters {
-  std::uint64_t bytes = 0;               //!< bytes fed
-  std::uint64_t stray_bytes = 0;         //!< bytes outside any sentence or frame
-  std::uint64_t nmea_sentences = 0;      //!< sentences with a good checksum
-  std::uint64_t nmea_bad_checksum = 0;   //!< sentences dropped for their checksum
-  std::uint64_t nmea_malformed = 0;      //!< cut, overlong or unparseable sentences
-  std::uint64_t nmea_ignored = 0;        //!< good sentences of types we do not use
-  std::uint64_t ubx_frames = 0;          //!< frames with a good checksum
-  std::uint64_t ubx_bad_checksum = 0;    //!< frames dropped for their checksum
-  std::uint64_t ubx_bad_length = 0;      //!< frames with an impossible length
-  std::uint64_t ubx_ignored = 0;         //!< good frames of messages we do not use
-  std::uint64_t fixes = 0;               //!< fixes emitted
+  std::uint64_t bytes = 0;              //!< bytes fed
+  std::uint64_t stray_bytes = 0;        //!< bytes outside any sentence or frame
+  std::uint64_t nmea_sentences = 0;     //!< sentences with a good checksum
+  std::uint64_t nmea_bad_checksum = 0;  //!< sentences dropped for their checksum
+  std::uint64_t nmea_malformed = 0;     //!< cut, overlong or unparseable sentences
+  std::uint64_t nmea_ignored = 0;       //!< good sentences of types we do not use
+  std::uint64_t ubx_frames = 0;         //!< frames with a good checksum
+  std::uint64_t ubx_bad_checksum = 0;   //!< frames dropped for their checksum
+  std::uint64_t ubx_bad_length = 0;     //!< frames with an impossible length
+  std::uint64_t ubx_ignored = 0;        //!< good frames of messages we do not use
+  std::uint64_t fixes = 0;              //!< fixes emitted
   //! Everything that was dropped as corrupt.
   std::uint64_t bad() const {
     return nmea_bad_checksum + nmea_malformed + ubx_bad_checksum + ubx_bad_length;

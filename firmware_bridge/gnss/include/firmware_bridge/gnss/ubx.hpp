@@ -77,38 +77,38 @@ std::vector<std::uint8_t> ubx_frame(std::uint8_t cls, std::uint8_t id,
 
 //! NAV-PVT fields in wire units (see the table above).
 struct NavPvt {
-  std::uint32_t itow_ms = 0;       //!< GPS time of week [ms]
-  std::uint16_t year = 0;          //!< UTC year
-  std::uint8_t month = 0;          //!< 1..12
-  std::uint8_t day = 0;            //!< 1..31
-  std::uint8_t hour = 0;           //!< 0..23
-  std::uint8_t minute = 0;         //!< 0..59
-  std::uint8_t second = 0;         //!< 0..60
-  std::uint8_t valid = 0;          //!< validity bits
-  std::uint32_t t_acc_ns = 0;      //!< time accuracy [ns]
-  std::int32_t nano_ns = 0;        //!< fraction of second [ns]
-  std::uint8_t fix_type = 0;       //!< FixType numbering
-  std::uint8_t flags = 0;          //!< bit0 gnssFixOK, bit1 diffSoln
-  std::uint8_t flags2 = 0;         //!< confirmed date/time bits
-  std::uint8_t num_sv = 0;         //!< satellites used
-  std::int32_t lon_1e7_deg = 0;    //!< longitude [1e-7 deg]
-  std::int32_t lat_1e7_deg = 0;    //!< latitude [1e-7 deg]
-  std::int32_t height_mm = 0;      //!< above ellipsoid [mm]
-  std::int32_t h_msl_mm = 0;       //!< above MSL [mm]
-  std::uint32_t h_acc_mm = 0;      //!< horizontal accuracy [mm]
-  std::uint32_t v_acc_mm = 0;      //!< vertical accuracy [mm]
-  std::int32_t vel_n_mm_s = 0;     //!< [mm/s]
-  std::int32_t vel_e_mm_s = 0;     //!< [mm/s]
-  std::int32_t vel_d_mm_s = 0;     //!< [mm/s]
-  std::int32_t g_speed_mm_s = 0;   //!< ground speed [mm/s]
-  std::int32_t head_mot_1e5_deg = 0;  //!< heading of motion [1e-5 deg]
-  std::uint32_t s_acc_mm_s = 0;    //!< speed accuracy [mm/s]
+  std::uint32_t itow_ms = 0;           //!< GPS time of week [ms]
+  std::uint16_t year = 0;              //!< UTC year
+  std::uint8_t month = 0;              //!< 1..12
+  std::uint8_t day = 0;                //!< 1..31
+  std::uint8_t hour = 0;               //!< 0..23
+  std::uint8_t minute = 0;             //!< 0..59
+  std::uint8_t second = 0;             //!< 0..60
+  std::uint8_t valid = 0;              //!< validity bits
+  std::uint32_t t_acc_ns = 0;          //!< time accuracy [ns]
+  std::int32_t nano_ns = 0;            //!< fraction of second [ns]
+  std::uint8_t fix_type = 0;           //!< FixType numbering
+  std::uint8_t flags = 0;              //!< bit0 gnssFixOK, bit1 diffSoln
+  std::uint8_t flags2 = 0;             //!< confirmed date/time bits
+  std::uint8_t num_sv = 0;             //!< satellites used
+  std::int32_t lon_1e7_deg = 0;        //!< longitude [1e-7 deg]
+  std::int32_t lat_1e7_deg = 0;        //!< latitude [1e-7 deg]
+  std::int32_t height_mm = 0;          //!< above ellipsoid [mm]
+  std::int32_t h_msl_mm = 0;           //!< above MSL [mm]
+  std::uint32_t h_acc_mm = 0;          //!< horizontal accuracy [mm]
+  std::uint32_t v_acc_mm = 0;          //!< vertical accuracy [mm]
+  std::int32_t vel_n_mm_s = 0;         //!< [mm/s]
+  std::int32_t vel_e_mm_s = 0;         //!< [mm/s]
+  std::int32_t vel_d_mm_s = 0;         //!< [mm/s]
+  std::int32_t g_speed_mm_s = 0;       //!< ground speed [mm/s]
+  std::int32_t head_mot_1e5_deg = 0;   //!< heading of motion [1e-5 deg]
+  std::uint32_t s_acc_mm_s = 0;        //!< speed accuracy [mm/s]
   std::uint32_t head_acc_1e5_deg = 0;  //!< heading accuracy [1e-5 deg]
-  std::uint16_t p_dop_0_01 = 0;    //!< position DOP [0.01]
-  std::uint8_t flags3 = 0;         //!< bit0 invalidLlh
-  std::int32_t head_veh_1e5_deg = 0;  //!< heading of vehicle [1e-5 deg]
-  std::int16_t mag_dec_1e2_deg = 0;   //!< magnetic declination [1e-2 deg]
-  std::uint16_t mag_acc_1e2_deg = 0;  //!< declination accuracy [1e-2 deg]
+  std::uint16_t p_dop_0_01 = 0;        //!< position DOP [0.01]
+  std::uint8_t flags3 = 0;             //!< bit0 invalidLlh
+  std::int32_t head_veh_1e5_deg = 0;   //!< heading of vehicle [1e-5 deg]
+  std::int16_t mag_dec_1e2_deg = 0;    //!< magnetic declination [1e-2 deg]
+  std::uint16_t mag_acc_1e2_deg = 0;   //!< declination accuracy [1e-2 deg]
 };
 
 //! The 92-byte payload.
@@ -125,9 +125,9 @@ GnssFix fix_from_nav_pvt(const NavPvt& p);
 
 //! A checked UBX frame.
 struct UbxFrame {
-  std::uint8_t cls = 0;                //!< message class
-  std::uint8_t id = 0;                 //!< message id
-  std::vector<std::uint8_t> payload;   //!< payload bytes
+  std::uint8_t cls = 0;               //!< message class
+  std::uint8_t id = 0;                //!< message id
+  std::vector<std::uint8_t> payload;  //!< payload bytes
 };
 
 //! Outcome of one byte fed to the reader.

@@ -1,0 +1,2 @@
+hilrig_module(NAME firmware_bridge_footswitch
+  SOURCES src/footswitch_codec.cpp)

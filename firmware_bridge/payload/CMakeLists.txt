@@ -1,0 +1,2 @@
+hilrig_module(NAME firmware_bridge_payload
+  SOURCES src/payload_codec.cpp)
