@@ -1,2 +1,3 @@
 hilrig_module(NAME firmware_bridge_payload
-  SOURCES src/payload_codec.cpp)
+  SOURCES src/payload_codec.cpp
+  DEPENDS firmware_bridge_transport)
