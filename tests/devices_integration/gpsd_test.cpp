@@ -73,7 +73,8 @@ class ReceiverOnPty {
     const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                             std::chrono::system_clock::now().time_since_epoch())
                             .count();
-    const std::int64_t grid = 1'000'000'000LL / static_cast<std::int64_t>(emulator_.config().rate_hz);
+    const std::int64_t grid =
+        1'000'000'000LL / static_cast<std::int64_t>(emulator_.config().rate_hz);
     gnss::GnssFix f;
     f.fix_type = gnss::FixType::kFix3D;
     f.utc_time_ns = now_ns - now_ns % grid;
@@ -94,8 +95,8 @@ class ReceiverOnPty {
     f.vertical_accuracy_m = 3.0;
     for (std::uint16_t p = 1; p <= 11; ++p) {
       f.used_prns.push_back(p);
-      f.in_view.push_back({p, static_cast<std::int16_t>(10 + 7 * p), static_cast<std::uint16_t>(30 * p),
-                           static_cast<std::int16_t>(30 + p)});
+      f.in_view.push_back({p, static_cast<std::int16_t>(10 + 7 * p),
+                           static_cast<std::uint16_t>(30 * p), static_cast<std::int16_t>(30 + p)});
     }
     {
       std::lock_guard lock(mutex_);
@@ -121,7 +122,8 @@ TEST(Gpsd, GpsdReadsTheEmulatedReceiverAndReportsTpvMode3WithinTenCentimetres) {
                     "scripts/setup installs them";
   }
   const auto dir = scratch_dir("gpsd");
-  const auto config = rig::devices::GnssReceiverConfig::load(load_model("devices/gnss_receiver.yaml"));
+  const auto config =
+      rig::devices::GnssReceiverConfig::load(load_model("devices/gnss_receiver.yaml"));
   ReceiverOnPty receiver(dir / "gnss", config);
 
   const std::uint16_t port = free_port(SOCK_STREAM);
@@ -131,8 +133,8 @@ TEST(Gpsd, GpsdReadsTheEmulatedReceiverAndReportsTpvMode3WithinTenCentimetres) {
   ASSERT_TRUE(daemon.started()) << gpsd;
 
   // gpspipe -w prints gpsd's JSON reports; -n stops it after that many lines.
-  const std::string cmd = "timeout 30 " + gpspipe + " -w -n 40 127.0.0.1:" + std::to_string(port) +
-                          " 2>&1";
+  const std::string cmd =
+      "timeout 30 " + gpspipe + " -w -n 40 127.0.0.1:" + std::to_string(port) + " 2>&1";
   std::this_thread::sleep_for(500ms);  // let gpsd bind its port
   FILE* pipe = ::popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);

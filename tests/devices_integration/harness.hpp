@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 inline fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("hilrig-devices-" + name + "-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("hilrig-devices-" + name + "-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -38,7 +38,8 @@ inline firmware_bridge::params::ParameterNode load_model(const std::string& rela
   return firmware_bridge::params::ParameterNode::load_file(base / "models" / relative);
 }
 
-inline void run_until(firmware_bridge::transport::EventLoop& loop, const std::function<bool()>& done,
+inline void run_until(firmware_bridge::transport::EventLoop& loop,
+                      const std::function<bool()>& done,
                       std::chrono::steady_clock::duration limit) {
   const auto end = std::chrono::steady_clock::now() + limit;
   while (!done() && std::chrono::steady_clock::now() < end) loop.run_once(5ms);
