@@ -4,3 +4,7 @@ hilrig_test(NAME rig_sensors_test
   DEPENDS rig_sensors
   LABELS unit)
 target_compile_definitions(rig_sensors_test PRIVATE HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+hilrig_benchmark(NAME rig_sensors_bench
+  SOURCES sensors_bench.cpp
+  DEPENDS rig_sensors)
