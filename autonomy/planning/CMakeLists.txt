@@ -1,0 +1,12 @@
+hilrig_module(NAME autonomy_planning
+  SOURCES
+    src/axis_profile.cpp
+    src/axis_solver.cpp
+    src/brake.cpp
+    src/check_profile.cpp
+    src/polynomial_roots.cpp
+    src/synchronized_axis.cpp
+    src/time_optimal_axis.cpp
+    src/trajectory.cpp
+    src/velocity_change.cpp
+  DEPENDS firmware_bridge_params)

@@ -1,0 +1,29 @@
+#pragma once
+// One-axis planning: the time-optimal profile, and a profile of a prescribed
+// (longer) duration as used to synchronise axes.
+
+#include <string>
+
+#include "autonomy/planning/axis.hpp"
+#include "autonomy/planning/result.hpp"
+
+namespace autonomy::planning {
+
+//! Checks limits and target; messages name the axis, the quantity, its value and the limit.
+Status validate_axis(const AxisState& start, const AxisState& target, const AxisLimits& limits,
+                     const std::string& axis);
+
+//! Minimum-time profile from `start` to `target`; a start outside the limits
+//! is braked back inside first.
+Status solve_time_optimal(const AxisState& start, const AxisState& target,
+                          const AxisLimits& limits, AxisProfile& out,
+                          const std::string& axis = "x");
+
+//! Profile from `start` to `target` that takes exactly `duration` [s] (at
+//! least the time-optimal one), by lowering the cruise velocity as in the
+//! paper's Fig. 8; kSyncInfeasible when this axis cannot take that long.
+Status solve_with_duration(const AxisState& start, const AxisState& target,
+                           const AxisLimits& limits, double duration, AxisProfile& out,
+                           const std::string& axis = "x");
+
+}  // namespace autonomy::planning

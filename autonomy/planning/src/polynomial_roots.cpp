@@ -1,0 +1,152 @@
+// Real roots of a polynomial on an interval by recursive isolation: the roots
+// of p' split [lo, hi] into pieces on which p is monotone, and each piece with
+// a sign change holds exactly one root, found by Newton steps safeguarded by
+// bisection (so it always converges, to full double precision).
+#include <algorithm>
+#include <cmath>
+
+#include "polynomial.hpp"
+
+namespace autonomy::planning::detail {
+
+double Poly::operator()(double x) const {
+  double y = c[deg];
+  for (int i = deg - 1; i >= 0; --i) y = y * x + c[i];
+  return y;
+}
+
+Poly Poly::derivative() const {
+  Poly d;
+  d.deg = deg > 0 ? deg - 1 : 0;
+  for (int i = 1; i <= deg; ++i) d.c[i - 1] = i * c[i];
+  return d;
+}
+
+Poly operator+(const Poly& a, const Poly& b) {
+  Poly r;
+  r.deg = std::max(a.deg, b.deg);
+  for (int i = 0; i <= r.deg; ++i) r.c[i] = a.c[i] + b.c[i];
+  return r;
+}
+
+Poly operator-(const Poly& a, const Poly& b) {
+  Poly r;
+  r.deg = std::max(a.deg, b.deg);
+  for (int i = 0; i <= r.deg; ++i) r.c[i] = a.c[i] - b.c[i];
+  return r;
+}
+
+Poly operator*(const Poly& a, const Poly& b) {
+  Poly r;
+  r.deg = std::min(a.deg + b.deg, Poly::kMaxDegree);
+  for (int i = 0; i <= a.deg; ++i) {
+    if (a.c[i] == 0.0) continue;
+    for (int k = 0; k <= b.deg && i + k <= Poly::kMaxDegree; ++k) r.c[i + k] += a.c[i] * b.c[k];
+  }
+  return r;
+}
+
+Poly operator*(double k, const Poly& a) {
+  Poly r = a;
+  for (int i = 0; i <= r.deg; ++i) r.c[i] *= k;
+  return r;
+}
+
+RootPoly add(const RootPoly& a, const RootPoly& b) { return {a.r + b.r, a.s + b.s}; }
+
+RootPoly mul(const RootPoly& a, const RootPoly& b, const Poly& q) {
+  return {a.r * b.r + q * (a.s * b.s), a.r * b.s + a.s * b.r};
+}
+
+RootPoly scale(double k, const RootPoly& a) { return {k * a.r, k * a.s}; }
+
+namespace {
+
+// Drops leading coefficients that cannot matter on |x| <= range.
+Poly trimmed(const Poly& p, double range) {
+  Poly t = p;
+  double biggest = 0.0;
+  double power = 1.0;
+  std::array<double, Poly::kMaxDegree + 1> size{};
+  for (int i = 0; i <= t.deg; ++i) {
+    size[i] = std::abs(t.c[i]) * power;
+    biggest = std::max(biggest, size[i]);
+    power *= range;
+  }
+  while (t.deg > 0 && size[t.deg] <= 1e-15 * biggest) t.c[t.deg--] = 0.0;
+  return t;
+}
+
+// Magnitude of the terms at x, the yardstick for "p(x) is zero".
+double term_scale(const Poly& p, double x) {
+  double s = 0.0;
+  double power = 1.0;
+  for (int i = 0; i <= p.deg; ++i) {
+    s += std::abs(p.c[i]) * power;
+    power *= std::abs(x);
+  }
+  return s;
+}
+
+// The one root in [lo, hi] where p(lo) and p(hi) differ in sign.
+double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, double plo) {
+  double x = 0.5 * (lo + hi);
+  for (int it = 0; it < 100; ++it) {
+    const double px = p(x);
+    if (px == 0.0) return x;
+    if ((px < 0.0) == (plo < 0.0)) {
+      lo = x;
+    } else {
+      hi = x;
+    }
+    const double d = dp(x);
+    double next = d != 0.0 ? x - px / d : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - x) <= 1e-16 * std::max(1.0, std::abs(x)) || hi - lo <= 1e-300) return next;
+    x = next;
+  }
+  return x;
+}
+
+}  // namespace
+
+int real_roots(const Poly& p_in, double lo, double hi, double* out) {
+  if (!(lo <= hi)) return 0;
+  const Poly p = trimmed(p_in, std::max({1.0, std::abs(lo), std::abs(hi)}));
+  if (p.deg == 0) return 0;
+  if (p.deg == 1) {
+    const double x = -p.c[0] / p.c[1];
+    if (x >= lo && x <= hi) {
+      out[0] = x;
+      return 1;
+    }
+    return 0;
+  }
+  const Poly dp = p.derivative();
+  std::array<double, kMaxRoots + 2> knots{};
+  int n = 0;
+  knots[n++] = lo;
+  n += std::min(real_roots(dp, lo, hi, knots.data() + n), kMaxRoots - 1);
+  knots[n++] = hi;
+  int count = 0;
+  auto is_zero = [&](double x) { return std::abs(p(x)) <= 1e-13 * term_scale(p, x); };
+  auto emit = [&](double x) {
+    if (count > 0 && std::abs(out[count - 1] - x) <= 1e-12 * std::max(1.0, std::abs(x))) return;
+    if (count >= kMaxRoots) return;
+    out[count++] = x;
+  };
+  for (int i = 0; i < n; ++i) {
+    if (is_zero(knots[i])) emit(knots[i]);
+    if (i + 1 == n) break;
+    const double a = knots[i];
+    const double b = knots[i + 1];
+    const double pa = p(a);
+    const double pb = p(b);
+    if (b > a && (pa < 0.0) != (pb < 0.0) && pa != 0.0 && pb != 0.0 && !is_zero(a) && !is_zero(b)) {
+      emit(bracketed_root(p, dp, a, b, pa));
+    }
+  }
+  return count;
+}
+
+}  // namespace autonomy::planning::detail

@@ -1,0 +1,218 @@
+// Profile of a prescribed duration T by lowering the cruise velocity (the
+// paper's synchronisation, Fig. 8): a minimum-time velocity change from the
+// start to (v_c, 0), a cruise at v_c, and a minimum-time velocity change to
+// the target, with v_c chosen so that the whole takes T.
+//
+// As v_c varies, each velocity change switches direction and between a
+// triangular and a trapezoidal acceleration at known break points, so
+// [v_min, v_max] splits into at most seven pieces. On each piece the final
+// position is polynomial in one unknown: the peak acceleration A of the first
+// change when it is triangular (v_c is then quadratic in A), else the peak B
+// of the second, else v_c itself; when both are triangular, B rides along as
+// y = sqrt(q(A)) and is eliminated by squaring. The roots give the candidates.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "polynomial.hpp"
+#include "profile_math.hpp"
+#include "solvers.hpp"
+#include "symbolic_profile.hpp"
+
+namespace autonomy::planning::detail {
+namespace {
+
+struct Piece {
+  double s_a, s_b;    // jerk signs of the two velocity changes
+  bool trap_a, trap_b;  // plateau at the acceleration limit
+};
+
+Piece classify(double vc, const AxisState& s0, const AxisState& sf, const AxisLimits& lim) {
+  const double j = lim.j_max;
+  Piece p;
+  p.s_a = vc >= s0.v + s0.a * std::abs(s0.a) / (2.0 * j) ? 1.0 : -1.0;
+  const double a_lim_a = p.s_a > 0 ? lim.a_max : lim.a_min;
+  p.trap_a = p.s_a * (vc - s0.v) > (2.0 * a_lim_a * a_lim_a - s0.a * s0.a) / (2.0 * j);
+  p.s_b = sf.v >= vc + sf.a * std::abs(sf.a) / (2.0 * j) ? 1.0 : -1.0;
+  const double a_lim_b = p.s_b > 0 ? lim.a_max : lim.a_min;
+  p.trap_b = p.s_b * (sf.v - vc) > (2.0 * a_lim_b * a_lim_b - sf.a * sf.a) / (2.0 * j);
+  return p;
+}
+
+// Calls offer(profile) for every candidate with cruise T - (changes), or with
+// no cruise at all when T < 0.
+template <class Offer>
+void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& lim, double T,
+                   Offer&& offer) {
+  const double j = lim.j_max;
+  const double a0 = s0.a, v0 = s0.v, af = sf.a, vf = sf.v;
+  double knots[10];
+  int n = 0;
+  knots[n++] = lim.v_min;
+  knots[n++] = lim.v_max;
+  const double breaks[] = {v0 + a0 * std::abs(a0) / (2.0 * j),
+                           v0 + (2.0 * lim.a_max * lim.a_max - a0 * a0) / (2.0 * j),
+                           v0 - (2.0 * lim.a_min * lim.a_min - a0 * a0) / (2.0 * j),
+                           vf - af * std::abs(af) / (2.0 * j),
+                           vf - (2.0 * lim.a_max * lim.a_max - af * af) / (2.0 * j),
+                           vf + (2.0 * lim.a_min * lim.a_min - af * af) / (2.0 * j)};
+  for (double b : breaks) {
+    if (b > lim.v_min && b < lim.v_max) knots[n++] = b;
+  }
+  for (int i = 1; i < n; ++i) {  // insertion sort of at most eight knots
+    for (int k = i; k > 0 && knots[k - 1] > knots[k]; --k) std::swap(knots[k - 1], knots[k]);
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    const double lo = knots[k], hi = knots[k + 1];
+    if (!(hi > lo)) continue;
+    const Piece pc = classify(0.5 * (lo + hi), s0, sf, lim);
+    const double Ja = pc.s_a * j, Jb = pc.s_b * j;
+    const double lim_a = pc.s_a > 0 ? lim.a_max : lim.a_min;
+    const double lim_b = pc.s_b > 0 ? lim.a_max : lim.a_min;
+    // Peak of a triangular change as a function of v_c.
+    auto peak_a = [&](double vc) {
+      return pc.s_a * std::sqrt(std::max(0.0, (2.0 * Ja * (vc - v0) + a0 * a0) / 2.0));
+    };
+    auto peak_b = [&](double vc) {
+      return pc.s_b * std::sqrt(std::max(0.0, (2.0 * Jb * (vf - vc) + af * af) / 2.0));
+    };
+    RootPoly A, B, vc;  // as elements in x (and y)
+    Poly q(0.0);
+    double x_lo = lo, x_hi = hi;
+    const bool use_y = !pc.trap_a && !pc.trap_b;
+    if (!pc.trap_a) {  // x = A
+      A = linear(0.0, 1.0);
+      vc = {Poly(v0 - a0 * a0 / (2.0 * Ja)), Poly(0.0)};
+      vc.r.c[2] = 1.0 / Ja;
+      vc.r.deg = 2;
+      x_lo = peak_a(lo);
+      x_hi = peak_a(hi);
+      if (use_y) {
+        // B^2 = (2 Jb (vf - vc) + af^2) / 2
+        q = (Jb) * (Poly(vf) - vc.r) + Poly(af * af / 2.0);
+        B = {Poly(0.0), Poly(1.0)};
+      } else {
+        B = constant(lim_b);
+      }
+    } else if (!pc.trap_b) {  // x = B
+      B = linear(0.0, 1.0);
+      vc = {Poly(vf + af * af / (2.0 * Jb)), Poly(0.0)};
+      vc.r.c[2] = -1.0 / Jb;
+      vc.r.deg = 2;
+      A = constant(lim_a);
+      x_lo = peak_b(lo);
+      x_hi = peak_b(hi);
+    } else {  // x = v_c
+      vc = linear(0.0, 1.0);
+      A = constant(lim_a);
+      B = constant(lim_b);
+    }
+    if (x_lo > x_hi) std::swap(x_lo, x_hi);
+    RootPoly t[7];
+    t[0] = scale(1.0 / Ja, add(A, constant(-a0)));
+    t[1] = constant(0.0);
+    if (pc.trap_a) {  // (vc - v0 - (2A^2 - a0^2) / (2Ja)) / A
+      t[1] = scale(1.0 / lim_a, add(vc, constant(-v0 - (2.0 * lim_a * lim_a - a0 * a0) / (2.0 * Ja))));
+    }
+    t[2] = scale(1.0 / Ja, A);
+    t[4] = scale(1.0 / Jb, B);
+    t[5] = constant(0.0);
+    if (pc.trap_b) {  // (vf - vc - (2B^2 - af^2) / (2Jb)) / B
+      t[5] = scale(-1.0 / lim_b, add(vc, constant(-vf + (2.0 * lim_b * lim_b - af * af) / (2.0 * Jb))));
+    }
+    t[6] = scale(1.0 / Jb, add(B, constant(-af)));
+    RootPoly changes = constant(0.0);
+    for (int i : {0, 1, 2, 4, 5, 6}) changes = add(changes, t[i]);
+    t[3] = T >= 0.0 ? add(constant(T), scale(-1.0, changes)) : constant(0.0);
+    const double jerks[7] = {Ja, 0.0, -Ja, 0.0, Jb, 0.0, -Jb};
+    SymbolicState st{constant(0.0), constant(v0), constant(a0)};
+    for (int i = 0; i < 7; ++i) step(st, t[i], jerks[i], q);
+    RootPoly e = st.p;
+    e.r = e.r - Poly(sf.p - s0.p);
+    const Poly eq = use_y ? eliminate_root(e, q) : e.r;
+    double roots[kMaxRoots];
+    const int nr = real_roots(eq, x_lo, x_hi, roots);
+    for (int r = 0; r < nr; ++r) {
+      const double x = roots[r];
+      double ys[2] = {0.0, 0.0};
+      int ny = 1;
+      if (use_y) {
+        const double sx = e.s(x);
+        if (std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x)))) {
+          ys[0] = -e.r(x) / sx;
+        } else {
+          ys[0] = std::sqrt(std::max(0.0, q(x)));
+          ys[1] = -ys[0];
+          ny = 2;
+        }
+      }
+      for (int iy = 0; iy < ny; ++iy) {
+        const double sign = ys[iy] >= 0.0 ? 1.0 : -1.0;
+        auto make = [&](double xx, double yy) {
+          MainProfile m;
+          for (int i = 0; i < 7; ++i) {
+            m.t[i] = t[i].r(xx) + yy * t[i].s(xx);
+            m.j[i] = jerks[i];
+          }
+          return m;
+        };
+        auto residual = [&](double xx) {
+          const MainProfile m = make(xx, use_y ? root_branch(q, xx, sign) : 0.0);
+          AxisState s = s0;
+          for (int i = 0; i < 7; ++i) s = integrate(s, m.t[i], m.j[i]);
+          return s.p - sf.p;
+        };
+        const double xp = polish_root(x, e, q, use_y, sign, residual);
+        const double yp = use_y ? root_branch(q, xp, sign) : 0.0;
+        MainProfile m = make(xp, yp);
+        offer(m, vc.r(xp) + yp * vc.s(xp));
+      }
+    }
+  }
+  // Cruise at a velocity limit itself (the pieces end there, but make it exact).
+  for (double v_lim : {lim.v_max, lim.v_min}) {
+    const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
+    const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
+    MainProfile m;
+    m.t = {up.t1, up.t2, up.t3, 0.0, down.t1, down.t2, down.t3};
+    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
+    if (T >= 0.0) {
+      m.t[3] = T - up.duration() - down.duration();
+    } else {  // the cruise that makes the position right
+      m.t[3] = (sf.p - s0.p - velocity_change_distance(up, v0, a0) -
+                velocity_change_distance(down, v_lim, 0.0)) / v_lim;
+    }
+    offer(m, v_lim);
+  }
+}
+
+}  // namespace
+
+bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                         double duration, MainProfile& out) {
+  bool found = false;
+  double best_speed = -1.0;
+  Tolerance tol;
+  const double t_tol = 1e-9 * std::max(1.0, duration);
+  cruise_family(s0, sf, lim, duration, [&](MainProfile& m, double vc) {
+    if (!check_profile(m, s0, sf, lim, tol)) return;
+    if (std::abs(m.duration() - duration) > t_tol) return;
+    if (std::abs(vc) > best_speed) {  // the least slowed-down solution
+      best_speed = std::abs(vc);
+      out = m;
+      found = true;
+    }
+  });
+  return found;
+}
+
+double min_cruise_family_duration(const AxisState& s0, const AxisState& sf,
+                                  const AxisLimits& lim) {
+  double best = std::numeric_limits<double>::infinity();
+  cruise_family(s0, sf, lim, -1.0, [&](MainProfile& m, double) {
+    if (check_profile(m, s0, sf, lim)) best = std::min(best, m.duration());
+  });
+  return best;
+}
+
+}  // namespace autonomy::planning::detail

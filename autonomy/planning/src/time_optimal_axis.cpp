@@ -1,0 +1,191 @@
+// Time-optimal third-order profile for one axis between two states inside the
+// limits (Beul & Behnke 2017; paper Sec. 5.2). The optimum has one of two
+// shapes:
+//  - cruise: a minimum-time velocity change to (v_lim, 0), a cruise at the
+//    velocity limit, a minimum-time velocity change to the target; closed form.
+//  - bang-bang: jerk s, 0, -s, 0, s with the zero-jerk phases only at an
+//    acceleration limit. With peak accelerations A (after phase 1) and B
+//    (after phase 3) the final acceleration fixes the ramp lengths, the final
+//    velocity gives A^2 - B^2 (or a plateau length) and the final position is
+//    one polynomial equation, of degree <= 6, in one unknown. Four sub-cases
+//    (which plateaus exist) times two signs s.
+// Every root gives a candidate; check_profile keeps the valid ones and the
+// shortest wins.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "polynomial.hpp"
+#include "profile_math.hpp"
+#include "solvers.hpp"
+#include "symbolic_profile.hpp"
+
+namespace autonomy::planning::detail {
+namespace {
+
+struct Best {
+  MainProfile profile;
+  double duration = std::numeric_limits<double>::infinity();
+  bool found = false;
+
+  void offer(MainProfile& m, const AxisState& start, const AxisState& target,
+             const AxisLimits& lim) {
+    if (!check_profile(m, start, target, lim)) return;
+    const double d = m.duration();
+    if (d < duration) {
+      duration = d;
+      profile = m;
+      found = true;
+    }
+  }
+};
+
+void cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                       Best& best) {
+  for (double vc : {lim.v_max, lim.v_min}) {
+    const VelocityChange up = velocity_change(s0.v, s0.a, vc, 0.0, lim);
+    const VelocityChange down = velocity_change(vc, 0.0, sf.v, sf.a, lim);
+    const double dp = sf.p - s0.p - velocity_change_distance(up, s0.v, s0.a) -
+                      velocity_change_distance(down, vc, 0.0);
+    const double t_cruise = dp / vc;
+    if (t_cruise < 0.0) continue;
+    MainProfile m;
+    m.t = {up.t1, up.t2, up.t3, t_cruise, down.t1, down.t2, down.t3};
+    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
+    best.offer(m, s0, sf, lim);
+  }
+}
+
+// Phases of the bang-bang shape as elements in x (and y); jerks J, 0, -J, 0, J.
+struct BangBang {
+  RootPoly t[5];
+  Poly q;
+};
+
+// Roots of the position equation of a bang-bang family, each offered as a
+// candidate. y_needed: the family carries y = sqrt(q(x)) (both peaks free).
+void solve_family(const BangBang& f, double J, double x_lo, double x_hi, bool y_needed,
+                  const AxisState& s0, const AxisState& sf, const AxisLimits& lim, Best& best) {
+  SymbolicState st{constant(0.0), constant(s0.v), constant(s0.a)};
+  const double jerks[5] = {J, 0.0, -J, 0.0, J};
+  for (int k = 0; k < 5; ++k) step(st, f.t[k], jerks[k], f.q);
+  RootPoly e = st.p;
+  e.r = e.r - Poly(sf.p - s0.p);
+  const Poly eq = y_needed ? eliminate_root(e, f.q) : e.r;
+  double roots[kMaxRoots];
+  const int n = real_roots(eq, x_lo, x_hi, roots);
+  for (int i = 0; i < n; ++i) {
+    const double x = roots[i];
+    double ys[2] = {0.0, 0.0};
+    int ny = 1;
+    if (y_needed) {
+      const double sx = e.s(x);
+      const double qx = std::max(0.0, f.q(x));
+      if (std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x)))) {
+        ys[0] = -e.r(x) / sx;
+      } else {
+        ys[0] = std::sqrt(qx);
+        ys[1] = -ys[0];
+        ny = 2;
+      }
+    }
+    for (int k = 0; k < ny; ++k) {
+      const double sign = ys[k] >= 0.0 ? 1.0 : -1.0;
+      auto make = [&](double xx, double yy) {
+        MainProfile m;
+        double d[5];
+        for (int p = 0; p < 5; ++p) d[p] = f.t[p].r(xx) + yy * f.t[p].s(xx);
+        m.t = {d[0], d[1], d[2], 0.0, 0.0, d[3], d[4]};
+        m.j = {J, 0.0, -J, 0.0, -J, 0.0, J};
+        return m;
+      };
+      auto residual = [&](double xx) {
+        const MainProfile m = make(xx, y_needed ? root_branch(f.q, xx, sign) : 0.0);
+        AxisState s = s0;
+        for (int p = 0; p < 7; ++p) s = integrate(s, m.t[p], m.j[p]);
+        return s.p - sf.p;
+      };
+      const double xp = polish_root(x, e, f.q, y_needed, sign, residual);
+      MainProfile m = make(xp, y_needed ? root_branch(f.q, xp, sign) : 0.0);
+      best.offer(m, s0, sf, lim);
+    }
+  }
+}
+
+void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                          double sign, Best& best) {
+  const double J = sign * lim.j_max;
+  const double a0 = s0.a;
+  const double af = sf.a;
+  const double dv = sf.v - s0.v;
+  const double a_hi = sign > 0 ? lim.a_max : lim.a_min;  // limit of the first peak
+  const double a_lo = sign > 0 ? lim.a_min : lim.a_max;  // limit of the second peak
+  // Ranges of the peaks, as [min, max]: A between a0 and a_hi, B between a_lo and af.
+  const double A_min = std::min(a0, a_hi), A_max = std::max(a0, a_hi);
+  const double B_min = std::min(a_lo, af), B_max = std::max(a_lo, af);
+  const double iJ = 1.0 / J;
+  // dv without plateaus: (2A^2 - 2B^2 - a0^2 + af^2) / (2J).
+  {  // no plateau: x = A, y = B, B^2 = A^2 - K
+    const double K = (2.0 * J * dv + a0 * a0 - af * af) / 2.0;
+    BangBang f;
+    f.q = Poly(-K, 0.0) + Poly(0.0, 1.0) * Poly(0.0, 1.0);
+    f.t[0] = linear(-a0 * iJ, iJ);
+    f.t[1] = constant(0.0);
+    f.t[2] = linear_xy(0.0, iJ, -iJ);
+    f.t[3] = constant(0.0);
+    f.t[4] = linear_xy(af * iJ, 0.0, -iJ);
+    solve_family(f, J, A_min, A_max, true, s0, sf, lim, best);
+  }
+  {  // plateau at A = a_hi: x = B
+    const double A = a_hi;
+    BangBang f;
+    f.t[0] = constant((A - a0) * iJ);
+    const double c0 = (dv - (2.0 * A * A - a0 * a0 + af * af) / (2.0 * J)) / A;
+    f.t[1] = {Poly(c0), Poly(0.0)};
+    f.t[1].r.c[2] = 1.0 / (J * A);
+    f.t[1].r.deg = 2;
+    f.t[2] = linear(A * iJ, -iJ);
+    f.t[3] = constant(0.0);
+    f.t[4] = linear(af * iJ, -iJ);
+    solve_family(f, J, B_min, B_max, false, s0, sf, lim, best);
+  }
+  {  // plateau at B = a_lo: x = A
+    const double B = a_lo;
+    BangBang f;
+    f.t[0] = linear(-a0 * iJ, iJ);
+    f.t[1] = constant(0.0);
+    f.t[2] = linear(-B * iJ, iJ);
+    const double c0 = (dv - (-2.0 * B * B - a0 * a0 + af * af) / (2.0 * J)) / B;
+    f.t[3] = {Poly(c0), Poly(0.0)};
+    f.t[3].r.c[2] = -1.0 / (J * B);
+    f.t[3].r.deg = 2;
+    f.t[4] = constant((af - B) * iJ);
+    solve_family(f, J, A_min, A_max, false, s0, sf, lim, best);
+  }
+  {  // both plateaus: x = t2, t4 linear in x
+    const double A = a_hi;
+    const double B = a_lo;
+    BangBang f;
+    f.t[0] = constant((A - a0) * iJ);
+    f.t[1] = linear(0.0, 1.0);
+    f.t[2] = constant((A - B) * iJ);
+    const double rest = dv - (2.0 * A * A - 2.0 * B * B - a0 * a0 + af * af) / (2.0 * J);
+    f.t[3] = linear(rest / B, -A / B);
+    f.t[4] = constant((af - B) * iJ);
+    solve_family(f, J, 0.0, 1e7, false, s0, sf, lim, best);
+  }
+}
+
+}  // namespace
+
+bool solve_time_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                             MainProfile& out) {
+  Best best;
+  cruise_candidates(s0, sf, lim, best);
+  bang_bang_candidates(s0, sf, lim, 1.0, best);
+  bang_bang_candidates(s0, sf, lim, -1.0, best);
+  if (best.found) out = best.profile;
+  return best.found;
+}
+
+}  // namespace autonomy::planning::detail

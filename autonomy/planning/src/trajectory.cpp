@@ -1,0 +1,111 @@
+// Three-axis planning on top of the one-axis solvers.
+#include "autonomy/planning/trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "autonomy/planning/axis_solver.hpp"
+#include "solvers.hpp"
+
+namespace autonomy::planning {
+namespace {
+
+const char* const kAxisNames[kAxes] = {"x", "y", "z"};
+
+double main_min_cruise_duration(const AxisState& start, const AxisState& target,
+                                const AxisLimits& lim) {
+  AxisProfile braking;
+  const AxisState braked = detail::brake(start, lim, braking);
+  return braking.duration() + detail::min_cruise_family_duration(braked, target, lim);
+}
+
+}  // namespace
+
+State3 Trajectory::state_at(double t) const {
+  State3 s;
+  for (std::size_t i = 0; i < kAxes; ++i) s.axis[i] = axes[i].state_at(t);
+  return s;
+}
+
+Status plan_time_optimal(const State3& start, const State3& target, const Limits3& limits,
+                         Trajectory& out) {
+  out = Trajectory{};
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    Status s = solve_time_optimal(start.axis[i], target.axis[i], limits.axis[i], out.axes[i],
+                                  kAxisNames[i]);
+    if (!s.ok()) return s;
+    out.duration = std::max(out.duration, out.axes[i].duration());
+  }
+  return {};
+}
+
+Status plan_synchronized(const State3& start, const State3& target, const Limits3& limits,
+                         Trajectory& out) {
+  if (Status s = plan_time_optimal(start, target, limits, out); !s.ok()) return s;
+  const Trajectory optimal = out;
+  double T = optimal.duration;
+  Status last;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    bool all = true;
+    double T_next = T;
+    for (std::size_t i = 0; i < kAxes; ++i) {
+      const double own = optimal.axes[i].duration();
+      if (std::abs(own - T) <= 1e-12 * std::max(1.0, T)) {
+        out.axes[i] = optimal.axes[i];
+        continue;
+      }
+      Status s = solve_with_duration(start.axis[i], target.axis[i], limits.axis[i], T,
+                                     out.axes[i], kAxisNames[i]);
+      if (!s.ok()) {
+        all = false;
+        last = s;
+        T_next = std::max(T_next, main_min_cruise_duration(start.axis[i], target.axis[i],
+                                                           limits.axis[i]));
+      }
+    }
+    if (all) {
+      out.duration = T;
+      out.synchronized = true;
+      return {};
+    }
+    if (!(T_next > T) || !std::isfinite(T_next)) break;
+    T = T_next;
+  }
+  out = optimal;
+  return {Result::kSyncInfeasible, last.message};
+}
+
+Status plan_intercept(const State3& start, const std::array<double, kAxes>& target_position,
+                      const std::array<double, kAxes>& target_velocity, const Limits3& limits,
+                      Trajectory& out) {
+  State3 rel_start;
+  State3 rel_target;
+  Limits3 rel_limits = limits;
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    const double vt = target_velocity[i];
+    const AxisLimits& lim = limits.axis[i];
+    if (!std::isfinite(vt) || !std::isfinite(target_position[i])) {
+      return {Result::kInvalidInput,
+              std::string("axis ") + kAxisNames[i] + ": target position or velocity not finite"};
+    }
+    if (!(vt < lim.v_max && vt > lim.v_min)) {
+      return {Result::kTargetInfeasible, std::string("axis ") + kAxisNames[i] +
+                                             ": target velocity " + std::to_string(vt) +
+                                             " m/s is not inside (v_min, v_max) = (" +
+                                             std::to_string(lim.v_min) + ", " +
+                                             std::to_string(lim.v_max) + ")"};
+    }
+    rel_limits.axis[i].v_max = lim.v_max - vt;
+    rel_limits.axis[i].v_min = lim.v_min - vt;
+    rel_start.axis[i] = {start.axis[i].p - target_position[i], start.axis[i].v - vt,
+                         start.axis[i].a};
+    rel_target.axis[i] = {0.0, 0.0, 0.0};
+  }
+  Status s = plan_synchronized(rel_start, rel_target, rel_limits, out);
+  // The jerk phases are the same in the world frame; only the start differs.
+  for (std::size_t i = 0; i < kAxes; ++i) out.axes[i].start = start.axis[i];
+  return s;
+}
+
+}  // namespace autonomy::planning

@@ -1,0 +1,5 @@
+hilrig_test(NAME autonomy_planning_test
+  SOURCES axis_solver_test.cpp polynomial_roots_test.cpp trajectory_test.cpp
+  DEPENDS autonomy_planning
+  LABELS unit)
+target_include_directories(autonomy_planning_test PRIVATE ${PROJECT_SOURCE_DIR}/autonomy/planning/src)

@@ -1,0 +1,150 @@
+// One-axis solver: the paper's Fig. 8 example and seeded random instances.
+#include "autonomy/planning/axis_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "planner_checks.hpp"
+
+namespace autonomy::planning {
+namespace {
+
+using testing::env_or;
+using testing::final_error;
+using testing::limit_excess;
+using testing::random_instance;
+
+// Paper Fig. 8: (0, 0, 0) -> (2.08, 0.5, 0) with v_max 1, a_max 0.5, j_max 1,
+// slowed down to the slower axis' duration; printed phases 0.5, 0.82, 0.5,
+// 1.55, 0.4, 0.0, 0.4. Their sum, 4.17 s, and p = 2.08 m are both rounded and
+// do not quite agree (the printed phases integrate to 2.0877 m); the slower
+// axis took 4.16 s, with which every phase matches to 0.01 s.
+TEST(AxisSolver, PaperFigure8SlowedDownProfile) {
+  const AxisLimits lim = AxisLimits::symmetric(1.0, 0.5, 1.0);
+  const AxisState start{0.0, 0.0, 0.0};
+  const AxisState target{2.08, 0.5, 0.0};
+  const double expected[7] = {0.5, 0.82, 0.5, 1.55, 0.4, 0.0, 0.4};
+  AxisProfile prof;
+  const Status s = solve_with_duration(start, target, lim, 4.16, prof);
+  ASSERT_TRUE(s.ok()) << s.message;
+  ASSERT_EQ(prof.count, 7u);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(prof.phases[i].duration, expected[i], 0.01) << i;
+  EXPECT_LT(final_error(prof, target), 1e-9);
+  EXPECT_LE(limit_excess(prof, lim), 1e-9);
+  // The optimum is faster: the axis is slowed down, not optimal.
+  AxisProfile fastest;
+  ASSERT_TRUE(solve_time_optimal(start, target, lim, fastest).ok());
+  EXPECT_LT(fastest.duration(), 4.16 - 0.1);
+}
+
+// The printed phases taken as exact: integrate them for the target, ask for
+// their total duration, and get them back to solver precision.
+TEST(AxisSolver, PaperFigure8PhasesAreRecoveredExactly) {
+  const AxisLimits lim = AxisLimits::symmetric(1.0, 0.5, 1.0);
+  const double t[7] = {0.5, 0.82, 0.5, 1.55, 0.4, 0.0, 0.4};
+  const double j[7] = {1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0};
+  AxisState target{0.0, 0.0, 0.0};
+  double total = 0.0;
+  for (int i = 0; i < 7; ++i) {
+    target = integrate(target, t[i], j[i]);
+    total += t[i];
+  }
+  EXPECT_NEAR(target.p, 2.08, 0.01);
+  EXPECT_NEAR(target.v, 0.5, 1e-12);
+  AxisProfile prof;
+  ASSERT_TRUE(solve_with_duration({0, 0, 0}, target, lim, total, prof).ok());
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(prof.phases[i].duration, t[i], 1e-9) << i;
+    if (t[i] > 0.0) {
+      EXPECT_EQ(prof.phases[i].jerk, j[i]) << i;
+    }
+  }
+}
+
+// A rest-to-rest move long enough to cruise: closed form by hand.
+TEST(AxisSolver, RestToRestCruiseMatchesHandComputation) {
+  const AxisLimits lim = AxisLimits::symmetric(2.0, 1.0, 1.0);
+  AxisProfile prof;
+  ASSERT_TRUE(solve_time_optimal({0, 0, 0}, {20.0, 0, 0}, lim, prof).ok());
+  // Accelerate: 1 s ramp, 1 s plateau, 1 s ramp reaches 2 m/s over 3 s and 3 m.
+  // Same to stop; cruise (20 - 6) / 2 = 7 s. Total 13 s.
+  EXPECT_NEAR(prof.duration(), 13.0, 1e-9);
+  EXPECT_NEAR(prof.phases[3].duration, 7.0, 1e-9);
+}
+
+TEST(AxisSolver, ValidationNamesAxisQuantityValueAndLimit) {
+  AxisLimits lim = AxisLimits::symmetric(1.0, 1.0, 1.0);
+  AxisProfile prof;
+  Status s = solve_time_optimal({0, 0, 0}, {1.0, 1.5, 0.0}, lim, prof, "y");
+  EXPECT_EQ(s.result, Result::kTargetInfeasible);
+  EXPECT_NE(s.message.find("axis y"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("1.5"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("v_max"), std::string::npos) << s.message;
+  lim.j_max = -2.0;
+  s = solve_time_optimal({0, 0, 0}, {1.0, 0.0, 0.0}, lim, prof, "z");
+  EXPECT_EQ(s.result, Result::kInvalidInput);
+  EXPECT_NE(s.message.find("j_max = -2"), std::string::npos) << s.message;
+}
+
+TEST(AxisSolver, StartOutsideLimitsIsBrakedFirst) {
+  const AxisLimits lim = AxisLimits::symmetric(1.0, 1.0, 2.0);
+  AxisProfile prof;
+  const AxisState target{0.0, 0.0, 0.0};
+  ASSERT_TRUE(solve_time_optimal({0.0, 3.0, 2.0}, target, lim, prof).ok());
+  EXPECT_GT(prof.brake_count, 0u);
+  const AxisState braked = prof.state_at(prof.brake_duration());
+  EXPECT_NEAR(braked.v, 1.0, 1e-12);
+  EXPECT_NEAR(braked.a, 0.0, 1e-12);
+  EXPECT_LT(final_error(prof, target), 1e-9);
+  EXPECT_LE(limit_excess(prof, lim), 1e-9);
+}
+
+void run_random(long cases, unsigned long seed, bool with_duration) {
+  std::mt19937_64 rng(seed);
+  std::map<Result, long> outcomes;
+  double worst_err = 0.0, worst_excess = 0.0;
+  for (long c = 0; c < cases; ++c) {
+    const auto in = random_instance(rng);
+    AxisProfile prof;
+    const Status s = solve_time_optimal(in.start, in.target, in.lim, prof);
+    ++outcomes[s.result];
+    if (!s.ok()) {
+      ASSERT_EQ(s.result, Result::kTargetInfeasible)
+          << "case " << c << ": " << s.message << " start " << in.start.p << " " << in.start.v
+          << " " << in.start.a << " target " << in.target.p << " " << in.target.v << " "
+          << in.target.a << " lim " << in.lim.v_max << " " << in.lim.v_min << " " << in.lim.a_max
+          << " " << in.lim.a_min << " " << in.lim.j_max;
+      ASSERT_FALSE(s.message.empty());
+      continue;
+    }
+    const double err = final_error(prof, in.target);
+    const double excess = limit_excess(prof, in.lim);
+    worst_err = std::max(worst_err, err);
+    worst_excess = std::max(worst_excess, excess);
+    ASSERT_LE(err, 1e-8) << "case " << c;
+    ASSERT_LE(excess, 1e-9) << "case " << c;
+    if (with_duration) {
+      // Stretch by a random factor: the paper's slowed-down profile.
+      const double T = prof.duration() * std::uniform_real_distribution<double>(1.0, 2.0)(rng);
+      AxisProfile slow;
+      const Status ss = solve_with_duration(in.start, in.target, in.lim, T, slow);
+      ++outcomes[ss.ok() ? Result::kOk : ss.result];
+      if (ss.ok()) {
+        ASSERT_NEAR(slow.duration(), T, 1e-8 * T) << "case " << c;
+        ASSERT_LE(final_error(slow, in.target), 1e-8) << "case " << c;
+        ASSERT_LE(limit_excess(slow, in.lim), 1e-9) << "case " << c;
+      }
+    }
+  }
+  for (auto& [r, n] : outcomes) std::printf("%s: %ld\n", to_string(r), n);
+  std::printf("worst final error %.3g, worst limit excess %.3g\n", worst_err, worst_excess);
+}
+
+TEST(AxisSolverRandom, UnitCount) {
+  run_random(env_or("HILRIG_PLANNER_UNIT_CASES", 3000), env_or("HILRIG_PLANNER_SEED", 1), true);
+}
+
+}  // namespace
+}  // namespace autonomy::planning
