@@ -3,3 +3,7 @@ hilrig_test(NAME autonomy_planning_test
   DEPENDS autonomy_planning
   LABELS unit)
 target_include_directories(autonomy_planning_test PRIVATE ${PROJECT_SOURCE_DIR}/autonomy/planning/src)
+
+hilrig_benchmark(NAME autonomy_planning_benchmark
+  SOURCES planning_benchmark.cpp
+  DEPENDS autonomy_planning)

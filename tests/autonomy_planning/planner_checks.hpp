@@ -44,6 +44,17 @@ inline double final_error(const AxisProfile& prof, const AxisState& target) {
   return std::max({std::abs(s.p - target.p), std::abs(s.v - target.v), std::abs(s.a - target.a)});
 }
 
+//! Largest |p| at the phase boundaries (the scale of position rounding).
+inline double travel(const AxisProfile& prof) {
+  AxisState s = prof.start;
+  double worst = std::abs(s.p);
+  for (std::size_t i = 0; i < prof.count; ++i) {
+    s = integrate(s, prof.phases[i].duration, prof.phases[i].jerk);
+    worst = std::max(worst, std::abs(s.p));
+  }
+  return worst;
+}
+
 //! An integer from the environment, or `fallback`.
 inline long env_or(const char* name, long fallback) {
   const char* v = std::getenv(name);
@@ -59,7 +70,9 @@ struct Instance {
 };
 
 inline Instance random_instance(std::mt19937_64& rng, bool allow_outside = true) {
-  auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto u = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
   auto coin = [&](double p) { return u(0.0, 1.0) < p; };
   Instance in;
   in.lim.v_max = u(0.3, 10.0);

@@ -33,14 +33,16 @@ Status validate_axis(const AxisState& start, const AxisState& target, const Axis
     double value;
     int sign;  // required sign
   };
-  const Check checks[] = {{"v_max", lim.v_max, 1}, {"v_min", lim.v_min, -1},
-                          {"a_max", lim.a_max, 1}, {"a_min", lim.a_min, -1},
+  const Check checks[] = {{"v_max", lim.v_max, 1},
+                          {"v_min", lim.v_min, -1},
+                          {"a_max", lim.a_max, 1},
+                          {"a_min", lim.a_min, -1},
                           {"j_max", lim.j_max, 1}};
   for (const Check& c : checks) {
     if (!std::isfinite(c.value) || c.value * c.sign <= 0.0) {
-      return fail(Result::kInvalidInput, axis,
-                  std::string(c.name) + " = " + num(c.value) + " must be " +
-                      (c.sign > 0 ? "> 0" : "< 0"));
+      return fail(
+          Result::kInvalidInput, axis,
+          std::string(c.name) + " = " + num(c.value) + " must be " + (c.sign > 0 ? "> 0" : "< 0"));
     }
   }
   const double values[] = {start.p, start.v, start.a, target.p, target.v, target.a};
@@ -85,8 +87,8 @@ Status validate_axis(const AxisState& start, const AxisState& target, const Axis
   return {};
 }
 
-Status solve_time_optimal(const AxisState& start, const AxisState& target,
-                          const AxisLimits& limits, AxisProfile& out, const std::string& axis) {
+Status solve_time_optimal(const AxisState& start, const AxisState& target, const AxisLimits& limits,
+                          AxisProfile& out, const std::string& axis) {
   out = AxisProfile{};
   out.start = start;
   if (Status s = validate_axis(start, target, limits, axis); !s.ok()) return s;

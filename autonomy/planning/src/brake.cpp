@@ -2,8 +2,8 @@
 // limit is ramped back at full jerk; a velocity beyond its limit, or one that
 // will overshoot it however hard the acceleration is ramped down
 // (v + a|a| / 2j past the limit), is brought to (v_lim, 0) by a minimum-time
-// velocity change; one already returning holds its acceleration until it is
-// back. Afterwards the state is one the main solvers accept.
+// velocity change; one already returning ramps its acceleration down until it
+// is back. Afterwards the state is one the main solvers accept.
 #include <cmath>
 
 #include "solvers.hpp"
@@ -35,13 +35,15 @@ AxisState brake(const AxisState& s_in, const AxisLimits& lim, AxisProfile& out) 
     s.v = v_to;
     s.a = 0.0;
   } else if (s.v > lim.v_max + v_eps || s.v < lim.v_min - v_eps) {
-    // Beyond the limit but already returning: hold the acceleration until
-    // the velocity is back at the limit. The condition above bounds this
-    // time by |a| / 2j.
+    // Beyond the limit but already returning: ramp the acceleration towards
+    // zero at full jerk (which leaves v_settle, inside the limits, unchanged)
+    // until the velocity is back at the limit.
     const double v_to = s.v > lim.v_max ? lim.v_max : lim.v_min;
-    const double t = (v_to - s.v) / s.a;
-    out.push(t, 0.0);
-    s = integrate(s, t, 0.0);
+    const double sa = s.a > 0.0 ? 1.0 : -1.0;
+    const double disc = std::max(0.0, s.a * s.a - 2.0 * sa * j * (v_to - s.v));
+    const double t = std::max(0.0, (std::abs(s.a) - std::sqrt(disc)) / j);
+    out.push(t, -sa * j);
+    s = integrate(s, t, -sa * j);
     s.v = v_to;
   }
   return s;

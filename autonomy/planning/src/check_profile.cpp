@@ -10,8 +10,8 @@
 namespace autonomy::planning::detail {
 
 double state_scale(const AxisState& start, const AxisState& target) {
-  return std::max({1.0, std::abs(start.p), std::abs(target.p), std::abs(start.v),
-                   std::abs(target.v)});
+  return std::max(
+      {1.0, std::abs(start.p), std::abs(target.p), std::abs(start.v), std::abs(target.v)});
 }
 
 bool check_profile(MainProfile& m, const AxisState& start, const AxisState& target,

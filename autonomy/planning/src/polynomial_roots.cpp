@@ -9,57 +9,6 @@
 
 namespace autonomy::planning::detail {
 
-double Poly::operator()(double x) const {
-  double y = c[deg];
-  for (int i = deg - 1; i >= 0; --i) y = y * x + c[i];
-  return y;
-}
-
-Poly Poly::derivative() const {
-  Poly d;
-  d.deg = deg > 0 ? deg - 1 : 0;
-  for (int i = 1; i <= deg; ++i) d.c[i - 1] = i * c[i];
-  return d;
-}
-
-Poly operator+(const Poly& a, const Poly& b) {
-  Poly r;
-  r.deg = std::max(a.deg, b.deg);
-  for (int i = 0; i <= r.deg; ++i) r.c[i] = a.c[i] + b.c[i];
-  return r;
-}
-
-Poly operator-(const Poly& a, const Poly& b) {
-  Poly r;
-  r.deg = std::max(a.deg, b.deg);
-  for (int i = 0; i <= r.deg; ++i) r.c[i] = a.c[i] - b.c[i];
-  return r;
-}
-
-Poly operator*(const Poly& a, const Poly& b) {
-  Poly r;
-  r.deg = std::min(a.deg + b.deg, Poly::kMaxDegree);
-  for (int i = 0; i <= a.deg; ++i) {
-    if (a.c[i] == 0.0) continue;
-    for (int k = 0; k <= b.deg && i + k <= Poly::kMaxDegree; ++k) r.c[i + k] += a.c[i] * b.c[k];
-  }
-  return r;
-}
-
-Poly operator*(double k, const Poly& a) {
-  Poly r = a;
-  for (int i = 0; i <= r.deg; ++i) r.c[i] *= k;
-  return r;
-}
-
-RootPoly add(const RootPoly& a, const RootPoly& b) { return {a.r + b.r, a.s + b.s}; }
-
-RootPoly mul(const RootPoly& a, const RootPoly& b, const Poly& q) {
-  return {a.r * b.r + q * (a.s * b.s), a.r * b.s + a.s * b.r};
-}
-
-RootPoly scale(double k, const RootPoly& a) { return {k * a.r, k * a.s}; }
-
 namespace {
 
 // Drops leading coefficients that cannot matter on |x| <= range.

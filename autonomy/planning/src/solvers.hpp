@@ -26,7 +26,6 @@ namespace autonomy::planning::detail {
 
 //! Shortest duration a profile with a (lowered) cruise can have: longer
 //! durations are then reachable by solve_duration_main. Infinity if none.
-double min_cruise_family_duration(const AxisState& s0, const AxisState& sf,
-                                  const AxisLimits& lim);
+double min_cruise_family_duration(const AxisState& s0, const AxisState& sf, const AxisLimits& lim);
 
 }  // namespace autonomy::planning::detail

@@ -14,6 +14,7 @@ struct SymbolicState {
 
 //! Advances s by a phase of duration t and constant jerk.
 inline void step(SymbolicState& s, const RootPoly& t, double jerk, const Poly& q) {
+  if (t.r.is_zero() && t.s.is_zero()) return;
   const RootPoly t2 = mul(t, t, q);
   const RootPoly t3 = mul(t2, t, q);
   s.p = add(add(s.p, mul(s.v, t, q)), add(scale(0.5, mul(s.a, t2, q)), scale(jerk / 6.0, t3)));
@@ -22,11 +23,17 @@ inline void step(SymbolicState& s, const RootPoly& t, double jerk, const Poly& q
 }
 
 //! The constant k as an element.
-inline RootPoly constant(double k) { return {Poly(k), Poly(0.0)}; }
+inline RootPoly constant(double k) {
+  return {Poly(k), Poly(0.0)};
+}
 //! k0 + k1 x as an element.
-inline RootPoly linear(double k0, double k1) { return {Poly(k0, k1), Poly(0.0)}; }
+inline RootPoly linear(double k0, double k1) {
+  return {Poly(k0, k1), Poly(0.0)};
+}
 //! k0 + k1 x + ky y as an element.
-inline RootPoly linear_xy(double k0, double k1, double ky) { return {Poly(k0, k1), Poly(ky)}; }
+inline RootPoly linear_xy(double k0, double k1, double ky) {
+  return {Poly(k0, k1), Poly(ky)};
+}
 
 //! The polynomial whose roots x make r(x) + y s(x) = 0 possible with y^2 = q(x).
 inline Poly eliminate_root(const RootPoly& e, const Poly& q) {

@@ -23,7 +23,7 @@ namespace autonomy::planning::detail {
 namespace {
 
 struct Piece {
-  double s_a, s_b;    // jerk signs of the two velocity changes
+  double s_a, s_b;      // jerk signs of the two velocity changes
   bool trap_a, trap_b;  // plateau at the acceleration limit
 };
 
@@ -39,13 +39,15 @@ Piece classify(double vc, const AxisState& s0, const AxisState& sf, const AxisLi
   return p;
 }
 
-// Calls offer(profile) for every candidate with cruise T - (changes), or with
-// no cruise at all when T < 0.
+// Calls offer(profile, v_c) for candidates with cruise T - (changes), or with
+// no cruise at all when T < 0; offer returns the speed |v_c| below which
+// further candidates are of no interest (or -1).
 template <class Offer>
 void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& lim, double T,
                    Offer&& offer) {
   const double j = lim.j_max;
   const double a0 = s0.a, v0 = s0.v, af = sf.a, vf = sf.v;
+  double floor_speed = -1.0;
   double knots[10];
   int n = 0;
   knots[n++] = lim.v_min;
@@ -62,9 +64,36 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
   for (int i = 1; i < n; ++i) {  // insertion sort of at most eight knots
     for (int k = i; k > 0 && knots[k - 1] > knots[k]; --k) std::swap(knots[k - 1], knots[k]);
   }
-  for (int k = 0; k + 1 < n; ++k) {
+  // Cruise at a velocity limit itself (the pieces end there, but make it exact).
+  for (double v_lim : {lim.v_max, lim.v_min}) {
+    const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
+    const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
+    MainProfile m;
+    m.t = {up.t1, up.t2, up.t3, 0.0, down.t1, down.t2, down.t3};
+    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
+    if (T >= 0.0) {
+      m.t[3] = T - up.duration() - down.duration();
+    } else {  // the cruise that makes the position right
+      m.t[3] = (sf.p - s0.p - velocity_change_distance(up, v0, a0) -
+                velocity_change_distance(down, v_lim, 0.0)) /
+               v_lim;
+    }
+    floor_speed = std::max(floor_speed, offer(m, v_lim));
+  }
+  // Pieces by decreasing speed: a piece slower than the best candidate so
+  // far cannot give the least slowed-down solution.
+  int order[9];
+  for (int k = 0; k + 1 < n; ++k) order[k] = k;
+  auto speed = [&](int k) { return std::max(std::abs(knots[k]), std::abs(knots[k + 1])); };
+  for (int i = 1; i + 1 < n; ++i) {
+    for (int k = i; k > 0 && speed(order[k - 1]) < speed(order[k]); --k) {
+      std::swap(order[k - 1], order[k]);
+    }
+  }
+  for (int oi = 0; oi + 1 < n; ++oi) {
+    const int k = order[oi];
     const double lo = knots[k], hi = knots[k + 1];
-    if (!(hi > lo)) continue;
+    if (!(hi > lo) || speed(k) < floor_speed) continue;
     const Piece pc = classify(0.5 * (lo + hi), s0, sf, lim);
     const double Ja = pc.s_a * j, Jb = pc.s_b * j;
     const double lim_a = pc.s_a > 0 ? lim.a_max : lim.a_min;
@@ -112,13 +141,15 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
     t[0] = scale(1.0 / Ja, add(A, constant(-a0)));
     t[1] = constant(0.0);
     if (pc.trap_a) {  // (vc - v0 - (2A^2 - a0^2) / (2Ja)) / A
-      t[1] = scale(1.0 / lim_a, add(vc, constant(-v0 - (2.0 * lim_a * lim_a - a0 * a0) / (2.0 * Ja))));
+      t[1] =
+          scale(1.0 / lim_a, add(vc, constant(-v0 - (2.0 * lim_a * lim_a - a0 * a0) / (2.0 * Ja))));
     }
     t[2] = scale(1.0 / Ja, A);
     t[4] = scale(1.0 / Jb, B);
     t[5] = constant(0.0);
     if (pc.trap_b) {  // (vf - vc - (2B^2 - af^2) / (2Jb)) / B
-      t[5] = scale(-1.0 / lim_b, add(vc, constant(-vf + (2.0 * lim_b * lim_b - af * af) / (2.0 * Jb))));
+      t[5] = scale(-1.0 / lim_b,
+                   add(vc, constant(-vf + (2.0 * lim_b * lim_b - af * af) / (2.0 * Jb))));
     }
     t[6] = scale(1.0 / Jb, add(B, constant(-af)));
     RootPoly changes = constant(0.0);
@@ -165,24 +196,9 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
         const double xp = polish_root(x, e, q, use_y, sign, residual);
         const double yp = use_y ? root_branch(q, xp, sign) : 0.0;
         MainProfile m = make(xp, yp);
-        offer(m, vc.r(xp) + yp * vc.s(xp));
+        floor_speed = std::max(floor_speed, offer(m, vc.r(xp) + yp * vc.s(xp)));
       }
     }
-  }
-  // Cruise at a velocity limit itself (the pieces end there, but make it exact).
-  for (double v_lim : {lim.v_max, lim.v_min}) {
-    const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
-    const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
-    MainProfile m;
-    m.t = {up.t1, up.t2, up.t3, 0.0, down.t1, down.t2, down.t3};
-    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
-    if (T >= 0.0) {
-      m.t[3] = T - up.duration() - down.duration();
-    } else {  // the cruise that makes the position right
-      m.t[3] = (sf.p - s0.p - velocity_change_distance(up, v0, a0) -
-                velocity_change_distance(down, v_lim, 0.0)) / v_lim;
-    }
-    offer(m, v_lim);
   }
 }
 
@@ -195,22 +211,23 @@ bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLim
   Tolerance tol;
   const double t_tol = 1e-9 * std::max(1.0, duration);
   cruise_family(s0, sf, lim, duration, [&](MainProfile& m, double vc) {
-    if (!check_profile(m, s0, sf, lim, tol)) return;
-    if (std::abs(m.duration() - duration) > t_tol) return;
+    if (!check_profile(m, s0, sf, lim, tol)) return best_speed;
+    if (std::abs(m.duration() - duration) > t_tol) return best_speed;
     if (std::abs(vc) > best_speed) {  // the least slowed-down solution
       best_speed = std::abs(vc);
       out = m;
       found = true;
     }
+    return best_speed;
   });
   return found;
 }
 
-double min_cruise_family_duration(const AxisState& s0, const AxisState& sf,
-                                  const AxisLimits& lim) {
+double min_cruise_family_duration(const AxisState& s0, const AxisState& sf, const AxisLimits& lim) {
   double best = std::numeric_limits<double>::infinity();
   cruise_family(s0, sf, lim, -1.0, [&](MainProfile& m, double) {
     if (check_profile(m, s0, sf, lim)) best = std::min(best, m.duration());
+    return -1.0;
   });
   return best;
 }

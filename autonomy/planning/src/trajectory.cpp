@@ -55,13 +55,13 @@ Status plan_synchronized(const State3& start, const State3& target, const Limits
         out.axes[i] = optimal.axes[i];
         continue;
       }
-      Status s = solve_with_duration(start.axis[i], target.axis[i], limits.axis[i], T,
-                                     out.axes[i], kAxisNames[i]);
+      Status s = solve_with_duration(start.axis[i], target.axis[i], limits.axis[i], T, out.axes[i],
+                                     kAxisNames[i]);
       if (!s.ok()) {
         all = false;
         last = s;
-        T_next = std::max(T_next, main_min_cruise_duration(start.axis[i], target.axis[i],
-                                                           limits.axis[i]));
+        T_next = std::max(T_next,
+                          main_min_cruise_duration(start.axis[i], target.axis[i], limits.axis[i]));
       }
     }
     if (all) {
@@ -90,11 +90,10 @@ Status plan_intercept(const State3& start, const std::array<double, kAxes>& targ
               std::string("axis ") + kAxisNames[i] + ": target position or velocity not finite"};
     }
     if (!(vt < lim.v_max && vt > lim.v_min)) {
-      return {Result::kTargetInfeasible, std::string("axis ") + kAxisNames[i] +
-                                             ": target velocity " + std::to_string(vt) +
-                                             " m/s is not inside (v_min, v_max) = (" +
-                                             std::to_string(lim.v_min) + ", " +
-                                             std::to_string(lim.v_max) + ")"};
+      return {Result::kTargetInfeasible,
+              std::string("axis ") + kAxisNames[i] + ": target velocity " + std::to_string(vt) +
+                  " m/s is not inside (v_min, v_max) = (" + std::to_string(lim.v_min) + ", " +
+                  std::to_string(lim.v_max) + ")"};
     }
     rel_limits.axis[i].v_max = lim.v_max - vt;
     rel_limits.axis[i].v_min = lim.v_min - vt;

@@ -45,10 +45,10 @@ struct AxisProfile {
   static constexpr std::size_t kMainPhases = 7;      //!< phases of the bang-zero-bang profile
   static constexpr std::size_t kMaxPhases = kMaxBrakePhases + kMainPhases;
 
-  AxisState start;                          //!< state at t = 0
-  std::array<Phase, kMaxPhases> phases{};   //!< brake phases then the seven main phases
-  std::size_t brake_count = 0;              //!< number of leading braking phases
-  std::size_t count = 0;                    //!< number of phases in use
+  AxisState start;                         //!< state at t = 0
+  std::array<Phase, kMaxPhases> phases{};  //!< brake phases then the seven main phases
+  std::size_t brake_count = 0;             //!< number of leading braking phases
+  std::size_t count = 0;                   //!< number of phases in use
 
   //! Total duration [s].
   double duration() const;

@@ -15,9 +15,8 @@ Status validate_axis(const AxisState& start, const AxisState& target, const Axis
 
 //! Minimum-time profile from `start` to `target`; a start outside the limits
 //! is braked back inside first.
-Status solve_time_optimal(const AxisState& start, const AxisState& target,
-                          const AxisLimits& limits, AxisProfile& out,
-                          const std::string& axis = "x");
+Status solve_time_optimal(const AxisState& start, const AxisState& target, const AxisLimits& limits,
+                          AxisProfile& out, const std::string& axis = "x");
 
 //! Profile from `start` to `target` that takes exactly `duration` [s] (at
 //! least the time-optimal one), by lowering the cruise velocity as in the

@@ -7,11 +7,11 @@ namespace autonomy::planning {
 
 //! Outcome of a planning call.
 enum class Result {
-  kOk = 0,                //!< a trajectory was found
-  kInvalidInput = -100,   //!< a limit or state is not a finite number or out of its domain
+  kOk = 0,                   //!< a trajectory was found
+  kInvalidInput = -100,      //!< a limit or state is not a finite number or out of its domain
   kTargetInfeasible = -101,  //!< the target state cannot be reached within the limits
-  kNoSolution = -102,     //!< no profile found (a numerical failure; reported, never hidden)
-  kSyncInfeasible = -103,  //!< an axis cannot arrive at the synchronised time
+  kNoSolution = -102,        //!< no profile found (a numerical failure; reported, never hidden)
+  kSyncInfeasible = -103,    //!< an axis cannot arrive at the synchronised time
 };
 
 //! Short name of a result ("ok", "invalid_input", ...).
