@@ -7,7 +7,7 @@
 #include <random>
 #include <sstream>
 
-#include "planner_checks.hpp"
+#include "planner_properties.hpp"
 
 namespace autonomy::planning {
 namespace {
@@ -102,65 +102,9 @@ TEST(AxisSolver, StartOutsideLimitsIsBrakedFirst) {
   EXPECT_LE(limit_excess(prof, lim), 1e-9);
 }
 
-void run_random(long cases, unsigned long seed, bool with_duration) {
-  std::mt19937_64 rng(seed);
-  std::map<Result, long> outcomes;
-  double worst_err = 0.0, worst_excess = 0.0;
-  long failures = 0;
-  for (long c = 0; c < cases; ++c) {
-    const auto in = random_instance(rng);
-    AxisProfile prof;
-    const Status s = solve_time_optimal(in.start, in.target, in.lim, prof);
-    ++outcomes[s.result];
-    auto describe = [&] {
-      std::ostringstream o;
-      o.precision(17);
-      o << "case " << c << ": " << s.message << "\n  start " << in.start.p << " " << in.start.v
-        << " " << in.start.a << " target " << in.target.p << " " << in.target.v << " "
-        << in.target.a << " lim " << in.lim.v_max << " " << in.lim.v_min << " " << in.lim.a_max
-        << " " << in.lim.a_min << " " << in.lim.j_max;
-      return o.str();
-    };
-    if (!s.ok()) {
-      if (s.result != Result::kTargetInfeasible || s.message.empty()) {
-        if (++failures <= 10) ADD_FAILURE() << describe();
-      }
-      continue;
-    }
-    // Final state within 1e-8, relative beyond 100 m of travel (double precision).
-    const double err = final_error(prof, in.target) / std::max(1.0, testing::travel(prof) / 100.0);
-    const double excess = limit_excess(prof, in.lim);
-    worst_err = std::max(worst_err, err);
-    worst_excess = std::max(worst_excess, excess);
-    if (err > 1e-8 || excess > 1e-9) {
-      if (++failures <= 10)
-        ADD_FAILURE() << describe() << "\n  error " << err << " excess " << excess;
-    }
-    if (with_duration) {
-      // Stretch by a random factor: the paper's slowed-down profile.
-      const double T = prof.duration() * std::uniform_real_distribution<double>(1.0, 2.0)(rng);
-      AxisProfile slow;
-      const Status ss = solve_with_duration(in.start, in.target, in.lim, T, slow);
-      ++outcomes[ss.ok() ? Result::kOk : ss.result];
-      if (ss.ok() &&
-          (std::abs(slow.duration() - T) > 1e-8 * T ||
-           final_error(slow, in.target) > 1e-8 * std::max(1.0, testing::travel(slow) / 100.0) ||
-           limit_excess(slow, in.lim) > 1e-9)) {
-        if (++failures <= 10) {
-          ADD_FAILURE() << describe() << "\n  stretched to " << T << ": duration "
-                        << slow.duration() << " error " << final_error(slow, in.target)
-                        << " excess " << limit_excess(slow, in.lim);
-        }
-      }
-    }
-  }
-  for (auto& [r, n] : outcomes) std::printf("%s: %ld\n", to_string(r), n);
-  std::printf("worst final error %.3g, worst limit excess %.3g\n", worst_err, worst_excess);
-  EXPECT_EQ(failures, 0) << "of " << cases;
-}
-
 TEST(AxisSolverRandom, UnitCount) {
-  run_random(env_or("HILRIG_PLANNER_UNIT_CASES", 3000), env_or("HILRIG_PLANNER_SEED", 1), true);
+  testing::run_random(env_or("HILRIG_PLANNER_UNIT_CASES", 3000), env_or("HILRIG_PLANNER_SEED", 1),
+                      true);
 }
 
 }  // namespace
