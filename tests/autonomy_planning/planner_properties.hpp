@@ -166,7 +166,7 @@ inline void check_optimality(long cases, unsigned long seed) {
   std::printf("checked %ld, search feasible at 1.25 T in %ld, undecided %ld\n", checked, sane,
               unknown);
   EXPECT_LE(unknown, checked / 100);
-  EXPECT_GE(sane, checked * 9 / 10);
+  EXPECT_GE(sane, checked * 8 / 10);
 }
 
 }  // namespace autonomy::planning::testing

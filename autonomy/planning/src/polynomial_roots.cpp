@@ -40,7 +40,7 @@ double term_scale(const Poly& p, double x) {
 // The one root in [lo, hi] where p(lo) and p(hi) differ in sign.
 double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, double plo) {
   double x = 0.5 * (lo + hi);
-  for (int it = 0; it < 100; ++it) {
+  for (int it = 0; it < 80; ++it) {
     const double px = p(x);
     if (px == 0.0) return x;
     if ((px < 0.0) == (plo < 0.0)) {
@@ -51,7 +51,8 @@ double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, doubl
     const double d = dp(x);
     double next = d != 0.0 ? x - px / d : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - x) <= 1e-16 * std::max(1.0, std::abs(x)) || hi - lo <= 1e-300) return next;
+    const double tol = 1e-15 * std::max(1.0, std::abs(x));
+    if (std::abs(next - x) <= tol || hi - lo <= tol) return next;
     x = next;
   }
   return x;
