@@ -3,7 +3,7 @@
 # autonomy::planning::MpcParameters. Values marked (assumed) are not in the paper.
 mpc:
   period_s: {value: 0.02, unit: s, min: 0.005, max: 0.2, description: replanning period of the closed loop (50 Hz)}
-  dt_setp_xy_s: {value: 0.15, unit: s, min: 0.0, max: 2.0, description: lookahead at which the horizontal acceleration setpoint is sampled from the plan (Table 4)}
+  dt_setp_xy_s: {value: 0.25, unit: s, min: 0.0, max: 2.0, description: lookahead at which the horizontal acceleration setpoint is sampled from the plan (Table 4 says 0.15 s; against the identified 0.25 s attitude lag of the N1 that oscillates in closed loop, see docs/planning.md)}
   dt_setp_z_s: {value: 0.5, unit: s, min: 0.0, max: 2.0, description: lookahead at which the climb-rate setpoint is sampled from the plan (Table 4)}
   gravity_m_s2: {value: 9.81, unit: m/s^2, min: 9.7, max: 9.9, description: gravity in theta = atan2(a_x, g) and phi = atan2(a_y, g)}
   yaw_gain_1_s: {value: 1.5, unit: 1/s, min: 0.0, max: 20.0, description: proportional yaw gain K_p of yaw_rate = K_p (yaw_setp - yaw) (assumed)}

@@ -1,0 +1,104 @@
+#pragma once
+// The landing mission of MBZIRC 2017 Challenge 1 (paper Fig. 9 and Sec. 6.1).
+//
+//   take_off -> fly_to_search -> search -> rotate_to_target -> approach
+//       -> final_descent -> touchdown (rotors off)
+//
+// - take off with the flight controller's task, then fly at full speed to the
+//   search point (field centre, 8 m) while yawing at 0.1 Hz;
+// - on detection, yaw the front camera to the pattern; below 20 deg of yaw error
+//   approach: intercept the pattern with its velocity, yaw on the target, and
+//   within 5 m yaw along the flight direction;
+// - descend on a glide path limited by distance, with no active descent while
+//   the target is outside the 60 deg downward cone;
+// - the landing decision needs relative position, relative height, relative
+//   velocity and visibility inside their bounds; then descend to 40 cm below
+//   the pattern until the foot switches fire, and switch the rotors off;
+// - a pattern lost for longer than lost_timeout_s aborts back to the search
+//   point; foot switches firing before the decision (premature touchdown)
+//   also switch the rotors off;
+// - with no detection for search_timeout_s (when set) the MAV flies home and lands.
+// Every number is in models/autonomy/landing_mission.yaml.
+
+#include <filesystem>
+#include <string>
+
+#include "autonomy/missions/mission_io.hpp"
+#include "firmware_bridge/params/parameter_file.hpp"
+
+namespace autonomy::missions {
+
+struct LandingMissionParams {
+  std::array<double, 2> search_point_world_m{};  //!< where to search [m]
+  double search_height_m = 8.0;                  //!< search altitude [m]
+  double search_yaw_rate_rad_s = 0.628;          //!< rotation while searching (0.1 Hz) [rad/s]
+  double search_arrival_radius_m = 1.0;          //!< search point reached within [m]
+  double search_timeout_s = 0.0;  //!< fly home after this long without detection (0: never) [s]
+  double takeoff_complete_height_m = 1.0;   //!< take-off done above this height [m]
+  double rotate_yaw_tolerance_rad = 0.349;  //!< approach starts below this yaw error (20 deg) [rad]
+  double yaw_along_flight_distance_m =
+      5.0;                             //!< closer than this, yaw along the flight direction [m]
+  double glide_slope = 0.5;            //!< desired height above the pattern per metre of distance
+  double approach_min_height_m = 1.0;  //!< glide path floor above the pattern [m]
+  double descent_cone_half_angle_rad =
+      1.047;  //!< no active descent outside this downward cone (60 deg) [rad]
+  double decision_distance_m = 0.35;  //!< landing decision: horizontal offset below [m]
+  double decision_height_m = 1.3;     //!< landing decision: height above the pattern below [m]
+  double decision_relative_speed_m_s = 0.6;  //!< landing decision: relative speed below [m/s]
+  double final_descent_depth_m = 0.4;        //!< final descent aims this far below the pattern [m]
+  double lost_timeout_s = 1.0;               //!< abort when unseen for longer [s]
+  int touchdown_switches = 2;                //!< foot switches closed that mean touchdown
+  double home_arrival_radius_m = 1.0;        //!< home reached within [m]
+
+  static LandingMissionParams load(const firmware_bridge::params::ParameterNode& root);
+  static LandingMissionParams load_file(const std::filesystem::path& path);
+};
+
+class LandingMission {
+ public:
+  enum class State {
+    wait_for_control,
+    take_off,
+    fly_to_search,
+    search,
+    rotate_to_target,
+    approach,
+    final_descent,
+    touchdown,
+    fly_home,
+    land_at_home,
+    done
+  };
+
+  explicit LandingMission(const LandingMissionParams& params) : p_(params) {}
+
+  //! One control period.
+  MissionOutputs step(const MissionInputs& in);
+
+  State state() const { return state_; }
+  static const char* name(State s);
+  //! Flight-controller time of the first detection, if any.
+  std::optional<double> first_detection_s() const { return first_detection_s_; }
+
+ private:
+  void enter(State s, double t_s, MissionOutputs& out);
+  bool target_fresh(const MissionInputs& in) const;
+  bool touchdown(const MissionInputs& in) const;
+  void search_point_target(const MissionInputs& in, MissionOutputs& out) const;
+  void approach_target(const MissionInputs& in, MissionOutputs& out, double z_world_m) const;
+  bool landing_decision(const MissionInputs& in) const;
+  double glide_height_m(const MissionInputs& in) const;
+
+  LandingMissionParams p_;
+  State state_ = State::wait_for_control;
+  double state_since_s_ = 0.0;
+  bool request_sent_ = false;
+  std::array<double, 2> home_world_m_{};
+  std::array<double, 3> hold_world_m_{};
+  bool have_home_ = false;
+  std::optional<double> first_detection_s_;
+  double search_started_s_ = -1.0;
+  std::string outcome_;
+};
+
+}  // namespace autonomy::missions

@@ -1,0 +1,263 @@
+#include "autonomy/missions/landing_mission.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace autonomy::missions {
+namespace {
+
+double horizontal_distance(const std::array<double, 3>& p, const std::array<double, 2>& q) {
+  return std::hypot(q[0] - p[0], q[1] - p[1]);
+}
+
+bool airborne(FcStatus s) {
+  return s == FcStatus::in_air;
+}
+
+}  // namespace
+
+const char* LandingMission::name(State s) {
+  switch (s) {
+    case State::wait_for_control:
+      return "wait_for_control";
+    case State::take_off:
+      return "take_off";
+    case State::fly_to_search:
+      return "fly_to_search";
+    case State::search:
+      return "search";
+    case State::rotate_to_target:
+      return "rotate_to_target";
+    case State::approach:
+      return "approach";
+    case State::final_descent:
+      return "final_descent";
+    case State::touchdown:
+      return "touchdown";
+    case State::fly_home:
+      return "fly_home";
+    case State::land_at_home:
+      return "land_at_home";
+    case State::done:
+      return "done";
+  }
+  return "?";
+}
+
+void LandingMission::enter(State s, double t_s, MissionOutputs& out) {
+  state_ = s;
+  state_since_s_ = t_s;
+  request_sent_ = false;
+  out.events.push_back(std::string("enter_") + name(s));
+}
+
+bool LandingMission::target_fresh(const MissionInputs& in) const {
+  return in.target && in.target->visible && in.t_s - in.target->last_seen_s <= p_.lost_timeout_s;
+}
+
+bool LandingMission::touchdown(const MissionInputs& in) const {
+  if (!in.foot_switches) return false;
+  const int closed =
+      static_cast<int>(std::count(in.foot_switches->begin(), in.foot_switches->end(), true));
+  return closed >= p_.touchdown_switches;
+}
+
+void LandingMission::search_point_target(const MissionInputs& in, MissionOutputs& out) const {
+  planning::NavigationTarget nav;
+  nav.p_world_m = {p_.search_point_world_m[0], p_.search_point_world_m[1], p_.search_height_m};
+  nav.yaw_rad = in.mav.yaw_rad;
+  out.navigation = nav;
+  out.mode = planning::OperationMode::kNormal;  // "at full speed"
+  out.yaw_rate_rad_s = p_.search_yaw_rate_rad_s;
+}
+
+double LandingMission::glide_height_m(const MissionInputs& in) const {
+  const auto& t = *in.target;
+  const double distance = horizontal_distance(in.mav.p_world_m, t.p_world_m);
+  const double above_pattern = in.mav.p_world_m[2] - t.pattern_height_m;
+  double wanted =
+      t.pattern_height_m + std::max(p_.approach_min_height_m, p_.glide_slope * distance);
+  wanted = std::min(wanted, p_.search_height_m);
+  // Outside the downward cone the pattern is too far to the side: do not descend actively.
+  const bool in_cone =
+      above_pattern > 0 && std::atan2(distance, above_pattern) <= p_.descent_cone_half_angle_rad;
+  if (!in_cone) wanted = std::max(wanted, in.mav.p_world_m[2]);
+  return wanted;
+}
+
+void LandingMission::approach_target(const MissionInputs& in, MissionOutputs& out,
+                                     double z_world_m) const {
+  const auto& t = *in.target;
+  planning::NavigationTarget nav;
+  nav.p_world_m = {t.p_world_m[0], t.p_world_m[1], z_world_m};
+  nav.v_world_m_s = {t.v_world_m_s[0], t.v_world_m_s[1], 0.0};
+  const double dx = t.p_world_m[0] - in.mav.p_world_m[0];
+  const double dy = t.p_world_m[1] - in.mav.p_world_m[1];
+  if (std::hypot(dx, dy) > p_.yaw_along_flight_distance_m) {
+    nav.yaw_rad = std::atan2(dy, dx);  // front camera on the target
+  } else {
+    // Close in: along the flight direction, i.e. the target's direction of travel.
+    const double speed = std::hypot(t.v_world_m_s[0], t.v_world_m_s[1]);
+    nav.yaw_rad = speed > 0.5 ? std::atan2(t.v_world_m_s[1], t.v_world_m_s[0]) : in.mav.yaw_rad;
+  }
+  out.navigation = nav;
+  out.mode = planning::OperationMode::kNormal;
+}
+
+bool LandingMission::landing_decision(const MissionInputs& in) const {
+  const auto& t = *in.target;
+  const double distance = horizontal_distance(in.mav.p_world_m, t.p_world_m);
+  const double above = in.mav.p_world_m[2] - t.pattern_height_m;
+  const double rel_speed = std::hypot(in.mav.v_world_m_s[0] - t.v_world_m_s[0],
+                                      in.mav.v_world_m_s[1] - t.v_world_m_s[1]);
+  return target_fresh(in) && distance < p_.decision_distance_m && above < p_.decision_height_m &&
+         rel_speed < p_.decision_relative_speed_m_s;
+}
+
+MissionOutputs LandingMission::step(const MissionInputs& in) {
+  MissionOutputs out;
+  if (target_fresh(in) && !first_detection_s_) {
+    first_detection_s_ = in.t_s;
+    out.events.push_back("first_detection");
+  }
+  switch (state_) {
+    case State::wait_for_control:
+      if (!have_home_) {
+        home_world_m_ = {in.mav.p_world_m[0], in.mav.p_world_m[1]};
+        have_home_ = true;
+      }
+      if (in.has_authority) {
+        enter(State::take_off, in.t_s, out);
+      } else {
+        out.request = FcRequest::obtain_control;
+      }
+      break;
+    case State::take_off:
+      if (!request_sent_ && in.fc_status == FcStatus::standby) {
+        out.request = FcRequest::take_off;
+        request_sent_ = true;
+      }
+      if (airborne(in.fc_status) && in.mav.p_world_m[2] >= p_.takeoff_complete_height_m) {
+        enter(State::fly_to_search, in.t_s, out);
+      }
+      break;
+    case State::fly_to_search:
+      search_point_target(in, out);
+      if (target_fresh(in)) {
+        enter(State::rotate_to_target, in.t_s, out);
+      } else if (horizontal_distance(in.mav.p_world_m, p_.search_point_world_m) <
+                     p_.search_arrival_radius_m &&
+                 std::abs(in.mav.p_world_m[2] - p_.search_height_m) < p_.search_arrival_radius_m) {
+        enter(State::search, in.t_s, out);
+        if (search_started_s_ < 0) search_started_s_ = in.t_s;
+      }
+      break;
+    case State::search:
+      search_point_target(in, out);
+      if (target_fresh(in)) {
+        enter(State::rotate_to_target, in.t_s, out);
+      } else if (p_.search_timeout_s > 0 && in.t_s - search_started_s_ > p_.search_timeout_s) {
+        out.events.push_back("search_timeout");
+        enter(State::fly_home, in.t_s, out);
+      }
+      break;
+    case State::rotate_to_target: {
+      if (!target_fresh(in)) {
+        out.events.push_back("target_lost");
+        enter(State::fly_to_search, in.t_s, out);
+        search_point_target(in, out);
+        break;
+      }
+      planning::NavigationTarget hold;
+      if (!request_sent_) {  // brake to where we were when the pattern appeared
+        hold_world_m_ = in.mav.p_world_m;
+        request_sent_ = true;
+      }
+      hold.p_world_m = hold_world_m_;
+      const auto& t = *in.target;
+      hold.yaw_rad =
+          std::atan2(t.p_world_m[1] - in.mav.p_world_m[1], t.p_world_m[0] - in.mav.p_world_m[0]);
+      out.navigation = hold;
+      if (std::abs(planning::wrap_angle(hold.yaw_rad - in.mav.yaw_rad)) <
+          p_.rotate_yaw_tolerance_rad) {
+        enter(State::approach, in.t_s, out);
+      }
+      break;
+    }
+    case State::approach:
+      if (touchdown(in)) {
+        out.events.push_back("premature_touchdown");
+        enter(State::touchdown, in.t_s, out);
+        out.request = FcRequest::motors_off;
+        request_sent_ = true;
+        break;
+      }
+      if (!target_fresh(in)) {
+        out.events.push_back("target_lost");
+        enter(State::fly_to_search, in.t_s, out);
+        search_point_target(in, out);
+        break;
+      }
+      approach_target(in, out, glide_height_m(in));
+      if (landing_decision(in)) {
+        out.events.push_back("landing_decision");
+        enter(State::final_descent, in.t_s, out);
+      }
+      break;
+    case State::final_descent:
+      if (touchdown(in)) {
+        enter(State::touchdown, in.t_s, out);
+        out.request = FcRequest::motors_off;
+        request_sent_ = true;
+        break;
+      }
+      if (in.target && in.t_s - in.target->last_seen_s > p_.lost_timeout_s) {
+        out.events.push_back("target_lost");
+        enter(State::fly_to_search, in.t_s, out);
+        search_point_target(in, out);
+        break;
+      }
+      approach_target(in, out, in.target->pattern_height_m - p_.final_descent_depth_m);
+      break;
+    case State::touchdown:
+      if (!request_sent_) {
+        out.request = FcRequest::motors_off;
+        request_sent_ = true;
+      }
+      out.finished = true;
+      outcome_ = "landed";
+      break;
+    case State::fly_home: {
+      planning::NavigationTarget home;
+      home.p_world_m = {home_world_m_[0], home_world_m_[1], p_.search_height_m};
+      home.yaw_rad = in.mav.yaw_rad;
+      out.navigation = home;
+      if (horizontal_distance(in.mav.p_world_m, home_world_m_) < p_.home_arrival_radius_m) {
+        enter(State::land_at_home, in.t_s, out);
+      }
+      break;
+    }
+    case State::land_at_home:
+      if (!request_sent_ && in.fc_status == FcStatus::in_air) {
+        out.request = FcRequest::land;
+        request_sent_ = true;
+      }
+      if (request_sent_ && in.fc_status == FcStatus::standby) {
+        out.events.push_back("landed_at_home");
+        enter(State::done, in.t_s, out);
+        outcome_ = "landed_at_home";
+      }
+      break;
+    case State::done:
+      out.finished = true;
+      break;
+  }
+  if (state_ == State::done || state_ == State::touchdown) {
+    out.finished = true;
+    out.outcome = outcome_.empty() ? "landed" : outcome_;
+  }
+  out.state = name(state_);
+  return out;
+}
+
+}  // namespace autonomy::missions

@@ -1,0 +1,35 @@
+#include "autonomy/missions/landing_mission.hpp"
+
+namespace autonomy::missions {
+
+LandingMissionParams LandingMissionParams::load(
+    const firmware_bridge::params::ParameterNode& root) {
+  const auto m = root.child("landing_mission");
+  LandingMissionParams p;
+  const auto search = m.numbers("search_point_world_m", 2);
+  p.search_point_world_m = {search[0], search[1]};
+  p.search_height_m = m.number("search_height_m");
+  p.search_yaw_rate_rad_s = m.number("search_yaw_rate_rad_s");
+  p.search_arrival_radius_m = m.number("search_arrival_radius_m");
+  p.search_timeout_s = m.number("search_timeout_s");
+  p.takeoff_complete_height_m = m.number("takeoff_complete_height_m");
+  p.rotate_yaw_tolerance_rad = m.number("rotate_yaw_tolerance_rad");
+  p.yaw_along_flight_distance_m = m.number("yaw_along_flight_distance_m");
+  p.glide_slope = m.number("glide_slope");
+  p.approach_min_height_m = m.number("approach_min_height_m");
+  p.descent_cone_half_angle_rad = m.number("descent_cone_half_angle_rad");
+  p.decision_distance_m = m.number("decision_distance_m");
+  p.decision_height_m = m.number("decision_height_m");
+  p.decision_relative_speed_m_s = m.number("decision_relative_speed_m_s");
+  p.final_descent_depth_m = m.number("final_descent_depth_m");
+  p.lost_timeout_s = m.number("lost_timeout_s");
+  p.touchdown_switches = static_cast<int>(m.integer("touchdown_switches", 1, 8));
+  p.home_arrival_radius_m = m.number("home_arrival_radius_m");
+  return p;
+}
+
+LandingMissionParams LandingMissionParams::load_file(const std::filesystem::path& path) {
+  return load(firmware_bridge::params::ParameterNode::load_file(path));
+}
+
+}  // namespace autonomy::missions

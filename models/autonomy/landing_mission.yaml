@@ -1,0 +1,20 @@
+# The Challenge 1 landing mission (paper Fig. 9, Sec. 6.1; shared/spec/mbzirc2017.md).
+landing_mission:
+  search_point_world_m: {value: [0.0, 0.0], unit: m, description: search point in the field frame (the field centre)}
+  search_height_m: {value: 8.0, unit: m, min: 2.0, max: 19.0, description: search altitude (paper 8 m; below the 20 m safety ceiling)}
+  search_yaw_rate_rad_s: {value: 0.6283, unit: rad/s, min: 0.0, max: 2.0, description: rotation while flying to and at the search point (0.1 Hz)}
+  search_arrival_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: the search point counts as reached within this distance}
+  search_timeout_s: {value: 0.0, unit: s, min: 0.0, max: 3600.0, description: fly home and land after searching this long without a detection (0 never)}
+  takeoff_complete_height_m: {value: 1.0, unit: m, min: 0.2, max: 5.0, description: the take-off task is done above this height}
+  rotate_yaw_tolerance_rad: {value: 0.349, unit: rad, min: 0.01, max: 3.14, description: approach begins once the front camera points within this of the pattern (20 deg)}
+  yaw_along_flight_distance_m: {value: 5.0, unit: m, min: 0.0, max: 50.0, description: closer than this the MAV yaws along the flight direction}
+  glide_slope: {value: 0.5, unit: m/m, min: 0.05, max: 5.0, description: desired height above the pattern per metre of horizontal distance (glide path; assumed)}
+  approach_min_height_m: {value: 1.0, unit: m, min: 0.2, max: 5.0, description: the glide path does not go lower than this above the pattern before the landing decision (assumed)}
+  descent_cone_half_angle_rad: {value: 1.047, unit: rad, min: 0.1, max: 1.5, description: no active descent while the pattern is outside this downward cone (60 deg)}
+  decision_distance_m: {value: 0.35, unit: m, min: 0.05, max: 2.0, description: landing decision needs the horizontal offset to the pattern below this (assumed)}
+  decision_height_m: {value: 1.3, unit: m, min: 0.2, max: 5.0, description: landing decision needs the height above the pattern below this (assumed)}
+  decision_relative_speed_m_s: {value: 0.6, unit: m/s, min: 0.05, max: 5.0, description: landing decision needs the speed relative to the pattern below this (assumed)}
+  final_descent_depth_m: {value: 0.4, unit: m, min: 0.0, max: 2.0, description: the final descent aims this far below the pattern (paper 40 cm)}
+  lost_timeout_s: {value: 1.0, unit: s, min: 0.05, max: 30.0, description: abort to the search point when the pattern was not seen for longer than this (assumed)}
+  touchdown_switches: {value: 2, unit: count, min: 1, max: 8, description: closed foot switches that mean touchdown}
+  home_arrival_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: home counts as reached within this distance}

@@ -1,0 +1,4 @@
+hilrig_test(NAME autonomy_missions_test
+  SOURCES landing_mission_test.cpp
+  DEPENDS autonomy_missions
+  LABELS unit)
