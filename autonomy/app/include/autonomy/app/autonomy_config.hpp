@@ -1,0 +1,48 @@
+#pragma once
+// The autonomy's configuration: one YAML file naming the devices (by path or
+// address), the aircraft's DJI registration, the field frame, the mission and
+// the downlink, plus command-line flags that override single entries. The
+// binary opens exactly what this names; it never knows whether a rig or an
+// aircraft is on the other end.
+//
+//   vehicle: mav1
+//   models: /path/to/models            # parameter files (defaults next to the binary's source)
+//   flight_controller: {device: /dev/ttyUSB0, baud: 230400, app_id: 1022384, app_key: <64 hex>}
+//   foot_switches: {device: /dev/ttyACM0}          # optional
+//   field: {latitude_deg: 24.4539, longitude_deg: 54.3773, height_m: 5, x_bearing_deg: 90}
+//   mission: landing                                # landing | hover_test
+//   downlink: udp:127.0.0.1:14550                   # optional, 5 Hz telemetry
+//   max_flight_time_s: 600                          # safety: land after this long in the air
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "firmware_bridge/params/parameter_file.hpp"
+
+namespace autonomy::app {
+
+struct AutonomyConfig {
+  std::string vehicle = "mav1";
+  std::filesystem::path models_dir{};
+  std::string fc_device{};
+  std::uint32_t fc_baud = 230400;
+  std::uint32_t app_id = 0;
+  std::string app_key_hex{};
+  std::optional<std::string> foot_switch_device{};
+  double field_latitude_deg = 0;
+  double field_longitude_deg = 0;
+  double field_height_m = 0;
+  double field_x_bearing_deg = 90;
+  std::string mission = "landing";
+  std::optional<std::string> downlink{};  //!< udp:HOST:PORT
+  double max_flight_time_s = 600;
+
+  //! Loads and validates; throws firmware_bridge::params::ParameterError naming file, line, key.
+  static AutonomyConfig load(const std::filesystem::path& file);
+  //! Checks cross-field rules after command-line overrides; throws std::invalid_argument.
+  void validate() const;
+};
+
+}  // namespace autonomy::app

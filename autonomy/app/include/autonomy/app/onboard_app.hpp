@@ -1,0 +1,77 @@
+#pragma once
+// The onboard program: drivers, mission state machine and MPC around one
+// event loop. Time is the flight controller's: the 50 Hz control step runs on
+// the broadcast that closes each 20 ms period, after draining every other
+// input, and ends with exactly one movement-control frame (the rig's lockstep
+// clock waits for it). Requests to the flight controller (control authority,
+// take-off, rotors off) go out inside the step, before that frame.
+// SIGINT/SIGTERM: hover, release control authority, exit.
+
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "autonomy/app/autonomy_config.hpp"
+#include "autonomy/app/fc_clock_port.hpp"
+#include "autonomy/app/fc_state.hpp"
+#include "autonomy/drivers/dji_driver.hpp"
+#include "autonomy/drivers/dji_serial_port.hpp"
+#include "autonomy/drivers/foot_switch_driver.hpp"
+#include "autonomy/missions/landing_mission.hpp"
+#include "autonomy/planning/mpc.hpp"
+#include "firmware_bridge/field_frame/field_frame.hpp"
+#include "firmware_bridge/telemetry/downlink.hpp"
+#include "firmware_bridge/transport/event_loop.hpp"
+#include "firmware_bridge/transport/udp_endpoint.hpp"
+
+namespace autonomy::app {
+
+class OnboardApp {
+ public:
+  //! Loads every parameter file the configuration needs; throws ParameterError.
+  explicit OnboardApp(AutonomyConfig config);
+  ~OnboardApp();
+
+  //! Runs until the mission ends or a stop is requested. Exit code: 0 mission
+  //! finished or stopped on request, 1 failure (no flight controller, lost link).
+  int run();
+  //! Async-signal-safe: asks run() to stop.
+  static void request_stop() { stop_requested_ = true; }
+
+ private:
+  bool connect();
+  void on_broadcast(const drivers::DjiBroadcast& b);
+  void control_step(const FcState& s);
+  void carry_out(missions::FcRequest r);
+  void send_downlink(const FcState& s, const missions::MissionOutputs& out);
+  void log(const std::string& line) const;
+  void shutdown();
+
+  AutonomyConfig config_;
+  firmware_bridge::field_frame::FieldFrame field_;
+  drivers::DjiSerialPort serial_;
+  FcClockPort clock_port_;
+  drivers::DjiDriver driver_;
+  planning::Mpc mpc_;
+  missions::LandingMission mission_;
+  firmware_bridge::transport::EventLoop loop_;
+  std::unique_ptr<drivers::FootSwitchDriver> feet_;
+  std::optional<firmware_bridge::transport::UdpEndpoint> downlink_;
+  std::optional<firmware_bridge::transport::UdpAddress> downlink_to_;
+
+  std::deque<FcState> due_steps_;
+  std::optional<std::uint32_t> last_step_period_;
+  std::uint32_t ticks_per_broadcast_ = 4;  // 100 Hz items in 1/400 s ticks
+  std::uint32_t ticks_per_period_ = 8;     // 50 Hz
+  std::uint64_t steps_ = 0;
+  std::uint64_t downlink_seq_ = 0;
+  std::vector<std::string> pending_events_;
+  planning::AttitudeCommand last_command_{};
+  std::string last_state_;
+  bool finished_ = false;
+  std::optional<double> airborne_since_s_;
+  static std::atomic<bool> stop_requested_;
+};
+
+}  // namespace autonomy::app

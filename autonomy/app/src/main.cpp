@@ -1,0 +1,56 @@
+// autonomy: the onboard program of a MAV (drivers, mission, MPC).
+//
+//   autonomy --config mav1.yaml [--fc /dev/ttyUSB0] [--downlink udp:127.0.0.1:14550]
+//
+// Exit codes: 0 mission finished or stopped by SIGINT/SIGTERM, 1 runtime
+// failure, 2 bad configuration.
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+
+#include "autonomy/app/onboard_app.hpp"
+
+namespace {
+void on_signal(int) { autonomy::app::OnboardApp::request_stop(); }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"autonomy: the onboard program of a MAV. Opens the devices its configuration names, "
+               "flies the mission, sends telemetry; the same binary runs on the aircraft and against the rig."};
+  std::string config_file;
+  std::string fc_device, downlink, models;
+  cli.add_option("-c,--config", config_file, "YAML configuration (devices, registration, field, mission)")->required();
+  cli.add_option("--fc", fc_device, "override flight_controller.device");
+  cli.add_option("--downlink", downlink, "override downlink (udp:HOST:PORT)");
+  cli.add_option("--models", models, "override the models/ folder");
+  CLI11_PARSE(cli, argc, argv);
+
+  autonomy::app::AutonomyConfig config;
+  try {
+    config = autonomy::app::AutonomyConfig::load(config_file);
+    if (!fc_device.empty()) config.fc_device = fc_device;
+    if (!downlink.empty()) config.downlink = downlink;
+    if (!models.empty()) config.models_dir = models;
+    config.validate();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "autonomy: bad configuration: %s\n", e.what());
+    return 2;
+  }
+
+  struct sigaction action {};
+  action.sa_handler = on_signal;  // no SA_RESTART: a blocking poll returns at once
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  try {
+    autonomy::app::OnboardApp app(config);
+    return app.run();
+  } catch (const firmware_bridge::params::ParameterError& e) {
+    std::fprintf(stderr, "autonomy: bad parameter file: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "autonomy: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,215 @@
+#include "autonomy/app/onboard_app.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <thread>
+
+#include "firmware_bridge/transport/uri.hpp"
+
+namespace autonomy::app {
+
+namespace dji = firmware_bridge::dji;
+namespace transport = firmware_bridge::transport;
+using namespace std::chrono_literals;
+using firmware_bridge::params::ParameterNode;
+
+std::atomic<bool> OnboardApp::stop_requested_{false};
+
+namespace {
+
+constexpr double kTicksPerSecond = 400.0;  // the DJI broadcast's time unit
+
+drivers::DjiDriverConfig driver_config(const AutonomyConfig& c) {
+  drivers::DjiDriverConfig d;
+  d.app_id = c.app_id;
+  d.app_key_hex = c.app_key_hex;
+  d.bundle_id = "hilrig.autonomy." + c.vehicle;
+  d.load_timing(ParameterNode::load_file(c.models_dir / "devices/flight_controller.yaml").child("driver"));
+  return d;
+}
+
+firmware_bridge::field_frame::FieldFrame field_of(const AutonomyConfig& c) {
+  return {{c.field_latitude_deg, c.field_longitude_deg, c.field_height_m},
+          c.field_x_bearing_deg * std::numbers::pi / 180.0};
+}
+
+}  // namespace
+
+OnboardApp::OnboardApp(AutonomyConfig config)
+    : config_(std::move(config)),
+      field_(field_of(config_)),
+      serial_({.path = config_.fc_device, .baud_rate = config_.fc_baud}),
+      clock_port_(serial_, 500ms),
+      driver_(clock_port_, driver_config(config_)),
+      mpc_(planning::MpcParameters::load_file(config_.models_dir / "autonomy/navigation.yaml")),
+      mission_(missions::LandingMissionParams::load_file(config_.models_dir / "autonomy/landing_mission.yaml")) {
+  if (config_.foot_switch_device) {
+    const auto node = ParameterNode::load_file(config_.models_dir / "devices/foot_switch_bridge.yaml");
+    feet_ = std::make_unique<drivers::FootSwitchDriver>(
+        drivers::FootSwitchDriverConfig::load(node, *config_.foot_switch_device),
+        [](const firmware_bridge::footswitch::SwitchReport&) {});
+    feet_->attach(loop_);
+  }
+  if (config_.downlink) {
+    const auto uri = transport::parse_device_uri(*config_.downlink);
+    downlink_.emplace();
+    downlink_to_ = transport::UdpAddress{uri.host, uri.port};
+  }
+  driver_.on_broadcast([this](const drivers::DjiBroadcast& b) { on_broadcast(b); });
+  driver_.on_lost_authority([this] { log("flight controller took control authority away"); });
+}
+
+OnboardApp::~OnboardApp() {
+  if (feet_) feet_->detach();
+}
+
+void OnboardApp::log(const std::string& line) const {
+  const double t = last_step_period_ ? *last_step_period_ * ticks_per_period_ / kTicksPerSecond : 0.0;
+  std::fprintf(stderr, "[autonomy %s t=%.2f] %s\n", config_.vehicle.c_str(), t, line.c_str());
+}
+
+bool OnboardApp::connect() {
+  // The device may appear a little after we start (a rig setting up, a USB adapter enumerating).
+  for (int attempt = 0; attempt < 100 && !stop_requested_; ++attempt) {
+    if (serial_.open()) break;
+    std::this_thread::sleep_for(100ms);
+  }
+  if (!serial_.serial().is_open()) {
+    log("cannot open the flight controller at " + config_.fc_device);
+    return false;
+  }
+  for (int attempt = 0; attempt < 20 && !stop_requested_; ++attempt) {
+    const auto r = driver_.handshake();
+    if (r) {
+      const auto& v = driver_.version();
+      log("connected to " + (v ? v->hardware + " firmware " + std::to_string(v->firmware >> 24) + "." +
+                                     std::to_string((v->firmware >> 16) & 0xFF) + "." +
+                                     std::to_string((v->firmware >> 8) & 0xFF) + "." +
+                                     std::to_string(v->firmware & 0xFF)
+                               : std::string("flight controller")));
+      return true;
+    }
+    log("handshake failed: " + r.message + "; retrying");
+  }
+  return false;
+}
+
+void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
+  if (!b.data.has(dji::BroadcastItem::time)) return;
+  clock_port_.on_fc_time(std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(b.fc_time_s * 1e9))));
+  const std::uint32_t ticks = b.data.time.ticks;
+  const std::uint32_t period = ticks / ticks_per_period_;
+  // The step runs on the broadcast that closes its period: the next broadcast
+  // would start a new one. If that one was lost, the first of a later period
+  // stands in for it, so a lost frame costs latency, not a step.
+  const bool closes = (ticks + ticks_per_broadcast_) % ticks_per_period_ == 0;
+  const bool skipped = last_step_period_ && period > *last_step_period_ + 1;
+  if ((closes || skipped) && (!last_step_period_ || period > *last_step_period_)) {
+    last_step_period_ = period;
+    due_steps_.push_back(fc_state_from_broadcast(*driver_.latest(), field_));
+  }
+}
+
+void OnboardApp::carry_out(missions::FcRequest r) {
+  drivers::DjiResult result;
+  switch (r) {
+    case missions::FcRequest::none: return;
+    case missions::FcRequest::obtain_control: result = driver_.obtain_control(); break;
+    case missions::FcRequest::take_off: result = driver_.take_off(); break;
+    case missions::FcRequest::land: result = driver_.land(); break;
+    case missions::FcRequest::motors_off: result = driver_.arm(false); break;
+  }
+  if (!result) log("request failed: " + result.message);
+}
+
+void OnboardApp::control_step(const FcState& s) {
+  loop_.run_once(0ms);  // foot switches and anything else stamped before this broadcast
+  missions::MissionInputs in;
+  in.t_s = s.t_s;
+  in.mav = s.mav;
+  in.fc_status = s.status;
+  in.has_authority = driver_.has_authority();
+  if (feet_ && feet_->switches()) {
+    std::array<bool, 8> closed{};
+    for (int i = 0; i < 8; ++i) closed[static_cast<std::size_t>(i)] = (*feet_->switches() >> i) & 1u;
+    in.foot_switches = closed;
+  }
+  const auto out = mission_.step(in);
+  for (const auto& e : out.events) {
+    log(e);
+    pending_events_.push_back(e);
+  }
+  carry_out(out.request);
+
+  planning::AttitudeCommand command;  // level, no climb, no yaw: a hover request
+  if (out.navigation && s.status == missions::FcStatus::in_air) {
+    command = mpc_.step(s.mav, *out.navigation, out.mode);
+    if (!command.status.ok()) log("MPC: " + command.status.message);
+  }
+  if (out.yaw_rate_rad_s && s.status == missions::FcStatus::in_air) command.yaw_rate_rad_s = *out.yaw_rate_rad_s;
+  last_command_ = command;
+  driver_.send_movement(movement_from_attitude(command));
+
+  if (s.status == missions::FcStatus::in_air) {
+    if (!airborne_since_s_) airborne_since_s_ = s.t_s;
+  }
+  last_state_ = out.state;
+  if (++steps_ % 10 == 0 || !out.events.empty()) send_downlink(s, out);
+  if (out.finished && !finished_) {
+    finished_ = true;
+    log("mission finished: " + out.outcome);
+  }
+}
+
+void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs& out) {
+  if (!downlink_) return;
+  firmware_bridge::telemetry::DownlinkMessage m;
+  m.vehicle = config_.vehicle;
+  m.seq = downlink_seq_++;
+  m.t_fc_s = s.t_s;
+  m.mission_state = out.state;
+  m.p_world_m = s.mav.p_world_m;
+  m.v_world_m_s = s.mav.v_world_m_s;
+  m.yaw_rad = s.mav.yaw_rad;
+  m.setpoint = {last_command_.roll_rad, last_command_.pitch_rad, last_command_.climb_rate_m_s,
+                last_command_.yaw_rate_rad_s};
+  m.events = std::move(pending_events_);
+  pending_events_.clear();
+  const std::string datagram = firmware_bridge::telemetry::encode(m);
+  downlink_->send_to(*downlink_to_, std::span(reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()));
+}
+
+void OnboardApp::shutdown() {
+  if (driver_.has_authority()) {
+    driver_.send_movement(movement_from_attitude({}));  // hover first
+    const auto r = driver_.release_control();
+    log(r ? "released control authority" : "release of control authority failed: " + r.message);
+  }
+}
+
+int OnboardApp::run() {
+  if (!connect()) return 1;
+  int exit_code = 0;
+  while (!stop_requested_) {
+    clock_port_.wait(5ms);
+    driver_.poll();
+    loop_.run_once(0ms);
+    while (!due_steps_.empty() && !stop_requested_) {
+      const FcState s = due_steps_.front();
+      due_steps_.pop_front();
+      control_step(s);
+    }
+    if (!driver_.connected()) {
+      log("flight controller hung up; reconnecting");
+      const auto r = driver_.ensure_connected();
+      if (r) log("reconnected");
+    }
+    if (finished_) break;
+  }
+  if (stop_requested_) log("stop requested");
+  shutdown();
+  return exit_code;
+}
+
+}  // namespace autonomy::app
