@@ -1,0 +1,9 @@
+# MCAP recordings and CSV series of a run (docs/recording.md, docs/run-folder.md).
+hilrig_module(NAME rig_record
+  SOURCES
+    src/crc32.cpp
+    src/csv_series_writer.cpp
+    src/mcap_format.cpp
+    src/mcap_reader.cpp
+    src/recorder.cpp
+  DEPENDS firmware_bridge_params)
