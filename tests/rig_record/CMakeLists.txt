@@ -7,3 +7,12 @@ hilrig_test(NAME rig_record_unit_test
 add_executable(mcap_test_writer mcap_test_writer.cpp)
 target_link_libraries(mcap_test_writer PRIVATE hilrig_warnings rig_record)
 set_target_properties(mcap_test_writer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# Real processes: the writer program killed with SIGKILL, and the independent
+# @mcap/core reader under Node.js (npm ci from mcap_reader/package-lock.json).
+hilrig_test(NAME rig_record_integration_test
+  SOURCES crash_test.cpp mcap_core_test.cpp
+  DEPENDS rig_record nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 60)
+add_dependencies(rig_record_integration_test mcap_test_writer)

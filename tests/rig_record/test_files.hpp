@@ -3,20 +3,22 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
 namespace rig::record::testing {
 
+//! The folder of the running test program (build/tests/), where mcap_test_writer lives too.
+//! Found from /proc/self/exe: HILRIG_BINARY_DIR does not reach the tests (see docs/recording.md).
+inline std::filesystem::path test_program_dir() {
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path();
+}
+
+//! An empty folder for the current test, below build/test-output/rig_record/, kept for inspection.
 inline std::filesystem::path scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  // Inside the build folder when ctest runs us, so the files can be looked at afterwards.
-  const char* binary = std::getenv("HILRIG_BINARY_DIR");
-  const std::filesystem::path base = binary ? std::filesystem::path(binary) / "test-output"
-                                            : std::filesystem::temp_directory_path() /
-                                                  ("rig_record_" + std::to_string(::getpid()));
-  auto dir = base / "rig_record" / (std::string(info->test_suite_name()) + "." + info->name());
+  auto dir = test_program_dir().parent_path() / "test-output" / "rig_record" /
+             (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
