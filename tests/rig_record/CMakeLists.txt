@@ -1,5 +1,7 @@
 hilrig_test(NAME rig_record_unit_test
   SOURCES crc32_test.cpp recorder_test.cpp mcap_reader_test.cpp csv_series_writer_test.cpp
+    run_series_test.cpp
+    run_series_test.cpp
   DEPENDS rig_record
   LABELS unit)
 
@@ -16,3 +18,10 @@ hilrig_test(NAME rig_record_integration_test
   LABELS integration
   TIMEOUT 60)
 add_dependencies(rig_record_integration_test mcap_test_writer)
+
+# scripts/plot_run.py (python3-matplotlib) on a synthetic run folder.
+hilrig_test(NAME rig_record_plot_test
+  SOURCES plot_run_test.cpp
+  DEPENDS rig_record nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 60)
