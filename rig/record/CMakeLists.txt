@@ -6,5 +6,6 @@ hilrig_module(NAME rig_record
     src/mcap_format.cpp
     src/mcap_reader.cpp
     src/recorder.cpp
+    src/recover.cpp
     src/run_series.cpp
   DEPENDS firmware_bridge_params)

@@ -1,7 +1,7 @@
 hilrig_test(NAME rig_record_unit_test
   SOURCES crc32_test.cpp recorder_test.cpp mcap_reader_test.cpp csv_series_writer_test.cpp
-    run_series_test.cpp
-    run_series_test.cpp
+    run_series_test.cpp recover_test.cpp
+    run_series_test.cpp recover_test.cpp
   DEPENDS rig_record
   LABELS unit)
 
@@ -25,3 +25,7 @@ hilrig_test(NAME rig_record_plot_test
   DEPENDS rig_record nlohmann_json::nlohmann_json
   LABELS integration
   TIMEOUT 60)
+
+hilrig_benchmark(NAME rig_record_benchmark
+  SOURCES recorder_benchmark.cpp
+  DEPENDS rig_record)

@@ -3,13 +3,15 @@
 // file it leaves has every message logged at least one chunk duration (1 s of
 // simulated time) before the last time the writer reported, with no gap and
 // no corruption; our stream reader and @mcap/core's McapStreamReader read the
-// same messages; McapIndexedReader refuses the file (no footer), as documented.
+// same messages; McapIndexedReader refuses the file (no footer), as documented,
+// and opens it after recover_mcap().
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "node_reader.hpp"
 #include "rig/record/mcap_reader.hpp"
+#include "rig/record/recover.hpp"
 #include "subprocess.hpp"
 #include "synthetic_run.hpp"
 #include "test_files.hpp"
@@ -93,6 +95,24 @@ TEST_P(KilledWriter, LeavesAReadableFileMissingAtMostOneSecond) {
   const auto indexed = testing::run_node_reader(reader_dir, {"indexed", file.string()});
   EXPECT_EQ(indexed.exit_code, 1);
   EXPECT_TRUE(indexed.json.contains("error"));
+
+  // Recovered, the file opens in the indexed reader with the same messages.
+  const auto fixed = file.parent_path() / "recovered.mcap";
+  const auto recovered = recover_mcap(bytes, fixed);
+  EXPECT_EQ(recovered.messages, ours.messages.size());
+  EXPECT_FALSE(recovered.input_was_complete);
+  const auto reopened = testing::run_node_reader(reader_dir, {"indexed", fixed.string()});
+  ASSERT_EQ(reopened.exit_code, 0) << reopened.json.dump();
+  for (const auto& [topic, n] : counts) {
+    EXPECT_EQ(reopened.json["countsByTopic"][topic], n) << topic;
+    EXPECT_EQ(reopened.json["statistics"]["channelMessageCounts"][topic], n) << topic;
+  }
+  const auto again = read_mcap_indexed(read_file_bytes(fixed));
+  ASSERT_TRUE(again.errors.empty()) << again.errors.front();
+  ASSERT_EQ(again.messages.size(), ours.messages.size());
+  for (std::size_t i = 0; i < again.messages.size(); ++i) {
+    EXPECT_EQ(again.messages[i].data, ours.messages[i].data) << i;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(SeededKills, KilledWriter,

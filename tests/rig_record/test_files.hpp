@@ -9,7 +9,8 @@
 namespace rig::record::testing {
 
 //! The folder of the running test program (build/tests/), where mcap_test_writer lives too.
-//! Found from /proc/self/exe: HILRIG_BINARY_DIR does not reach the tests (see docs/recording.md).
+//! Found from /proc/self/exe because HILRIG_BINARY_DIR does not reach the tests: hilrig_test
+//! passes both variables as one ENVIRONMENT list, and only the first survives.
 inline std::filesystem::path test_program_dir() {
   return std::filesystem::read_symlink("/proc/self/exe").parent_path();
 }
