@@ -119,6 +119,52 @@ TEST(Recorder, SmallFileIsExactlyTheSpecLayout) {
   }
 }
 
+// Reads a little-endian field at `at` of `b` (independent of the library's reader).
+std::uint64_t field(const Bytes& b, std::size_t at, int n) {
+  std::uint64_t v = 0;
+  for (int i = n - 1; i >= 0; --i) v = (v << 8) | b[at + i];
+  return v;
+}
+
+TEST(Recorder, CrcsOfAMultiChunkFileCoverTheSpecifiedRanges) {
+  const auto path = testing::scratch_dir() / "crc.mcap";
+  {
+    Recorder rec(path);
+    const auto c = testing::add_synthetic_channels(rec);
+    for (std::uint64_t step = 0; step < 530; ++step) testing::write_synthetic_step(rec, c, step);
+  }
+  const Bytes f = read_file_bytes(path);
+  // Footer: the 29 bytes before the trailing magic.
+  const std::size_t footer = f.size() - 8 - 29;
+  ASSERT_EQ(f[footer], 0x02);
+  ASSERT_EQ(field(f, footer + 1, 8), 20u);
+  const std::size_t summary_start = field(f, footer + 9, 8);
+  EXPECT_EQ(field(f, footer + 25, 4),
+            crc32(std::span(f).subspan(summary_start, footer + 25 - summary_start)))
+      << "summary_crc: summary start through summary_offset_start";
+  // DataEnd: the 13 bytes before the summary.
+  const std::size_t data_end = summary_start - 13;
+  ASSERT_EQ(f[data_end], 0x0F);
+  EXPECT_EQ(field(f, data_end + 9, 4), crc32(std::span(f).first(data_end)))
+      << "data_section_crc: leading magic up to DataEnd";
+  // Every chunk of the data section: walk the records from the Header on.
+  int chunks = 0;
+  for (std::size_t at = 8; at < data_end;) {
+    const std::uint64_t len = field(f, at + 1, 8);
+    if (f[at] == 0x06) {
+      const std::size_t c = at + 9;
+      const std::uint64_t records_len = field(f, c + 8 + 8 + 8 + 4 + 4, 8);
+      EXPECT_EQ(field(f, c + 16, 8), records_len) << "uncompressed_size";
+      const auto records = std::span(f).subspan(c + 40, records_len);
+      EXPECT_EQ(field(f, c + 24, 4), crc32(records)) << "uncompressed_crc of chunk " << chunks;
+      EXPECT_EQ(len, 40 + records_len);
+      ++chunks;
+    }
+    at += 9 + len;
+  }
+  EXPECT_EQ(chunks, 6);
+}
+
 TEST(Recorder, EmptyRecordingIsAValidFile) {
   const auto path = testing::scratch_dir() / "empty.mcap";
   { Recorder rec(path); }  // the destructor closes
