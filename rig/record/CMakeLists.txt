@@ -3,9 +3,11 @@ hilrig_module(NAME rig_record
   SOURCES
     src/crc32.cpp
     src/csv_series_writer.cpp
+    src/foxglove_image.cpp
     src/mcap_format.cpp
     src/mcap_reader.cpp
     src/recorder.cpp
     src/recover.cpp
     src/run_series.cpp
-  DEPENDS firmware_bridge_params)
+  DEPENDS firmware_bridge_params
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
