@@ -19,11 +19,35 @@ TEST(Crc32, KnownVectors) {
   EXPECT_EQ(crc32("The quick brown fox jumps over the lazy dog"), 0x414FA339u);
 }
 
+// Bitwise reference (one polynomial step per bit), to check the table-driven code
+// on lengths that exercise the 8-byte loop and every tail length.
+std::uint32_t crc32_bitwise(std::span<const std::uint8_t> bytes) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::uint8_t b : bytes) {
+    c ^= b;
+    for (int bit = 0; bit < 8; ++bit) c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+
+TEST(Crc32, MatchesBitwiseReferenceOnEveryLength) {
+  std::mt19937_64 rng(99);
+  std::vector<std::uint8_t> bytes(300);
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+  for (std::size_t n = 0; n <= bytes.size(); ++n) {
+    for (std::size_t offset : {0u, 1u, 3u}) {  // unaligned starts too
+      if (offset + n > bytes.size()) continue;
+      const auto part = std::span(bytes).subspan(offset, n);
+      ASSERT_EQ(crc32(part), crc32_bitwise(part)) << "length " << n << " offset " << offset;
+    }
+  }
+}
+
 TEST(Crc32, IncrementalEqualsOneShot) {
   std::mt19937_64 rng(7);
   std::vector<std::uint8_t> bytes(1000);
   for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
-  for (std::size_t cut : {0u, 1u, 499u, 1000u}) {
+  for (std::size_t cut : {0u, 1u, 7u, 499u, 1000u}) {
     Crc32 c;
     c.update(std::span(bytes).first(cut));
     c.update(std::span(bytes).subspan(cut));
