@@ -86,3 +86,19 @@ TEST_F(McapCore, StreamReaderReadsToTheFooter) {
 
 }  // namespace
 }  // namespace rig::record
+
+namespace rig::record {
+namespace {
+
+TEST(Determinism, TwoWriterProcessesWriteIdenticalBytes) {
+  const auto dir = testing::scratch_dir();
+  const auto writer = (testing::test_program_dir() / "mcap_test_writer").string();
+  ASSERT_EQ(testing::run({writer, (dir / "a.mcap").string(), "500"}).exit_code, 0);
+  ASSERT_EQ(testing::run({writer, (dir / "b.mcap").string(), "500"}).exit_code, 0);
+  const auto a = read_file_bytes(dir / "a.mcap");
+  EXPECT_GT(a.size(), 50000u);
+  EXPECT_TRUE(a == read_file_bytes(dir / "b.mcap")) << "different processes, different bytes";
+}
+
+}  // namespace
+}  // namespace rig::record
