@@ -1,0 +1,59 @@
+// CRC-32 against the published check values of CRC-32/ISO-HDLC (the CRC MCAP uses).
+#include "rig/record/crc32.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+namespace rig::record {
+namespace {
+
+TEST(Crc32, CatalogueCheckValue) {
+  EXPECT_EQ(crc32("123456789"), 0xCBF43926u);
+}
+
+TEST(Crc32, KnownVectors) {
+  EXPECT_EQ(crc32(""), 0x00000000u);
+  EXPECT_EQ(crc32("a"), 0xE8B7BE43u);
+  EXPECT_EQ(crc32("The quick brown fox jumps over the lazy dog"), 0x414FA339u);
+}
+
+// Bitwise reference (one polynomial step per bit), to check the table-driven code
+// on lengths that exercise the 8-byte loop and every tail length.
+std::uint32_t crc32_bitwise(std::span<const std::uint8_t> bytes) {
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::uint8_t b : bytes) {
+    c ^= b;
+    for (int bit = 0; bit < 8; ++bit) c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+
+TEST(Crc32, MatchesBitwiseReferenceOnEveryLength) {
+  std::mt19937_64 rng(99);
+  std::vector<std::uint8_t> bytes(300);
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+  for (std::size_t n = 0; n <= bytes.size(); ++n) {
+    for (std::size_t offset : {0u, 1u, 3u}) {  // unaligned starts too
+      if (offset + n > bytes.size()) continue;
+      const auto part = std::span(bytes).subspan(offset, n);
+      ASSERT_EQ(crc32(part), crc32_bitwise(part)) << "length " << n << " offset " << offset;
+    }
+  }
+}
+
+TEST(Crc32, IncrementalEqualsOneShot) {
+  std::mt19937_64 rng(7);
+  std::vector<std::uint8_t> bytes(1000);
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+  for (std::size_t cut : {0u, 1u, 7u, 499u, 1000u}) {
+    Crc32 c;
+    c.update(std::span(bytes).first(cut));
+    c.update(std::span(bytes).subspan(cut));
+    EXPECT_EQ(c.value(), crc32(bytes)) << "cut at " << cut;
+  }
+}
+
+}  // namespace
+}  // namespace rig::record
