@@ -40,9 +40,13 @@ function(hilrig_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE hilrig_warnings ${T_DEPENDS} GTest::gtest GTest::gmock GTest::gtest_main)
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  # Compiled in as well, because a list-valued ENVIRONMENT does not survive
+  # gtest_discover_tests (only its first entry arrives).
+  target_compile_definitions(${T_NAME} PRIVATE
+    HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HILRIG_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${T_NAME}
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
-      ENVIRONMENT "HILRIG_SOURCE_DIR=${PROJECT_SOURCE_DIR};HILRIG_BINARY_DIR=${CMAKE_BINARY_DIR}"
+      ENVIRONMENT "HILRIG_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

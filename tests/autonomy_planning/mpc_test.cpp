@@ -77,7 +77,9 @@ FlightStats fly(Mpc& mpc, Plant& plant, OperationMode mode, double duration_s, T
 TEST(Mpc, ParametersAreThePapersTable4) {
   const MpcParameters p = navigation_params();
   EXPECT_DOUBLE_EQ(p.period_s, 0.02);
-  EXPECT_DOUBLE_EQ(p.dt_setp_xy_s, 0.15);
+  // Table 4 gives 0.15 s; the rig's N1 has the identified 0.25 s attitude lag, against which
+  // 0.15 s oscillates in closed loop (docs/planning.md, "Setpoint lookahead").
+  EXPECT_DOUBLE_EQ(p.dt_setp_xy_s, 0.25);
   EXPECT_DOUBLE_EQ(p.dt_setp_z_s, 0.5);
   EXPECT_DOUBLE_EQ(p.modes[0].v_max_xy_m_s, 8.33);
   EXPECT_DOUBLE_EQ(p.modes[1].v_max_xy_m_s, 6.0);

@@ -2,7 +2,6 @@ hilrig_test(NAME devices_emulator_test
   SOURCES emulator_test.cpp
   DEPENDS rig_devices autonomy_drivers nlohmann_json::nlohmann_json
   LABELS unit)
-target_compile_definitions(devices_emulator_test PRIVATE HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 hilrig_test(NAME devices_integration_test
   SOURCES gpsd_test.cpp gnss_end_to_end_test.cpp foot_switch_end_to_end_test.cpp
@@ -10,4 +9,3 @@ hilrig_test(NAME devices_integration_test
   DEPENDS rig_devices autonomy_drivers firmware_bridge_transport nlohmann_json::nlohmann_json
   LABELS integration
   TIMEOUT 90)
-target_compile_definitions(devices_integration_test PRIVATE HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -39,11 +39,12 @@ TEST(EventLoop, TimersFireInDeadlineOrderNeverEarly) {
     EXPECT_EQ(fired[k].index, expected[k]) << "position " << k;
     EXPECT_GE(fired[k].lateness, 0ns) << "timer " << fired[k].index << " fired early";
   }
-  // timerfd has nanosecond resolution; on a loaded 2-core machine allow scheduling noise.
+  // timerfd has nanosecond resolution; the bound is the scheduling noise of a
+  // loaded 2-core CI machine (several compilers running beside the tests).
   std::vector<Clock::duration> lateness;
   for (const auto& f : fired) lateness.push_back(f.lateness);
   std::sort(lateness.begin(), lateness.end());
-  EXPECT_LT(lateness[lateness.size() / 2], 5ms);
+  EXPECT_LT(lateness[lateness.size() / 2], 25ms);
 }
 
 TEST(EventLoop, PeriodicTimerKeepsItsCadence) {

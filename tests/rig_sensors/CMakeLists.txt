@@ -3,7 +3,6 @@ hilrig_test(NAME rig_sensors_test
           magnetometer_test.cpp lidar_lite_test.cpp
   DEPENDS rig_sensors
   LABELS unit)
-target_compile_definitions(rig_sensors_test PRIVATE HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 hilrig_benchmark(NAME rig_sensors_bench
   SOURCES sensors_bench.cpp
