@@ -4,7 +4,7 @@ airframe:
   mass_kg: {value: 2.355, unit: kg, min: 0.5, max: 3.6, description: take-off mass with one TB47D battery (airframe 1755 g + battery 600 g)}
   max_takeoff_mass_kg: {value: 3.6, unit: kg, min: 1.0, max: 5.0, description: maximum take-off mass}
   wheelbase_m: {value: 0.65, unit: m, min: 0.2, max: 2.0, description: diagonal motor-to-motor distance}
-  inertia_kg_m2: {value: [0.045, 0.045, 0.08], unit: kg*m^2, description: principal moments Ixx Iyy Izz about the centre of mass in the body frame (x forward, y left, z up); not published (assumed, devices.md range)}
+  inertia_kg_m2: {value: [0.045, 0.045, 0.07], unit: kg*m^2, description: principal moments Ixx Iyy Izz about the centre of mass in the body frame (x forward, y left, z up); not published (assumed, devices.md range)}
   body_box_m: {value: [0.34, 0.34, 0.12], unit: m, description: collision box of the centre frame and battery (x, y, z extent; assumed)}
   body_drag_area_m2: {value: [0.05, 0.05, 0.14], unit: m^2, description: drag coefficient times area along body x, y, z (quadratic drag; assumed)}
 rotors:
@@ -12,11 +12,11 @@ rotors:
   spin_directions: {value: [1, -1, 1, -1], unit: '1', description: +1 when the rotor spins about +z of the body (its reaction torque acts about -z)}
   height_m: {value: 0.05, unit: m, min: -0.5, max: 0.5, description: height of the rotor plane above the centre of mass}
   thrust_coefficient_n_s2: {value: 1.5e-5, unit: N*s^2/rad^2, min: 1.0e-7, max: 1.0e-3, description: thrust k in T = k*omega^2 (hover 5.8 N near 620 rad/s; assumed)}
-  torque_coefficient_n_m_s2: {value: 1.65e-7, unit: N*m*s^2/rad^2, min: 1.0e-9, max: 1.0e-4, description: reaction torque q in Q = q*omega^2 (about 1.1 % of the thrust in metres; assumed)}
+  torque_coefficient_n_m_s2: {value: 2.1e-7, unit: N*m*s^2/rad^2, min: 1.0e-9, max: 1.0e-4, description: reaction torque q in Q = q*omega^2 (1.4 % of the thrust in metres; assumed, with the efficiency set so hover power is about 250 W)}
   omega_max_rad_s: {value: 950.0, unit: rad/s, min: 100.0, max: 3000.0, description: motor saturation (about 13.5 N per rotor; assumed)}
   omega_idle_rad_s: {value: 160.0, unit: rad/s, min: 0.0, max: 1000.0, description: idle speed once the motors are on}
   motor_time_constant_s: {value: 0.03, unit: s, min: 0.001, max: 0.5, description: first-order lag of rotor speed to its command (DJI 3510 with 1345 propeller; assumed)}
-  efficiency: {value: 0.72, unit: '1', min: 0.1, max: 1.0, description: electrical to shaft power (motor and ESC; set so hover lasts about 22 min with a TB47D)}
+  efficiency: {value: 0.88, unit: '1', min: 0.1, max: 1.0, description: electrical to shaft power (motor and ESC; set so hover lasts about 22 min with a TB47D)}
 battery:
   capacity_wh: {value: 99.9, unit: W*h, min: 1.0, max: 1000.0, description: TB47D energy (4500 mAh at 22.2 V)}
   usable_fraction: {value: 0.9, unit: '1', min: 0.1, max: 1.0, description: fraction of the capacity usable before the pack counts as empty}
@@ -43,12 +43,16 @@ flight_controller:
   descent_rate_max_m_s: {value: 4.0, unit: m/s, min: 0.1, max: 10.0, description: maximum descent rate}
   yaw_rate_max_rad_s: {value: 2.618, unit: rad/s, min: 0.1, max: 6.0, description: yaw rate limit (150 deg/s)}
   yaw_rate_time_constant_s: {value: 0.15, unit: s, min: 0.01, max: 2.0, description: first-order response of the yaw rate to its command}
+  yaw_acceleration_max_rad_s2: {value: 3.5, unit: rad/s^2, min: 0.1, max: 50.0, description: the yaw rate reference changes at most this fast (below the rotors' yaw authority, so the loop never winds up)}
   yaw_angle_gain_1_s: {value: 2.0, unit: 1/s, min: 0.1, max: 20.0, description: yaw rate commanded per radian of yaw error in yaw-angle mode}
   horizontal_speed_max_m_s: {value: 17.0, unit: m/s, min: 0.5, max: 30.0, description: speed limit in velocity and position modes (GPS mode)}
   velocity_gain_1_s: {value: 1.8, unit: 1/s, min: 0.05, max: 20.0, description: horizontal acceleration commanded per m/s of velocity error}
+  velocity_integral_gain_1_s2: {value: 0.5, unit: 1/s^2, min: 0.0, max: 20.0, description: integral gain of the horizontal velocity loop (holds velocity against steady wind)}
+  velocity_integral_limit_m_s2: {value: 3.0, unit: m/s^2, min: 0.0, max: 10.0, description: bound of the velocity integrator's acceleration}
   position_gain_1_s: {value: 1.0, unit: 1/s, min: 0.05, max: 20.0, description: horizontal velocity commanded per metre of position error}
   climb_gain_1_s: {value: 4.0, unit: 1/s, min: 0.1, max: 50.0, description: vertical acceleration commanded per m/s of climb rate error}
   climb_integral_gain_1_s2: {value: 2.0, unit: 1/s^2, min: 0.0, max: 50.0, description: integral gain of the climb rate loop (absorbs payload and battery sag)}
+  climb_integral_band_m_s: {value: 0.5, unit: m/s, min: 0.0, max: 5.0, description: the climb integrator runs only while the climb rate error is within this band (anti-windup)}
   height_gain_1_s: {value: 1.0, unit: 1/s, min: 0.05, max: 20.0, description: climb rate commanded per metre of height error}
   setpoint_timeout_s: {value: 0.5, unit: s, min: 0.02, max: 10.0, description: without a new setpoint for this long in the air the N1 hovers (failsafe)}
   takeoff_height_m: {value: 1.2, unit: m, min: 0.3, max: 10.0, description: automatic take-off climbs to this height above home}
