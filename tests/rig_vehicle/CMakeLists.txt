@@ -5,7 +5,7 @@ hilrig_test(NAME rig_vehicle_test
   LABELS unit)
 hilrig_benchmark(NAME bench_world
   SOURCES bench_world.cpp
-  DEPENDS rig_vehicle rig_world)
+  DEPENDS rig_vehicle rig_world rig_clock)
 if(TARGET bench_world)
   target_compile_definitions(bench_world PRIVATE HILRIG_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

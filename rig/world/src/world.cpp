@@ -62,7 +62,9 @@ World::World(const WorldParams& params, std::uint64_t seed)
   dWorldSetQuickStepNumIterations(world_, params_.quickstep_iterations);
   dWorldSetContactSurfaceLayer(world_, params_.contact_surface_layer_m);
   dWorldSetAutoDisableFlag(world_, 0);
-  space_ = dHashSpaceCreate(nullptr);
+  // A simple space: with a few dozen geoms its all-pairs AABB test is cheaper than
+  // the hash space, which allocates its table on every collide.
+  space_ = dSimpleSpaceCreate(nullptr);
   contact_group_ = dJointGroupCreate(0);
   ray_ = dCreateRay(nullptr, 1.0);
   // Spring-damper contacts: ERP = h kp / (h kp + kd), CFM = 1 / (h kp + kd).
