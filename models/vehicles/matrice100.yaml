@@ -6,6 +6,7 @@ airframe:
   wheelbase_m: {value: 0.65, unit: m, min: 0.2, max: 2.0, description: diagonal motor-to-motor distance}
   inertia_kg_m2: {value: [0.045, 0.045, 0.07], unit: kg*m^2, description: principal moments Ixx Iyy Izz about the centre of mass in the body frame (x forward, y left, z up); not published (assumed, devices.md range)}
   body_box_m: {value: [0.34, 0.34, 0.12], unit: m, description: collision box of the centre frame and battery (x, y, z extent; assumed)}
+  frame_friction_mu: {value: 0.5, unit: '1', min: 0.0, max: 2.0, description: Coulomb friction of the centre frame's collision box (carbon and plastic; assumed)}
   body_drag_area_m2: {value: [0.05, 0.05, 0.14], unit: m^2, description: drag coefficient times area along body x, y, z (quadratic drag; assumed)}
 rotors:
   arm_angles_rad: {value: [0.785398, 2.356194, 3.926991, 5.497787], unit: rad, description: direction of each motor arm from body x (X layout; arm length is half the wheelbase)}
@@ -53,6 +54,7 @@ flight_controller:
   climb_gain_1_s: {value: 4.0, unit: 1/s, min: 0.1, max: 50.0, description: vertical acceleration commanded per m/s of climb rate error}
   climb_integral_gain_1_s2: {value: 2.0, unit: 1/s^2, min: 0.0, max: 50.0, description: integral gain of the climb rate loop (absorbs payload and battery sag)}
   climb_integral_band_m_s: {value: 0.5, unit: m/s, min: 0.0, max: 5.0, description: the climb integrator runs only while the climb rate error is within this band (anti-windup)}
+  climb_integral_limit_m_s2: {value: 4.9, unit: m/s^2, min: 0.0, max: 10.0, description: bound of the climb integrator's acceleration (covers payloads up to the maximum take-off mass)}
   height_gain_1_s: {value: 1.0, unit: 1/s, min: 0.05, max: 20.0, description: climb rate commanded per metre of height error}
   setpoint_timeout_s: {value: 0.5, unit: s, min: 0.02, max: 10.0, description: without a new setpoint for this long in the air the N1 hovers (failsafe)}
   takeoff_height_m: {value: 1.2, unit: m, min: 0.3, max: 10.0, description: automatic take-off climbs to this height above home}
@@ -64,4 +66,6 @@ flight_controller:
   go_home_height_m: {value: 10.0, unit: m, min: 1.0, max: 100.0, description: go-home climbs to at least this height above home before flying back}
   go_home_speed_m_s: {value: 6.0, unit: m/s, min: 0.5, max: 17.0, description: horizontal speed of go-home}
   go_home_arrival_radius_m: {value: 0.5, unit: m, min: 0.05, max: 10.0, description: go-home starts landing within this horizontal distance of home}
+  task_height_tolerance_m: {value: 0.06, unit: m, min: 0.01, max: 2.0, description: take-off and the go-home climb end within this distance of their target height}
+  min_thrust_tilt_cos: {value: 0.5, unit: '1', min: 0.1, max: 1.0, description: the thrust's tilt compensation 1/cos(tilt) uses at least this cosine (no thrust runaway when inverted)}
   in_air_height_m: {value: 0.3, unit: m, min: 0.01, max: 5.0, description: above this height over home a climbing vehicle counts as in the air}

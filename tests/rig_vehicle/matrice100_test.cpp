@@ -123,6 +123,29 @@ TEST(Matrice100, ATiltedTouchdownClosesOnlyTheSwitchesThatTouch) {
   for (bool s : f.mav->foot_switches()) EXPECT_TRUE(s);
 }
 
+TEST(Matrice100, MagnetsHoldItOnSteelAgainstFullThrustAndReleaseWhenOff) {
+  Flight f;
+  // A steel plate on the ground, 2 cm thick, under the feet.
+  const double thickness = 0.02;
+  dGeomID plate = dCreateBox(f.world->ode_space(), 2.0, 2.0, thickness);
+  dGeomSetPosition(plate, 0, 0, 0.5 * thickness);
+  f.world->add_geom(plate, "steel_plate", f.world->add_material({"steel", 0.6, true}), -1);
+  dBodySetPosition(f.mav->ode_body(), 0, 0, thickness + test::standing_height_m(f.params) + 0.001);
+  f.mav->set_magnets(true);
+  f.fly({}, 0.5, false);
+  double total = 0.0;
+  for (int i = 0; i < 4; ++i) total += f.mav->magnet_force_n(i);
+  EXPECT_NEAR(total, f.params.feet.magnet_force_total_n, 0.01 * f.params.feet.magnet_force_total_n);
+  // Four rotors at saturation give less than the magnets' 860 N plus the weight.
+  const double z0 = f.state().p_world_m.z();
+  f.mav->flight_controller().take_off();
+  f.fly({}, 3.0, false);
+  EXPECT_LT(f.state().p_world_m.z() - z0, 0.005);
+  f.mav->set_magnets(false);
+  f.fly({}, 3.0, false);
+  EXPECT_GT(f.state().p_world_m.z() - z0, 0.8);
+}
+
 TEST(Matrice100, TruthCarriesEightSwitchesAndTheRotorSignals) {
   Flight f;
   f.world->step();

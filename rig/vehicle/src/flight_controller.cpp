@@ -211,7 +211,7 @@ FlightController::Command FlightController::choose_command(const VehicleState& s
   const bool fresh = have_setpoint_ && t_s - setpoint_stamp_s_ <= p_.setpoint_timeout_s;
   switch (task_) {
     case FlightTask::kTakeOff:
-      if (height_m(s) >= hold_cmd_.z - 0.05 * p_.takeoff_height_m) {
+      if (height_m(s) >= hold_cmd_.z - p_.task_height_tolerance_m) {
         status_ = FlightStatus::kInAir;
         task_ = FlightTask::kNone;
         hovering_ = true;  // keep holding the take-off point until setpoints come
@@ -222,7 +222,7 @@ FlightController::Command FlightController::choose_command(const VehicleState& s
     case FlightTask::kGoHome: {
       const Eigen::Vector2d to_home = home_world_m_.head<2>() - s.p_world_m.head<2>();
       if (go_home_phase_ == GoHomePhase::kClimb &&
-          std::abs(height_m(s) - go_home_height_m_) < 0.05 * go_home_height_m_) {
+          std::abs(height_m(s) - go_home_height_m_) < p_.task_height_tolerance_m) {
         go_home_phase_ = GoHomePhase::kCruise;
         hold_cmd_.xy = home_world_m_.head<2>();
         hold_cmd_.speed_limit_m_s = p_.go_home_speed_m_s;
@@ -355,7 +355,7 @@ std::array<double, 4> FlightController::control(const Command& c, const VehicleS
   yaw_ref_ = yaw + std::clamp(wrap(yaw_ref_ + yaw_rate_ref_ * dt - yaw), -lead, lead);
 
   // Vertical: total thrust.
-  const double cos_tilt = std::max(r(2, 2), 0.5);
+  const double cos_tilt = std::max(r(2, 2), p_.min_thrust_tilt_cos);
   if (c.vertical == VerticalMode::kThrust) {
     thrust_cmd_n_ = std::clamp(c.z, 0.0, 4.0 * mixer_.max_thrust_n());
   } else {
@@ -365,7 +365,8 @@ std::array<double, 4> FlightController::control(const Command& c, const VehicleS
     const double e = vz_des - s.v_world_m_s.z();
     if (std::abs(e) < p_.climb_integral_band_m_s)
       climb_integral_ += p_.climb_integral_gain_1_s2 * e * dt;
-    climb_integral_ = std::clamp(climb_integral_, -0.5 * g_, 0.5 * g_);
+    climb_integral_ =
+        std::clamp(climb_integral_, -p_.climb_integral_limit_m_s2, p_.climb_integral_limit_m_s2);
     const double a_z = p_.climb_gain_1_s * e + climb_integral_;
     thrust_cmd_n_ = std::max(0.0, airframe_.mass_kg * (g_ + a_z) / cos_tilt);
   }

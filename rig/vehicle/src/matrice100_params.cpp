@@ -26,6 +26,7 @@ AirframeParams load_airframe(const ParameterNode& n) {
   a.inertia_kg_m2 = vec3(n, "inertia_kg_m2");
   a.body_box_m = vec3(n, "body_box_m");
   a.drag_area_m2 = vec3(n, "body_drag_area_m2");
+  a.frame_friction_mu = n.number("frame_friction_mu");
   for (int i = 0; i < 3; ++i) {
     if (!(a.inertia_kg_m2[i] > 0.0)) n.fail("inertia_kg_m2", "three positive moments");
     if (!(a.body_box_m[i] > 0.0)) n.fail("body_box_m", "three positive extents");
@@ -98,6 +99,7 @@ FlightControllerParams load_fc(const ParameterNode& n) {
   c.climb_gain_1_s = n.number("climb_gain_1_s");
   c.climb_integral_gain_1_s2 = n.number("climb_integral_gain_1_s2");
   c.climb_integral_band_m_s = n.number("climb_integral_band_m_s");
+  c.climb_integral_limit_m_s2 = n.number("climb_integral_limit_m_s2");
   c.height_gain_1_s = n.number("height_gain_1_s");
   c.setpoint_timeout_s = n.number("setpoint_timeout_s");
   c.takeoff_height_m = n.number("takeoff_height_m");
@@ -109,6 +111,8 @@ FlightControllerParams load_fc(const ParameterNode& n) {
   c.go_home_height_m = n.number("go_home_height_m");
   c.go_home_speed_m_s = n.number("go_home_speed_m_s");
   c.go_home_arrival_radius_m = n.number("go_home_arrival_radius_m");
+  c.task_height_tolerance_m = n.number("task_height_tolerance_m");
+  c.min_thrust_tilt_cos = n.number("min_thrust_tilt_cos");
   c.in_air_height_m = n.number("in_air_height_m");
   return c;
 }
