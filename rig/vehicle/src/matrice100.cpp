@@ -30,7 +30,8 @@ Matrice100::Matrice100(world::World& world, const Matrice100Params& params, cons
   set_mass();
   actor_ = world.add_actor(this);
   body_id_ = world.add_body(body_, name, params_.airframe.drag_area_m2);
-  const world::MaterialId frame_mat = world.add_material({name + "/frame", params_.airframe.frame_friction_mu, false});
+  const world::MaterialId frame_mat =
+      world.add_material({name + "/frame", params_.airframe.frame_friction_mu, false});
   const world::MaterialId foam =
       world.add_material({name + "/foam", params_.feet.friction_mu, false});
   const Eigen::Vector3d& bb = params_.airframe.body_box_m;

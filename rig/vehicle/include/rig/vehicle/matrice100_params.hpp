@@ -75,7 +75,7 @@ struct FlightControllerParams {
   double climb_gain_1_s = 0.0;                //!< vertical acceleration per climb error [1/s]
   double climb_integral_gain_1_s2 = 0.0;      //!< integral gain [1/s^2]
   double climb_integral_band_m_s = 0.0;       //!< integrate only within this error [m/s]
-  double climb_integral_limit_m_s2 = 0.0;  //!< integrator bound [m/s^2]
+  double climb_integral_limit_m_s2 = 0.0;     //!< integrator bound [m/s^2]
   double height_gain_1_s = 0.0;               //!< climb rate per height error [1/s]
   double setpoint_timeout_s = 0.0;            //!< failsafe hover after [s]
   double takeoff_height_m = 0.0;              //!< auto take-off height [m]
@@ -87,8 +87,8 @@ struct FlightControllerParams {
   double go_home_height_m = 0.0;              //!< go-home minimum height [m]
   double go_home_speed_m_s = 0.0;             //!< go-home speed [m/s]
   double go_home_arrival_radius_m = 0.0;      //!< landing starts within [m]
-  double task_height_tolerance_m = 0.0;    //!< take-off/go-home climb done within [m]
-  double min_thrust_tilt_cos = 0.0;        //!< floor of cos(tilt) in thrust compensation
+  double task_height_tolerance_m = 0.0;       //!< take-off/go-home climb done within [m]
+  double min_thrust_tilt_cos = 0.0;           //!< floor of cos(tilt) in thrust compensation
   double in_air_height_m = 0.0;               //!< counts as in the air above [m]
 };
 

@@ -111,7 +111,8 @@ class World {
   //! Changes a body's drag areas [m^2, body frame].
   void set_body_drag(BodyId id, const Eigen::Vector3d& drag_area_body_m2);
 
-  //! Registers an actor (not owned); actors run in registration order.
+  //! Registers an actor (not owned; it must outlive the world's last step); actors run
+  //! in registration order.
   ActorId add_actor(Actor* actor);
 
   //! The wind model (steady + gusts).
@@ -120,7 +121,7 @@ class World {
 
   //! Contact points of the last step's collision pass.
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
-  //! Nearest ferromagnetic geom along a ray, ignoring geoms of `ignore_body`.
+  //! Nearest ferromagnetic geom along a ray from `origin_world_m` (unit `dir_world`).
   std::optional<RayHit> cast_ray_to_ferromagnetic(const Eigen::Vector3d& origin_world_m,
                                                   const Eigen::Vector3d& dir_world,
                                                   double length_m) const;
