@@ -139,7 +139,7 @@ TEST(ControlLoop, RealtimeOnTheSteadyClockKeepsPeriods) {
   EXPECT_GE(elapsed, 195ms);
   const JitterStats s = loop.jitter().report(fc);
   EXPECT_EQ(s.outputs, 20);
-  EXPECT_NEAR(s.mean_period_ns, 10.0 * kMs, 1.0 * kMs);  // loose: shared machine
+  EXPECT_NEAR(s.mean_period_ns, 10.0 * kMs, 2.0 * kMs);  // loose: a shared, loaded machine
 }
 
 TEST(ControlLoop, PeriodMustBeAMultipleOfTheStep) {

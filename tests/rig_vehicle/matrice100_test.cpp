@@ -29,6 +29,7 @@ TEST(Matrice100, HoverNeedsAboutFivePointEightNewtonsPerMotor) {
   const double g = f.world_params.gravity_m_s2;
   EXPECT_NEAR(per_motor, 2.355 * g / 4.0, 2.355 * g / 4.0 * 0.005);
   EXPECT_NEAR(per_motor, 5.8, 0.1);
+  EXPECT_LT(f.mav->acceleration_world_m_s2().norm(), 0.05);
   EXPECT_NEAR(f.state().p_world_m.z() - f.mav->flight_controller().home_world_m().z(), 5.0, 0.05);
 }
 
@@ -52,6 +53,7 @@ TEST(Matrice100, FreeFallWithMotorsOffMatchesGravityWithinATenthOfAPercent) {
   f.fly({}, 2.0, false);
   const double fallen = 60.0 - f.state().p_world_m.z();
   EXPECT_NEAR(2.0 * fallen / 4.0, wp.gravity_m_s2, wp.gravity_m_s2 * 1e-3);
+  EXPECT_NEAR(f.mav->acceleration_world_m_s2().z(), -wp.gravity_m_s2, wp.gravity_m_s2 * 1e-3);
 }
 
 TEST(Matrice100, SteadyWindDriftsALevelVehicleAsQuadraticDragPredicts) {
@@ -144,6 +146,11 @@ TEST(Matrice100, MagnetsHoldItOnSteelAgainstFullThrustAndReleaseWhenOff) {
   f.mav->set_magnets(false);
   f.fly({}, 3.0, false);
   EXPECT_GT(f.state().p_world_m.z() - z0, 0.8);
+}
+
+TEST(Matrice100, StandingHeightPutsTheFeetOnTheGround) {
+  Flight f;
+  EXPECT_DOUBLE_EQ(Matrice100::standing_height_m(f.params), test::standing_height_m(f.params));
 }
 
 TEST(Matrice100, TruthCarriesEightSwitchesAndTheRotorSignals) {

@@ -28,6 +28,8 @@ Matrice100::Matrice100(world::World& world, const Matrice100Params& params, cons
   dBodySetQuaternion(body_, q);
   dBodySetGyroscopicMode(body_, 1);
   set_mass();
+  const dReal* v = dBodyGetLinearVel(body_);
+  last_v_world_m_s_ = {v[0], v[1], v[2]};
   actor_ = world.add_actor(this);
   body_id_ = world.add_body(body_, name, params_.airframe.drag_area_m2);
   const world::MaterialId frame_mat =
@@ -161,7 +163,19 @@ void Matrice100::update_switches(const world::World& world) {
 
 void Matrice100::after_step(world::World& world, double t_s) {
   update_switches(world);
+  const dReal* v = dBodyGetLinearVel(body_);
+  const Eigen::Vector3d v_now(v[0], v[1], v[2]);
+  accel_world_m_s2_ = (v_now - last_v_world_m_s_) / world.params().step_s;
+  last_v_world_m_s_ = v_now;
   last_t_s_ = t_s;
+}
+
+double Matrice100::standing_height_m(const Matrice100Params& params) {
+  double lowest = 0.0;
+  for (const Eigen::Vector3d& f : params.feet.positions_body_m) {
+    lowest = std::min(lowest, f.z() - 0.5 * params.feet.pad_box_m.z());
+  }
+  return -lowest;
 }
 
 void Matrice100::append_truth(world::TruthFrame& frame) const {

@@ -51,8 +51,14 @@ class Matrice100 : public world::Actor {
   //! Total mass [kg].
   double mass_kg() const { return mass_kg_; }
 
+  //! Height of the centre of mass above a flat surface the feet stand on [m].
+  static double standing_height_m(const Matrice100Params& params);
+
   //! True state of the body.
   VehicleState state() const;
+  //! Acceleration of the centre of mass over the last step [m/s^2, world frame]
+  //! (the IMU's specific force is this minus gravity).
+  const Eigen::Vector3d& acceleration_world_m_s2() const { return accel_world_m_s2_; }
   //! Rotor speeds [rad/s].
   const std::array<double, 4>& rotor_omega_rad_s() const { return motors_.omega_rad_s(); }
   //! Thrust of rotor `i` [N].
@@ -96,6 +102,8 @@ class Matrice100 : public world::Actor {
   int control_divider_ = 1;
   std::int64_t step_count_ = 0;
   double last_t_s_ = 0.0;
+  Eigen::Vector3d last_v_world_m_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_world_m_s2_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace rig::vehicle
