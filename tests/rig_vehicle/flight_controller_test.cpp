@@ -30,6 +30,7 @@ FlightControllerSetpoint tilt(double roll, double pitch) {
 }
 
 struct StepResult {
+  double t63_s = -1.0;
   double t90_s = -1.0;
   double max_rad = 0.0;
 };
@@ -42,6 +43,8 @@ StepResult tilt_step(double command_rad, int axis) {
   f.fly(axis == 0 ? tilt(command_rad, 0.0) : tilt(0.0, command_rad), 2.0, true, [&] {
     const double a = euler_rpy(f.state().q_world_body)[axis];
     r.max_rad = std::max(r.max_rad, a);
+    const double target = std::min(command_rad, f.params.flight_controller.tilt_max_rad);
+    if (r.t63_s < 0.0 && a >= (1.0 - std::exp(-1.0)) * target) r.t63_s = f.world->time_s() - t0;
     if (r.t90_s < 0.0 &&
         a >= 0.9 * std::min(command_rad, f.params.flight_controller.tilt_max_rad)) {
       r.t90_s = f.world->time_s() - t0;
@@ -55,6 +58,9 @@ TEST(FlightController, TwentyDegreePitchStepReachesNinetyPercentInHalfToEightTen
   EXPECT_GE(r.t90_s, 0.5);
   EXPECT_LE(r.t90_s, 0.8);
   EXPECT_LE(r.max_rad, 20.0 * kDeg + 0.5 * kDeg) << "overshoot beyond the 0.5 deg accuracy";
+  // A first-order response reaches 63 % at its time constant (identified 0.25-0.27 s).
+  EXPECT_GE(r.t63_s, 0.22);
+  EXPECT_LE(r.t63_s, 0.32);
 }
 
 TEST(FlightController, TwentyDegreeRollStepBehavesLikePitch) {

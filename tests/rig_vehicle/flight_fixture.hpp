@@ -1,6 +1,8 @@
 #pragma once
 // A world with one Matrice 100 standing on the ground, and helpers that fly it
 // with 50 Hz setpoints like the autonomy does.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -30,6 +32,11 @@ struct Flight {
         world(std::make_unique<world::World>(wp, seed)),
         mav(std::make_unique<Matrice100>(
             *world, mp, "mav", Eigen::Vector3d(0, 0, standing_height_m(mp) + 0.002), 0.0)) {}
+
+  // Any non-finite state during a test is a failure (the world counts and survives it).
+  ~Flight() { EXPECT_EQ(world->nan_resets(), 0); }
+  Flight(const Flight&) = delete;
+  Flight& operator=(const Flight&) = delete;
 
   //! Steps `seconds`, sending `sp` every 20 ms (none when `send` is false), calling
   //! `each` after every physics step.
