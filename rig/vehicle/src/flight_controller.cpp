@@ -173,7 +173,7 @@ void FlightController::begin_landing(const VehicleState& s) {
   touchdown_since_s_ = -1.0;
 }
 
-void FlightController::process_requests(const VehicleState& s, double t_s) {
+void FlightController::process_requests(const VehicleState& s) {
   if (set_home_pending_) {
     home_world_m_ = s.p_world_m;
     reset_loops(s);
@@ -204,7 +204,6 @@ void FlightController::process_requests(const VehicleState& s, double t_s) {
     setpoint_cmd_ = resolve(setpoint_, s);
     have_setpoint_ = true;
   }
-  (void)t_s;
 }
 
 FlightController::Command FlightController::choose_command(const VehicleState& s, double t_s) {
@@ -259,7 +258,7 @@ std::array<double, 4> FlightController::idle() const {
 std::array<double, 4> FlightController::update(const VehicleState& s, double t_s) {
   const double dt = last_t_s_ >= 0.0 && t_s > last_t_s_ ? t_s - last_t_s_ : dt_nominal_;
   last_t_s_ = t_s;
-  process_requests(s, t_s);
+  process_requests(s);
   if (!motors_on_) {
     thrust_cmd_n_ = 0.0;
     return {0.0, 0.0, 0.0, 0.0};

@@ -105,7 +105,7 @@ class FlightController {
 
   Command resolve(const FlightControllerSetpoint& sp, const VehicleState& s) const;
   Command hold_here(const VehicleState& s) const;
-  void process_requests(const VehicleState& s, double t_s);
+  void process_requests(const VehicleState& s);
   Command choose_command(const VehicleState& s, double t_s);
   std::array<double, 4> control(const Command& c, const VehicleState& s, double dt);
   std::array<double, 4> idle() const;
