@@ -16,6 +16,8 @@ namespace {
 struct Ride {
   double max_offset_m = 0.0;  // horizontal distance from the platform centre
   bool fell_off = false;
+  int feet_on_platform = 0;  // foot-platform pairs touching at the end (truth)
+  int switches_closed = 0;   // at the end
 };
 
 Ride ride(bool magnets, double platform_mu) {
@@ -46,6 +48,14 @@ Ride ride(bool magnets, double platform_mu) {
     r.max_offset_m = std::max(r.max_offset_m, (p - c).head<2>().norm());
     if ((p - c).head<2>().norm() > half || p.z() < c.z()) r.fell_off = true;
   }
+  for (const world::ContactTruth& t : w.truth().contacts) {
+    for (int i = 0; i < 4; ++i) {
+      const bool pair = (t.geom_a == mav.foot_geom(i) && t.geom_b == vehicle.platform_geom()) ||
+                        (t.geom_b == mav.foot_geom(i) && t.geom_a == vehicle.platform_geom());
+      r.feet_on_platform += pair ? 1 : 0;
+    }
+  }
+  for (bool closed : mav.foot_switches()) r.switches_closed += closed ? 1 : 0;
   return r;
 }
 
@@ -53,11 +63,14 @@ TEST(PlatformRide, MagnetsHoldTheMavThroughTheCurvesEvenOnASlipperyPlate) {
   const Ride r = ride(true, 0.003);
   EXPECT_FALSE(r.fell_off);
   EXPECT_LT(r.max_offset_m, 0.05);
+  EXPECT_EQ(r.feet_on_platform, 4);
+  EXPECT_EQ(r.switches_closed, Matrice100::kSwitches);
 }
 
 TEST(PlatformRide, WithoutMagnetsItSlidesOffTheSlipperyPlate) {
   const Ride r = ride(false, 0.003);
   EXPECT_TRUE(r.fell_off);
+  EXPECT_EQ(r.feet_on_platform, 0);
 }
 
 TEST(PlatformRide, OnTheDryPlateFrictionAloneHoldsIt) {
