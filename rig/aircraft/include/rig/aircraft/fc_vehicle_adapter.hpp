@@ -1,0 +1,50 @@
+#pragma once
+// Binds the wire-level N1 emulator (rig/devices) to the ODE Matrice 100 and its
+// physical N1 inner loop (rig/vehicle). The emulator speaks DJI's frames
+// (NED/FRD, the broadcast's units); the vehicle speaks the field frame
+// (FLU, SI). This adapter is the only place where the two meet, and all frame
+// changes go through firmware_bridge::field_frame, which the autonomy's driver
+// uses too.
+//
+// The state it reports is the flight controller's fused estimate. For now that
+// is the truth (ideal sensors, as DJI's own simulator reports it); the sensor
+// error models of rig/sensors plug in here.
+
+#include "firmware_bridge/field_frame/field_frame.hpp"
+#include "rig/devices/flight_controller_vehicle.hpp"
+#include "rig/vehicle/matrice100.hpp"
+
+namespace rig::aircraft {
+
+class FcVehicleAdapter : public devices::FlightControllerVehicle {
+ public:
+  //! `mav` must outlive the adapter. `t_s` is the simulated time at creation.
+  FcVehicleAdapter(vehicle::Matrice100& mav, const firmware_bridge::field_frame::FieldFrame& field, double t_s);
+
+  //! Call after every physics step: tracks time and the acceleration estimate.
+  void update(double t_s);
+  //! The pilot's RC mode switch (scenario state).
+  void set_rc_mode(devices::RcMode mode) { rc_mode_ = mode; }
+
+  devices::FcVehicleState state() const override;
+  void set_motors(bool on) override;
+  void start_task(devices::FcTask task) override;
+  void set_setpoint(const devices::FcSetpoint& setpoint) override;
+  void brake_and_hover() override;
+
+  //! The setpoint as the vehicle receives it (for tests and the recording).
+  static vehicle::FlightControllerSetpoint to_vehicle(const devices::FcSetpoint& sp,
+                                                      const firmware_bridge::field_frame::FieldFrame& field,
+                                                      double max_total_thrust_n);
+
+ private:
+  vehicle::Matrice100& mav_;
+  const firmware_bridge::field_frame::FieldFrame& field_;
+  double t_s_;
+  double takeoff_z_m_;
+  Eigen::Vector3d v_prev_world_m_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_world_m_s2_ = Eigen::Vector3d::Zero();
+  devices::RcMode rc_mode_ = devices::RcMode::f;
+};
+
+}  // namespace rig::aircraft

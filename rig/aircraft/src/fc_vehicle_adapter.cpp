@@ -1,0 +1,148 @@
+#include "rig/aircraft/fc_vehicle_adapter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace rig::aircraft {
+
+using devices::FcSetpoint;
+using vehicle::FlightControllerSetpoint;
+
+namespace {
+// The broadcast's acceleration is a filtered difference of velocities, as an
+// estimator would produce; its time constant keeps the 1 kHz step noise out.
+constexpr double kAccelerationFilterTau_s = 0.02;
+}  // namespace
+
+FcVehicleAdapter::FcVehicleAdapter(vehicle::Matrice100& mav, const firmware_bridge::field_frame::FieldFrame& field,
+                                   double t_s)
+    : mav_(mav), field_(field), t_s_(t_s), takeoff_z_m_(mav.state().p_world_m.z()) {
+  v_prev_world_m_s_ = mav.state().v_world_m_s;
+}
+
+void FcVehicleAdapter::update(double t_s) {
+  const double dt = t_s - t_s_;
+  if (dt <= 0) return;
+  const Eigen::Vector3d v = mav_.state().v_world_m_s;
+  const Eigen::Vector3d a = (v - v_prev_world_m_s_) / dt;
+  const double k = dt / (kAccelerationFilterTau_s + dt);
+  a_world_m_s2_ += k * (a - a_world_m_s2_);
+  v_prev_world_m_s_ = v;
+  t_s_ = t_s;
+}
+
+devices::FcVehicleState FcVehicleAdapter::state() const {
+  const vehicle::VehicleState s = mav_.state();
+  devices::FcVehicleState out;
+  out.q_ground_body = field_.q_ned_frd(s.q_world_body);
+  out.v_ground_m_s = field_.ned_from_field(s.v_world_m_s);
+  out.a_ground_m_s2 = field_.ned_from_field(a_world_m_s2_);
+  out.w_body_rad_s = firmware_bridge::field_frame::FieldFrame::frd_from_flu(s.w_body_rad_s);
+  const auto g = field_.geodetic_from_field(s.p_world_m);
+  constexpr double kRad = std::numbers::pi / 180.0;
+  out.latitude_rad = g.latitude_deg * kRad;
+  out.longitude_rad = g.longitude_deg * kRad;
+  out.altitude_m = g.height_m;
+  out.height_above_takeoff_m = s.p_world_m.z() - takeoff_z_m_;
+  out.gps_health = 5;
+  out.battery_pct = 100.0 * mav_.battery().state_of_charge();
+  const auto& switches = mav_.foot_switches();
+  out.on_ground = std::any_of(switches.begin(), switches.end(), [](bool b) { return b; });
+  out.motors_on = mav_.flight_controller().motors_are_on();
+  out.rc.mode = rc_mode_;
+  return out;
+}
+
+void FcVehicleAdapter::set_motors(bool on) {
+  if (on) {
+    mav_.flight_controller().motors_on();
+  } else {
+    mav_.flight_controller().motors_off();
+  }
+}
+
+void FcVehicleAdapter::start_task(devices::FcTask task) {
+  auto& fc = mav_.flight_controller();
+  switch (task) {
+    case devices::FcTask::take_off: fc.take_off(); break;
+    case devices::FcTask::land: fc.land(); break;
+    case devices::FcTask::go_home: fc.go_home(); break;
+  }
+}
+
+FlightControllerSetpoint FcVehicleAdapter::to_vehicle(const FcSetpoint& sp,
+                                                      const firmware_bridge::field_frame::FieldFrame& field,
+                                                      double max_total_thrust_n) {
+  FlightControllerSetpoint out;
+  // Horizontal pair: DJI ground = north/east, body = forward/right; the vehicle's
+  // ground = field x/y, body = forward/left.
+  auto horizontal = [&](const Eigen::Vector2d& xy) -> Eigen::Vector2d {
+    if (sp.frame == FcSetpoint::Frame::body) return {xy.x(), -xy.y()};
+    const Eigen::Vector3d f = field.field_from_ned({xy.x(), xy.y(), 0.0});
+    return {f.x(), f.y()};
+  };
+  out.frame = sp.frame == FcSetpoint::Frame::body ? vehicle::HorizontalFrame::kBody : vehicle::HorizontalFrame::kGround;
+  switch (sp.horizontal) {
+    case FcSetpoint::Horizontal::tilt:
+      // FRD roll lowers the right side, as the vehicle's roll does; FRD pitch
+      // raises the nose, the vehicle's lowers it.
+      out.horizontal = vehicle::HorizontalMode::kTiltAngle;
+      out.x = sp.xy.x();
+      out.y = -sp.xy.y();
+      break;
+    case FcSetpoint::Horizontal::velocity: {
+      out.horizontal = vehicle::HorizontalMode::kVelocity;
+      const Eigen::Vector2d v = horizontal(sp.xy);
+      out.x = v.x();
+      out.y = v.y();
+      break;
+    }
+    case FcSetpoint::Horizontal::position_offset: {
+      out.horizontal = vehicle::HorizontalMode::kPositionOffset;
+      const Eigen::Vector2d d = horizontal(sp.xy);
+      out.x = d.x();
+      out.y = d.y();
+      break;
+    }
+  }
+  switch (sp.vertical) {
+    case FcSetpoint::Vertical::velocity:
+      out.vertical = vehicle::VerticalMode::kClimbRate;
+      out.z = sp.z;
+      break;
+    case FcSetpoint::Vertical::height:
+      out.vertical = vehicle::VerticalMode::kHeight;
+      out.z = sp.z;
+      break;
+    case FcSetpoint::Vertical::thrust:
+      out.vertical = vehicle::VerticalMode::kThrust;
+      out.z = std::clamp(sp.z, 0.0, 1.0) * max_total_thrust_n;
+      break;
+  }
+  if (sp.yaw_mode == FcSetpoint::Yaw::rate) {
+    out.yaw_mode = vehicle::YawMode::kRate;
+    out.yaw = -sp.yaw;  // clockwise about down is counter-clockwise negative about up
+  } else {
+    out.yaw_mode = vehicle::YawMode::kAngle;
+    out.yaw = field.field_yaw_from_bearing(sp.yaw);
+  }
+  return out;
+}
+
+void FcVehicleAdapter::set_setpoint(const FcSetpoint& setpoint) {
+  const auto& rotors = mav_.params().rotors;
+  const double max_thrust_n = 4.0 * rotors.thrust_coefficient * rotors.omega_max_rad_s * rotors.omega_max_rad_s;
+  mav_.flight_controller().set_setpoint(to_vehicle(setpoint, field_, max_thrust_n), t_s_);
+}
+
+void FcVehicleAdapter::brake_and_hover() {
+  FlightControllerSetpoint hover;
+  hover.horizontal = vehicle::HorizontalMode::kVelocity;
+  hover.frame = vehicle::HorizontalFrame::kGround;
+  hover.vertical = vehicle::VerticalMode::kClimbRate;
+  hover.yaw_mode = vehicle::YawMode::kRate;
+  mav_.flight_controller().set_setpoint(hover, t_s_);
+}
+
+}  // namespace rig::aircraft
