@@ -12,7 +12,7 @@ namespace autonomy::planning::detail {
 //! c[0] + c[1] x + ... + c[deg] x^deg, deg <= kMaxDegree. Coefficients above
 //! deg are garbage-free zeros only up to deg; operations read 0..deg.
 struct Poly {
-  static constexpr int kMaxDegree = 12;
+  static constexpr int kMaxDegree = 8;  // the largest the solvers produce
   std::array<double, kMaxDegree + 1> c;
   int deg = 0;
 

@@ -38,8 +38,11 @@ double term_scale(const Poly& p, double x) {
 }
 
 // The one root in [lo, hi] where p(lo) and p(hi) differ in sign.
-double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, double plo) {
-  double x = 0.5 * (lo + hi);
+double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, double plo, double phi,
+                      double rel_tol) {
+  // Start at the secant point: usually much closer than the midpoint.
+  double x = lo - plo * (hi - lo) / (phi - plo);
+  if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
   for (int it = 0; it < 80; ++it) {
     const double px = p(x);
     if (px == 0.0) return x;
@@ -51,7 +54,7 @@ double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, doubl
     const double d = dp(x);
     double next = d != 0.0 ? x - px / d : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const double tol = 1e-15 * std::max(1.0, std::abs(x));
+    const double tol = rel_tol * std::max(1.0, std::abs(x));
     if (std::abs(next - x) <= tol || hi - lo <= tol) return next;
     x = next;
   }
@@ -60,7 +63,9 @@ double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, doubl
 
 }  // namespace
 
-int real_roots(const Poly& p_in, double lo, double hi, double* out) {
+namespace {
+
+int roots_within(const Poly& p_in, double lo, double hi, double* out, double rel_tol) {
   if (!(lo <= hi)) return 0;
   const Poly p = trimmed(p_in, std::max({1.0, std::abs(lo), std::abs(hi)}));
   if (p.deg == 0) return 0;
@@ -76,7 +81,8 @@ int real_roots(const Poly& p_in, double lo, double hi, double* out) {
   std::array<double, kMaxRoots + 2> knots{};
   int n = 0;
   knots[n++] = lo;
-  n += std::min(real_roots(dp, lo, hi, knots.data() + n), kMaxRoots - 1);
+  // The critical points only split the interval: a coarser tolerance will do.
+  n += std::min(roots_within(dp, lo, hi, knots.data() + n, 1e-12), kMaxRoots - 1);
   knots[n++] = hi;
   int count = 0;
   auto is_zero = [&](double x) { return std::abs(p(x)) <= 1e-13 * term_scale(p, x); };
@@ -93,10 +99,16 @@ int real_roots(const Poly& p_in, double lo, double hi, double* out) {
     const double pa = p(a);
     const double pb = p(b);
     if (b > a && (pa < 0.0) != (pb < 0.0) && pa != 0.0 && pb != 0.0 && !is_zero(a) && !is_zero(b)) {
-      emit(bracketed_root(p, dp, a, b, pa));
+      emit(bracketed_root(p, dp, a, b, pa, pb, rel_tol));
     }
   }
   return count;
+}
+
+}  // namespace
+
+int real_roots(const Poly& p, double lo, double hi, double* out) {
+  return roots_within(p, lo, hi, out, 1e-15);
 }
 
 }  // namespace autonomy::planning::detail

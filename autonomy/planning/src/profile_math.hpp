@@ -44,6 +44,14 @@ struct Tolerance {
 bool check_profile(MainProfile& m, const AxisState& start, const AxisState& target,
                    const AxisLimits& lim, const Tolerance& tol = {});
 
+//! Cheap pre-check of a root before polishing: no clearly negative phase.
+inline bool plausible(const MainProfile& m) {
+  for (double t : m.t) {
+    if (!(t > -1e-6)) return false;
+  }
+  return true;
+}
+
 //! Largest magnitude of start and target, used to scale tolerances.
 double state_scale(const AxisState& start, const AxisState& target);
 

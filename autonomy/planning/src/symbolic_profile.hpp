@@ -22,6 +22,28 @@ inline void step(SymbolicState& s, const RootPoly& t, double jerk, const Poly& q
   s.a = add(s.a, scale(jerk, t));
 }
 
+//! Final position after n phases from (0, v0, a0): with y (ring arithmetic)
+//! or, when no duration involves y, with plain polynomials (much cheaper).
+inline RootPoly final_position(const RootPoly* t, const double* jerks, int n, double v0, double a0,
+                               const Poly& q, bool use_y) {
+  if (use_y) {
+    SymbolicState st{{Poly(0.0), Poly(0.0)}, {Poly(v0), Poly(0.0)}, {Poly(a0), Poly(0.0)}};
+    for (int k = 0; k < n; ++k) step(st, t[k], jerks[k], q);
+    return st.p;
+  }
+  Poly p(0.0), v(v0), a(a0);
+  for (int k = 0; k < n; ++k) {
+    const Poly& d = t[k].r;
+    if (d.is_zero()) continue;
+    const Poly d2 = d * d;
+    const double j = jerks[k];
+    p = p + v * d + 0.5 * (a * d2) + (j / 6.0) * (d2 * d);
+    v = v + a * d + (0.5 * j) * d2;
+    a = a + j * d;
+  }
+  return {p, Poly(0.0)};
+}
+
 //! The constant k as an element.
 inline RootPoly constant(double k) {
   return {Poly(k), Poly(0.0)};

@@ -156,9 +156,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
     for (int i : {0, 1, 2, 4, 5, 6}) changes = add(changes, t[i]);
     t[3] = T >= 0.0 ? add(constant(T), scale(-1.0, changes)) : constant(0.0);
     const double jerks[7] = {Ja, 0.0, -Ja, 0.0, Jb, 0.0, -Jb};
-    SymbolicState st{constant(0.0), constant(v0), constant(a0)};
-    for (int i = 0; i < 7; ++i) step(st, t[i], jerks[i], q);
-    RootPoly e = st.p;
+    RootPoly e = final_position(t, jerks, 7, v0, a0, q, use_y);
     e.r = e.r - Poly(sf.p - s0.p);
     const Poly eq = use_y ? eliminate_root(e, q) : e.r;
     double roots[kMaxRoots];
@@ -193,6 +191,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
           for (int i = 0; i < 7; ++i) s = integrate(s, m.t[i], m.j[i]);
           return s.p - sf.p;
         };
+        if (!plausible(make(x, ys[iy]))) continue;  // spurious root: skip the polishing
         const double xp = polish_root(x, e, q, use_y, sign, residual);
         const double yp = use_y ? root_branch(q, xp, sign) : 0.0;
         MainProfile m = make(xp, yp);

@@ -66,10 +66,8 @@ struct BangBang {
 // candidate. y_needed: the family carries y = sqrt(q(x)) (both peaks free).
 void solve_family(const BangBang& f, double J, double x_lo, double x_hi, bool y_needed,
                   const AxisState& s0, const AxisState& sf, const AxisLimits& lim, Best& best) {
-  SymbolicState st{constant(0.0), constant(s0.v), constant(s0.a)};
   const double jerks[5] = {J, 0.0, -J, 0.0, J};
-  for (int k = 0; k < 5; ++k) step(st, f.t[k], jerks[k], f.q);
-  RootPoly e = st.p;
+  RootPoly e = final_position(f.t, jerks, 5, s0.v, s0.a, f.q, y_needed);
   e.r = e.r - Poly(sf.p - s0.p);
   const Poly eq = y_needed ? eliminate_root(e, f.q) : e.r;
   double roots[kMaxRoots];
@@ -105,6 +103,7 @@ void solve_family(const BangBang& f, double J, double x_lo, double x_hi, bool y_
         for (int p = 0; p < 7; ++p) s = integrate(s, m.t[p], m.j[p]);
         return s.p - sf.p;
       };
+      if (!plausible(make(x, ys[k]))) continue;  // spurious root: skip the polishing
       const double xp = polish_root(x, e, f.q, y_needed, sign, residual);
       MainProfile m = make(xp, y_needed ? root_branch(f.q, xp, sign) : 0.0);
       best.offer(m, s0, sf, lim);
