@@ -9,8 +9,8 @@
 
 namespace autonomy::planning::detail {
 
-//! c[0] + c[1] x + ... + c[deg] x^deg, deg <= kMaxDegree. Coefficients above
-//! deg are garbage-free zeros only up to deg; operations read 0..deg.
+//! c[0] + c[1] x + ... + c[deg] x^deg, deg <= kMaxDegree. Only c[0..deg] are
+//! initialised and read.
 struct Poly {
   static constexpr int kMaxDegree = 8;  // the largest the solvers produce
   std::array<double, kMaxDegree + 1> c;
@@ -24,6 +24,13 @@ struct Poly {
     c[0] = k0;
     c[1] = k1;
     deg = 1;
+  }
+  //! k0 + k1 x + k2 x^2.
+  Poly(double k0, double k1, double k2) {
+    c[0] = k0;
+    c[1] = k1;
+    c[2] = k2;
+    deg = 2;
   }
   double operator()(double x) const {
     double y = c[deg];

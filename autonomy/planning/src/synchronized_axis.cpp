@@ -111,9 +111,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
     const bool use_y = !pc.trap_a && !pc.trap_b;
     if (!pc.trap_a) {  // x = A
       A = linear(0.0, 1.0);
-      vc = {Poly(v0 - a0 * a0 / (2.0 * Ja)), Poly(0.0)};
-      vc.r.c[2] = 1.0 / Ja;
-      vc.r.deg = 2;
+      vc = {Poly(v0 - a0 * a0 / (2.0 * Ja), 0.0, 1.0 / Ja), Poly(0.0)};
       x_lo = peak_a(lo);
       x_hi = peak_a(hi);
       if (use_y) {
@@ -125,9 +123,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       }
     } else if (!pc.trap_b) {  // x = B
       B = linear(0.0, 1.0);
-      vc = {Poly(vf + af * af / (2.0 * Jb)), Poly(0.0)};
-      vc.r.c[2] = -1.0 / Jb;
-      vc.r.deg = 2;
+      vc = {Poly(vf + af * af / (2.0 * Jb), 0.0, -1.0 / Jb), Poly(0.0)};
       A = constant(lim_a);
       x_lo = peak_b(lo);
       x_hi = peak_b(hi);

@@ -140,9 +140,7 @@ void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLi
     BangBang f;
     f.t[0] = constant((A - a0) * iJ);
     const double c0 = (dv - (2.0 * A * A - a0 * a0 + af * af) / (2.0 * J)) / A;
-    f.t[1] = {Poly(c0), Poly(0.0)};
-    f.t[1].r.c[2] = 1.0 / (J * A);
-    f.t[1].r.deg = 2;
+    f.t[1] = {Poly(c0, 0.0, 1.0 / (J * A)), Poly(0.0)};
     f.t[2] = linear(A * iJ, -iJ);
     f.t[3] = constant(0.0);
     f.t[4] = linear(af * iJ, -iJ);
@@ -155,9 +153,7 @@ void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLi
     f.t[1] = constant(0.0);
     f.t[2] = linear(-B * iJ, iJ);
     const double c0 = (dv - (-2.0 * B * B - a0 * a0 + af * af) / (2.0 * J)) / B;
-    f.t[3] = {Poly(c0), Poly(0.0)};
-    f.t[3].r.c[2] = -1.0 / (J * B);
-    f.t[3].r.deg = 2;
+    f.t[3] = {Poly(c0, 0.0, -1.0 / (J * B)), Poly(0.0)};
     f.t[4] = constant((af - B) * iJ);
     solve_family(f, J, A_min, A_max, false, s0, sf, lim, best);
   }
