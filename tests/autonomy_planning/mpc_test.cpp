@@ -158,6 +158,26 @@ TEST(Mpc, ExplorationModeCapsTheSpeed) {
   EXPECT_NEAR(plant.p[0], 80.0, 0.1);
 }
 
+// Switching to exploration at full speed: the start is now outside the
+// limits, the planner brakes it back in and the speed settles at 6 m/s.
+TEST(Mpc, ModeSwitchAtFullSpeedBrakesToTheNewLimit) {
+  Mpc mpc(navigation_params());
+  Plant plant;
+  const NavigationTarget goal{{200.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0};
+  fly(
+      mpc, plant, OperationMode::kNormal, 6.0, [&](double) { return goal; },
+      [](double, const Plant&) {});
+  ASSERT_GT(plant.v[0], 8.0);
+  double late_max = 0.0;
+  fly(
+      mpc, plant, OperationMode::kExploration, 6.0, [&](double) { return goal; },
+      [&](double t, const Plant& pl) {
+        if (t > 3.0) late_max = std::max(late_max, std::hypot(pl.v[0], pl.v[1]));
+      });
+  EXPECT_LT(late_max, 6.0 * 1.02);
+  EXPECT_GT(late_max, 5.8);
+}
+
 TEST(Mpc, PickingModeDescendsSlowly) {
   Mpc mpc(navigation_params());
   Plant plant;
