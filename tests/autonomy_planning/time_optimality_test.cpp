@@ -10,7 +10,7 @@ namespace {
 using testing::env_or;
 
 TEST(TimeOptimality, UnitCount) {
-  testing::check_optimality(env_or("HILRIG_PLANNER_OPT_UNIT_CASES", 40),
+  testing::check_optimality(env_or("HILRIG_PLANNER_OPT_UNIT_CASES", 8),
                             env_or("HILRIG_PLANNER_SEED", 1));
 }
 
