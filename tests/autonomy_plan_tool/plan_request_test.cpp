@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <random>
 
 namespace autonomy::plan_tool {
 namespace {
@@ -123,6 +124,43 @@ TEST(PlanRequest, InfeasibleTargetsSayWhy) {
       kLimits + "}");
   EXPECT_EQ(out.at("status"), "infeasible");
   EXPECT_NE(out.at("message").get<std::string>().find("axis z: target v = 2"), std::string::npos);
+}
+
+// Seeded random requests in all modes: every line is answered ok or
+// infeasible (never a numerical error), and ok answers reach their targets.
+TEST(PlanRequest, RandomRequestsAreSolvedOrInfeasible) {
+  std::mt19937_64 rng(11);
+  auto u = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  auto vec = [&](double lo, double hi) { return json::array({u(lo, hi), u(lo, hi), u(lo, hi)}); };
+  const char* modes[] = {"time_optimal", "synchronized", "intercept"};
+  int ok = 0;
+  for (int c = 0; c < 2000; ++c) {
+    const std::string mode = modes[c % 3];
+    json req = {
+        {"mode", mode},
+        {"start", {{"p", vec(-50, 50)}, {"v", vec(-6, 6)}, {"a", vec(-3, 3)}}},
+        {"limits", {{"v_max", vec(0.5, 9)}, {"a_max", vec(0.5, 9)}, {"j_max", vec(0.5, 60)}}}};
+    if (mode == "intercept") {
+      req["target"] = {{"p", vec(-50, 50)}};
+      req["target_velocity"] = vec(-2, 2);
+    } else {
+      req["target"] = {{"p", vec(-50, 50)}, {"v", vec(-1, 1)}, {"a", vec(-0.5, 0.5)}};
+    }
+    const json out = ask(req.dump());
+    ASSERT_TRUE(out.at("status") == "ok" || out.at("status") == "infeasible")
+        << req.dump() << " -> " << out.dump();
+    if (out.at("status") != "ok" || mode == "intercept") continue;
+    ++ok;
+    for (int i = 0; i < 3; ++i) {
+      const auto end = integrate(out.at("axes")[i], req["start"]["p"][i], req["start"]["v"][i],
+                                 req["start"]["a"][i]);
+      EXPECT_NEAR(end[0], req["target"]["p"][i].get<double>(), 1e-7) << req.dump();
+      EXPECT_NEAR(end[1], req["target"]["v"][i].get<double>(), 1e-8) << req.dump();
+    }
+  }
+  EXPECT_GT(ok, 1000);
 }
 
 TEST(PlanRequest, SamplesFollowTheTrajectory) {

@@ -87,6 +87,10 @@ TEST(AxisSolver, ValidationNamesAxisQuantityValueAndLimit) {
   s = solve_time_optimal({0, 0, 0}, {1.0, 0.0, 0.0}, lim, prof, "z");
   EXPECT_EQ(s.result, Result::kInvalidInput);
   EXPECT_NE(s.message.find("j_max = -2"), std::string::npos) << s.message;
+  lim.j_max = 1e300;
+  s = solve_time_optimal({0, 0, 0}, {1.0, 0.0, 0.0}, lim, prof, "x");
+  EXPECT_EQ(s.result, Result::kInvalidInput);
+  EXPECT_NE(s.message.find("supported range"), std::string::npos) << s.message;
 }
 
 TEST(AxisSolver, StartOutsideLimitsIsBrakedFirst) {

@@ -16,6 +16,10 @@ std::string num(double x) {
   return o.str();
 }
 
+constexpr double kMinLimit = 1e-6;  // smallest supported |limit|
+constexpr double kMaxLimit = 1e6;   // largest supported |limit|
+constexpr double kMaxState = 1e6;   // largest supported |p|, |v|, |a|
+
 Status fail(Result r, const std::string& axis, const std::string& what) {
   return {r, "axis " + axis + ": " + what};
 }
@@ -44,12 +48,23 @@ Status validate_axis(const AxisState& start, const AxisState& target, const Axis
           Result::kInvalidInput, axis,
           std::string(c.name) + " = " + num(c.value) + " must be " + (c.sign > 0 ? "> 0" : "< 0"));
     }
+    // Beyond this range durations and positions lose their digits in double.
+    if (std::abs(c.value) < kMinLimit || std::abs(c.value) > kMaxLimit) {
+      return fail(Result::kInvalidInput, axis,
+                  std::string(c.name) + " = " + num(c.value) + " is outside the supported range " +
+                      num(kMinLimit) + " .. " + num(kMaxLimit) + " in magnitude");
+    }
   }
   const double values[] = {start.p, start.v, start.a, target.p, target.v, target.a};
   const char* names[] = {"start p", "start v", "start a", "target p", "target v", "target a"};
   for (int i = 0; i < 6; ++i) {
     if (!std::isfinite(values[i])) {
       return fail(Result::kInvalidInput, axis, std::string(names[i]) + " is not finite");
+    }
+    if (std::abs(values[i]) > kMaxState) {
+      return fail(Result::kInvalidInput, axis,
+                  std::string(names[i]) + " = " + num(values[i]) +
+                      " is outside the supported range |x| <= " + num(kMaxState));
     }
   }
   const double tol = 1e-12;
