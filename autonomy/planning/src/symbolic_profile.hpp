@@ -3,6 +3,9 @@
 // polynomials in one unknown x (and possibly y = sqrt(q(x))), so that the
 // final position becomes a polynomial equation (internal).
 
+#include <algorithm>
+#include <cmath>
+
 #include "polynomial.hpp"
 
 namespace autonomy::planning::detail {
@@ -63,8 +66,6 @@ inline Poly eliminate_root(const RootPoly& e, const Poly& q) {
 }
 
 }  // namespace autonomy::planning::detail
-
-#include <cmath>
 
 namespace autonomy::planning::detail {
 

@@ -123,9 +123,19 @@ void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLi
   const double A_min = std::min(a0, a_hi), A_max = std::max(a0, a_hi);
   const double B_min = std::min(a_lo, af), B_max = std::max(a_lo, af);
   const double iJ = 1.0 / J;
+  // Squares of the peaks over their ranges, for the cheap feasibility tests
+  // that skip a family whose velocity equation has no non-negative solution.
+  auto sq_range = [](double lo, double hi, double& sq_lo, double& sq_hi) {
+    sq_hi = std::max(lo * lo, hi * hi);
+    sq_lo = lo <= 0.0 && hi >= 0.0 ? 0.0 : std::min(lo * lo, hi * hi);
+  };
+  double A2_lo, A2_hi, B2_lo, B2_hi;
+  sq_range(A_min, A_max, A2_lo, A2_hi);
+  sq_range(B_min, B_max, B2_lo, B2_hi);
+  const double slack = 1e-9 * (1.0 + std::abs(dv) + std::abs(a_hi) + std::abs(a_lo));
   // dv without plateaus: (2A^2 - 2B^2 - a0^2 + af^2) / (2J).
-  {  // no plateau: x = A, y = B, B^2 = A^2 - K
-    const double K = (2.0 * J * dv + a0 * a0 - af * af) / 2.0;
+  const double K = (2.0 * J * dv + a0 * a0 - af * af) / 2.0;
+  if (A2_hi >= K - slack * std::abs(J)) {  // no plateau: x = A, y = B, B^2 = A^2 - K >= 0
     BangBang f;
     f.q = Poly(-K, 0.0) + Poly(0.0, 1.0) * Poly(0.0, 1.0);
     f.t[0] = linear(-a0 * iJ, iJ);
@@ -135,24 +145,24 @@ void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLi
     f.t[4] = linear_xy(af * iJ, 0.0, -iJ);
     solve_family(f, J, A_min, A_max, true, s0, sf, lim, best);
   }
-  {  // plateau at A = a_hi: x = B
-    const double A = a_hi;
+  // plateau at A = a_hi: x = B; t2 = c0 + B^2 / (J A) must be >= 0 somewhere
+  if (const double A = a_hi, c0 = (dv - (2.0 * A * A - a0 * a0 + af * af) / (2.0 * J)) / A;
+      std::max(c0 + B2_lo / (J * A), c0 + B2_hi / (J * A)) >= -slack) {
     BangBang f;
     f.t[0] = constant((A - a0) * iJ);
-    const double c0 = (dv - (2.0 * A * A - a0 * a0 + af * af) / (2.0 * J)) / A;
     f.t[1] = {Poly(c0, 0.0, 1.0 / (J * A)), Poly(0.0)};
     f.t[2] = linear(A * iJ, -iJ);
     f.t[3] = constant(0.0);
     f.t[4] = linear(af * iJ, -iJ);
     solve_family(f, J, B_min, B_max, false, s0, sf, lim, best);
   }
-  {  // plateau at B = a_lo: x = A
-    const double B = a_lo;
+  // plateau at B = a_lo: x = A; t4 = c0 - A^2 / (J B) must be >= 0 somewhere
+  if (const double B = a_lo, c0 = (dv - (-2.0 * B * B - a0 * a0 + af * af) / (2.0 * J)) / B;
+      std::max(c0 - A2_lo / (J * B), c0 - A2_hi / (J * B)) >= -slack) {
     BangBang f;
     f.t[0] = linear(-a0 * iJ, iJ);
     f.t[1] = constant(0.0);
     f.t[2] = linear(-B * iJ, iJ);
-    const double c0 = (dv - (-2.0 * B * B - a0 * a0 + af * af) / (2.0 * J)) / B;
     f.t[3] = {Poly(c0, 0.0, -1.0 / (J * B)), Poly(0.0)};
     f.t[4] = constant((af - B) * iJ);
     solve_family(f, J, A_min, A_max, false, s0, sf, lim, best);
