@@ -9,7 +9,9 @@
 // position is polynomial in one unknown: the peak acceleration A of the first
 // change when it is triangular (v_c is then quadratic in A), else the peak B
 // of the second, else v_c itself; when both are triangular, B rides along as
-// y = sqrt(q(A)) and is eliminated by squaring. The roots give the candidates.
+// y = sqrt(q(A)) and is eliminated by squaring. The roots give the candidates;
+// the one whose v_c is closest to distance / T is taken (the natural
+// slow-down, not one that goes back and forth).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -40,14 +42,15 @@ Piece classify(double vc, const AxisState& s0, const AxisState& sf, const AxisLi
 }
 
 // Calls offer(profile, v_c) for candidates with cruise T - (changes), or with
-// no cruise at all when T < 0; offer returns the speed |v_c| below which
-// further candidates are of no interest (or -1).
+// no cruise at all when T < 0. Pieces are visited by their distance from
+// v_guess; offer returns the distance |v_c - v_guess| beyond which further
+// candidates are of no interest (infinity: all are).
 template <class Offer>
 void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& lim, double T,
-                   Offer&& offer) {
+                   double v_guess, Offer&& offer) {
   const double j = lim.j_max;
   const double a0 = s0.a, v0 = s0.v, af = sf.a, vf = sf.v;
-  double floor_speed = -1.0;
+  double horizon = std::numeric_limits<double>::infinity();
   double knots[10];
   int n = 0;
   knots[n++] = lim.v_min;
@@ -78,22 +81,25 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
                 velocity_change_distance(down, v_lim, 0.0)) /
                v_lim;
     }
-    floor_speed = std::max(floor_speed, offer(m, v_lim));
+    horizon = std::min(horizon, offer(m, v_lim));
   }
-  // Pieces by decreasing speed: a piece slower than the best candidate so
-  // far cannot give the least slowed-down solution.
+  // Pieces by their distance from the guess: a piece farther away than the
+  // best candidate so far cannot hold a closer one.
   int order[9];
   for (int k = 0; k + 1 < n; ++k) order[k] = k;
-  auto speed = [&](int k) { return std::max(std::abs(knots[k]), std::abs(knots[k + 1])); };
+  auto distance = [&](int k) {
+    return v_guess < knots[k] ? knots[k] - v_guess
+                              : (v_guess > knots[k + 1] ? v_guess - knots[k + 1] : 0.0);
+  };
   for (int i = 1; i + 1 < n; ++i) {
-    for (int k = i; k > 0 && speed(order[k - 1]) < speed(order[k]); --k) {
+    for (int k = i; k > 0 && distance(order[k - 1]) > distance(order[k]); --k) {
       std::swap(order[k - 1], order[k]);
     }
   }
   for (int oi = 0; oi + 1 < n; ++oi) {
     const int k = order[oi];
     const double lo = knots[k], hi = knots[k + 1];
-    if (!(hi > lo) || speed(k) < floor_speed) continue;
+    if (!(hi > lo) || distance(k) > horizon) continue;
     const Piece pc = classify(0.5 * (lo + hi), s0, sf, lim);
     const double Ja = pc.s_a * j, Jb = pc.s_b * j;
     const double lim_a = pc.s_a > 0 ? lim.a_max : lim.a_min;
@@ -191,7 +197,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
         const double xp = polish_root(x, e, q, use_y, sign, residual);
         const double yp = use_y ? root_branch(q, xp, sign) : 0.0;
         MainProfile m = make(xp, yp);
-        floor_speed = std::max(floor_speed, offer(m, vc.r(xp) + yp * vc.s(xp)));
+        horizon = std::min(horizon, offer(m, vc.r(xp) + yp * vc.s(xp)));
       }
     }
   }
@@ -202,27 +208,31 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
 bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                          double duration, MainProfile& out) {
   bool found = false;
-  double best_speed = -1.0;
+  double best = std::numeric_limits<double>::infinity();
   Tolerance tol;
   const double t_tol = 1e-9 * std::max(1.0, duration);
-  cruise_family(s0, sf, lim, duration, [&](MainProfile& m, double vc) {
-    if (!check_profile(m, s0, sf, lim, tol)) return best_speed;
-    if (std::abs(m.duration() - duration) > t_tol) return best_speed;
-    if (std::abs(vc) > best_speed) {  // the least slowed-down solution
-      best_speed = std::abs(vc);
+  // The cruise velocity that covers the distance in the time: the natural
+  // solution lies near it (others go back and forth).
+  const double guess =
+      duration > 0.0 ? std::clamp((sf.p - s0.p) / duration, lim.v_min, lim.v_max) : 0.0;
+  cruise_family(s0, sf, lim, duration, guess, [&](MainProfile& m, double vc) {
+    if (!check_profile(m, s0, sf, lim, tol)) return best;
+    if (std::abs(m.duration() - duration) > t_tol) return best;
+    if (std::abs(vc - guess) < best) {
+      best = std::abs(vc - guess);
       out = m;
       found = true;
     }
-    return best_speed;
+    return best;
   });
   return found;
 }
 
 double min_cruise_family_duration(const AxisState& s0, const AxisState& sf, const AxisLimits& lim) {
   double best = std::numeric_limits<double>::infinity();
-  cruise_family(s0, sf, lim, -1.0, [&](MainProfile& m, double) {
+  cruise_family(s0, sf, lim, -1.0, 0.0, [&](MainProfile& m, double) {
     if (check_profile(m, s0, sf, lim)) best = std::min(best, m.duration());
-    return -1.0;
+    return std::numeric_limits<double>::infinity();
   });
   return best;
 }
