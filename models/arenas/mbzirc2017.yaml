@@ -26,3 +26,8 @@ chassis:
   length_m: {value: 3.0, unit: m, min: 0.5, max: 10.0, description: vehicle body below the platform, along the heading (assumed)}
   width_m: {value: 1.4, unit: m, min: 0.5, max: 5.0, description: vehicle body width (assumed)}
   height_m: {value: 1.2, unit: m, min: 0.1, max: 5.0, description: vehicle body height above the ground, below the platform plate (assumed)}
+geodetic:
+  origin_latitude_deg: {value: 24.4539, unit: deg, min: -90.0, max: 90.0, description: WGS84 latitude of the field centre (Abu Dhabi; assumed)}
+  origin_longitude_deg: {value: 54.3773, unit: deg, min: -180.0, max: 180.0, description: WGS84 longitude of the field centre (assumed)}
+  origin_height_m: {value: 5.0, unit: m, min: -500.0, max: 9000.0, description: ellipsoidal height of the ground at the field centre (assumed)}
+  x_bearing_deg: {value: 90.0, unit: deg, min: -180.0, max: 360.0, description: compass bearing of the field x axis (90 makes the field frame east-north-up)}

@@ -1,3 +1,3 @@
 hilrig_module(NAME rig_scenario
   SOURCES src/scenario.cpp
-  DEPENDS firmware_bridge_params Eigen3::Eigen)
+  DEPENDS firmware_bridge_params rig_clock Eigen3::Eigen)

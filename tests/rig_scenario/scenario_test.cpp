@@ -63,7 +63,7 @@ TEST(Scenario, LoadsEveryField) {
   const auto s = Scenario::load(write(good_text()));
   EXPECT_EQ(s.name, "test");
   EXPECT_EQ(s.seed, 7u);
-  EXPECT_EQ(s.clock.kind, ClockMode::Kind::scaled);
+  EXPECT_EQ(s.clock.kind, clock::ClockKind::kScaled);
   EXPECT_DOUBLE_EQ(s.clock.scale, 2.5);
   EXPECT_EQ(s.clock.to_string(), "scaled:2.5");
   EXPECT_DOUBLE_EQ(s.time_limit_s, 60.0);
@@ -101,15 +101,6 @@ TEST(Scenario, DuplicateVehicleIdsAreRejected) {
   const auto end = text.find("faults:");
   text.insert(end, text.substr(start, end - start));
   EXPECT_THAT(error_of(text), HasSubstr("an id not used by another vehicle"));
-}
-
-TEST(ClockMode, ParsesAndRejects) {
-  EXPECT_EQ(ClockMode::parse("lockstep").kind, ClockMode::Kind::lockstep);
-  EXPECT_EQ(ClockMode::parse("realtime").kind, ClockMode::Kind::realtime);
-  EXPECT_DOUBLE_EQ(ClockMode::parse("scaled:10").scale, 10.0);
-  EXPECT_THROW(ClockMode::parse("scaled:0"), std::invalid_argument);
-  EXPECT_THROW(ClockMode::parse("scaled:x"), std::invalid_argument);
-  EXPECT_THROW(ClockMode::parse("warp"), std::invalid_argument);
 }
 
 }  // namespace

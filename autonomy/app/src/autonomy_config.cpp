@@ -31,7 +31,8 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
   c.field_x_bearing_deg = field.number_or("x_bearing_deg", 90.0);
   c.mission = root.choice("mission", {"landing", "hover_test"});
   if (root.has("downlink")) c.downlink = root.text("downlink");
-  if (root.has("max_flight_time_s")) c.max_flight_time_s = root.number("max_flight_time_s", 1, 7200);
+  if (root.has("max_flight_time_s"))
+    c.max_flight_time_s = root.number("max_flight_time_s", 1, 7200);
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {
@@ -41,9 +42,11 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
 }
 
 void AutonomyConfig::validate() const {
-  if (fc_device.empty()) throw std::invalid_argument("flight_controller.device: expected a device path");
+  if (fc_device.empty())
+    throw std::invalid_argument("flight_controller.device: expected a device path");
   if (models_dir.empty() || !std::filesystem::is_directory(models_dir)) {
-    throw std::invalid_argument("models: expected the models/ folder, got '" + models_dir.string() + "'");
+    throw std::invalid_argument("models: expected the models/ folder, got '" + models_dir.string() +
+                                "'");
   }
   if (downlink) {
     const auto uri = firmware_bridge::transport::parse_device_uri(*downlink);  // throws UriError

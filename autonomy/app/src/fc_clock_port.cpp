@@ -4,7 +4,8 @@
 
 namespace autonomy::app {
 
-FcClockPort::FcClockPort(drivers::DjiPort& inner, std::chrono::nanoseconds hold) : inner_(inner), hold_(hold) {}
+FcClockPort::FcClockPort(drivers::DjiPort& inner, std::chrono::nanoseconds hold)
+    : inner_(inner), hold_(hold) {}
 
 void FcClockPort::on_fc_time(std::chrono::nanoseconds fc_time) {
   if (!fc_time_) {

@@ -14,7 +14,8 @@ FcState fc_state_from_broadcast(const drivers::DjiBroadcast& b,
   FcState s;
   s.t_s = b.fc_time_s;
   s.ticks = d.time.ticks;
-  const Eigen::Quaterniond q_ned_frd(d.q_ground_body.w, d.q_ground_body.x, d.q_ground_body.y, d.q_ground_body.z);
+  const Eigen::Quaterniond q_ned_frd(d.q_ground_body.w, d.q_ground_body.x, d.q_ground_body.y,
+                                     d.q_ground_body.z);
   const Eigen::Quaterniond q = field.q_field_flu(q_ned_frd.normalized());
   const Eigen::Vector3d x_axis = q * Eigen::Vector3d::UnitX();
   s.mav.yaw_rad = std::atan2(x_axis.y(), x_axis.x());
@@ -23,8 +24,10 @@ FcState fc_state_from_broadcast(const drivers::DjiBroadcast& b,
   s.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
   s.roll_rad = std::atan2(r(2, 1), r(2, 2));
 
-  const Eigen::Vector3d v = field.field_from_ned({d.velocity.v_ground_m_s.x, d.velocity.v_ground_m_s.y, d.velocity.v_ground_m_s.z});
-  const Eigen::Vector3d a = field.field_from_ned({d.acceleration.x, d.acceleration.y, d.acceleration.z});
+  const Eigen::Vector3d v = field.field_from_ned(
+      {d.velocity.v_ground_m_s.x, d.velocity.v_ground_m_s.y, d.velocity.v_ground_m_s.z});
+  const Eigen::Vector3d a =
+      field.field_from_ned({d.acceleration.x, d.acceleration.y, d.acceleration.z});
   constexpr double kDeg = 180.0 / std::numbers::pi;
   const Eigen::Vector3d p = field.field_from_geodetic(
       {d.position.latitude_rad * kDeg, d.position.longitude_rad * kDeg, field.origin().height_m});
@@ -33,12 +36,24 @@ FcState fc_state_from_broadcast(const drivers::DjiBroadcast& b,
   s.mav.v_world_m_s = {v.x(), v.y(), v.z()};
   s.mav.a_world_m_s2 = {a.x(), a.y(), a.z()};
   switch (static_cast<dji::FlightStatus>(d.flight_status)) {
-    case dji::FlightStatus::standby: s.status = missions::FcStatus::standby; break;
-    case dji::FlightStatus::taking_off: s.status = missions::FcStatus::taking_off; break;
-    case dji::FlightStatus::in_air: s.status = missions::FcStatus::in_air; break;
-    case dji::FlightStatus::landing: s.status = missions::FcStatus::landing; break;
-    case dji::FlightStatus::finishing_landing: s.status = missions::FcStatus::finishing_landing; break;
-    default: s.status = missions::FcStatus::unknown; break;
+    case dji::FlightStatus::standby:
+      s.status = missions::FcStatus::standby;
+      break;
+    case dji::FlightStatus::taking_off:
+      s.status = missions::FcStatus::taking_off;
+      break;
+    case dji::FlightStatus::in_air:
+      s.status = missions::FcStatus::in_air;
+      break;
+    case dji::FlightStatus::landing:
+      s.status = missions::FcStatus::landing;
+      break;
+    case dji::FlightStatus::finishing_landing:
+      s.status = missions::FcStatus::finishing_landing;
+      break;
+    default:
+      s.status = missions::FcStatus::unknown;
+      break;
   }
   return s;
 }

@@ -11,15 +11,21 @@
 #include "autonomy/app/onboard_app.hpp"
 
 namespace {
-void on_signal(int) { autonomy::app::OnboardApp::request_stop(); }
+void on_signal(int) {
+  autonomy::app::OnboardApp::request_stop();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"autonomy: the onboard program of a MAV. Opens the devices its configuration names, "
-               "flies the mission, sends telemetry; the same binary runs on the aircraft and against the rig."};
+  CLI::App cli{
+      "autonomy: the onboard program of a MAV. Opens the devices its configuration names, "
+      "flies the mission, sends telemetry; the same binary runs on the aircraft and against the "
+      "rig."};
   std::string config_file;
   std::string fc_device, downlink, models;
-  cli.add_option("-c,--config", config_file, "YAML configuration (devices, registration, field, mission)")->required();
+  cli.add_option("-c,--config", config_file,
+                 "YAML configuration (devices, registration, field, mission)")
+      ->required();
   cli.add_option("--fc", fc_device, "override flight_controller.device");
   cli.add_option("--downlink", downlink, "override downlink (udp:HOST:PORT)");
   cli.add_option("--models", models, "override the models/ folder");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <thread>
 
@@ -25,7 +26,8 @@ drivers::DjiDriverConfig driver_config(const AutonomyConfig& c) {
   d.app_id = c.app_id;
   d.app_key_hex = c.app_key_hex;
   d.bundle_id = "hilrig.autonomy." + c.vehicle;
-  d.load_timing(ParameterNode::load_file(c.models_dir / "devices/flight_controller.yaml").child("driver"));
+  d.load_timing(
+      ParameterNode::load_file(c.models_dir / "devices/flight_controller.yaml").child("driver"));
   return d;
 }
 
@@ -43,9 +45,11 @@ OnboardApp::OnboardApp(AutonomyConfig config)
       clock_port_(serial_, 500ms),
       driver_(clock_port_, driver_config(config_)),
       mpc_(planning::MpcParameters::load_file(config_.models_dir / "autonomy/navigation.yaml")),
-      mission_(missions::LandingMissionParams::load_file(config_.models_dir / "autonomy/landing_mission.yaml")) {
+      mission_(missions::LandingMissionParams::load_file(config_.models_dir /
+                                                         "autonomy/landing_mission.yaml")) {
   if (config_.foot_switch_device) {
-    const auto node = ParameterNode::load_file(config_.models_dir / "devices/foot_switch_bridge.yaml");
+    const auto node =
+        ParameterNode::load_file(config_.models_dir / "devices/foot_switch_bridge.yaml");
     feet_ = std::make_unique<drivers::FootSwitchDriver>(
         drivers::FootSwitchDriverConfig::load(node, *config_.foot_switch_device),
         [](const firmware_bridge::footswitch::SwitchReport&) {});
@@ -65,7 +69,8 @@ OnboardApp::~OnboardApp() {
 }
 
 void OnboardApp::log(const std::string& line) const {
-  const double t = last_step_period_ ? *last_step_period_ * ticks_per_period_ / kTicksPerSecond : 0.0;
+  const double t =
+      last_step_period_ ? *last_step_period_ * ticks_per_period_ / kTicksPerSecond : 0.0;
   std::fprintf(stderr, "[autonomy %s t=%.2f] %s\n", config_.vehicle.c_str(), t, line.c_str());
 }
 
@@ -83,8 +88,8 @@ bool OnboardApp::connect() {
     const auto r = driver_.handshake();
     if (r) {
       const auto& v = driver_.version();
-      log("connected to " + (v ? v->hardware + " firmware " + std::to_string(v->firmware >> 24) + "." +
-                                     std::to_string((v->firmware >> 16) & 0xFF) + "." +
+      log("connected to " + (v ? v->hardware + " firmware " + std::to_string(v->firmware >> 24) +
+                                     "." + std::to_string((v->firmware >> 16) & 0xFF) + "." +
                                      std::to_string((v->firmware >> 8) & 0xFF) + "." +
                                      std::to_string(v->firmware & 0xFF)
                                : std::string("flight controller")));
@@ -97,7 +102,8 @@ bool OnboardApp::connect() {
 
 void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
   if (!b.data.has(dji::BroadcastItem::time)) return;
-  clock_port_.on_fc_time(std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(b.fc_time_s * 1e9))));
+  clock_port_.on_fc_time(
+      std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(b.fc_time_s * 1e9))));
   const std::uint32_t ticks = b.data.time.ticks;
   const std::uint32_t period = ticks / ticks_per_period_;
   // The step runs on the broadcast that closes its period: the next broadcast
@@ -114,11 +120,20 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
 void OnboardApp::carry_out(missions::FcRequest r) {
   drivers::DjiResult result;
   switch (r) {
-    case missions::FcRequest::none: return;
-    case missions::FcRequest::obtain_control: result = driver_.obtain_control(); break;
-    case missions::FcRequest::take_off: result = driver_.take_off(); break;
-    case missions::FcRequest::land: result = driver_.land(); break;
-    case missions::FcRequest::motors_off: result = driver_.arm(false); break;
+    case missions::FcRequest::none:
+      return;
+    case missions::FcRequest::obtain_control:
+      result = driver_.obtain_control();
+      break;
+    case missions::FcRequest::take_off:
+      result = driver_.take_off();
+      break;
+    case missions::FcRequest::land:
+      result = driver_.land();
+      break;
+    case missions::FcRequest::motors_off:
+      result = driver_.arm(false);
+      break;
   }
   if (!result) log("request failed: " + result.message);
 }
@@ -132,10 +147,15 @@ void OnboardApp::control_step(const FcState& s) {
   in.has_authority = driver_.has_authority();
   if (feet_ && feet_->switches()) {
     std::array<bool, 8> closed{};
-    for (int i = 0; i < 8; ++i) closed[static_cast<std::size_t>(i)] = (*feet_->switches() >> i) & 1u;
+    for (int i = 0; i < 8; ++i)
+      closed[static_cast<std::size_t>(i)] = (*feet_->switches() >> i) & 1u;
     in.foot_switches = closed;
   }
   const auto out = mission_.step(in);
+  if (std::getenv("AUTONOMY_TRACE") && steps_ % 50 == 0) {
+    log("status " + std::to_string(static_cast<int>(s.status)) + " z " +
+        std::to_string(s.mav.p_world_m[2]) + " state " + out.state);
+  }
   for (const auto& e : out.events) {
     log(e);
     pending_events_.push_back(e);
@@ -147,7 +167,8 @@ void OnboardApp::control_step(const FcState& s) {
     command = mpc_.step(s.mav, *out.navigation, out.mode);
     if (!command.status.ok()) log("MPC: " + command.status.message);
   }
-  if (out.yaw_rate_rad_s && s.status == missions::FcStatus::in_air) command.yaw_rate_rad_s = *out.yaw_rate_rad_s;
+  if (out.yaw_rate_rad_s && s.status == missions::FcStatus::in_air)
+    command.yaw_rate_rad_s = *out.yaw_rate_rad_s;
   last_command_ = command;
   driver_.send_movement(movement_from_attitude(command));
 
@@ -177,7 +198,9 @@ void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs&
   m.events = std::move(pending_events_);
   pending_events_.clear();
   const std::string datagram = firmware_bridge::telemetry::encode(m);
-  downlink_->send_to(*downlink_to_, std::span(reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()));
+  downlink_->send_to(
+      *downlink_to_,
+      std::span(reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()));
 }
 
 void OnboardApp::shutdown() {

@@ -109,8 +109,13 @@ void VirtualSerialDevice::service(ShaperClock::time_point now) {
 }
 
 std::size_t VirtualSerialDevice::receive(std::span<std::uint8_t> out, ShaperClock::time_point now) {
-  read_master(now);
-  return from_driver_.pop(now, out);
+  return receive(out, now, now);
+}
+
+std::size_t VirtualSerialDevice::receive(std::span<std::uint8_t> out, ShaperClock::time_point stamp,
+                                         ShaperClock::time_point deliver_until) {
+  read_master(stamp);
+  return from_driver_.pop(deliver_until, out);
 }
 
 std::optional<ShaperClock::time_point> VirtualSerialDevice::next_deadline() const {

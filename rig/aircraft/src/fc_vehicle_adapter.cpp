@@ -15,7 +15,8 @@ namespace {
 constexpr double kAccelerationFilterTau_s = 0.02;
 }  // namespace
 
-FcVehicleAdapter::FcVehicleAdapter(vehicle::Matrice100& mav, const firmware_bridge::field_frame::FieldFrame& field,
+FcVehicleAdapter::FcVehicleAdapter(vehicle::Matrice100& mav,
+                                   const firmware_bridge::field_frame::FieldFrame& field,
                                    double t_s)
     : mav_(mav), field_(field), t_s_(t_s), takeoff_z_m_(mav.state().p_world_m.z()) {
   v_prev_world_m_s_ = mav.state().v_world_m_s;
@@ -65,15 +66,21 @@ void FcVehicleAdapter::set_motors(bool on) {
 void FcVehicleAdapter::start_task(devices::FcTask task) {
   auto& fc = mav_.flight_controller();
   switch (task) {
-    case devices::FcTask::take_off: fc.take_off(); break;
-    case devices::FcTask::land: fc.land(); break;
-    case devices::FcTask::go_home: fc.go_home(); break;
+    case devices::FcTask::take_off:
+      fc.take_off();
+      break;
+    case devices::FcTask::land:
+      fc.land();
+      break;
+    case devices::FcTask::go_home:
+      fc.go_home();
+      break;
   }
 }
 
-FlightControllerSetpoint FcVehicleAdapter::to_vehicle(const FcSetpoint& sp,
-                                                      const firmware_bridge::field_frame::FieldFrame& field,
-                                                      double max_total_thrust_n) {
+FlightControllerSetpoint FcVehicleAdapter::to_vehicle(
+    const FcSetpoint& sp, const firmware_bridge::field_frame::FieldFrame& field,
+    double max_total_thrust_n) {
   FlightControllerSetpoint out;
   // Horizontal pair: DJI ground = north/east, body = forward/right; the vehicle's
   // ground = field x/y, body = forward/left.
@@ -82,7 +89,8 @@ FlightControllerSetpoint FcVehicleAdapter::to_vehicle(const FcSetpoint& sp,
     const Eigen::Vector3d f = field.field_from_ned({xy.x(), xy.y(), 0.0});
     return {f.x(), f.y()};
   };
-  out.frame = sp.frame == FcSetpoint::Frame::body ? vehicle::HorizontalFrame::kBody : vehicle::HorizontalFrame::kGround;
+  out.frame = sp.frame == FcSetpoint::Frame::body ? vehicle::HorizontalFrame::kBody
+                                                  : vehicle::HorizontalFrame::kGround;
   switch (sp.horizontal) {
     case FcSetpoint::Horizontal::tilt:
       // FRD roll lowers the right side, as the vehicle's roll does; FRD pitch
@@ -132,7 +140,8 @@ FlightControllerSetpoint FcVehicleAdapter::to_vehicle(const FcSetpoint& sp,
 
 void FcVehicleAdapter::set_setpoint(const FcSetpoint& setpoint) {
   const auto& rotors = mav_.params().rotors;
-  const double max_thrust_n = 4.0 * rotors.thrust_coefficient * rotors.omega_max_rad_s * rotors.omega_max_rad_s;
+  const double max_thrust_n =
+      4.0 * rotors.thrust_coefficient * rotors.omega_max_rad_s * rotors.omega_max_rad_s;
   mav_.flight_controller().set_setpoint(to_vehicle(setpoint, field_, max_thrust_n), t_s_);
 }
 

@@ -1,6 +1,5 @@
 #include "rig/scenario/scenario.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -55,38 +54,6 @@ VehicleSetup load_vehicle(const ParameterNode& node) {
 
 }  // namespace
 
-ClockMode ClockMode::parse(const std::string& text) {
-  if (text == "lockstep") return {Kind::lockstep, 1.0};
-  if (text == "realtime") return {Kind::realtime, 1.0};
-  if (text.rfind("scaled:", 0) == 0) {
-    const std::string number = text.substr(7);
-    double scale = 0.0;
-    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), scale);
-    if (ec == std::errc() && end == number.data() + number.size() && scale > 0 &&
-        std::isfinite(scale)) {
-      return {Kind::scaled, scale};
-    }
-  }
-  throw std::invalid_argument("clock '" + text +
-                              "': expected lockstep, realtime or scaled:N with N > 0");
-}
-
-std::string ClockMode::to_string() const {
-  switch (kind) {
-    case Kind::lockstep:
-      return "lockstep";
-    case Kind::realtime:
-      return "realtime";
-    case Kind::scaled: {
-      std::string s = std::to_string(scale);
-      s.erase(s.find_last_not_of('0') + 1);
-      if (!s.empty() && s.back() == '.') s.pop_back();
-      return "scaled:" + s;
-    }
-  }
-  return "?";
-}
-
 Scenario Scenario::load(const std::filesystem::path& file) {
   const auto root = ParameterNode::load_file(file);
   Scenario s;
@@ -96,7 +63,7 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   s.arena = root.text("arena");
   s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, std::int64_t{1} << 53));
   try {
-    s.clock = ClockMode::parse(root.has("clock") ? root.text("clock") : "lockstep");
+    s.clock = clock::ClockMode::parse(root.has("clock") ? root.text("clock") : "lockstep");
   } catch (const std::invalid_argument&) {
     root.fail("clock", "lockstep, realtime or scaled:N with N > 0");
   }

@@ -128,6 +128,12 @@ void ChildProcess::kill_group(int signal) {
   if (pid_ > 0) ::kill(-pid_, signal);
 }
 
+void ChildProcess::request_stop() {
+  if (poll()) return;
+  stop_requested_ = true;
+  kill_group(SIGTERM);
+}
+
 ExitStatus ChildProcess::terminate(std::chrono::milliseconds grace) {
   if (poll()) return *status_;
   stop_requested_ = true;

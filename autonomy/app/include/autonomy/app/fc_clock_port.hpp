@@ -22,7 +22,9 @@ class FcClockPort : public drivers::DjiPort {
   void on_fc_time(std::chrono::nanoseconds fc_time);
 
   drivers::PortIo read(std::span<std::uint8_t> buffer) override { return inner_.read(buffer); }
-  drivers::PortIo write(std::span<const std::uint8_t> bytes) override { return inner_.write(bytes); }
+  drivers::PortIo write(std::span<const std::uint8_t> bytes) override {
+    return inner_.write(bytes);
+  }
   void wait(std::chrono::nanoseconds timeout) override { inner_.wait(timeout); }
   std::chrono::nanoseconds now() const override;
   bool reopen() override { return inner_.reopen(); }

@@ -12,12 +12,12 @@
 namespace autonomy::app {
 
 struct FcState {
-  double t_s = 0;                        //!< flight-controller time [s]
-  std::uint32_t ticks = 0;               //!< the same in 1/400 s ticks
-  planning::MavState mav{};              //!< field frame
-  double height_above_takeoff_m = 0;     //!< the broadcast's fused height [m]
+  double t_s = 0;                     //!< flight-controller time [s]
+  std::uint32_t ticks = 0;            //!< the same in 1/400 s ticks
+  planning::MavState mav{};           //!< field frame
+  double height_above_takeoff_m = 0;  //!< the broadcast's fused height [m]
   missions::FcStatus status = missions::FcStatus::unknown;
-  double roll_rad = 0, pitch_rad = 0;    //!< FLU roll and pitch, for limits and the downlink [rad]
+  double roll_rad = 0, pitch_rad = 0;  //!< FLU roll and pitch, for limits and the downlink [rad]
 };
 
 //! Converts a broadcast. Position: GNSS latitude/longitude mapped into the

@@ -66,6 +66,11 @@ class VirtualSerialDevice {
   void service(ShaperClock::time_point now);
   //! Bytes from the driver that have crossed the line, when no callback is set.
   std::size_t receive(std::span<std::uint8_t> out, ShaperClock::time_point now);
+  //! As receive(), for a caller whose time stands still (a lockstep rig waiting
+  //! for a reply): bytes read now enter the line at `stamp` and are delivered
+  //! if they have crossed it by `deliver_until`.
+  std::size_t receive(std::span<std::uint8_t> out, ShaperClock::time_point stamp,
+                      ShaperClock::time_point deliver_until);
   //! When service() next has work to do, if ever.
   std::optional<ShaperClock::time_point> next_deadline() const;
 

@@ -19,7 +19,8 @@ namespace rig::aircraft {
 class FcVehicleAdapter : public devices::FlightControllerVehicle {
  public:
   //! `mav` must outlive the adapter. `t_s` is the simulated time at creation.
-  FcVehicleAdapter(vehicle::Matrice100& mav, const firmware_bridge::field_frame::FieldFrame& field, double t_s);
+  FcVehicleAdapter(vehicle::Matrice100& mav, const firmware_bridge::field_frame::FieldFrame& field,
+                   double t_s);
 
   //! Call after every physics step: tracks time and the acceleration estimate.
   void update(double t_s);
@@ -33,9 +34,9 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
   void brake_and_hover() override;
 
   //! The setpoint as the vehicle receives it (for tests and the recording).
-  static vehicle::FlightControllerSetpoint to_vehicle(const devices::FcSetpoint& sp,
-                                                      const firmware_bridge::field_frame::FieldFrame& field,
-                                                      double max_total_thrust_n);
+  static vehicle::FlightControllerSetpoint to_vehicle(
+      const devices::FcSetpoint& sp, const firmware_bridge::field_frame::FieldFrame& field,
+      double max_total_thrust_n);
 
  private:
   vehicle::Matrice100& mav_;

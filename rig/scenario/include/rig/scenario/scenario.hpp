@@ -13,19 +13,9 @@
 #include <vector>
 
 #include "firmware_bridge/params/parameter_file.hpp"
+#include "rig/clock/clock_mode.hpp"
 
 namespace rig::scenario {
-
-//! How simulated time relates to wall-clock time.
-struct ClockMode {
-  enum class Kind : std::uint8_t { lockstep, realtime, scaled };
-  Kind kind = Kind::lockstep;
-  double scale = 1.0;  //!< simulated seconds per wall second (scaled; 1 for realtime)
-
-  //! Parses "lockstep", "realtime" or "scaled:N" (N > 0); throws std::invalid_argument.
-  static ClockMode parse(const std::string& text);
-  std::string to_string() const;
-};
 
 //! The RC mode switch of a flight controller.
 enum class RcSwitch : std::uint8_t { p, a, f };
@@ -71,7 +61,7 @@ struct Scenario {
   std::filesystem::path file{};
   std::string arena{};  //!< models/arenas/<arena>.yaml
   std::uint64_t seed = 0;
-  ClockMode clock{};
+  clock::ClockMode clock{};
   double time_limit_s = 0.0;
   double control_period_s = 0.02;  //!< lockstep period (the autonomy's 50 Hz step)
   double reply_timeout_s = 0.5;    //!< lockstep bounded wait for each reply (wall clock)

@@ -52,6 +52,9 @@ class ChildProcess {
   //! Non-blocking: the exit status once the child has ended (reaped).
   std::optional<ExitStatus> poll();
   bool running() { return !poll().has_value(); }
+  //! SIGTERM to the group without waiting, so the caller can keep serving the
+  //! child's devices while it shuts down cleanly (e.g. releases control).
+  void request_stop();
   //! SIGTERM to the group, then SIGKILL after `grace`; returns when reaped.
   ExitStatus terminate(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
   //! Blocks up to `timeout` for the child to end by itself.

@@ -1,0 +1,59 @@
+#pragma once
+// One run of a scenario: the ODE world with its vehicles, the emulated devices
+// on ptys, the autonomy processes, the clock, scoring and the run folder.
+//
+// Per control period (the autonomy's 20 ms): step the physics; at the
+// boundary write every device's output up to t (foot switches first, the FC
+// broadcast last); then, in lockstep, wait for each autonomy's reply for the
+// period: its movement-control frame, or a request it waits on us to answer
+// (bounded, counted as a missed deadline when it expires). In realtime and
+// scaled modes the loop sleeps to follow the wall clock instead of waiting.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rig/clock/clock_mode.hpp"
+#include "rig/scenario/scenario.hpp"
+
+namespace rig::app {
+
+struct RunOptions {
+  std::filesystem::path models_dir{};       //!< models/
+  std::filesystem::path out_dir{};          //!< the run folder
+  std::filesystem::path autonomy_binary{};  //!< the autonomy program
+  std::filesystem::path plot_script{};      //!< scripts/plot_run.py (empty: no pictures)
+  bool serve = false;                       //!< `rig serve`: no autonomy, run until SIGINT
+  bool progress = true;                     //!< progress lines on stderr
+};
+
+//! What result.json holds.
+struct RunResult {
+  std::string outcome = "timeout";  //!< landed, timeout, crashed, aborted
+  std::optional<double> t_landed_s{};
+  std::optional<double> t_first_detection_s{};
+  std::optional<double> touchdown_offset_m{};
+  double max_tilt_deg = 0;
+  std::int64_t missed_deadlines = 0;
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+  std::string detail{};  //!< a sentence a person can read
+};
+
+class RunSession {
+ public:
+  RunSession(scenario::Scenario scenario, RunOptions options);
+  ~RunSession();
+  //! Runs to the end; writes result.json, the series and the pictures.
+  RunResult run();
+  //! Async-signal-safe: ends the run at the next period.
+  static void request_stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rig::app

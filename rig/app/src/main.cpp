@@ -1,0 +1,125 @@
+// rig: the hardware-in-the-loop rig (world, devices, clock, scenarios, scoring).
+//
+//   rig run SCENARIO [--seed N] [--clock lockstep|realtime|scaled:N] [--out DIR]
+//   rig serve SCENARIO [--out DIR]
+//
+// Exit codes (run): 0 success criteria met (landed), 1 mission failed,
+// 2 configuration error. serve: 0 after SIGINT, 2 configuration error.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "firmware_bridge/params/parameter_file.hpp"
+#include "rig/app/run_session.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void on_signal(int) {
+  rig::app::RunSession::request_stop();
+}
+
+// The rig lives in BUILD/bin; the sources (models, scripts) are found from the
+// build's own record of them unless the user says otherwise.
+fs::path self_dir() {
+  std::error_code ec;
+  const auto exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::current_path() : exe.parent_path();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{
+      "rig: hardware-in-the-loop rig for flying-robot autonomy. Simulates the world, emulates "
+      "the devices on ptys and sockets, runs the autonomy against them and scores the run."};
+  cli.require_subcommand(1);
+  std::string scenario_file, clock_text, out_dir, models_dir = HILRIG_SOURCE_DIR "/models";
+  std::string autonomy_binary = (self_dir() / "autonomy").string();
+  std::string plot_script = HILRIG_SOURCE_DIR "/scripts/plot_run.py";
+  std::optional<std::uint64_t> seed;
+
+  auto* run =
+      cli.add_subcommand("run", "run a scenario with one autonomy process per MAV and score it");
+  run->add_option("scenario", scenario_file, "scenario YAML (models/scenarios/*.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run->add_option("--seed", seed, "override the scenario's seed");
+  run->add_option("--clock", clock_text,
+                  "lockstep | realtime | scaled:N (default: the scenario's)");
+  run->add_option("--out", out_dir, "run folder (default runs/<scenario>-<seed>)");
+  run->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
+  run->add_option("--autonomy", autonomy_binary, "the autonomy program")->check(CLI::ExistingFile);
+  run->add_option("--plot-script", plot_script, "picture script (empty: no pictures)");
+
+  auto* serve = cli.add_subcommand(
+      "serve", "real time, no autonomy: expose the devices for an external onboard PC");
+  serve->add_option("scenario", scenario_file, "scenario YAML")
+      ->required()
+      ->check(CLI::ExistingFile);
+  serve->add_option("--out", out_dir, "run folder (default runs/<scenario>-serve)");
+  serve->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
+  CLI11_PARSE(cli, argc, argv);
+
+  const bool serving = serve->parsed();
+  rig::scenario::Scenario scenario;
+  try {
+    scenario = rig::scenario::Scenario::load(scenario_file);
+    if (seed) scenario.seed = *seed;
+    if (!clock_text.empty()) scenario.clock = rig::clock::ClockMode::parse(clock_text);
+    if (serving) scenario.clock = rig::clock::ClockMode::parse("realtime");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rig: %s\n", e.what());
+    return 2;
+  }
+  if (out_dir.empty()) {
+    out_dir = "runs/" + scenario.name + "-" +
+              (serving ? std::string("serve") : std::to_string(scenario.seed));
+  }
+  rig::app::RunOptions options;
+  options.models_dir = models_dir;
+  options.out_dir = out_dir;
+  options.autonomy_binary = autonomy_binary;
+  options.plot_script = serving ? "" : plot_script;
+  options.serve = serving;
+
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  try {
+    fs::create_directories(out_dir);
+    rig::app::RunSession session(scenario, options);
+    const auto result = session.run();
+    if (serving) return 0;
+    std::printf("\n%s (seed %llu, %s): %s\n  %s\n", scenario.name.c_str(),
+                static_cast<unsigned long long>(scenario.seed), scenario.clock.to_string().c_str(),
+                result.outcome.c_str(), result.detail.c_str());
+    if (result.t_first_detection_s)
+      std::printf("  first detection at %.2f s\n", *result.t_first_detection_s);
+    if (result.t_landed_s)
+      std::printf("  touchdown at %.2f s, %.2f m from the platform centre\n", *result.t_landed_s,
+                  result.touchdown_offset_m.value_or(NAN));
+    std::printf(
+        "  simulated %.1f s in %.1f s of wall time; max tilt %.1f deg; missed deadlines %lld\n",
+        result.sim_time_s, result.wall_time_s, result.max_tilt_deg,
+        static_cast<long long>(result.missed_deadlines));
+    std::printf(
+        "  result: %s/result.json\n  pictures: %s/top_view.png, %s/height_*.png\n  logs: "
+        "%s/logs/\n",
+        out_dir.c_str(), out_dir.c_str(), out_dir.c_str(), out_dir.c_str());
+    return result.outcome == "landed" ? 0 : 1;
+  } catch (const firmware_bridge::params::ParameterError& e) {
+    std::fprintf(stderr, "rig: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rig: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,563 @@
+#include "rig/app/run_session.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <thread>
+
+#include "firmware_bridge/field_frame/field_frame.hpp"
+#include "firmware_bridge/params/parameter_file.hpp"
+#include "firmware_bridge/telemetry/downlink.hpp"
+#include "firmware_bridge/transport/udp_endpoint.hpp"
+#include "firmware_bridge/transport/virtual_serial_device.hpp"
+#include "rig/aircraft/fc_vehicle_adapter.hpp"
+#include "rig/app/autonomy_config_writer.hpp"
+#include "rig/clock/lockstep_barrier.hpp"
+#include "rig/devices/flight_controller_emulator.hpp"
+#include "rig/devices/foot_switch_emulator.hpp"
+#include "rig/record/run_series.hpp"
+#include "rig/supervisor/child_process.hpp"
+#include "rig/vehicle/matrice100.hpp"
+#include "rig/world/landing_vehicle.hpp"
+#include "rig/world/world.hpp"
+
+namespace rig::app {
+
+namespace fs = std::filesystem;
+namespace transport = firmware_bridge::transport;
+using firmware_bridge::params::ParameterNode;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+transport::ShaperClock::time_point sim_time_point(std::int64_t t_ns) {
+  return transport::ShaperClock::time_point(std::chrono::nanoseconds(t_ns));
+}
+
+devices::RcMode rc_mode(scenario::RcSwitch s) {
+  switch (s) {
+    case scenario::RcSwitch::p:
+      return devices::RcMode::p;
+    case scenario::RcSwitch::a:
+      return devices::RcMode::a;
+    case scenario::RcSwitch::f:
+      return devices::RcMode::f;
+  }
+  return devices::RcMode::f;
+}
+
+double tilt_deg(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d up = q * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(up.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+FieldOrigin field_origin(const ParameterNode& arena) {
+  const auto g = arena.child("geodetic");
+  return {g.number("origin_latitude_deg"), g.number("origin_longitude_deg"),
+          g.number("origin_height_m"), g.number("x_bearing_deg")};
+}
+
+}  // namespace
+
+// One MAV: its body, its N1 on a pty, its foot switches on a pty, its autonomy.
+struct MavSlot {
+  scenario::VehicleSetup setup;
+  std::unique_ptr<vehicle::Matrice100> body;
+  std::unique_ptr<aircraft::FcVehicleAdapter> adapter;
+  std::unique_ptr<devices::FlightControllerEmulator> fc;
+  std::unique_ptr<transport::VirtualSerialDevice> fc_link;
+  std::unique_ptr<devices::FootSwitchEmulator> feet;
+  std::unique_ptr<transport::VirtualSerialDevice> feet_link;
+  std::unique_ptr<supervisor::ChildProcess> autonomy;
+  int participant = -1;
+  std::uint64_t replies_seen = 0;  // movement frames + requests answered so far
+  std::string mission_state = "-";
+  std::optional<double> t_first_detection_s;
+  std::optional<double> t_touchdown_s;
+  bool ever_airborne = false;
+  double max_tilt_deg = 0;
+  std::optional<supervisor::ExitStatus> exit;
+  double rest_z_m = 0;  // body height when standing on the ground
+};
+
+struct RunSession::Impl {
+  scenario::Scenario scenario;
+  RunOptions options;
+  FieldOrigin origin;
+  firmware_bridge::field_frame::FieldFrame field;
+  world::ArenaParams arena;
+  std::unique_ptr<world::World> world;
+  std::unique_ptr<world::LandingVehicle> landing_vehicle;
+  std::vector<std::unique_ptr<MavSlot>> mavs;
+  transport::UdpEndpoint downlink;
+  clock::LockstepBarrier barrier;
+  std::unique_ptr<record::RunSeriesWriter> series;
+  std::int64_t step_ns = 1'000'000;
+  int steps_per_period = 20;
+
+  Impl(scenario::Scenario s, RunOptions o, FieldOrigin fo, world::ArenaParams a)
+      : scenario(std::move(s)),
+        options(std::move(o)),
+        origin(fo),
+        field({fo.latitude_deg, fo.longitude_deg, fo.height_m},
+              fo.x_bearing_deg * std::numbers::pi / 180.0),
+        arena(std::move(a)) {}
+
+  std::int64_t now_ns() const { return world->steps() * step_ns; }
+  void build_world();
+  void start_devices(MavSlot& m);
+  void start_autonomy(MavSlot& m);
+  void step_physics();
+  void write_outputs(std::int64_t t_ns);
+  std::uint64_t replies(const MavSlot& m) const;
+  void pump_inputs(MavSlot& m, std::int64_t t_ns);
+  bool wait_for_replies(std::int64_t period, std::chrono::nanoseconds timeout);
+  void read_downlink();
+  void record_series(double t_s);
+  std::optional<RunResult> judge(double t_s);
+  void write_result(const RunResult& r) const;
+  void progress(double t_s, double wall_s) const;
+  void write_device_map() const;
+  void stop_autonomies();
+};
+
+// The autonomy releases control authority when asked to stop; the world keeps
+// running (and its devices answering) until it has, for a few seconds at most.
+void RunSession::Impl::stop_autonomies() {
+  for (auto& m : mavs) {
+    if (m->autonomy && !m->exit) m->autonomy->request_stop();
+  }
+  const auto give_up = Clock::now() + 3s;
+  auto running = [&] {
+    bool any = false;
+    for (auto& m : mavs) {
+      if (m->autonomy && !m->exit) any = !(m->exit = m->autonomy->poll()) || any;
+    }
+    return any;
+  };
+  while (running() && Clock::now() < give_up) {
+    for (int i = 0; i < steps_per_period; ++i) step_physics();
+    write_outputs(now_ns());
+    for (auto& m : mavs) pump_inputs(*m, now_ns());
+    std::this_thread::sleep_for(2ms);
+  }
+  for (auto& m : mavs) {
+    if (m->autonomy && !m->exit) m->exit = m->autonomy->terminate(1s);
+  }
+}
+
+void RunSession::request_stop() {
+  g_stop = true;
+}
+
+RunSession::RunSession(scenario::Scenario scenario, RunOptions options) {
+  const auto arena_root =
+      ParameterNode::load_file(options.models_dir / "arenas" / (scenario.arena + ".yaml"));
+  auto arena = world::ArenaParams::load(arena_root);
+  const FieldOrigin origin = field_origin(arena_root);
+  impl_ = std::make_unique<Impl>(std::move(scenario), std::move(options), origin, std::move(arena));
+  impl_->build_world();
+}
+
+RunSession::~RunSession() = default;
+
+void RunSession::Impl::build_world() {
+  const auto physics = world::WorldParams::load_default(options.models_dir.string());
+  step_ns = std::llround(physics.step_s * 1e9);
+  steps_per_period = static_cast<int>(std::lround(scenario.control_period_s / physics.step_s));
+  auto params = physics;
+  params.wind.steady_world_m_s = scenario.wind.steady_world_m_s;
+  if (scenario.wind.gust_std_m_s > 0) {
+    params.wind.gust_std_horizontal_m_s = scenario.wind.gust_std_m_s;
+    params.wind.gust_correlation_time_s = scenario.wind.gust_correlation_time_s;
+  }
+  world = std::make_unique<world::World>(params, scenario.seed);
+  world::apply_arena_ground(*world, arena);
+  if (scenario.landing_vehicle.enabled) {
+    landing_vehicle = std::make_unique<world::LandingVehicle>(*world, arena.landing_vehicle,
+                                                              scenario.landing_vehicle.start_s_m);
+  }
+  const auto mav_params = vehicle::Matrice100Params::load_default(options.models_dir.string());
+  fs::create_directories(options.out_dir / "logs");
+  for (const auto& setup : scenario.vehicles) {
+    auto m = std::make_unique<MavSlot>();
+    m->setup = setup;
+    // Start resting on the feet: the body origin sits above the ground by the feet's depth.
+    double feet_depth_m = 0;
+    for (std::size_t i = 0; i < mav_params.feet.positions_body_m.size(); ++i) {
+      feet_depth_m = std::max(feet_depth_m, -mav_params.feet.positions_body_m[i].z() +
+                                                mav_params.feet.pad_box_m.z() / 2);
+    }
+    const Eigen::Vector3d start = setup.start_p_world_m + Eigen::Vector3d(0, 0, feet_depth_m);
+    m->body = std::make_unique<vehicle::Matrice100>(*world, mav_params, setup.id, start,
+                                                    setup.start_yaw_rad);
+    m->rest_z_m = feet_depth_m;
+    m->adapter = std::make_unique<aircraft::FcVehicleAdapter>(*m->body, field, 0.0);
+    m->adapter->set_rc_mode(rc_mode(setup.flight_controller.rc_mode));
+    m->participant = barrier.add_participant(setup.id);
+    start_devices(*m);
+    mavs.push_back(std::move(m));
+  }
+  series = std::make_unique<record::RunSeriesWriter>(options.out_dir);
+  const double hx = arena.length_x_m / 2, hy = arena.width_y_m / 2;
+  series->shape("arena", {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}, true);
+  if (landing_vehicle) {
+    std::vector<std::pair<double, double>> track;
+    const double length = landing_vehicle->track().length_m();
+    for (int i = 0; i <= 400; ++i) {
+      const auto pose = landing_vehicle->track().pose_at(length * i / 400.0);
+      track.emplace_back(pose.p_world_m.x(), pose.p_world_m.y());
+    }
+    series->shape("track", track, true);
+  }
+}
+
+void RunSession::Impl::start_devices(MavSlot& m) {
+  const fs::path dir = options.out_dir / "devices" / m.setup.id;
+  const auto fc_params = devices::FlightControllerParams::load_file(
+      options.models_dir / "devices/flight_controller.yaml");
+  devices::FlightControllerScenario fc_scenario;
+  fc_scenario.app_id = m.setup.flight_controller.app_id;
+  fc_scenario.app_key_hex = m.setup.flight_controller.app_key_hex;
+  m.fc = std::make_unique<devices::FlightControllerEmulator>(fc_params, fc_scenario, *m.adapter, 0);
+  const std::uint64_t seed = world->derive_seed(std::hash<std::string>{}(m.setup.id));
+  m.fc_link = std::make_unique<transport::VirtualSerialDevice>(
+      transport::VirtualSerialConfig{.link_path = dir / "fc",
+                                     .baud_rate = static_cast<std::uint32_t>(fc_params.baud_rate),
+                                     .throttle = true,
+                                     .seed = seed});
+  const auto feet_node =
+      ParameterNode::load_file(options.models_dir / "devices/foot_switch_bridge.yaml");
+  const auto feet_config = devices::FootSwitchBridgeConfig::load(feet_node);
+  m.feet = std::make_unique<devices::FootSwitchEmulator>(feet_config);
+  m.feet_link = std::make_unique<transport::VirtualSerialDevice>(
+      transport::VirtualSerialConfig{.link_path = dir / "feet",
+                                     .baud_rate = feet_config.baud_rate,
+                                     .throttle = true,
+                                     .seed = seed + 1});
+}
+
+void RunSession::Impl::start_autonomy(MavSlot& m) {
+  const fs::path dir = options.out_dir / "devices" / m.setup.id;
+  const fs::path config = options.out_dir / (m.setup.id + "-autonomy.yaml");
+  std::ofstream(config) << autonomy_config_yaml(
+      m.setup, fs::absolute(options.models_dir), fs::absolute(dir / "fc"),
+      fs::absolute(dir / "feet"), origin, downlink.local_address().port);
+  m.autonomy = std::make_unique<supervisor::ChildProcess>(supervisor::ChildSpec{
+      .name = "autonomy-" + m.setup.id,
+      .argv = {options.autonomy_binary.string(), "--config", config.string()},
+      .log_path = options.out_dir / "logs" / ("autonomy-" + m.setup.id + ".log")});
+}
+
+void RunSession::Impl::step_physics() {
+  world->step();
+  const std::int64_t t_ns = now_ns();
+  const double t_s = world->time_s();
+  for (auto& m : mavs) {
+    m->adapter->update(t_s);
+    m->fc->step(t_ns);
+    std::vector<devices::TimedBytes> out;
+    m->fc->pop_due(t_ns, out);
+    for (const auto& frame : out) m->fc_link->send(frame.bytes, sim_time_point(frame.t_ns));
+    std::uint8_t bits = 0;
+    const auto& switches = m->body->foot_switches();
+    for (std::size_t i = 0; i < switches.size(); ++i)
+      bits |= static_cast<std::uint8_t>(switches[i] ? 1u << i : 0u);
+    const auto feet_bytes = m->feet->update(t_s, bits);
+    if (!feet_bytes.empty()) m->feet_link->send(feet_bytes, sim_time_point(t_ns));
+    const double tilt = tilt_deg(m->body->state().q_world_body);
+    if (m->ever_airborne) m->max_tilt_deg = std::max(m->max_tilt_deg, tilt);
+    if (m->body->flight_controller().status() == vehicle::FlightStatus::kInAir)
+      m->ever_airborne = true;
+  }
+}
+
+void RunSession::Impl::write_outputs(std::int64_t t_ns) {
+  // Foot switches first, the flight controller's broadcast last: it closes the period.
+  for (auto& m : mavs) m->feet_link->service(sim_time_point(t_ns));
+  for (auto& m : mavs) m->fc_link->service(sim_time_point(t_ns));
+}
+
+std::uint64_t RunSession::Impl::replies(const MavSlot& m) const {
+  const auto& c = m.fc->counters();
+  return c.movement_accepted + c.movement_ignored + c.acks_sent;
+}
+
+void RunSession::Impl::pump_inputs(MavSlot& m, std::int64_t t_ns) {
+  std::array<std::uint8_t, 4096> buffer{};
+  // Simulated time stands still while the rig waits for a reply; the bytes the
+  // autonomy sends meanwhile cross the line within the coming period (the line
+  // rate still bounds how many), and the emulator sees them at t.
+  const std::int64_t line_horizon_ns = t_ns + steps_per_period * step_ns;
+  for (;;) {
+    const std::size_t n =
+        m.fc_link->receive(buffer, sim_time_point(t_ns), sim_time_point(line_horizon_ns));
+    if (n == 0) break;
+    m.fc->receive(std::span(buffer.data(), n), t_ns);
+  }
+}
+
+bool RunSession::Impl::wait_for_replies(std::int64_t period, std::chrono::nanoseconds timeout) {
+  barrier.begin_period(period);
+  const auto deadline = Clock::now() + timeout;
+  const std::int64_t t_ns = now_ns();
+  std::vector<bool> replied(mavs.size(), false);
+  bool all = false;
+  while (!g_stop) {
+    all = true;
+    for (std::size_t i = 0; i < mavs.size(); ++i) {
+      MavSlot& m = *mavs[i];
+      if (!m.autonomy || replied[i]) continue;
+      pump_inputs(m, t_ns);
+      const std::uint64_t r = replies(m);
+      if (r > m.replies_seen) {
+        m.replies_seen = r;
+        replied[i] = true;
+        barrier.mark_reply(m.participant, period);
+      } else if (!m.exit && !(m.exit = m.autonomy->poll())) {
+        all = false;  // alive and not answered yet
+      }
+    }
+    if (all || Clock::now() >= deadline) break;
+    std::this_thread::sleep_for(50us);
+  }
+  barrier.wait(0ns);  // closes the period; counts the missed deadlines
+  return all;
+}
+
+void RunSession::Impl::read_downlink() {
+  std::array<std::uint8_t, 2048> buffer{};
+  while (const auto n = downlink.receive(buffer)) {
+    const auto message = firmware_bridge::telemetry::decode_downlink(
+        std::span(buffer.data(), std::min(*n, buffer.size())));
+    if (!message) continue;
+    for (auto& m : mavs) {
+      if (m->setup.id != message->vehicle) continue;
+      if (message->mission_state != m->mission_state) {
+        m->mission_state = message->mission_state;
+        series->mission_event(message->t_fc_s, m->setup.id, m->mission_state);
+      }
+      for (const auto& e : message->events) {
+        if (e == "first_detection" && !m->t_first_detection_s)
+          m->t_first_detection_s = message->t_fc_s;
+      }
+    }
+  }
+}
+
+void RunSession::Impl::record_series(double t_s) {
+  for (const auto& m : mavs) {
+    const auto s = m->body->state();
+    const Eigen::Vector3d x = s.q_world_body * Eigen::Vector3d::UnitX();
+    series->pose(t_s, m->setup.id, record::BodyKind::mav, s.p_world_m.x(), s.p_world_m.y(),
+                 s.p_world_m.z(), std::atan2(x.y(), x.x()));
+    const double baro = m->adapter->state().height_above_takeoff_m;
+    // True height of the feet above the ground plane (the platform is not ground).
+    series->heights(t_s, m->setup.id, s.p_world_m.z() - m->rest_z_m, baro, std::nan(""),
+                    std::nan(""));
+  }
+  if (landing_vehicle) {
+    const Eigen::Vector3d p = landing_vehicle->platform_top_world_m(t_s);
+    series->pose(t_s, "landing_platform", record::BodyKind::target, p.x(), p.y(), p.z(),
+                 landing_vehicle->pose_at(t_s).heading_rad);
+  }
+}
+
+std::optional<RunResult> RunSession::Impl::judge(double t_s) {
+  RunResult r;
+  for (const auto& m : mavs) {
+    if (m->max_tilt_deg > 70.0) {
+      r.outcome = "crashed";
+      r.detail = m->setup.id + " tilted beyond 70 deg";
+      return r;
+    }
+    if (m->exit && !m->exit->ok()) {
+      r.outcome = "crashed";
+      r.detail = "autonomy of " + m->setup.id + " " + m->exit->describe();
+      return r;
+    }
+    const auto& fc = m->body->flight_controller();
+    const auto& switches = m->body->foot_switches();
+    const int closed = static_cast<int>(std::count(switches.begin(), switches.end(), true));
+    if (m->ever_airborne && !fc.motors_are_on() && closed >= 4) {
+      const Eigen::Vector3d p = m->body->state().p_world_m;
+      r.t_landed_s = t_s;
+      if (landing_vehicle) {
+        const Eigen::Vector3d top = landing_vehicle->platform_top_world_m(t_s);
+        r.touchdown_offset_m = std::hypot(p.x() - top.x(), p.y() - top.y());
+        if (p.z() > top.z() - 0.1 &&
+            *r.touchdown_offset_m < arena.landing_vehicle.platform_box_m.x() / 2 * std::sqrt(2.0)) {
+          r.outcome = "landed";
+          r.detail = m->setup.id + " landed on the moving platform";
+          return r;
+        }
+      }
+      r.outcome = "aborted";
+      r.detail = m->setup.id + " landed on the ground, not on the platform";
+      return r;
+    }
+    if (m->exit && m->exit->ok()) {
+      r.outcome = "aborted";
+      r.detail = "autonomy of " + m->setup.id + " ended without landing on the platform";
+      return r;
+    }
+  }
+  if (t_s >= scenario.time_limit_s) {
+    r.outcome = "timeout";
+    r.detail =
+        "time limit of " + std::to_string(static_cast<int>(scenario.time_limit_s)) + " s reached";
+    for (const auto& m : mavs) r.detail += "; " + m->setup.id + " in " + m->mission_state;
+    return r;
+  }
+  return std::nullopt;
+}
+
+void RunSession::Impl::progress(double t_s, double wall_s) const {
+  if (!options.progress) return;
+  std::string line = "[rig] t=" + std::to_string(static_cast<int>(t_s)) + " s  x" +
+                     std::to_string(static_cast<int>(wall_s > 0 ? t_s / wall_s : 0)) + " real time";
+  for (const auto& m : mavs) {
+    const auto p = m->body->state().p_world_m;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %s: %s (%.1f, %.1f, %.1f) m", m->setup.id.c_str(),
+                  m->mission_state.c_str(), p.x(), p.y(), p.z());
+    line += buf;
+  }
+  std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+void RunSession::Impl::write_device_map() const {
+  nlohmann::json map = {{"scenario", scenario.name}, {"vehicles", nlohmann::json::array()}};
+  for (const auto& m : mavs) {
+    map["vehicles"].push_back(
+        {{"id", m->setup.id},
+         {"flight_controller", fs::absolute(m->fc_link->link_path()).string()},
+         {"foot_switches", fs::absolute(m->feet_link->link_path()).string()},
+         {"baud", 230400},
+         {"app_id", m->setup.flight_controller.app_id}});
+  }
+  map["downlink"] = "udp:" + downlink.local_address().to_string();
+  std::ofstream(options.out_dir / "devices.json") << map.dump(2) << "\n";
+  std::printf("%s\n", map.dump().c_str());
+  std::fflush(stdout);
+}
+
+void RunSession::Impl::write_result(const RunResult& r) const {
+  auto opt = [](const std::optional<double>& v) {
+    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+  };
+  nlohmann::json j = {{"scenario", scenario.name},
+                      {"seed", scenario.seed},
+                      {"clock", scenario.clock.to_string()},
+                      {"outcome", r.outcome},
+                      {"detail", r.detail},
+                      {"t_landed_s", opt(r.t_landed_s)},
+                      {"t_first_detection_s", opt(r.t_first_detection_s)},
+                      {"touchdown_offset_m", opt(r.touchdown_offset_m)},
+                      {"max_tilt_deg", r.max_tilt_deg},
+                      {"missed_deadlines", r.missed_deadlines},
+                      {"sim_time_s", r.sim_time_s},
+                      {"wall_time_s", r.wall_time_s}};
+  nlohmann::json children = nlohmann::json::object();
+  for (const auto& m : mavs) {
+    const auto& c = m->fc->counters();
+    children[m->setup.id] = {
+        {"mission_state", m->mission_state},
+        {"exit", m->exit ? m->exit->describe() : "stopped by the rig"},
+        {"fc_requests", c.requests},
+        {"fc_movement_accepted", c.movement_accepted},
+        {"fc_movement_ignored", c.movement_ignored},
+        {"fc_broadcasts", c.broadcasts_sent},
+        {"fc_parser_frames", m->fc->parser_counters().frames},
+        {"fc_parser_rejected_frames", m->fc->parser_counters().rejected_frames()}};
+  }
+  j["vehicles"] = children;
+  // Write beside and rename: a crash never leaves half a result.
+  const fs::path tmp = options.out_dir / "result.json.tmp";
+  std::ofstream(tmp) << j.dump(2) << "\n";
+  fs::rename(tmp, options.out_dir / "result.json");
+}
+
+RunResult RunSession::run() {
+  auto& s = *impl_;
+  const auto wall_start = Clock::now();
+  const bool lockstep = s.scenario.clock.kind == clock::ClockKind::kLockstep;
+  if (s.options.serve) s.write_device_map();
+  if (!s.options.serve) {
+    for (auto& m : s.mavs) s.start_autonomy(*m);
+  }
+  RunResult result;
+  std::int64_t period = 0;
+  auto last_progress = Clock::now();
+  // The autonomy needs a moment to start and open its devices before time runs.
+  bool started = s.options.serve || s.wait_for_replies(period, 20s);
+  if (!started && !g_stop)
+    std::fprintf(stderr, "[rig] no autonomy answered within 20 s of its start\n");
+  for (;; ++period) {
+    if (g_stop) {
+      result.outcome = "aborted";
+      result.detail = "stopped by a signal";
+      break;
+    }
+    for (int i = 0; i < s.steps_per_period; ++i) s.step_physics();
+    const std::int64_t t_ns = s.now_ns();
+    const double t_s = t_ns * 1e-9;
+    s.write_outputs(t_ns);
+    if (lockstep) {
+      s.wait_for_replies(period + 1,
+                         std::chrono::nanoseconds(std::llround(s.scenario.reply_timeout_s * 1e9)));
+    } else {
+      // Paced: follow the wall clock, taking what the autonomy sends meanwhile.
+      const auto due =
+          wall_start + std::chrono::nanoseconds(std::llround(t_s / s.scenario.clock.scale * 1e9));
+      while (Clock::now() < due) {
+        for (auto& m : s.mavs) s.pump_inputs(*m, t_ns);
+        std::this_thread::sleep_for(200us);
+      }
+      for (auto& m : s.mavs) {
+        if (m->autonomy && !m->exit) m->exit = m->autonomy->poll();
+      }
+    }
+    s.read_downlink();
+    if (period % 2 == 0) s.record_series(t_s);
+    if (period % 50 == 0) s.series->flush();
+    if (Clock::now() - last_progress > 1s) {
+      s.progress(t_s, std::chrono::duration<double>(Clock::now() - wall_start).count());
+      last_progress = Clock::now();
+    }
+    if (s.options.serve) continue;
+    if (auto judged = s.judge(t_s)) {
+      result = *judged;
+      break;
+    }
+  }
+  result.sim_time_s = s.now_ns() * 1e-9;
+  s.stop_autonomies();
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.missed_deadlines = s.barrier.missed_deadlines();
+  for (const auto& m : s.mavs) {
+    result.max_tilt_deg = std::max(result.max_tilt_deg, m->max_tilt_deg);
+    if (m->t_first_detection_s && !result.t_first_detection_s)
+      result.t_first_detection_s = m->t_first_detection_s;
+  }
+  s.series->flush();
+  s.write_result(result);
+  if (!s.options.plot_script.empty()) {
+    const std::string command = "'" + s.options.plot_script.string() + "' '" +
+                                s.options.out_dir.string() + "' >> '" +
+                                (s.options.out_dir / "logs/plot.log").string() + "' 2>&1";
+    if (std::system(command.c_str()) != 0)
+      std::fprintf(stderr, "[rig] plotting failed; see logs/plot.log\n");
+  }
+  return result;
+}
+
+}  // namespace rig::app
