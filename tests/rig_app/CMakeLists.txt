@@ -1,0 +1,7 @@
+hilrig_test(NAME rig_run_test
+  SOURCES rig_run_test.cpp
+  DEPENDS rig_supervisor nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 300)
+# The programs under test must exist before the test runs.
+add_dependencies(rig_run_test rig autonomy)

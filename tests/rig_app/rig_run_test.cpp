@@ -1,0 +1,161 @@
+// `rig run` end to end: the real rig and autonomy processes over real ptys.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "rig/supervisor/child_process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using rig::supervisor::ChildProcess;
+using ::testing::HasSubstr;
+
+const fs::path kSource = HILRIG_TEST_SOURCE_DIR;
+const fs::path kBinary = HILRIG_TEST_BINARY_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hilrig-run-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Last row of a CSV for `body`, split by commas.
+std::vector<std::string> last_row(const fs::path& csv, const std::string& body) {
+  std::ifstream in(csv);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (line.find("," + body + ",") != std::string::npos) last = line;
+  }
+  std::vector<std::string> fields;
+  std::stringstream s(last);
+  for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+  return fields;
+}
+
+TEST(RigRun, LandingScenarioFliesToTheSearchPointInLockstep) {
+  const fs::path out = fresh_dir("c1");
+  ChildProcess rig(
+      {.name = "rig",
+       .argv = {(kBinary / "bin/rig").string(), "run",
+                (kSource / "models/scenarios/c1_landing.yaml").string(), "--out", out.string()},
+       .log_path = out.string() + ".log"});
+  const auto status = rig.wait_for(240s);
+  ASSERT_TRUE(status) << "rig run did not finish; " << read_text(out.string() + ".log");
+  const auto result = read_json(out / "result.json");
+  // Without perception the pattern is never seen: the mission searches until the time limit.
+  EXPECT_EQ(status->code, 1) << read_text(out.string() + ".log");
+  EXPECT_EQ(result["outcome"], "timeout");
+  EXPECT_EQ(result["clock"], "lockstep");
+  EXPECT_EQ(result["missed_deadlines"], 0);
+  EXPECT_EQ(result["vehicles"]["mav1"]["mission_state"], "search");
+  EXPECT_NEAR(result["sim_time_s"].get<double>(), 60.0, 0.05);
+  EXPECT_GT(result["vehicles"]["mav1"]["fc_movement_accepted"].get<int>(), 2000);
+  EXPECT_LT(result["max_tilt_deg"].get<double>(), 36.0);  // the N1's tilt limit (35 deg) held
+  // The truth: the MAV hovers over the field centre at the search height.
+  const auto pose = last_row(out / "series/trajectories.csv", "mav1");
+  ASSERT_GE(pose.size(), 6u);
+  EXPECT_NEAR(std::stod(pose[3]), 0.0, 1.0);
+  EXPECT_NEAR(std::stod(pose[4]), 0.0, 1.0);
+  const auto height = last_row(out / "series/heights.csv", "mav1");
+  ASSERT_GE(height.size(), 3u);
+  EXPECT_NEAR(std::stod(height[2]), 8.0, 0.5);
+  // The pictures a person looks at, and the autonomy's clean stop.
+  EXPECT_TRUE(fs::exists(out / "top_view.png"));
+  EXPECT_TRUE(fs::exists(out / "height_mav1.png"));
+  EXPECT_THAT(read_text(out / "logs/autonomy-mav1.log"), HasSubstr("released control authority"));
+  fs::remove_all(out);
+}
+
+// Finds the autonomy started for `config` by its command line.
+pid_t find_autonomy(const fs::path& config) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_text(entry.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find("--config " + config.string()) != std::string::npos) return std::stoi(name);
+  }
+  return -1;
+}
+
+TEST(RigRun, AnAutonomyKilledMidRunEndsTheRunAsCrashedWithEveryChildReaped) {
+  const fs::path out = fresh_dir("kill");
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run",
+                             (kSource / "models/scenarios/c1_landing.yaml").string(), "--out",
+                             out.string(), "--clock", "realtime", "--plot-script", ""},
+                    .log_path = out.string() + ".log"});
+  const fs::path config = out / "mav1-autonomy.yaml";
+  pid_t autonomy = -1;
+  for (int i = 0; i < 200 && autonomy < 0; ++i) {
+    std::this_thread::sleep_for(25ms);
+    autonomy = find_autonomy(config);
+  }
+  ASSERT_GT(autonomy, 0) << "the autonomy never started";
+  std::this_thread::sleep_for(1500ms);  // in flight: past the handshake and the take-off request
+  ASSERT_EQ(::kill(autonomy, SIGKILL), 0);
+  const auto status = rig.wait_for(30s);
+  ASSERT_TRUE(status) << "the rig did not end after its autonomy died";
+  EXPECT_EQ(status->code, 1);
+  const auto result = read_json(out / "result.json");
+  EXPECT_EQ(result["outcome"], "crashed");
+  EXPECT_THAT(result["detail"].get<std::string>(), HasSubstr("killed by SIGKILL"));
+  EXPECT_EQ(find_autonomy(config), -1) << "an autonomy process outlived its run";
+  fs::remove_all(out);
+}
+
+TEST(RigRun, ABadScenarioIsAConfigurationErrorNamingTheLine) {
+  const fs::path out = fresh_dir("bad");
+  const fs::path scenario = out / "bad.yaml";
+  std::string text = read_text(kSource / "models/scenarios/c1_landing.yaml");
+  text.replace(text.find("clock: lockstep"), 15, "clock: sideways");
+  std::ofstream(scenario) << text;
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--out",
+                             (out / "run").string()},
+                    .log_path = out / "rig.log"});
+  const auto status = rig.wait_for(30s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->code, 2);
+  EXPECT_THAT(read_text(out / "rig.log"), HasSubstr("bad.yaml:"));
+  EXPECT_THAT(read_text(out / "rig.log"),
+              HasSubstr("clock: expected lockstep, realtime or scaled:N"));
+  fs::remove_all(out);
+}
+
+TEST(RigRun, EveryProgramExplainsItself) {
+  for (const char* program : {"rig", "autonomy", "plan-trajectory"}) {
+    const fs::path log = fresh_dir(std::string("help-") + program) / "help.txt";
+    ChildProcess p({.name = program,
+                    .argv = {(kBinary / "bin" / program).string(), "--help"},
+                    .log_path = log});
+    const auto status = p.wait_for(10s);
+    ASSERT_TRUE(status);
+    EXPECT_EQ(status->code, 0) << program;
+    EXPECT_THAT(read_text(log), HasSubstr("Usage")) << program;
+  }
+}
+
+}  // namespace
