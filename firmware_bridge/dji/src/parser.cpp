@@ -54,6 +54,7 @@ void FrameParser::discard_buffer() {
   len_ = 0;
   want_ = kHeaderSize;
   consumed_ = 0;
+  checked_len_ = 0;
 }
 
 // Drops `count` bytes from the front, then everything up to the next SOF
@@ -68,6 +69,7 @@ void FrameParser::drop_front(std::size_t count) {
   len_ -= skip;
   if (len_ > 0) std::memmove(buf_.data(), buf_.data() + skip, len_);
   want_ = kHeaderSize;
+  checked_len_ = 0;
 }
 
 void FrameParser::reject(Rejection reason, std::size_t drop) {
@@ -127,8 +129,12 @@ bool FrameParser::evaluate(FrameView& view) {
       want_ = kHeaderSize;
       return false;
     }
-    std::size_t frame_len = 0;
-    if (!check_header(frame_len)) continue;
+    // The header is checked once per candidate, not again for every byte fed.
+    std::size_t frame_len = checked_len_;
+    if (frame_len == 0) {
+      if (!check_header(frame_len)) continue;
+      checked_len_ = frame_len;
+    }
     want_ = frame_len;
     if (len_ < frame_len) return false;
     if (frame_len > kHeaderSize && crc32({buf_.data(), frame_len}) != 0) {
