@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <random>
 #include <vector>
@@ -84,6 +85,9 @@ TEST(DjiMessages, VersionNameAsTheSdkReadsIt) {
   EXPECT_EQ(a3->firmware, firmware_version(3, 2, 15, 62));
   EXPECT_FALSE(parse_version_name("garbage"));
   EXPECT_FALSE(parse_version_name("SDK M100-3.1"));
+  const auto m100_other = parse_version_name("SDK-v1.0 BETA M100-03.01.02.00");
+  ASSERT_TRUE(m100_other);
+  EXPECT_EQ(m100_other->firmware, firmware_version(3, 1, 20, 0)) << "third field times ten";
 }
 
 TEST(DjiMessages, VersionReplyLayout) {
@@ -97,6 +101,11 @@ TEST(DjiMessages, VersionReplyLayout) {
   EXPECT_EQ(p.bytes[16], 0) << "NUL after 10 serial characters";
   EXPECT_EQ(p.bytes[17], 'S');
   EXPECT_EQ(VersionReply::decode(p.view()), r);
+  // The SDK reads CRC and serial up to the first NUL after the code and takes
+  // the name from the byte after it: that must land on the name field.
+  const auto* nul = std::find(p.bytes.begin() + 2, p.bytes.begin() + p.size, std::uint8_t{0});
+  EXPECT_EQ(nul - p.bytes.begin(), 16);
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(&*(nul + 1))), r.name);
 }
 
 TEST(DjiMessages, VirtualRcIsToldApartByLength) {

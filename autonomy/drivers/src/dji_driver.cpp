@@ -386,8 +386,9 @@ DjiResult DjiDriver::activate() {
   a.app_id = config_.app_id;
   a.api_level = config_.api_level;
   a.firmware_version = version_->firmware;
-  std::copy_n(config_.bundle_id.begin(), std::min(config_.bundle_id.size(), a.bundle_id.size()),
-              a.bundle_id.begin());
+  // Without a bundle id the SDK sends 32 ASCII '0' (its placeholder for iOS verification).
+  const std::string bundle = config_.bundle_id.empty() ? std::string(32, '0') : config_.bundle_id;
+  std::copy_n(bundle.begin(), std::min(bundle.size(), a.bundle_id.size()), a.bundle_id.begin());
   const auto p = dji::encode_payload(a);
   DjiResult r =
       code_request("activation", a.kSet, a.kId, p.view(), config_.activation_timeout_s, 0);

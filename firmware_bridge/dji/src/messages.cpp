@@ -88,8 +88,12 @@ std::optional<HardwareVersion> parse_version_name(const std::string& name) {
       a > 255 || b > 255 || c > 255 || d > 255) {
     return std::nullopt;
   }
-  HardwareVersion v{word.substr(0, dash), firmware_version(a, b, c, d)};
-  if (v.hardware == "M100") v.firmware = firmware_version(3, 1, 10, 0);
+  HardwareVersion v{word.substr(0, dash), 0};
+  // The M100 reports its third field divided by ten (03.01.01.00 is 3.1.10.0);
+  // the SDK multiplies it back, and so do we.
+  if (v.hardware == "M100") c *= 10;
+  if (c > 255) return std::nullopt;
+  v.firmware = firmware_version(a, b, c, d);
   return v;
 }
 

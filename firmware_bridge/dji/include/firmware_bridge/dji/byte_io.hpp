@@ -15,7 +15,7 @@ namespace firmware_bridge::dji {
 //! A payload of at most one frame's data, on the stack.
 struct Payload {
   std::array<std::uint8_t, 1007> bytes;  //!< storage (kMaxDataSize); only [0, size) is defined
-  std::size_t size = 0;                    //!< bytes used
+  std::size_t size = 0;                  //!< bytes used
   //! The written bytes.
   std::span<const std::uint8_t> view() const { return {bytes.data(), size}; }
 };

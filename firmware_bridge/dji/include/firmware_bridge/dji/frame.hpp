@@ -53,7 +53,7 @@ struct FrameHeader {
 //! A fixed-capacity encoded frame (no heap).
 struct FrameBytes {
   std::array<std::uint8_t, kMaxFrameSize> bytes;  //!< storage; only [0, size) is defined
-  std::size_t size = 0;                             //!< bytes used
+  std::size_t size = 0;                           //!< bytes used
   //! The encoded frame.
   std::span<const std::uint8_t> view() const { return {bytes.data(), size}; }
 };

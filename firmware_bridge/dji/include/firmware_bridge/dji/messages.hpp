@@ -121,8 +121,8 @@ struct HardwareVersion {
   bool operator==(const HardwareVersion&) const = default;
 };
 //! Parses "SDK-v1.0 BETA M100-03.01.01.00": hardware before the '-', firmware
-//! from the dotted numbers, except that an M100 is always 3.1.10.0 (its name
-//! string was never updated; the SDK special-cases it). nullopt if malformed.
+//! from the dotted numbers, with the M100's third field multiplied by ten as
+//! the SDK does (so 03.01.01.00 reads 3.1.10.0). nullopt if malformed.
 std::optional<HardwareVersion> parse_version_name(const std::string& name);
 //! Packs a.b.c.d into 0xAABBCCDD.
 constexpr std::uint32_t firmware_version(unsigned a, unsigned b, unsigned c, unsigned d) {

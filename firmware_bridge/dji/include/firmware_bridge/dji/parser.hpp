@@ -103,7 +103,7 @@ class FrameParser {
   std::array<std::uint8_t, kMaxDataSize> plain_{};  // decrypted data
   std::size_t len_ = 0;                             // bytes in buf_
   std::size_t want_ = kHeaderSize;                  // bytes the current candidate needs
-  std::size_t consumed_ = 0;  // frame emitted last evaluate(), dropped on the next
+  std::size_t consumed_ = 0;     // frame emitted last evaluate(), dropped on the next
   std::size_t checked_len_ = 0;  // LEN of the candidate whose header passed; 0 if unchecked
   ParserCounters counters_;
 };
