@@ -231,6 +231,23 @@ TEST(DjiDriver, ReconnectsAfterAHangUp) {
   EXPECT_TRUE(b.fc.take_off());
 }
 
+TEST(DjiDriver, NoisyLineCostsFramesNotTheLink) {
+  Bench b;
+  ASSERT_TRUE(b.fc.handshake());
+  b.port.corrupt_every = 997;  // about one broadcast in nine hit
+  b.fc.spin_for(2s);
+  const auto& pc = b.fc.parser_counters();
+  EXPECT_GT(pc.of(dji::Rejection::bad_body_crc) + pc.of(dji::Rejection::bad_header_crc), 5U);
+  EXPECT_GT(b.fc.counters().broadcasts, 150U) << "most frames still arrive";
+  EXPECT_EQ(b.fc.counters().bad_broadcasts, 0U) << "no corrupted frame passed the CRCs";
+  EXPECT_FALSE(b.fc.broadcast_stale());
+  // A request whose ACK is hit times out cleanly; the next one works.
+  int ok = 0;
+  for (int i = 0; i < 20; ++i) ok += static_cast<bool>(b.fc.query_version());
+  EXPECT_GE(ok, 15);
+  EXPECT_EQ(static_cast<std::uint64_t>(20 - ok), b.fc.counters().timeouts);
+}
+
 TEST(DjiDriver, EncryptedLinkAfterActivation) {
   auto c = driver_config();
   c.encrypt = true;

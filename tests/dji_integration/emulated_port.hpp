@@ -24,6 +24,8 @@ class EmulatedPort : public autonomy::drivers::DjiPort {
   bool hung = false;           //!< read/write report a hang-up
   bool reopen_ok = true;       //!< reopen() succeeds
   int reopens = 0;             //!< reopen() calls
+  //! Flips one bit in every Nth byte towards the driver (0: never), a noisy line.
+  std::size_t corrupt_every = 0;
 
   PortIo read(std::span<std::uint8_t> buffer) override {
     if (hung) return {PortStatus::hung_up, 0};
@@ -61,13 +63,18 @@ class EmulatedPort : public autonomy::drivers::DjiPort {
     out_.clear();
     h_.fc.pop_due(h_.t_ns, out_);
     for (const auto& o : out_) {
-      if (!hung) rx_.insert(rx_.end(), o.bytes.begin(), o.bytes.end());
+      if (hung) continue;
+      for (const std::uint8_t b : o.bytes) {
+        const bool flip = corrupt_every != 0 && ++sent_ % corrupt_every == 0;
+        rx_.push_back(flip ? static_cast<std::uint8_t>(b ^ (1U << (sent_ % 8))) : b);
+      }
     }
   }
 
  private:
   rig::devices::testing::FcHarness& h_;
   std::deque<std::uint8_t> rx_;
+  std::size_t sent_ = 0;
   std::vector<rig::devices::TimedBytes> out_;
 };
 

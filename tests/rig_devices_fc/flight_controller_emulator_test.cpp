@@ -360,6 +360,47 @@ TEST(FcEmulator, EncryptedRequestsGetEncryptedAcksAndAWrongKeyAnEncodeError) {
   EXPECT_EQ(h.fc.flight_status(), dji::FlightStatus::standby) << "nothing ran";
 }
 
+// Lockstep needs it: the same inputs at the same simulated times give the
+// same bytes at the same stamps.
+TEST(FcEmulator, SameInputsGiveByteIdenticalOutput) {
+  auto run = [] {
+    FcHarness h;
+    std::vector<std::uint8_t> all;
+    auto drain = [&](double s) {
+      const auto steps = static_cast<int>(s * 1000 + 0.5);
+      std::vector<TimedBytes> out;
+      for (int i = 0; i < steps; ++i) {
+        h.t_ns += 1'000'000;
+        h.vehicle.step(1e-3);
+        h.fc.step(h.t_ns);
+        out.clear();
+        h.fc.pop_due(h.t_ns, out);
+        for (const auto& o : out) {
+          for (int b = 0; b < 8; ++b) all.push_back(static_cast<std::uint8_t>(o.t_ns >> (8 * b)));
+          all.insert(all.end(), o.bytes.begin(), o.bytes.end());
+        }
+      }
+    };
+    h.send(dji::VersionQuery{});
+    h.send(dji::ActivateRequest{kAppId, 2, 0x03010A00, {}});
+    drain(0.01);
+    h.send(dji::ControlAuthorityRequest{true});
+    h.send(dji::TaskRequest{1, dji::TaskCommand::take_off});
+    drain(3.0);
+    for (int i = 0; i < 50; ++i) {
+      h.send(dji::MovementControl{*dji::MovementMode::from_byte(0x48), 1.5F, -0.5F, 0.2F, 10}, 0);
+      drain(0.02);
+    }
+    h.send(dji::TaskRequest{2, dji::TaskCommand::land});
+    drain(4.0);
+    return all;
+  };
+  const auto a = run();
+  const auto b = run();
+  EXPECT_GT(a.size(), 50'000U);
+  EXPECT_TRUE(a == b) << "outputs differ";
+}
+
 TEST(FcEmulator, GarbageNeverCrashesAndIsCounted) {
   FcHarness h;
   std::mt19937_64 rng(5);
