@@ -4,4 +4,5 @@ hilrig_module(NAME rig_devices
   SOURCES
     src/flight_controller_params.cpp
     src/flight_controller_emulator.cpp
-  DEPENDS firmware_bridge_dji firmware_bridge_params Eigen3::Eigen)
+    src/flight_controller_link.cpp
+  DEPENDS firmware_bridge_dji firmware_bridge_params firmware_bridge_transport Eigen3::Eigen)

@@ -17,6 +17,7 @@
 #include "autonomy/drivers/dji_serial_port.hpp"
 #include "firmware_bridge/transport/event_loop.hpp"
 #include "firmware_bridge/transport/virtual_serial_device.hpp"
+#include "rig/devices/flight_controller_link.hpp"
 
 namespace dji_integration {
 namespace {
@@ -36,7 +37,8 @@ fs::path source_dir() {
   return s ? fs::path(s) : fs::path(HILRIG_TEST_SOURCE_DIR);
 }
 
-// The rig side: emulator + vehicle on the pty master, stepped every 1 ms.
+// The rig side: emulator + vehicle on the pty master through a
+// FlightControllerLink, stepped every 1 ms of wall time.
 class PtyAircraft {
  public:
   explicit PtyAircraft(fs::path link) : link_(std::move(link)) {
@@ -69,21 +71,17 @@ class PtyAircraft {
     transport::EventLoop loop;
     transport::VirtualSerialDevice device(
         {.link_path = link_, .baud_rate = 230400, .throttle = true, .seed = 11});
+    rig::devices::FlightControllerLink link(fc, device);
     const auto t0 = std::chrono::steady_clock::now();
     auto sim_ns = [&] { return (std::chrono::steady_clock::now() - t0).count(); };
-    device.attach(loop, [&](std::span<const std::uint8_t> b) { fc.receive(b, sim_ns()); });
     std::int64_t last_ns = 0;
     std::optional<std::int64_t> reconnect_at;
-    std::vector<rig::devices::TimedBytes> out;
     loop.add_periodic_timer(1ms, [&] {
       const std::int64_t t = sim_ns();
       vehicle_.s.rc.mode = rc_mode.load();
       vehicle_.step(std::max<std::int64_t>(t - last_ns, 1) * 1e-9);
       last_ns = t;
-      fc.step(t);
-      out.clear();
-      fc.pop_due(t, out);
-      for (const auto& o : out) device.send(o.bytes, transport::ShaperClock::now());
+      link.service(t, transport::ShaperClock::now());
       if (disconnect.exchange(false)) {
         device.disconnect();
         reconnect_at = t + 300'000'000;
@@ -95,7 +93,6 @@ class PtyAircraft {
     });
     ready.set_value();
     while (!stop_) loop.run_once(5ms);
-    device.detach();
     counters = fc.counters();
   }
 
