@@ -45,8 +45,8 @@ struct ParserCounters {
   std::uint64_t rejected_frames() const;
 };
 
-//! An accepted frame; `data` is plaintext (decrypted, padding dropped) and
-//! stays valid until the next call to feed().
+//! An accepted frame; `data` is plaintext (decrypted, padding dropped). The
+//! spans point into the parser and are valid only during the callback.
 struct FrameView {
   FrameHeader header;                  //!< session, ACK flag, encryption, SEQ
   std::span<const std::uint8_t> data;  //!< command: set, id, payload; ACK: payload
