@@ -2,7 +2,12 @@
 # fed simulated time by the caller. Files per device: <device>_*.
 hilrig_module(NAME rig_devices
   SOURCES
-    src/flight_controller_params.cpp
     src/flight_controller_emulator.cpp
     src/flight_controller_link.cpp
-  DEPENDS firmware_bridge_dji firmware_bridge_params firmware_bridge_transport Eigen3::Eigen)
+    src/flight_controller_params.cpp
+    src/foot_switch_emulator.cpp
+    src/gnss_receiver_emulator.cpp
+    src/payload_node_emulator.cpp
+  DEPENDS firmware_bridge_dji firmware_bridge_gnss firmware_bridge_footswitch
+          firmware_bridge_payload firmware_bridge_params firmware_bridge_transport rig_sensors
+          Eigen3::Eigen)

@@ -1,0 +1,3 @@
+hilrig_module(NAME firmware_bridge_payload
+  SOURCES src/payload_codec.cpp
+  DEPENDS firmware_bridge_transport)
