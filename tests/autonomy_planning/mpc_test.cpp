@@ -77,7 +77,9 @@ FlightStats fly(Mpc& mpc, Plant& plant, OperationMode mode, double duration_s, T
 TEST(Mpc, ParametersAreThePapersTable4) {
   const MpcParameters p = navigation_params();
   EXPECT_DOUBLE_EQ(p.period_s, 0.02);
-  EXPECT_DOUBLE_EQ(p.dt_setp_xy_s, 0.15);
+  // Table 4 gives 0.15 s; the rig's N1 has the identified 0.25 s attitude lag, against which
+  // 0.15 s oscillates in closed loop (docs/planning.md, "Setpoint lookahead").
+  EXPECT_DOUBLE_EQ(p.dt_setp_xy_s, 0.25);
   EXPECT_DOUBLE_EQ(p.dt_setp_z_s, 0.5);
   EXPECT_DOUBLE_EQ(p.modes[0].v_max_xy_m_s, 8.33);
   EXPECT_DOUBLE_EQ(p.modes[1].v_max_xy_m_s, 6.0);
@@ -156,6 +158,26 @@ TEST(Mpc, ExplorationModeCapsTheSpeed) {
   EXPECT_GT(run.max_speed_xy, 5.8);
   EXPECT_LT(run.max_speed_xy, 6.0 * 1.03);
   EXPECT_NEAR(plant.p[0], 80.0, 0.1);
+}
+
+// Switching to exploration at full speed: the start is now outside the
+// limits, the planner brakes it back in and the speed settles at 6 m/s.
+TEST(Mpc, ModeSwitchAtFullSpeedBrakesToTheNewLimit) {
+  Mpc mpc(navigation_params());
+  Plant plant;
+  const NavigationTarget goal{{200.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, 0.0};
+  fly(
+      mpc, plant, OperationMode::kNormal, 6.0, [&](double) { return goal; },
+      [](double, const Plant&) {});
+  ASSERT_GT(plant.v[0], 8.0);
+  double late_max = 0.0;
+  fly(
+      mpc, plant, OperationMode::kExploration, 6.0, [&](double) { return goal; },
+      [&](double t, const Plant& pl) {
+        if (t > 3.0) late_max = std::max(late_max, std::hypot(pl.v[0], pl.v[1]));
+      });
+  EXPECT_LT(late_max, 6.0 * 1.02);
+  EXPECT_GT(late_max, 5.8);
 }
 
 TEST(Mpc, PickingModeDescendsSlowly) {
