@@ -45,8 +45,8 @@ struct ParserCounters {
   std::uint64_t rejected_frames() const;
 };
 
-//! An accepted frame; `data` is plaintext (decrypted, padding dropped) and
-//! stays valid until the next call to feed().
+//! An accepted frame; `data` is plaintext (decrypted, padding dropped). The
+//! spans point into the parser and are valid only during the callback.
 struct FrameView {
   FrameHeader header;                  //!< session, ACK flag, encryption, SEQ
   std::span<const std::uint8_t> data;  //!< command: set, id, payload; ACK: payload
@@ -103,7 +103,8 @@ class FrameParser {
   std::array<std::uint8_t, kMaxDataSize> plain_{};  // decrypted data
   std::size_t len_ = 0;                             // bytes in buf_
   std::size_t want_ = kHeaderSize;                  // bytes the current candidate needs
-  std::size_t consumed_ = 0;  // frame emitted last evaluate(), dropped on the next
+  std::size_t consumed_ = 0;     // frame emitted last evaluate(), dropped on the next
+  std::size_t checked_len_ = 0;  // LEN of the candidate whose header passed; 0 if unchecked
   ParserCounters counters_;
 };
 
