@@ -57,6 +57,8 @@ class ReceiverOnPty {
     std::lock_guard lock(mutex_);
     return sent_.size();
   }
+  //! From now on the receiver has (or has lost) its fix: the GNSS outage fault.
+  void set_fix(bool has_fix) { has_fix_ = has_fix; }
 
  private:
   void run() {
@@ -69,15 +71,19 @@ class ReceiverOnPty {
   }
 
   void send_epoch() {
-    // Epoch times on the receiver's 200 ms grid of UTC, as a real receiver's are.
-    const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                            std::chrono::system_clock::now().time_since_epoch())
-                            .count();
+    // Epoch k at t0 + k periods, t0 on the rate's grid of UTC: every epoch has its
+    // own time, whatever the timer's jitter.
     const std::int64_t grid =
         1'000'000'000LL / static_cast<std::int64_t>(emulator_.config().rate_hz);
+    if (!t0_ns_) {
+      const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::chrono::system_clock::now().time_since_epoch())
+                              .count();
+      t0_ns_ = now_ns - now_ns % grid;
+    }
     gnss::GnssFix f;
-    f.fix_type = gnss::FixType::kFix3D;
-    f.utc_time_ns = now_ns - now_ns % grid;
+    f.fix_type = has_fix_ ? gnss::FixType::kFix3D : gnss::FixType::kNoFix;
+    f.utc_time_ns = *t0_ns_ + count_ * grid;
     f.time_valid = true;
     // Moving north-east at about 4 m/s from the MBZIRC arena, so every epoch differs.
     const double k = static_cast<double>(count_++);
@@ -110,20 +116,38 @@ class ReceiverOnPty {
   std::mutex mutex_;
   std::map<std::int64_t, gnss::GnssFix> sent_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> has_fix_{true};
   int count_ = 0;
+  std::optional<std::int64_t> t0_ns_;
   std::thread thread_;  // last: starts after everything it uses exists
 };
 
-TEST(Gpsd, GpsdReadsTheEmulatedReceiverAndReportsTpvMode3WithinTenCentimetres) {
+struct GpsdCase {
+  const char* name;
+  bool nmea;
+  bool ubx;
+};
+
+class Gpsd : public ::testing::TestWithParam<GpsdCase> {};
+
+// gpsd reads each of our encoders on its own and both interleaved, as a u-blox sends them.
+INSTANTIATE_TEST_SUITE_P(Outputs, Gpsd,
+                         ::testing::Values(GpsdCase{"NmeaAndUbx", true, true},
+                                           GpsdCase{"NmeaOnly", true, false},
+                                           GpsdCase{"UbxOnly", false, true}),
+                         [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST_P(Gpsd, GpsdReadsTheEmulatedReceiverTpvMode3WithinTenCentimetresThenTheOutage) {
   const std::string gpsd = find_program("gpsd");
   const std::string gpspipe = find_program("gpspipe");
   if (gpsd.empty() || gpspipe.empty()) {
     GTEST_SKIP() << "gpsd or gpspipe not installed (Debian packages gpsd, gpsd-clients); "
                     "scripts/setup installs them";
   }
-  const auto dir = scratch_dir("gpsd");
-  const auto config =
-      rig::devices::GnssReceiverConfig::load(load_model("devices/gnss_receiver.yaml"));
+  const auto dir = scratch_dir(std::string("gpsd-") + GetParam().name);
+  auto config = rig::devices::GnssReceiverConfig::load(load_model("devices/gnss_receiver.yaml"));
+  config.output_nmea = GetParam().nmea;
+  config.output_ubx = GetParam().ubx;
   ReceiverOnPty receiver(dir / "gnss", config);
 
   const std::uint16_t port = free_port(SOCK_STREAM);
@@ -132,39 +156,52 @@ TEST(Gpsd, GpsdReadsTheEmulatedReceiverAndReportsTpvMode3WithinTenCentimetres) {
                        (dir / "gnss").string()});
   ASSERT_TRUE(daemon.started()) << gpsd;
 
-  // gpspipe -w prints gpsd's JSON reports; -n stops it after that many lines.
+  // gpspipe -w prints gpsd's JSON reports. After eight 3D fixes the receiver loses
+  // its fix (the GNSS outage fault); we read on until gpsd reports that too.
   const std::string cmd =
-      "timeout 30 " + gpspipe + " -w -n 40 127.0.0.1:" + std::to_string(port) + " 2>&1";
+      "timeout 40 " + gpspipe + " -w 127.0.0.1:" + std::to_string(port) + " 2>&1";
   std::this_thread::sleep_for(500ms);  // let gpsd bind its port
   FILE* pipe = ::popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::vector<std::string> lines;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) lines.emplace_back(buf);
-  ::pclose(pipe);
-  ASSERT_TRUE(daemon.running()) << "gpsd exited early";
-  daemon.stop();
-
-  int tpv3 = 0, matched = 0;
+  int tpv3 = 0, matched = 0, nofix_after_outage = 0, last_mode = -1;
+  bool outage = false;
   double worst_m = 0.0;
-  for (const auto& line : lines) {
-    const auto j = nlohmann::json::parse(line, nullptr, false);
-    if (j.is_discarded() || j.value("class", "") != "TPV" || j.value("mode", 0) != 3) continue;
-    ++tpv3;
+  char buf[4096];
+  while (lines.size() < 600 && nofix_after_outage < 2 && std::fgets(buf, sizeof buf, pipe)) {
+    lines.emplace_back(buf);
+    const auto j = nlohmann::json::parse(lines.back(), nullptr, false);
+    if (j.is_discarded() || j.value("class", "") != "TPV") continue;
+    last_mode = j.value("mode", 0);
+    if (outage && last_mode <= 1) ++nofix_after_outage;
+    if (last_mode != 3) continue;
+    if (++tpv3 == 8) {
+      receiver.set_fix(false);
+      outage = true;
+    }
     if (!j.contains("time") || !j.contains("lat") || !j.contains("lon")) continue;
     const auto sent = receiver.sent_at(parse_iso_time_ns(j["time"].get<std::string>()));
     if (!sent) continue;
+    EXPECT_EQ(sent->fix_type, gnss::FixType::kFix3D) << lines.back();
     const gnss::LocalTangentFrame frame({sent->latitude_deg, sent->longitude_deg, 0.0});
     const gnss::Ned d = frame.to_ned({j["lat"].get<double>(), j["lon"].get<double>(), 0.0});
     const double err_m = std::hypot(d.north_m, d.east_m);
     worst_m = std::max(worst_m, err_m);
-    EXPECT_LT(err_m, 0.1) << line;
+    EXPECT_LT(err_m, 0.1) << lines.back();
     ++matched;
   }
+  ::pclose(pipe);  // gpspipe ends on its next write (SIGPIPE) or at the timeout
+  ASSERT_TRUE(daemon.running()) << "gpsd exited early";
+  daemon.stop();
+
   std::string transcript;
   for (const auto& l : lines) transcript += l;
   EXPECT_GE(tpv3, 5) << "gpspipe output:\n" << transcript;
   EXPECT_GE(matched, 5) << "TPVs whose time matches a sent epoch; gpspipe output:\n" << transcript;
+  EXPECT_TRUE(outage) << transcript;
+  EXPECT_GE(nofix_after_outage, 2) << "gpsd reported no loss of fix after the outage:\n"
+                                   << transcript;
+  EXPECT_LE(last_mode, 1) << transcript;
   RecordProperty("tpv_mode3", tpv3);
   RecordProperty("worst_error_mm", static_cast<int>(worst_m * 1000));
   fs::remove_all(dir);
