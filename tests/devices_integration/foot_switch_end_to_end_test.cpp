@@ -131,5 +131,48 @@ TEST(FootSwitchEndToEnd, ByteLossAndCorruptionAreCountedNotFatal) {
   fs::remove_all(dir);
 }
 
+TEST(FootSwitchEndToEnd, DriverSurvivesTheBridgeBeingUnpluggedAndComesBack) {
+  const auto dir = scratch_dir("footswitch-unplug");
+  const auto config =
+      rig::devices::FootSwitchBridgeConfig::load(load_model("devices/foot_switch_bridge.yaml"));
+  rig::devices::FootSwitchEmulator emulator(config);
+  transport::EventLoop loop;
+  transport::VirtualSerialDevice device(
+      {.link_path = dir / "feet", .baud_rate = config.baud_rate, .throttle = true});
+  device.attach(loop, [](std::span<const std::uint8_t>) {});
+  std::vector<fsw::SwitchReport> got;
+  FootSwitchDriver driver(
+      FootSwitchDriverConfig::load(load_model("devices/foot_switch_bridge.yaml"),
+                                   (dir / "feet").string()),
+      [&](const fsw::SwitchReport& r) { got.push_back(r); });
+  driver.attach(loop);
+  const auto start = transport::Clock::now();
+  auto pump = [&](std::chrono::milliseconds d, std::uint8_t switches) {
+    const auto end = transport::Clock::now() + d;
+    while (transport::Clock::now() < end) {
+      const double t = std::chrono::duration<double>(transport::Clock::now() - start).count();
+      const auto bytes = emulator.update(t, switches);
+      if (!bytes.empty() && device.connected()) device.send(bytes, transport::ShaperClock::now());
+      loop.run_once(1ms);
+    }
+  };
+  pump(300ms, 0x00);
+  const std::size_t before = got.size();
+  EXPECT_GT(before, 5u);
+  device.disconnect();  // the USB cable is pulled
+  pump(300ms, 0x00);
+  EXPECT_FALSE(driver.receiving(transport::Clock::now()));
+  device.reconnect();  // plugged back in: a new pty behind the same path
+  pump(600ms, 0x0F);
+  driver.detach();
+  device.detach();
+  EXPECT_GE(driver.port_stats().hangups, 1u);
+  EXPECT_GE(driver.port_stats().reopens, 1u);
+  EXPECT_GT(got.size(), before + 5);
+  EXPECT_EQ(driver.switches(), 0x0F);
+  EXPECT_TRUE(driver.receiving(transport::Clock::now()));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace devices_test

@@ -365,7 +365,7 @@ std::optional<NmeaGsv> parse_gsv(const NmeaSentence& s) {
   g.message_count = *count;
   g.message_index = *index;
   g.satellites_in_view = *view;
-  for (std::size_t i = 3; i + 3 < f.size() + 1 && i + 2 < f.size(); i += 4) {
+  for (std::size_t i = 3; i + 2 < f.size(); i += 4) {  // PRN, elevation, azimuth[, SNR]
     const auto prn = to_int(f[i]);
     if (!prn) return std::nullopt;
     SatelliteInView sat;
