@@ -1,6 +1,7 @@
 hilrig_test(NAME rig_sensors_test
   SOURCES gauss_markov_test.cpp gnss_error_test.cpp barometer_test.cpp imu_test.cpp
           magnetometer_test.cpp lidar_lite_test.cpp contact_switch_test.cpp
+          fused_navigation_test.cpp
   DEPENDS rig_sensors
   LABELS unit)
 target_compile_definitions(rig_sensors_test PRIVATE HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
