@@ -24,10 +24,11 @@ FcState fc_state_from_broadcast(const drivers::DjiBroadcast& b,
   s.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
   s.roll_rad = std::atan2(r(2, 1), r(2, 2));
 
-  const Eigen::Vector3d v = field.field_from_ned(
-      {d.velocity.v_ground_m_s.x, d.velocity.v_ground_m_s.y, d.velocity.v_ground_m_s.z});
+  // The M100 broadcasts velocity and acceleration north-east-up (Onboard-SDK 3.x).
+  const auto& vg = d.velocity.v_ground_m_s;
+  const Eigen::Vector3d v = field.field_from_ned({vg.x, vg.y, -vg.z});
   const Eigen::Vector3d a =
-      field.field_from_ned({d.acceleration.x, d.acceleration.y, d.acceleration.z});
+      field.field_from_ned({d.acceleration.x, d.acceleration.y, -d.acceleration.z});
   constexpr double kDeg = 180.0 / std::numbers::pi;
   const Eigen::Vector3d p = field.field_from_geodetic(
       {d.position.latitude_rad * kDeg, d.position.longitude_rad * kDeg, field.origin().height_m});
