@@ -1,0 +1,19 @@
+# Landing-pattern detection (paper Sec. 4.1): bird's-eye transform, symmetry
+# segmentation, circle and cross Hough, overlay confidence, tracking, two cameras.
+# calib3d (cv::fisheye, cv::projectPoints, cv::undistortPoints) is not among the
+# components the top level asks for, so it is found here again.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+hilrig_module(NAME autonomy_perception
+  SOURCES
+    src/camera_model.cpp
+    src/config.cpp
+    src/ground_frame.cpp
+    src/region.cpp
+    src/birds_eye.cpp
+    src/symmetry.cpp
+    src/circle_hough.cpp
+    src/cross_hough.cpp
+    src/overlay.cpp
+    src/pattern_detector.cpp
+    src/perception_runner.cpp
+  DEPENDS firmware_bridge_params Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads)

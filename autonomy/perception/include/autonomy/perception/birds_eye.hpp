@@ -1,0 +1,44 @@
+#pragma once
+// The bird's-eye image of a plane rectangle (paper Eq. 2-3): pixel (u, v) shows
+// the plane point (x0 + u / s, y0 + v / s), s = K_g scale [px/m]. The source pixel
+// of each bird's-eye pixel comes from the exact lens projection (OpenCV) on a
+// node grid of `map_node_stride_px`, bilinear in between, and cv::remap samples
+// the image. Only the rectangle is ever computed.
+
+#include <opencv2/core.hpp>
+
+#include "autonomy/perception/ground_frame.hpp"
+#include "autonomy/perception/region.hpp"
+
+namespace autonomy::perception {
+
+//! A bird's-eye image and its mapping to the plane and to the source image.
+struct BirdsEyeView {
+  cv::Mat image;                //!< CV_8UC1 bird's-eye image
+  cv::Mat map;                  //!< CV_32FC2 source pixel of each bird's-eye pixel (negative: none)
+  double scale_px_per_m = 1.0;  //!< K_g scale s [px/m]
+  double x0_m = 0.0;            //!< plane x of pixel column 0 [m]
+  double y0_m = 0.0;            //!< plane y of pixel row 0 [m]
+
+  //! Plane point of a (sub-)pixel [m].
+  Eigen::Vector2d to_plane(double u, double v) const {
+    return {x0_m + u / scale_px_per_m, y0_m + v / scale_px_per_m};
+  }
+  //! Bird's-eye pixel of a plane point.
+  Eigen::Vector2d to_pixel(double x_m, double y_m) const {
+    return {(x_m - x0_m) * scale_px_per_m, (y_m - y0_m) * scale_px_per_m};
+  }
+  //! True if the pixel shows a part of the source image.
+  bool valid(int u, int v) const {
+    if (u < 0 || v < 0 || u >= map.cols || v >= map.rows) return false;
+    return map.at<cv::Vec2f>(v, u)[0] >= 0.0f;
+  }
+};
+
+//! Builds the view of `rect` at `scale_px_per_m`; reuses the buffers of `out`.
+//! Pixels without a source pixel are filled with `fill` (mid grey, no edge pairs).
+void render_birds_eye(const cv::Mat& source, const CameraModel& camera,
+                      const GroundAlignedFrame& frame, const PlaneRect& rect, double scale_px_per_m,
+                      int node_stride_px, BirdsEyeView& out, unsigned char fill = 128);
+
+}  // namespace autonomy::perception

@@ -1,0 +1,74 @@
+# Landing-pattern perception (paper Sec. 4.1; shared/spec/mbzirc2017.md).
+# Read by autonomy_perception (load_perception_config). Frames: body FRD, ground NED,
+# camera x right / y down / z along the optical axis. Each parameter carries
+# value, unit, min, max, description (linted by tests/params).
+
+pattern:
+  platform_side_m: {value: 1.5, unit: m, min: 0.5, max: 5.0, description: side of the white square platform (assumed)}
+  ring_outer_diameter_m: {value: 1.3, unit: m, min: 0.2, max: 5.0, description: outer diameter of the black ring (assumed)}
+  line_width_m: {value: 0.05, unit: m, min: 0.01, max: 0.5, description: width of the ring and of both cross lines (assumed)}
+  height_above_ground_m: {value: 1.7, unit: m, min: 0.0, max: 5.0, description: height of the pattern plane above the ground (paper about 1.7 m; draft rules 1.5 m)}
+
+# Lenses as the renderer and OpenCV model them: fisheye = cv::fisheye equidistant
+# (k1..k4), pinhole = radial-tangential (k1 k2 p1 p2 k3). The mount gives the
+# optical axis in the body frame: yaw from forward towards right, pitch down from
+# the horizontal; image x stays horizontal (to the right) for pitch < 90 deg, and
+# points along body +y at pitch 90 deg (image top towards forward).
+cameras:
+  - name: bottom
+    id: {value: 0, unit: "1", min: 0, max: 15, description: camera id carried by detections}
+    lens: {value: fisheye, unit: "1", description: "lens model: fisheye (equidistant) or pinhole (radial-tangential)"}
+    width_px: {value: 1920, unit: px, min: 16, max: 8192, description: image width}
+    height_px: {value: 1200, unit: px, min: 16, max: 8192, description: image height}
+    fx_px: {value: 350.0, unit: px, min: 10, max: 20000, description: focal length x (equidistant 195 deg circle inside 1200 rows)}
+    fy_px: {value: 350.0, unit: px, min: 10, max: 20000, description: focal length y}
+    cx_px: {value: 959.5, unit: px, min: 0, max: 8192, description: principal point x}
+    cy_px: {value: 599.5, unit: px, min: 0, max: 8192, description: principal point y}
+    distortion: {value: [0.02, -0.005, 0.001, 0.0], unit: "1", description: "cv::fisheye k1 k2 k3 k4"}
+    field_of_view_deg: {value: 195.0, unit: deg, min: 10, max: 220, description: full apex angle of the lens}
+    mount_pitch_down_deg: {value: 90.0, unit: deg, min: -90, max: 90, description: optical axis below the body horizontal}
+    mount_yaw_deg: {value: 0.0, unit: deg, min: -180, max: 180, description: optical axis azimuth from body forward towards right}
+    p_body_camera_m: {value: [0.0, 0.0, 0.12], unit: m, description: camera centre in body FRD (below the body origin)}
+  - name: front
+    id: {value: 1, unit: "1", min: 0, max: 15, description: camera id carried by detections}
+    lens: {value: pinhole, unit: "1", description: "lens model: fisheye (equidistant) or pinhole (radial-tangential)"}
+    width_px: {value: 1920, unit: px, min: 16, max: 8192, description: image width}
+    height_px: {value: 1200, unit: px, min: 16, max: 8192, description: image height}
+    fx_px: {value: 1047.6, unit: px, min: 10, max: 20000, description: focal length x (85 deg horizontal field of view)}
+    fy_px: {value: 1047.6, unit: px, min: 10, max: 20000, description: focal length y (square pixels)}
+    cx_px: {value: 959.5, unit: px, min: 0, max: 8192, description: principal point x}
+    cy_px: {value: 599.5, unit: px, min: 0, max: 8192, description: principal point y}
+    distortion: {value: [-0.05, 0.01, 0.0, 0.0, 0.0], unit: "1", description: k1 k2 p1 p2 k3 (radial-tangential)}
+    field_of_view_deg: {value: 100.0, unit: deg, min: 10, max: 220, description: full diagonal apex angle used to reject rays}
+    mount_pitch_down_deg: {value: 30.0, unit: deg, min: -90, max: 90, description: optical axis below the body horizontal}
+    mount_yaw_deg: {value: 0.0, unit: deg, min: -180, max: 180, description: optical axis azimuth from body forward towards right}
+    p_body_camera_m: {value: [0.10, 0.0, 0.05], unit: m, description: camera centre in body FRD}
+
+detector:
+  rho_target_px: {value: 60, unit: px, min: 10, max: 400, description: "desired pattern diameter in the bird's-eye image (paper rho)"}
+  rho_min_px: {value: 20, unit: px, min: 4, max: 200, description: pattern diameter in the source image below which a region is not searched (paper rho_min)}
+  min_line_width_px: {value: 2.5, unit: px, min: 1.0, max: 20, description: "the bird's-eye scale is raised so the pattern line is at least this wide"}
+  grid_stride_px: {value: 16, unit: px, min: 2, max: 128, description: stride k of the source-image grid used to find the region with enough resolution}
+  max_range_m: {value: 40.0, unit: m, min: 1, max: 500, description: horizontal distance beyond which the ground is not searched}
+  min_depression_deg: {value: 3.0, unit: deg, min: 0.1, max: 45, description: rays closer than this to the horizon are treated as above the ground}
+  region_outside_penalty: {value: 0.05, unit: "1", min: 0.0, max: 10.0, description: "cost of a region cell without enough resolution, relative to the gain of one with enough, in the rectangle search"}
+  region_max_cells: {value: 64, unit: "1", min: 8, max: 512, description: cells per side of the ground grid used for the region rectangle}
+  max_birdseye_pixels: {value: 1400000, unit: px, min: 10000, max: 20000000, description: "cap on the bird's-eye image area (the rectangle is shrunk around its best part)"}
+  map_node_stride_px: {value: 8, unit: px, min: 1, max: 64, description: "stride of the exactly projected remap nodes; pixels between are bilinear"}
+  gradient_quantile: {value: 0.08, unit: "1", min: 0.001, max: 0.5, description: fraction of bird's-eye pixels with the largest Sobel magnitude that enter the symmetry search}
+  min_gradient_l1: {value: 60, unit: "1", min: 1, max: 2040, description: smallest |gx|+|gy| (3x3 Sobel on 8-bit) that enters the symmetry search}
+  line_search_slack_px: {value: 1.6, unit: px, min: 0.5, max: 10, description: the line search runs over line width plus/minus this}
+  opposite_gradient_cos: {value: 0.85, unit: "1", min: 0.0, max: 1.0, description: a partner pixel needs cos(angle to the reversed gradient) above this}
+  radius_tolerance: {value: 0.25, unit: "1", min: 0.01, max: 0.9, description: relative ring radius range searched by the circular Hough transform (height uncertainty)}
+  circle_min_support: {value: 0.30, unit: "1", min: 0.01, max: 2.0, description: circle Hough peak needed relative to the votes of a complete ring}
+  max_circle_candidates: {value: 6, unit: "1", min: 1, max: 64, description: circle hypotheses checked per frame}
+  line_angle_bin_deg: {value: 2.0, unit: deg, min: 0.25, max: 10, description: angle bin of the line Hough transform}
+  line_max_offset_px: {value: 4.0, unit: px, min: 0.5, max: 20, description: largest distance of a cross line from the circle hypothesis centre}
+  line_min_support: {value: 0.30, unit: "1", min: 0.01, max: 2.0, description: line Hough peak needed relative to the votes of a complete cross arm pair}
+  perpendicular_tolerance_deg: {value: 8.0, unit: deg, min: 0.5, max: 45, description: allowed deviation of the two cross lines from perpendicular}
+  ring_min_support: {value: 0.35, unit: "1", min: 0.0, max: 2.0, description: ring votes relative to a complete ring needed to measure the height from the ring}
+  min_confidence: {value: 0.80, unit: "1", min: 0.0, max: 1.0, description: overlay agreement (balanced accuracy) needed for a detection}
+  track_confidence: {value: 0.85, unit: "1", min: 0.0, max: 1.0, description: confidence that switches to tracking mode}
+  track_window_margin_m: {value: 1.0, unit: m, min: 0.0, max: 20, description: tracking window half size beyond the platform half side}
+  track_max_misses: {value: 3, unit: frames, min: 1, max: 1000, description: frames without a detection before falling back to full detection}
+  min_height_above_pattern_m: {value: 0.4, unit: m, min: 0.05, max: 10, description: below this camera height above the pattern plane nothing is detected}

@@ -1,0 +1,16 @@
+# Synthetic-scene support shared by the tests and the benchmark.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+add_library(perception_synthetic STATIC synthetic_scene.cpp)
+target_include_directories(perception_synthetic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(perception_synthetic PUBLIC autonomy_perception PRIVATE hilrig_warnings)
+target_compile_definitions(perception_synthetic PRIVATE
+  HILRIG_SOURCE_DIR_DEFAULT="${PROJECT_SOURCE_DIR}")
+
+hilrig_test(NAME autonomy_perception_test
+  SOURCES
+    camera_model_test.cpp
+    pattern_detector_test.cpp
+  DEPENDS perception_synthetic firmware_bridge_params
+  LABELS unit
+  TIMEOUT 300)
+
