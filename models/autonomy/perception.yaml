@@ -47,13 +47,13 @@ cameras:
 detector:
   rho_target_px: {value: 60, unit: px, min: 10, max: 400, description: "desired pattern diameter in the bird's-eye image (paper rho)"}
   rho_min_px: {value: 20, unit: px, min: 4, max: 200, description: pattern diameter in the source image below which a region is not searched (paper rho_min)}
-  min_line_width_px: {value: 2.5, unit: px, min: 1.0, max: 20, description: "the bird's-eye scale is raised so the pattern line is at least this wide"}
+  min_line_width_px: {value: 2.0, unit: px, min: 1.0, max: 20, description: "the bird's-eye scale is raised so the pattern line is at least this wide"}
   grid_stride_px: {value: 16, unit: px, min: 2, max: 128, description: stride k of the source-image grid used to find the region with enough resolution}
   max_range_m: {value: 40.0, unit: m, min: 1, max: 500, description: horizontal distance beyond which the ground is not searched}
   min_depression_deg: {value: 3.0, unit: deg, min: 0.1, max: 45, description: rays closer than this to the horizon are treated as above the ground}
   region_outside_penalty: {value: 0.05, unit: "1", min: 0.0, max: 10.0, description: "cost of a region cell without enough resolution, relative to the gain of one with enough, in the rectangle search"}
   region_max_cells: {value: 64, unit: "1", min: 8, max: 512, description: cells per side of the ground grid used for the region rectangle}
-  max_birdseye_pixels: {value: 1400000, unit: px, min: 10000, max: 20000000, description: "cap on the bird's-eye image area (the rectangle is shrunk around its best part)"}
+  max_birdseye_pixels: {value: 1200000, unit: px, min: 10000, max: 20000000, description: "cap on the bird's-eye image area (the rectangle is shrunk around its best part)"}
   map_node_stride_px: {value: 8, unit: px, min: 1, max: 64, description: "stride of the exactly projected remap nodes; pixels between are bilinear"}
   gradient_quantile: {value: 0.08, unit: "1", min: 0.001, max: 0.5, description: fraction of bird's-eye pixels with the largest Sobel magnitude that enter the symmetry search}
   min_gradient_l1: {value: 60, unit: "1", min: 1, max: 2040, description: smallest |gx|+|gy| (3x3 Sobel on 8-bit) that enters the symmetry search}

@@ -14,3 +14,7 @@ hilrig_test(NAME autonomy_perception_test
   LABELS unit
   TIMEOUT 300)
 
+
+hilrig_benchmark(NAME bench_perception
+  SOURCES bench_perception.cpp
+  DEPENDS perception_synthetic)

@@ -10,21 +10,19 @@ namespace {
 
 constexpr int kMaxL1 = 2 * 4 * 255;  // 3x3 Sobel on 8-bit input
 
-// Magnitudes and their histogram in one pass; the one-pixel border is left at 0.
-void magnitudes(const cv::Mat& gx, const cv::Mat& gy, cv::Mat& mag, std::vector<int>& hist) {
-  mag.create(gx.size(), CV_16UC1);
-  mag.setTo(0);
+// Histogram of |gx| + |gy| over every other row and column: the quantile is a
+// statistic of the whole image and a quarter of the pixels estimate it well.
+void magnitude_histogram(const cv::Mat& gx, const cv::Mat& gy, std::vector<int>& hist) {
   hist.assign(kMaxL1 + 1, 0);
-  for (int y = 1; y < gx.rows - 1; ++y) {
+  for (int y = 1; y < gx.rows - 1; y += 2) {
     const short* ax = gx.ptr<short>(y);
     const short* ay = gy.ptr<short>(y);
-    unsigned short* m = mag.ptr<unsigned short>(y);
-    for (int x = 1; x < gx.cols - 1; ++x) {
-      const int l1 = std::abs(ax[x]) + std::abs(ay[x]);
-      m[x] = static_cast<unsigned short>(l1);
-      ++hist[l1];
-    }
+    for (int x = 1; x < gx.cols - 1; x += 2) ++hist[std::abs(ax[x]) + std::abs(ay[x])];
   }
+}
+
+inline int l1(const short* ax, const short* ay, int x) {
+  return std::abs(ax[x]) + std::abs(ay[x]);
 }
 
 int quantile_threshold(const std::vector<int>& hist, double quantile, int floor_l1) {
@@ -44,24 +42,23 @@ void SymmetryDetector::detect(const cv::Mat& image, const SymmetryParams& params
   votes.clear();
   if (image.empty() || image.type() != CV_8UC1 || image.rows < 3 || image.cols < 3) return;
   cv::spatialGradient(image, gx_, gy_, 3, cv::BORDER_REPLICATE);
-  magnitudes(gx_, gy_, mag_, histogram_);
+  magnitude_histogram(gx_, gy_, histogram_);
   threshold_ = quantile_threshold(histogram_, params.quantile, params.min_l1);
   if (symmetry_image) {
     symmetry_image->create(image.size(), CV_16UC1);
     symmetry_image->setTo(0);
   }
-  const double t_min = std::max(1.0, params.line_width_px - params.slack_px);
-  const double t_max = params.line_width_px + params.slack_px;
+  const float t_min = static_cast<float>(std::max(1.0, params.line_width_px - params.slack_px));
+  const float t_max = static_cast<float>(params.line_width_px + params.slack_px);
   const int w = image.cols;
   const int h = image.rows;
   const float cos_opp = static_cast<float>(params.opposite_cos);
 
   for (int y = 1; y < h - 1; ++y) {
-    const unsigned short* m = mag_.ptr<unsigned short>(y);
     const short* ax = gx_.ptr<short>(y);
     const short* ay = gy_.ptr<short>(y);
     for (int x = 1; x < w - 1; ++x) {
-      if (m[x] < threshold_) continue;
+      if (l1(ax, ay, x) < threshold_) continue;
       const float gxp = ax[x];
       const float gyp = ay[x];
       const float norm_p = std::sqrt(gxp * gxp + gyp * gyp);
@@ -72,16 +69,20 @@ void SymmetryDetector::detect(const cv::Mat& image, const SymmetryParams& params
       const float major = x_major ? dx : dy;
       const float minor_per_major = (x_major ? dy : dx) / std::fabs(major);
       const int step = major > 0 ? 1 : -1;
-      const int k0 = std::max(1, static_cast<int>(std::ceil(t_min * std::fabs(major))));
-      const int k1 = static_cast<int>(std::floor(t_max * std::fabs(major)));
+      // Positive values: truncation is floor, truncation of x + 1 - eps is ceil.
+      const int k0 = std::max(1, static_cast<int>(t_min * std::fabs(major) + 0.999f));
+      const int k1 = static_cast<int>(t_max * std::fabs(major));
+      const float half = minor_per_major >= 0 ? 0.5f : -0.5f;  // round half away from zero
       for (int k = k0; k <= k1; ++k) {
-        const int off = static_cast<int>(std::lround(k * minor_per_major));
+        const int off = static_cast<int>(static_cast<float>(k) * minor_per_major + half);
         const int qx = x_major ? x + step * k : x + off;
         const int qy = x_major ? y + off : y + step * k;
         if (qx < 1 || qy < 1 || qx >= w - 1 || qy >= h - 1) break;
-        if (mag_.at<unsigned short>(qy, qx) < threshold_) continue;
-        const float gxq = gx_.at<short>(qy, qx);
-        const float gyq = gy_.at<short>(qy, qx);
+        const short* bx = gx_.ptr<short>(qy);
+        const short* by = gy_.ptr<short>(qy);
+        if (l1(bx, by, qx) < threshold_) continue;
+        const float gxq = bx[qx];
+        const float gyq = by[qx];
         const float dot = gxp * gxq + gyp * gyq;
         const float norm_q = std::sqrt(gxq * gxq + gyq * gyq);
         if (dot >= -cos_opp * norm_p * norm_q) continue;
@@ -95,8 +96,8 @@ void SymmetryDetector::detect(const cv::Mat& image, const SymmetryParams& params
         ny /= nn;
         votes.push_back({mx, my, nx, ny});
         if (symmetry_image) {
-          auto& cell = symmetry_image->at<unsigned short>(static_cast<int>(std::lround(my)),
-                                                          static_cast<int>(std::lround(mx)));
+          auto& cell = symmetry_image->at<unsigned short>(static_cast<int>(my + 0.5f),
+                                                          static_cast<int>(mx + 0.5f));
           if (cell < 65535) ++cell;
         }
         break;

@@ -2,8 +2,9 @@
 // The bird's-eye image of a plane rectangle (paper Eq. 2-3): pixel (u, v) shows
 // the plane point (x0 + u / s, y0 + v / s), s = K_g scale [px/m]. The source pixel
 // of each bird's-eye pixel comes from the exact lens projection (OpenCV) on a
-// node grid of `map_node_stride_px`, bilinear in between, and cv::remap samples
-// the image. Only the rectangle is ever computed.
+// node grid of `map_node_stride_px`, bilinear in between, written straight into
+// cv::remap's fixed-point map format, and cv::remap samples the image. Only the
+// rectangle is ever computed.
 
 #include <opencv2/core.hpp>
 
@@ -15,7 +16,9 @@ namespace autonomy::perception {
 //! A bird's-eye image and its mapping to the plane and to the source image.
 struct BirdsEyeView {
   cv::Mat image;                //!< CV_8UC1 bird's-eye image
-  cv::Mat map;                  //!< CV_32FC2 source pixel of each bird's-eye pixel (negative: none)
+  cv::Mat map_xy;               //!< CV_16SC2 integer source pixel per bird's-eye pixel (cv::remap)
+  cv::Mat map_frac;             //!< CV_16UC1 sub-pixel part, cv::INTER_TAB_SIZE steps (cv::remap)
+  cv::Size source_size;         //!< source image size
   double scale_px_per_m = 1.0;  //!< K_g scale s [px/m]
   double x0_m = 0.0;            //!< plane x of pixel column 0 [m]
   double y0_m = 0.0;            //!< plane y of pixel row 0 [m]
@@ -30,8 +33,9 @@ struct BirdsEyeView {
   }
   //! True if the pixel shows a part of the source image.
   bool valid(int u, int v) const {
-    if (u < 0 || v < 0 || u >= map.cols || v >= map.rows) return false;
-    return map.at<cv::Vec2f>(v, u)[0] >= 0.0f;
+    if (u < 0 || v < 0 || u >= map_xy.cols || v >= map_xy.rows) return false;
+    const cv::Vec2s p = map_xy.at<cv::Vec2s>(v, u);
+    return p[0] >= 0 && p[1] >= 0 && p[0] < source_size.width - 1 && p[1] < source_size.height - 1;
   }
 };
 

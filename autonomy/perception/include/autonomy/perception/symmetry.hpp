@@ -39,7 +39,7 @@ class SymmetryDetector {
   int last_threshold() const { return threshold_; }
 
  private:
-  cv::Mat gx_, gy_, mag_;
+  cv::Mat gx_, gy_;
   std::vector<int> histogram_;
   int threshold_ = 0;
 };
