@@ -45,7 +45,7 @@ std::optional<double> shade(const PlanarObject& o, const PatternGeometry& g, dou
       const double disk = o.outer_radius_m + 0.1;
       if (r > disk) return std::nullopt;
       const double ri = o.outer_radius_m - o.width_m;
-      if (r <= o.outer_radius_m && r >= ri) return kBlack;
+      if (o.ring && r <= o.outer_radius_m && r >= ri) return kBlack;
       if (o.crossed && r < ri &&
           (std::fabs(x) <= 0.5 * o.width_m || std::fabs(y) <= 0.5 * o.width_m)) {
         return kBlack;

@@ -32,6 +32,7 @@ struct PlanarObject {
   double width_m = 0.1;          //!< painted line or ring line width [m]
   double outer_radius_m = 0.65;  //!< ring outer radius [m]
   bool crossed = false;          //!< ring carries a cross
+  bool ring = true;              //!< the ring is drawn (false: only the cross)
 };
 
 //! The landing pattern of `geometry` at `centre` in the pattern plane.
