@@ -1,0 +1,21 @@
+# Target and height estimation (paper Sec. 5.1, 5.3). Read by autonomy_estimation
+# (load_estimation_params). Each parameter: value, unit, min, max, description.
+
+target_filter:
+  accel_psd_m2_s3: {value: 0.5, unit: m^2/s^3, min: 0.000001, max: 10000, description: "white-acceleration spectral density of the constant-velocity model (tuned on the 20 m circle at 15 km/h, 0.87 m/s^2)"}
+  measurement_sigma_base_m: {value: 0.05, unit: m, min: 0.0001, max: 100, description: detection position sigma at zero distance}
+  measurement_sigma_per_m: {value: 0.01, unit: m/m, min: 0.0, max: 10, description: growth of the detection sigma with horizontal distance}
+  initial_velocity_sigma_m_s: {value: 6.0, unit: m/s, min: 0.001, max: 100, description: velocity sigma when the filter starts (vehicle up to 4.17 m/s)}
+  gate_chi2: {value: 13.8, unit: "1", min: 0.1, max: 1000000, description: Mahalanobis gate on the 2D innovation (chi-square 2 dof 99.9 %)}
+  reinit_after_rejections: {value: 8, unit: "1", min: 1, max: 100000, description: consecutive gated-out detections after which the filter restarts on the newest}
+  timeout_s: {value: 2.0, unit: s, min: 0.001, max: 10000, description: without an accepted detection for this long the estimate is invalid and the next detection restarts it}
+  max_measurement_age_s: {value: 0.3, unit: s, min: 0.0, max: 100, description: detections older than the filter time by more than this are dropped}
+
+visual_height:
+  window: {value: 9, unit: "1", min: 1, max: 1000, description: raw height offsets kept for the median}
+  min_samples: {value: 3, unit: "1", min: 1, max: 1000, description: raw offsets needed before the first correction}
+  time_constant_s: {value: 1.0, unit: s, min: 0.001, max: 10000, description: smoothing time constant of the offset}
+  max_rate_m_s: {value: 0.5, unit: m/s, min: 0.0001, max: 100, description: largest rate of change of the offset (barometer drift is slow)}
+  gate_m: {value: 0.3, unit: m, min: 0.001, max: 100, description: an offset farther than this from the window median is an outlier}
+  min_height_above_pattern_m: {value: 1.0, unit: m, min: 0.0, max: 100, description: closer to the pattern the ring is not trusted for the height (paper's spurious detection 10 cm above it)}
+  min_confidence: {value: 0.85, unit: "1", min: 0.0, max: 1.0, description: least detection confidence for a height measurement}
