@@ -9,7 +9,10 @@ target_compile_definitions(perception_synthetic PRIVATE
 hilrig_test(NAME autonomy_perception_test
   SOURCES
     camera_model_test.cpp
+    region_test.cpp
+    symmetry_test.cpp
     pattern_detector_test.cpp
+    perception_runner_test.cpp
   DEPENDS perception_synthetic firmware_bridge_params
   LABELS unit
   TIMEOUT 300)

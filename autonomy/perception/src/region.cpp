@@ -72,17 +72,25 @@ ResolutionRegion RegionFinder::find(const CameraModel& camera, const GroundAlign
     for (int i = 0; i < nx; ++i) {
       const int n = j * nx + i;
       if (!on_plane_[n]) continue;
+      // Plane metres per source pixel along the image axes: the columns of the
+      // local Jacobian. Its largest singular value is the worst direction
+      // (a fisheye compresses radially, which on the diagonals neither image
+      // axis alone shows).
+      const bool right = i + 1 < nx && on_plane_[n + 1];
+      const bool down = j + 1 < ny && on_plane_[n + nx];
       double spacing_m = 0.0;
-      bool any = false;
-      if (i + 1 < nx && on_plane_[n + 1]) {
-        spacing_m = std::max(spacing_m, (plane_[n + 1] - plane_[n]).norm());
-        any = true;
+      if (right && down) {
+        const Eigen::Vector2d a = plane_[n + 1] - plane_[n];
+        const Eigen::Vector2d b = plane_[n + nx] - plane_[n];
+        const double t = a.squaredNorm() + b.squaredNorm();
+        const double det = a.x() * b.y() - a.y() * b.x();
+        spacing_m = std::sqrt(0.5 * (t + std::sqrt(std::max(0.0, t * t - 4 * det * det))));
+      } else if (right) {
+        spacing_m = (plane_[n + 1] - plane_[n]).norm();
+      } else if (down) {
+        spacing_m = (plane_[n + nx] - plane_[n]).norm();
       }
-      if (j + 1 < ny && on_plane_[n + nx]) {
-        spacing_m = std::max(spacing_m, (plane_[n + nx] - plane_[n]).norm());
-        any = true;
-      }
-      if (!any || spacing_m <= 0.0) continue;
+      if (spacing_m <= 0.0) continue;
       const double pattern_px = diameter_m * k / spacing_m;
       if (pattern_px < params.rho_min_px) continue;
       out.max_pattern_px = std::max(out.max_pattern_px, pattern_px);
