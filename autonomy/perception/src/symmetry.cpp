@@ -53,12 +53,17 @@ void SymmetryDetector::detect(const cv::Mat& image, const SymmetryParams& params
   const int w = image.cols;
   const int h = image.rows;
   const float cos_opp = static_cast<float>(params.opposite_cos);
+  // Locals, not members: the vote vector's writes would otherwise force reloads.
+  const int thr = threshold_;
+  const short* gx0 = gx_.ptr<short>(0);
+  const short* gy0 = gy_.ptr<short>(0);
+  const std::size_t stride = gx_.step1();
 
   for (int y = 1; y < h - 1; ++y) {
-    const short* ax = gx_.ptr<short>(y);
-    const short* ay = gy_.ptr<short>(y);
+    const short* ax = gx0 + y * stride;
+    const short* ay = gy0 + y * stride;
     for (int x = 1; x < w - 1; ++x) {
-      if (l1(ax, ay, x) < threshold_) continue;
+      if (l1(ax, ay, x) < thr) continue;
       const float gxp = ax[x];
       const float gyp = ay[x];
       const float norm_p = std::sqrt(gxp * gxp + gyp * gyp);
@@ -78,9 +83,9 @@ void SymmetryDetector::detect(const cv::Mat& image, const SymmetryParams& params
         const int qx = x_major ? x + step * k : x + off;
         const int qy = x_major ? y + off : y + step * k;
         if (qx < 1 || qy < 1 || qx >= w - 1 || qy >= h - 1) break;
-        const short* bx = gx_.ptr<short>(qy);
-        const short* by = gy_.ptr<short>(qy);
-        if (l1(bx, by, qx) < threshold_) continue;
+        const short* bx = gx0 + qy * stride;
+        const short* by = gy0 + qy * stride;
+        if (l1(bx, by, qx) < thr) continue;
         const float gxq = bx[qx];
         const float gyq = by[qx];
         const float dot = gxp * gxq + gyp * gyq;
