@@ -242,6 +242,29 @@ TEST(PatternDetector, TracksBeyondTheResolutionRegionAndFallsBackWhenLost) {
   EXPECT_GT(det.stats().tracking_frames, 10);
 }
 
+TEST(PatternDetector, DetectsTheShadedPatternOnBrightSand) {
+  const PerceptionConfig cfg = perception_test::repository_config();
+  // The platform in shade (about half as bright, white 117, black 15) on sand
+  // brighter than it: the quantile thresholds adapt, no fixed grey level exists.
+  for (int camera : {0, 1}) {
+    const CameraModel& cam = cfg.cameras[camera];
+    const BodyPose pose = pose_at(7.0, 4, -6, 20);
+    const Eigen::Vector2d centre =
+        camera == 0 ? Eigen::Vector2d(2.0, -1.0) : Eigen::Vector2d(8.0, 3.5);
+    perception_test::RenderOptions ro;
+    ro.seed = 77;
+    ro.object_gain = 0.5;
+    ro.sand_mean = 170;
+    ro.sand_contrast = 35;
+    const cv::Mat image = perception_test::render(
+        cam, pose, cfg.pattern, {perception_test::landing_pattern(cfg.pattern, centre, 0.7)}, ro);
+    PatternDetector det(cam, cfg.pattern, cfg.detector);
+    const auto d = det.detect(image, 0.0, pose.q_ground_body, pose.height_m());
+    ASSERT_TRUE(d.has_value()) << cam.name;
+    EXPECT_LT(centre_error(*d, pose, centre, cfg.pattern), 0.02) << cam.name;
+  }
+}
+
 TEST(PatternDetector, BadInputIsCountedAndAnsweredWithNothing) {
   const PerceptionConfig cfg = perception_test::repository_config();
   const CameraModel& cam = cfg.cameras[0];

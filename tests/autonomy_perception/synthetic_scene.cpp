@@ -107,7 +107,7 @@ void project(const CameraModel& camera, const std::vector<cv::Point3d>& pts,
 }
 
 void draw_object(const CameraModel& camera, const CameraPose& cp, const PatternGeometry& g,
-                 const PlanarObject& o, cv::Mat& sum, cv::Mat& count) {
+                 const PlanarObject& o, double gain, cv::Mat& sum, cv::Mat& count) {
   const double ext = half_extent(o, g);
   const Eigen::Vector3d centre(o.centre_ned_m.x(), o.centre_ned_m.y(), -o.plane_height_m);
   const Eigen::Vector3d c_cam = cp.R_camera_ground * (centre - cp.p_ground_camera_m);
@@ -135,7 +135,7 @@ void draw_object(const CameraModel& camera, const CameraPose& cp, const PatternG
                                      centre.z());
       const Eigen::Vector3d p = cp.R_camera_ground * (p_ground - cp.p_ground_camera_m);
       pts.emplace_back(p.x(), p.y(), p.z());
-      values.push_back(static_cast<float>(*v));
+      values.push_back(static_cast<float>(gain * *v));
     }
     std::vector<cv::Point2d> px;
     project(camera, pts, px);
@@ -189,7 +189,9 @@ cv::Mat render(const CameraModel& camera, const BodyPose& pose, const PatternGeo
 
   cv::Mat sum(size, CV_32FC1, cv::Scalar(0)), count(size, CV_32FC1, cv::Scalar(0));
   const CameraPose cp = camera_pose(camera, pose);
-  for (const auto& o : objects) draw_object(camera, cp, geometry, o, sum, count);
+  for (const auto& o : objects) {
+    draw_object(camera, cp, geometry, o, options.object_gain, sum, count);
+  }
   for (int v = 0; v < size.height; ++v) {
     for (int u = 0; u < size.width; ++u) {
       const float n = count.at<float>(v, u);

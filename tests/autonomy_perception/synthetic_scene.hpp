@@ -57,6 +57,7 @@ struct RenderOptions {
   double sand_contrast = 28;   //!< low-frequency texture amplitude
   double grain_sigma = 10;     //!< per-pixel grain
   int glints = 2000;           //!< specular sand glints (bright pixels)
+  double object_gain = 1.0;    //!< objects' grey levels scaled by this (shade, exposure)
   double blur_sigma_px = 0.6;  //!< optics
   double noise_sigma = 3;      //!< sensor noise
 };
