@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 #include "autonomy/perception/ground_frame.hpp"
+#include "firmware_bridge/params/parameter_file.hpp"
 #include "synthetic_scene.hpp"
 
 namespace {
@@ -92,6 +96,39 @@ TEST(GroundFrame, PlanePointsRoundTripThroughTheCameraAndTheGroundFrame) {
     EXPECT_NEAR(xy.x(), 2.0, 1e-9);
     EXPECT_NEAR(xy.y(), -3.0, 1e-9);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PerceptionConfig, BadFilesAreReportedWithFileLineAndKey) {
+  using firmware_bridge::params::ParameterError;
+  using firmware_bridge::params::ParameterNode;
+  std::ifstream in(perception_test::repository_root() + "/models/autonomy/perception.yaml");
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string good = text.str();
+  auto error_of = [](const std::string& yaml) -> std::string {
+    try {
+      autonomy::perception::load_perception_config(ParameterNode::load_text(yaml, "p.yaml"));
+    } catch (const ParameterError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of(good), "");
+  std::string bad_lens = good;
+  bad_lens.replace(bad_lens.find("value: fisheye"), 14, "value: fishy");
+  EXPECT_NE(error_of(bad_lens).find("lens"), std::string::npos) << error_of(bad_lens);
+  std::string bad_dist = good;
+  bad_dist.replace(bad_dist.find("[0.02, -0.005, 0.001, 0.0]"), 26, "[0.02]");
+  EXPECT_NE(error_of(bad_dist).find("distortion"), std::string::npos) << error_of(bad_dist);
+  std::string bad_range = good;
+  bad_range.replace(bad_range.find("rho_min_px: {value: 20"), 22, "rho_min_px: {value: 2");
+  EXPECT_NE(error_of(bad_range).find("p.yaml:"), std::string::npos) << error_of(bad_range);
+  EXPECT_NE(error_of("pattern: {}\n").find("platform_side_m"), std::string::npos);
 }
 
 }  // namespace

@@ -216,10 +216,14 @@ cv::Point2d project_ground_point(const CameraModel& camera, const BodyPose& pose
   return px[0];
 }
 
-autonomy::perception::PerceptionConfig repository_config() {
+std::string repository_root() {
   const char* env = std::getenv("HILRIG_SOURCE_DIR");
-  const std::string root = env ? env : HILRIG_SOURCE_DIR_DEFAULT;
-  return autonomy::perception::load_perception_config(root + "/models/autonomy/perception.yaml");
+  return env ? env : HILRIG_SOURCE_DIR_DEFAULT;
+}
+
+autonomy::perception::PerceptionConfig repository_config() {
+  return autonomy::perception::load_perception_config(repository_root() +
+                                                      "/models/autonomy/perception.yaml");
 }
 
 }  // namespace perception_test

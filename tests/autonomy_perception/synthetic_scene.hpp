@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "autonomy/perception/camera_model.hpp"
@@ -70,6 +71,9 @@ cv::Mat render(const autonomy::perception::CameraModel& camera, const BodyPose& 
 //! Pixel of a ground NED point in `camera` at `pose` via OpenCV (x < 0 if not visible).
 cv::Point2d project_ground_point(const autonomy::perception::CameraModel& camera,
                                  const BodyPose& pose, const Eigen::Vector3d& p_ground_m);
+
+//! The repository root (HILRIG_SOURCE_DIR, else the source folder of the build).
+std::string repository_root();
 
 //! The perception config of the repository (models/autonomy/perception.yaml).
 autonomy::perception::PerceptionConfig repository_config();
