@@ -170,6 +170,8 @@ std::optional<PatternDetection> PatternDetector::detect(const cv::Mat& image, do
     misses_ = 0;
     last_p_rel_ground_m_ = best->p_rel_ground_m;
   } else {
+    // A weak detection keeps the window on the pattern but counts as a miss.
+    if (tracking_) last_p_rel_ground_m_ = best->p_rel_ground_m;
     miss();
   }
   return best;
