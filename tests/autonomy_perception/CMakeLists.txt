@@ -13,7 +13,8 @@ hilrig_test(NAME autonomy_perception_test
     symmetry_test.cpp
     pattern_detector_test.cpp
     perception_runner_test.cpp
-  DEPENDS perception_synthetic firmware_bridge_params
+    perception_to_filter_test.cpp
+  DEPENDS perception_synthetic firmware_bridge_params autonomy_estimation
   LABELS unit
   TIMEOUT 300)
 
