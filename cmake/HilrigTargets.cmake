@@ -44,8 +44,14 @@ function(hilrig_test)
   # gtest_discover_tests (only its first entry arrives).
   target_compile_definitions(${T_NAME} PRIVATE
     HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HILRIG_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  # Integration tests pace real processes on the wall clock: run them one at a
+  # time so a parallel unit test does not starve them on a 2-core machine.
+  set(serial FALSE)
+  if("integration" IN_LIST T_LABELS)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${T_NAME}
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} RUN_SERIAL ${serial}
       ENVIRONMENT "HILRIG_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
