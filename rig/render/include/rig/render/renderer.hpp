@@ -1,0 +1,96 @@
+#pragma once
+// Per-pixel ray casting of a mostly planar scene.
+//
+// Each pixel's ray in the camera's optical frame is computed once from the lens
+// model (the ray table). Per frame the table is rotated by the camera's attitude
+// and every ray is intersected exactly with the ground plane z = 0 and with the
+// few raised primitives of the Scene (planes at their own heights), nearest hit
+// wins. Primitives are culled per 32 x 16 pixel tile with a cone that bounds the
+// tile's rays, so a pixel only tests primitives that can be on it. See
+// docs/rendering.md for why this is exact where geometry matters.
+
+#include <cstdint>
+#include <vector>
+
+#include "rig/render/appearance.hpp"
+#include "rig/render/camera_config.hpp"
+#include "rig/render/scene.hpp"
+
+namespace rig::render {
+
+//! Scene radiance the lens forms on the sensor, per pixel and channel, as
+//! fixed point: kRadianceOne is white paper lit by the full sun and sky.
+struct RadianceImage {
+  static constexpr int kRadianceOne = 4096;
+  int width = 0, height = 0, channels = 1;
+  std::vector<std::uint16_t> data;  //!< row-major, channels interleaved
+};
+
+//! Statistics of one rendered frame (recorded with the frame's truth).
+struct RenderStats {
+  int glint_pixels = 0;     //!< pixels showing a sun glint on the sand
+  int primitive_tests = 0;  //!< ray-primitive tests done (culling efficiency)
+};
+
+class Renderer {
+ public:
+  static constexpr int kTileWidth = 32;
+  static constexpr int kTileHeight = 16;
+
+  //! Builds the ray table and the tile cones for `camera`; `ground` must outlive the renderer.
+  Renderer(const CameraConfig& camera, const GroundAppearance& ground);
+
+  //! Renders the scene seen by the camera mounted on a vehicle at `vehicle_pose`.
+  //! `labels` (optional) receives a Label per pixel. No allocation once `out` has its size.
+  RenderStats render(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
+                     std::vector<Label>* labels = nullptr);
+
+  //! Pose of the camera's optical frame in the field for a vehicle pose.
+  Pose camera_pose(const Pose& vehicle_pose) const;
+  const CameraConfig& camera() const { return camera_; }
+  int width() const { return camera_.lens.width_px; }
+  int height() const { return camera_.lens.height_px; }
+  int channels() const { return camera_.format == PixelFormat::rgb8 ? 3 : 1; }
+
+ private:
+  struct TileCone {
+    float ax = 0, ay = 0, az = 1;  //!< axis of the cone (optical frame)
+    float cos_half = 1, sin_half = 0, half_angle_rad = 0;
+    float pixel_angle_rad = 0;  //!< angle between neighbouring pixels' rays
+    bool empty = true;          //!< no pixel of the tile sees through the lens
+  };
+  //! A scene primitive flattened for the inner loop, in the field frame (floats).
+  struct Primitive {
+    bool wall = false;
+    bool disk = false;
+    bool pattern = false;
+    float cx = 0, cy = 0, z = 0;   //!< patch centre and height; wall start point
+    float c = 1, s = 0;            //!< patch yaw cosine/sine; wall direction
+    float half_x = 0, half_y = 0;  //!< patch half sizes (disk: radius, radius^2); wall length
+    float z_top = 0;               //!< wall top
+    float nx = 0, ny = 0;          //!< wall normal
+    std::uint16_t radiance[3] = {0, 0, 0};  //!< lit radiance (walls: per side below)
+    std::uint16_t radiance_back[3] = {0, 0, 0};
+    Label label = Label::marker;
+    float bound_x = 0, bound_y = 0, bound_z = 0, bound_radius = 0;  //!< bounding sphere
+  };
+
+  template <int kChannels>
+  RenderStats render_impl(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
+                          std::vector<Label>* labels);
+  void build_ray_table();
+  void build_tiles();
+
+  CameraConfig camera_;
+  const GroundAppearance& ground_;
+  int tiles_x_ = 0, tiles_y_ = 0;
+  std::vector<float> ray_x_, ray_y_, ray_z_;  //!< unit rays in the optical frame, per pixel
+  std::vector<std::uint8_t> valid_;           //!< 1 where a ray reaches the pixel
+  std::vector<TileCone> tiles_;
+  // Per-frame scratch, kept to avoid allocation.
+  std::vector<Primitive> primitives_;
+  std::vector<std::uint16_t> tile_lists_;
+  std::vector<std::uint8_t> tile_counts_;
+};
+
+}  // namespace rig::render

@@ -1,0 +1,8 @@
+hilrig_test(NAME rig_render_test
+  SOURCES lens_test.cpp projection_test.cpp pattern_visibility_test.cpp sensor_effects_test.cpp
+          appearance_test.cpp camera_faults_test.cpp
+  DEPENDS rig_render ${OpenCV_LIBS} opencv_calib3d
+  LABELS unit)
+# cv::fisheye and cv::projectPoints (calib3d) are the independent truth for the lens models;
+# the top level finds OpenCV with core imgproc imgcodecs videoio, and calib3d comes with them.
+target_include_directories(rig_render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
