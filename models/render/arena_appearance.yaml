@@ -8,7 +8,7 @@ sand:
   tile_texels: {value: 1024, unit: texel, min: 64, max: 4096, description: the sand texture repeats every tile (power of two; 1024 at 1 cm is a 10.24 m period)}
   albedo: {value: [0.76, 0.63, 0.46], unit: "1", description: mean sand albedo (red, green, blue)}
   grain_contrast: {value: 0.12, unit: "1", min: 0.0, max: 1.0, description: relative standard deviation of per-texel grain}
-  ripple_contrast: {value: 0.08, unit: "1", min: 0.0, max: 1.0, description: relative amplitude of wind ripples and blotches}
+  ripple_contrast: {value: 0.03, unit: "1", min: 0.0, max: 1.0, description: relative amplitude of wind ripples and blotches}
   ripple_period_m: {value: 0.5, unit: m, min: 0.01, max: 100.0, description: wavelength of the wind ripples}
   glint_fraction: {value: 0.004, unit: "1", min: 0.0, max: 0.5, description: fraction of texels that are mirror-like quartz facets}
   glint_cone_deg: {value: 4.0, unit: deg, min: 0.01, max: 45.0, description: half angle of the reflection cone of a facet}

@@ -73,7 +73,7 @@ TEST(SandTexture, SeededAndNearItsAlbedo) {
   EXPECT_EQ(a.mono[0], b.mono[0]);
   EXPECT_NE(a.mono[0], c.mono[0]);
   double sum = 0;
-  for (auto v : a.mono[0]) sum += v;
+  for (auto v : a.mono[0]) sum += v & 0xff;
   EXPECT_NEAR(sum / a.mono[0].size() / 255.0, luminance(m.albedo), 0.03);
   EXPECT_EQ(a.levels, 6);  // 256 down to 8
 }

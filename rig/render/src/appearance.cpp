@@ -29,21 +29,25 @@ Colour load_colour(const ParameterNode& node, const std::string& key) {
   return Colour(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
 }
 
-// One 2x2 box-filter step of an interleaved image with `channels` channels.
-std::vector<std::uint8_t> downsample(const std::vector<std::uint8_t>& src, int size, int channels) {
+// One 2x2 box-filter step of packed texels: channels of 8 bits below `facet_shift`
+// are averaged, the facet byte is taken from the top-left child.
+template <typename Texel>
+std::vector<Texel> downsample(const std::vector<Texel>& src, int size, int channels,
+                              int facet_shift) {
   const int half = size / 2;
-  std::vector<std::uint8_t> out(static_cast<std::size_t>(half) * half * channels);
+  std::vector<Texel> out(static_cast<std::size_t>(half) * half);
   for (int y = 0; y < half; ++y) {
     for (int x = 0; x < half; ++x) {
+      auto at = [&](int xx, int yy) { return src[static_cast<std::size_t>(yy) * size + xx]; };
+      const Texel t[4] = {at(2 * x, 2 * y), at(2 * x + 1, 2 * y), at(2 * x, 2 * y + 1),
+                          at(2 * x + 1, 2 * y + 1)};
+      Texel packed = static_cast<Texel>((t[0] >> facet_shift) << facet_shift);
       for (int c = 0; c < channels; ++c) {
-        auto at = [&](int xx, int yy) {
-          return src[(static_cast<std::size_t>(yy) * size + xx) * channels + c];
-        };
-        const int sum = at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) +
-                        at(2 * x + 1, 2 * y + 1);
-        out[(static_cast<std::size_t>(y) * half + x) * channels + c] =
-            static_cast<std::uint8_t>((sum + 2) / 4);
+        int sum = 0;
+        for (const Texel v : t) sum += (v >> (8 * c)) & 0xff;
+        packed = static_cast<Texel>(packed | (static_cast<Texel>((sum + 2) / 4) << (8 * c)));
       }
+      out[static_cast<std::size_t>(y) * half + x] = packed;
     }
   }
   return out;
@@ -200,12 +204,18 @@ SandTexture SandTexture::generate(const SandModel& model) {
     waves.push_back({std::round(uniform(rng) * 6 - 3), std::round(uniform(rng) * 6 - 3),
                      uniform(rng) * 2 * kPi, model.ripple_contrast * 0.5 * uniform(rng)});
   }
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(n) * n * 3);
-  std::vector<std::uint8_t> mono(static_cast<std::size_t>(n) * n);
-  tex.facet.assign(static_cast<std::size_t>(n) * n, 0);
-  tex.facet_nx.assign(tex.facet.size(), 0);
-  tex.facet_ny.assign(tex.facet.size(), 0);
+  std::vector<std::uint32_t> rgb(static_cast<std::size_t>(n) * n);
+  std::vector<std::uint16_t> mono(static_cast<std::size_t>(n) * n);
   const double max_tilt = model.glint_tilt_deg * kDeg;
+  tex.facet_normals.assign(kFacetNormals + 1, Eigen::Vector3f(0, 0, 1));
+  for (int f = 1; f <= kFacetNormals; ++f) {
+    const double tilt = max_tilt * std::sqrt(uniform(facet_rng));
+    const double azimuth = uniform(facet_rng) * 2 * kPi;
+    tex.facet_normals[f] = Eigen::Vector3f(static_cast<float>(std::sin(tilt) * std::cos(azimuth)),
+                                           static_cast<float>(std::sin(tilt) * std::sin(azimuth)),
+                                           static_cast<float>(std::cos(tilt)));
+  }
+  std::uniform_int_distribution<int> facet_id(1, kFacetNormals);
   for (int y = 0; y < n; ++y) {
     for (int x = 0; x < n; ++x) {
       double low = 0;
@@ -218,24 +228,18 @@ SandTexture SandTexture::generate(const SandModel& model) {
       Colour c = model.albedo * static_cast<float>(factor);
       // A little hue variation between grains.
       for (int ch = 0; ch < 3; ++ch) c[ch] *= static_cast<float>(1.0 + 0.03 * normal(rng));
-      for (int ch = 0; ch < 3; ++ch) rgb[i * 3 + ch] = to_byte(c[ch]);
-      mono[i] = to_byte(luminance(c));
-      if (uniform(facet_rng) < model.glint_fraction) {
-        const double tilt = max_tilt * std::sqrt(uniform(facet_rng));
-        const double azimuth = uniform(facet_rng) * 2 * kPi;
-        tex.facet[i] = 1;
-        tex.facet_nx[i] =
-            static_cast<std::int8_t>(std::lround(127 * std::sin(tilt) * std::cos(azimuth)));
-        tex.facet_ny[i] =
-            static_cast<std::int8_t>(std::lround(127 * std::sin(tilt) * std::sin(azimuth)));
-      }
+      const std::uint32_t facet =
+          uniform(facet_rng) < model.glint_fraction ? facet_id(facet_rng) : 0;
+      rgb[i] = to_byte(c[0]) | (std::uint32_t{to_byte(c[1])} << 8) |
+               (std::uint32_t{to_byte(c[2])} << 16) | (facet << 24);
+      mono[i] = static_cast<std::uint16_t>(to_byte(luminance(c)) | (facet << 8));
     }
   }
   tex.mono.push_back(std::move(mono));
   tex.rgb.push_back(std::move(rgb));
   for (int size = n; size > kSmallestMipTexels; size /= 2) {
-    tex.mono.push_back(downsample(tex.mono.back(), size, 1));
-    tex.rgb.push_back(downsample(tex.rgb.back(), size, 3));
+    tex.mono.push_back(downsample(tex.mono.back(), size, 1, 8));
+    tex.rgb.push_back(downsample(tex.rgb.back(), size, 3, 24));
   }
   tex.levels = static_cast<int>(tex.mono.size());
   return tex;

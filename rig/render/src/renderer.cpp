@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -20,15 +21,104 @@ std::uint16_t to_radiance(float relative) {
   return static_cast<std::uint16_t>(std::clamp(v + 0.5f, 0.0f, 65535.0f));
 }
 
-int floor_to_int(float v) {
-  const int i = static_cast<int>(v);
-  return i - (v < static_cast<float>(i));
+// Constants of the per-row ground pass.
+struct GroundPassInput {
+  float r[9];             // world <- optical rotation, row-major
+  float ox, oy, oz;       // camera position [m]
+  float max_range;        // beyond: no ground [m]
+  float footprint_scale;  // pixel angle over the sand texel size [1/m]
+  float sand_inv_texel, mark_inv_texel;
+  int mark_origin_x, mark_origin_y;
+  int sand_mask, sand_bits, top_level;
+};
+
+// Per-row outputs of the ground pass.
+struct GroundPassRow {
+  float dx[Renderer::kTileWidth], dy[Renderer::kTileWidth], dz[Renderer::kTileWidth];
+  float t[Renderer::kTileWidth];   // ground hit distance; infinity for none
+  int sand[Renderer::kTileWidth];  // texel index within the chosen mip level
+  int level[Renderer::kTileWidth];
+  int mark_x[Renderer::kTileWidth],
+      mark_y[Renderer::kTileWidth];  // marking texel from the grid's corner
+};
+
+// Rotates the rays and intersects them with the ground, choosing each pixel's
+// sand texel and mip level, eight lanes at a time with GCC's vector extensions
+// (auto-vectorisation gives up on this loop); cloned for AVX2 where the CPU has
+// it, SSE2 pairs otherwise. The row arrays are padded to a multiple of eight.
+using Float8 = float __attribute__((vector_size(32)));
+using Int8 = std::int32_t __attribute__((vector_size(32)));
+
+__attribute__((target_clones("avx2", "default"))) void ground_pass(
+    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
+    const GroundPassInput& in, GroundPassRow& __restrict out) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const Float8 zero8 = {};
+  const bool above = in.oz > 0.f;
+  for (int k = 0; k < m; k += 8) {
+    Float8 x, y, z;
+    std::memcpy(&x, rx + k, sizeof x);
+    std::memcpy(&y, ry + k, sizeof y);
+    std::memcpy(&z, rz + k, sizeof z);
+    const Float8 dx = in.r[0] * x + in.r[1] * y + in.r[2] * z;
+    const Float8 dy = in.r[3] * x + in.r[4] * y + in.r[5] * z;
+    const Float8 dz = in.r[6] * x + in.r[7] * y + in.r[8] * z;
+    const Float8 down = -dz > kMinDownRay ? -dz : zero8 + kMinDownRay;
+    const Float8 t_hit = in.oz / down;
+    const Int8 ground = (dz < -kMinDownRay) & (t_hit <= in.max_range) & (above ? -1 : 0);
+    // Texel arithmetic runs for every lane (clamped finite); the distance says if it hit.
+    const Float8 tc = t_hit < in.max_range ? t_hit : zero8 + in.max_range;
+    const Float8 gx = in.ox + tc * dx, gy = in.oy + tc * dy;
+    const Float8 t = ground ? t_hit : zero8 + inf;
+    std::memcpy(out.dx + k, &dx, sizeof dx);
+    std::memcpy(out.dy + k, &dy, sizeof dy);
+    std::memcpy(out.dz + k, &dz, sizeof dz);
+    std::memcpy(out.t + k, &t, sizeof t);
+    // Footprint in texels: distance times pixel angle, stretched by the grazing angle.
+    // 1/sqrt(down) to about 0.2 % (one Newton step on the classic bit-level guess):
+    // enough to pick a mip level.
+    Float8 r = __builtin_bit_cast(Float8, 0x5f3759df - (__builtin_bit_cast(Int8, down) >> 1));
+    r = r * (1.5f - 0.5f * down * r * r);
+    const Float8 footprint = tc * in.footprint_scale * r;
+    const Int8 exponent = ((__builtin_bit_cast(Int8, footprint) >> 23) & 0xff) - 127;
+    const Int8 level =
+        exponent < 0 ? Int8{} : (exponent > in.top_level ? Int8{} + in.top_level : exponent);
+    // Floors: truncation, minus one where that rounded up (negative values).
+    const Float8 sxf = gx * in.sand_inv_texel, syf = gy * in.sand_inv_texel;
+    Int8 sx = __builtin_convertvector(sxf, Int8), sy = __builtin_convertvector(syf, Int8);
+    sx += sxf < __builtin_convertvector(sx, Float8);  // true lanes are -1
+    sy += syf < __builtin_convertvector(sy, Float8);
+    const Int8 lmask = in.sand_mask >> level;
+    const Int8 sand = (((sy >> level) & lmask) << (in.sand_bits - level)) + ((sx >> level) & lmask);
+    std::memcpy(out.sand + k, &sand, sizeof sand);
+    std::memcpy(out.level + k, &level, sizeof level);
+    const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
+    Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
+    mx += mxf < __builtin_convertvector(mx, Float8);
+    my += myf < __builtin_convertvector(my, Float8);
+    mx -= in.mark_origin_x;
+    my -= in.mark_origin_y;
+    std::memcpy(out.mark_x + k, &mx, sizeof mx);
+    std::memcpy(out.mark_y + k, &my, sizeof my);
+  }
 }
 
-// floor(log2(v)) for v >= 1 from the float's exponent; 0 below 1.
-int floor_log2(float v) {
-  if (!(v >= 1.0f)) return 0;
-  return static_cast<int>((std::bit_cast<std::uint32_t>(v) >> 23) & 0xff) - 127;
+// A facet mirrors the sun into the camera when its normal is near the half vector
+// between the sun and the direction back to the camera; returns 1 if it brightened the pixel.
+template <int kChannels>
+int shade_glint(const Eigen::Vector3f& normal, const Eigen::Vector3f& sun, float dx, float dy,
+                float dz, float cos_glint, float glint_radiance, std::uint16_t* px) {
+  const float hx = sun.x() - dx, hy = sun.y() - dy, hz = sun.z() - dz;
+  const float cos_h = (hx * normal.x() + hy * normal.y() + hz * normal.z()) /
+                      std::sqrt(hx * hx + hy * hy + hz * hz);
+  if (cos_h < cos_glint) return 0;
+  const std::uint16_t value = to_radiance(glint_radiance * (cos_h - cos_glint) / (1.f - cos_glint));
+  bool brighter = false;
+  for (int c = 0; c < kChannels; ++c) {
+    brighter |= value > px[c];
+    px[c] = std::max(px[c], value);
+  }
+  return brighter ? 1 : 0;
 }
 }  // namespace
 
@@ -41,9 +131,10 @@ Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground)
 void Renderer::build_ray_table() {
   const int w = width(), h = height();
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  ray_x_.assign(n, 0.f);
-  ray_y_.assign(n, 0.f);
-  ray_z_.assign(n, 0.f);
+  // Padded by one vector so the ground pass may read a whole last group of eight.
+  ray_x_.assign(n + 8, 0.f);
+  ray_y_.assign(n + 8, 0.f);
+  ray_z_.assign(n + 8, 0.f);
   valid_.assign(n, 0);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
@@ -247,31 +338,46 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   // Sand texel byte -> radiance, as a multiplier in 1/256 steps.
   const std::uint32_t sand_scale = static_cast<std::uint32_t>(
       std::lround(horizontal_light * RadianceImage::kRadianceOne * 256.0 / 255.0));
-  const float max_range = static_cast<float>(light.max_ground_range_m);
   const float cos_glint =
       static_cast<float>(std::cos(ground_.sand_model.glint_cone_deg * std::numbers::pi / 180.0));
-  const float glint_rad =
-      static_cast<float>(ground_.sand_model.glint_radiance * RadianceImage::kRadianceOne);
-  const int sand_mask0 = sand.size - 1;
-  const int top_level = sand.levels - 1;
+  const float glint_rad = static_cast<float>(ground_.sand_model.glint_radiance);
   const int tile_shift = MarkingMap::kTileShift;
   const int tile_mask = (1 << tile_shift) - 1;
+  // Raw tile pointers of the marking grid for the inner loop.
+  mark_tiles_.resize(marks.tiles.size());
+  for (std::size_t i = 0; i < marks.tiles.size(); ++i) mark_tiles_[i] = marks.tiles[i].get();
+  const std::uint8_t* const* mark_tiles = mark_tiles_.data();
+  const unsigned mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
+  const unsigned mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
+
+  GroundPassInput in{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) in.r[3 * r + c] = R(r, c);
+  }
+  in.ox = ox;
+  in.oy = oy;
+  in.oz = oz;
+  in.max_range = static_cast<float>(light.max_ground_range_m);
+  in.sand_inv_texel = sand.inv_texel;
+  in.mark_inv_texel = marks.inv_texel;
+  in.mark_origin_x = marks.origin_texels_x;
+  in.mark_origin_y = marks.origin_texels_y;
+  in.sand_mask = sand.size - 1;
+  in.sand_bits = std::countr_zero(static_cast<unsigned>(sand.size));
+  in.top_level = sand.levels - 1;
 
   RenderStats stats;
-  alignas(32) float gx[kTileWidth], gy[kTileWidth], gt[kTileWidth], dxs[kTileWidth],
-      dys[kTileWidth], dzs[kTileWidth];
-
+  GroundPassRow g;
   for (int ty = 0; ty < tiles_y_; ++ty) {
     for (int tx = 0; tx < tiles_x_; ++tx) {
       const std::size_t tile = static_cast<std::size_t>(ty) * tiles_x_ + tx;
       const TileCone& cone = tiles_[tile];
       const int x0 = tx * kTileWidth, x1 = std::min(w, x0 + kTileWidth);
       const int y0 = ty * kTileHeight, y1 = std::min(h, y0 + kTileHeight);
-      const int count =
-          tile_counts_[tile] == kAllPrimitives ? static_cast<int>(prim_count) : tile_counts_[tile];
       const bool all = tile_counts_[tile] == kAllPrimitives;
+      const int count = all ? static_cast<int>(prim_count) : tile_counts_[tile];
       const std::uint16_t* list = &tile_lists_[tile * kMaxPrimitivesPerTile];
-      const float pixel_angle = cone.pixel_angle_rad * sand.inv_texel;
+      in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
         std::uint16_t* dst = &out.data[(row + x0) * kChannels];
@@ -281,24 +387,8 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             std::fill(labels->begin() + row + x0, labels->begin() + row + x1, Label::outside_lens);
           continue;
         }
-        // Pass 1 (vectorisable): world rays and their ground hits.
         const int m = x1 - x0;
-        const float* rx = &ray_x_[row + x0];
-        const float* ry = &ray_y_[row + x0];
-        const float* rz = &ray_z_[row + x0];
-        for (int k = 0; k < m; ++k) {
-          const float dx = R(0, 0) * rx[k] + R(0, 1) * ry[k] + R(0, 2) * rz[k];
-          const float dy = R(1, 0) * rx[k] + R(1, 1) * ry[k] + R(1, 2) * rz[k];
-          const float dz = R(2, 0) * rx[k] + R(2, 1) * ry[k] + R(2, 2) * rz[k];
-          const float t = dz < -kMinDownRay ? -oz / dz : std::numeric_limits<float>::infinity();
-          dxs[k] = dx;
-          dys[k] = dy;
-          dzs[k] = dz;
-          gt[k] = t;
-          gx[k] = ox + t * dx;
-          gy[k] = oy + t * dy;
-        }
-        // Pass 2: nearest hit and its shade.
+        ground_pass(m, &ray_x_[row + x0], &ray_y_[row + x0], &ray_z_[row + x0], in, g);
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
@@ -307,8 +397,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             if (labels) (*labels)[i] = Label::outside_lens;
             continue;
           }
-          float best =
-              (gt[k] <= max_range && oz > 0.f) ? gt[k] : std::numeric_limits<float>::infinity();
+          float best = g.t[k];
           int hit = -1;
           bool back = false;
           for (int j = 0; j < count; ++j) {
@@ -316,35 +405,26 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             const Primitive& q = primitives_[idx];
             ++stats.primitive_tests;
             if (!q.wall) {
-              const float t = (q.z - oz) / dzs[k];
+              const float t = (q.z - oz) / g.dz[k];
               if (!(t > 0.f && t < best)) continue;
-              const float px_m = ox + t * dxs[k] - q.cx;
-              const float py_m = oy + t * dys[k] - q.cy;
-              bool inside;
-              if (q.disk) {
-                inside = px_m * px_m + py_m * py_m <= q.half_y;
-              } else {
-                const float u = q.c * px_m + q.s * py_m;
-                const float v = -q.s * px_m + q.c * py_m;
-                inside = std::abs(u) <= q.half_x && std::abs(v) <= q.half_y;
-              }
+              const float px_m = ox + t * g.dx[k] - q.cx;
+              const float py_m = oy + t * g.dy[k] - q.cy;
+              const float u = q.c * px_m + q.s * py_m;
+              const float v = -q.s * px_m + q.c * py_m;
+              const bool inside = q.disk ? px_m * px_m + py_m * py_m <= q.half_y
+                                         : std::abs(u) <= q.half_x && std::abs(v) <= q.half_y;
               if (inside) {
                 best = t;
                 hit = idx;
-                back = false;
-                if (q.pattern) {
-                  const float u = q.c * px_m + q.s * py_m;
-                  const float v = -q.s * px_m + q.c * py_m;
-                  back = scene.pattern->is_black(u, v);
-                }
+                back = q.pattern && scene.pattern->is_black(u, v);
               }
             } else {
-              const float denom = q.nx * dxs[k] + q.ny * dys[k];
+              const float denom = q.nx * g.dx[k] + q.ny * g.dy[k];
               if (std::abs(denom) < 1e-9f) continue;
               const float t = (q.nx * (q.cx - ox) + q.ny * (q.cy - oy)) / denom;
               if (!(t > 0.f && t < best)) continue;
-              const float along = q.c * (ox + t * dxs[k] - q.cx) + q.s * (oy + t * dys[k] - q.cy);
-              const float z = oz + t * dzs[k];
+              const float along = q.c * (ox + t * g.dx[k] - q.cx) + q.s * (oy + t * g.dy[k] - q.cy);
+              const float z = oz + t * g.dz[k];
               if (along >= 0.f && along <= q.half_x && z >= q.z && z <= q.z_top) {
                 best = t;
                 hit = idx;
@@ -364,59 +444,36 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             if (labels) (*labels)[i] = Label::sky;
             continue;
           }
-          // Ground: paint, else sand at the mip level matching the pixel's footprint.
-          const float mx = gx[k] * marks.inv_texel;
-          const float my = gy[k] * marks.inv_texel;
-          const int mix = floor_to_int(mx) - marks.origin_texels_x;
-          const int miy = floor_to_int(my) - marks.origin_texels_y;
-          const int mtx = mix >> tile_shift, mty = miy >> tile_shift;
+          // Ground: paint where the marking grid has it, else sand.
+          const unsigned mtx = static_cast<unsigned>(g.mark_x[k]) >> tile_shift;
+          const unsigned mty = static_cast<unsigned>(g.mark_y[k]) >> tile_shift;
           std::uint8_t paint = 0;
-          if (mix >= 0 && miy >= 0 && mtx < marks.tiles_x && mty < marks.tiles_y) {
-            const auto& t = marks.tiles[static_cast<std::size_t>(mty) * marks.tiles_x + mtx];
-            if (t) paint = t[((miy & tile_mask) << tile_shift) + (mix & tile_mask)];
+          if (mtx < mark_tiles_x && mty < mark_tiles_y) {  // unsigned: negative indices fail too
+            const std::uint8_t* t = mark_tiles[mty * mark_tiles_x + mtx];
+            if (t) paint = t[((g.mark_y[k] & tile_mask) << tile_shift) + (g.mark_x[k] & tile_mask)];
           }
           if (paint) {
             for (int c = 0; c < kChannels; ++c) px[c] = palette_radiance[paint][c];
             if (labels) (*labels)[i] = Label::marking;
             continue;
           }
-          const int sx = floor_to_int(gx[k] * sand.inv_texel);
-          const int sy = floor_to_int(gy[k] * sand.inv_texel);
-          const float footprint = best * pixel_angle / std::sqrt(-dzs[k]);
-          const int level = std::min(floor_log2(footprint), top_level);
-          const int lmask = sand_mask0 >> level;
-          const std::size_t ti = static_cast<std::size_t>(((sy >> level) & lmask)) * (lmask + 1) +
-                                 ((sx >> level) & lmask);
+          unsigned facet;
           if constexpr (kChannels == 3) {
-            const std::uint8_t* a = &sand.rgb[level][ti * 3];
-            for (int c = 0; c < 3; ++c)
-              px[c] = static_cast<std::uint16_t>((a[c] * sand_scale) >> 8);
+            const std::uint32_t texel = sand.rgb[g.level[k]][g.sand[k]];
+            for (int c = 0; c < 3; ++c) {
+              px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * sand_scale) >> 8);
+            }
+            facet = texel >> 24;
           } else {
-            px[0] = static_cast<std::uint16_t>((sand.mono[level][ti] * sand_scale) >> 8);
+            const std::uint16_t texel = sand.mono[g.level[k]][g.sand[k]];
+            px[0] = static_cast<std::uint16_t>(((texel & 0xffu) * sand_scale) >> 8);
+            facet = texel >> 8u;
           }
           if (labels) (*labels)[i] = Label::ground;
-          // Glints: a facet mirrors the sun into the camera when its normal is near the
-          // half vector between the sun and the direction back to the camera.
-          const std::size_t fi =
-              static_cast<std::size_t>(sy & sand_mask0) * sand.size + (sx & sand_mask0);
-          if (sand.facet[fi]) {
-            const float fnx = sand.facet_nx[fi] * (1.f / 127.f);
-            const float fny = sand.facet_ny[fi] * (1.f / 127.f);
-            const float fnz = std::sqrt(std::max(0.f, 1.f - fnx * fnx - fny * fny));
-            float hx = sun.x() - dxs[k], hy = sun.y() - dys[k], hz = sun.z() - dzs[k];
-            const float hn = std::sqrt(hx * hx + hy * hy + hz * hz);
-            const float cos_h = (hx * fnx + hy * fny + hz * fnz) / hn;
-            if (cos_h >= cos_glint) {
-              const float strength = (cos_h - cos_glint) / (1.f - cos_glint);
-              const std::uint16_t g =
-                  to_radiance(strength * glint_rad / RadianceImage::kRadianceOne);
-              bool brighter = false;
-              for (int c = 0; c < kChannels; ++c) {
-                brighter |= g > px[c];
-                px[c] = std::max(px[c], g);
-              }
-              stats.glint_pixels += brighter;
-            }
+          if (facet) {
+            stats.glint_pixels +=
+                shade_glint<kChannels>(sand.facet_normals[facet], sun, g.dx[k], g.dy[k], g.dz[k],
+                                       cos_glint, glint_rad, px);
           }
         }
       }

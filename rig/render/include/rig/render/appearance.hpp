@@ -99,18 +99,22 @@ class MarkingMap {
   double texel_m_ = 0.02;
 };
 
-//! The sand texture: a periodic tile with mip levels, albedo per channel as bytes,
-//! plus the mirror-like facets that make glints.
+//! The sand texture: a periodic tile with mip levels. Each texel packs its albedo
+//! with a facet id, so the renderer gets both with one load: 0 is diffuse sand,
+//! other ids are mirror-like facets whose normals are in facet_normals (glints).
+//! Mip levels average the albedo and keep one child's facet, so a pixel shows a
+//! glint with the same probability at any distance.
 struct SandTexture {
+  static constexpr int kFacetNormals = 255;
   int size = 0;  //!< texels per side of level 0 (power of two)
   int levels = 0;
   float inv_texel = 0;  //!< 1 / texel size [1/m]
-  //! Albedo bytes (255 = 1.0) per level; channels interleaved (3) for colour, 1 for mono.
-  std::vector<std::vector<std::uint8_t>> mono, rgb;
-  //! Per level-0 texel: 0 for diffuse sand, else a facet whose normal tilt is stored
-  //! in facet_nx/ny (int8 over 127 as the normal's x, y components).
-  std::vector<std::uint8_t> facet;
-  std::vector<std::int8_t> facet_nx, facet_ny;
+  //! Per level, mono: albedo byte (255 = 1.0) | facet << 8.
+  std::vector<std::vector<std::uint16_t>> mono;
+  //! Per level, colour: red | green << 8 | blue << 16 | facet << 24.
+  std::vector<std::vector<std::uint32_t>> rgb;
+  //! Unit normal of each facet id (index 0 unused).
+  std::vector<Eigen::Vector3f> facet_normals;
 
   static SandTexture generate(const SandModel& model);
 };

@@ -89,6 +89,7 @@ class Renderer {
   std::vector<TileCone> tiles_;
   // Per-frame scratch, kept to avoid allocation.
   std::vector<Primitive> primitives_;
+  std::vector<const std::uint8_t*> mark_tiles_;
   std::vector<std::uint16_t> tile_lists_;
   std::vector<std::uint8_t> tile_counts_;
 };
