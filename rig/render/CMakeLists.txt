@@ -10,7 +10,8 @@ hilrig_module(NAME rig_render
     src/renderer.cpp
     src/sensor_effects.cpp
     src/camera_faults.cpp
-  DEPENDS firmware_bridge_params Eigen3::Eigen)
+    src/camera_device.cpp
+  DEPENDS firmware_bridge_params firmware_bridge_camera Eigen3::Eigen)
 
 hilrig_benchmark(NAME bench_render SOURCES bench/bench_render.cpp DEPENDS rig_render)
 if(TARGET bench_render)

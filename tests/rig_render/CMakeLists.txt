@@ -6,3 +6,9 @@ hilrig_test(NAME rig_render_test
 # cv::fisheye and cv::projectPoints (calib3d) are the independent truth for the lens models;
 # the top level finds OpenCV with core imgproc imgcodecs videoio, and calib3d comes with them.
 target_include_directories(rig_render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
+
+hilrig_test(NAME rig_camera_device_test
+  SOURCES camera_device_test.cpp
+  DEPENDS rig_render firmware_bridge_camera ${OpenCV_LIBS} opencv_calib3d
+  LABELS integration)
+target_include_directories(rig_camera_device_test PRIVATE ${OpenCV_INCLUDE_DIRS})
