@@ -242,6 +242,10 @@ SandTexture SandTexture::generate(const SandModel& model) {
     tex.rgb.push_back(downsample(tex.rgb.back(), size, 3, 24));
   }
   tex.levels = static_cast<int>(tex.mono.size());
+  for (int level = 0; level < tex.levels; ++level) {
+    tex.mono_flat.insert(tex.mono_flat.end(), tex.mono[level].begin(), tex.mono[level].end());
+    tex.rgb_flat.insert(tex.rgb_flat.end(), tex.rgb[level].begin(), tex.rgb[level].end());
+  }
   return tex;
 }
 

@@ -29,7 +29,7 @@ struct GroundPassInput {
   float footprint_scale;  // pixel angle over the sand texel size [1/m]
   float sand_inv_texel, mark_inv_texel;
   int mark_origin_x, mark_origin_y;
-  int sand_mask, sand_bits, top_level;
+  int sand_mask, sand_bits, sand_texels, top_level;
 };
 
 // Per-row outputs of the ground pass.
@@ -37,7 +37,6 @@ struct GroundPassRow {
   float dx[Renderer::kTileWidth], dy[Renderer::kTileWidth], dz[Renderer::kTileWidth];
   float t[Renderer::kTileWidth];   // ground hit distance; infinity for none
   int sand[Renderer::kTileWidth];  // texel index within the chosen mip level
-  int level[Renderer::kTileWidth];
   int mark_x[Renderer::kTileWidth],
       mark_y[Renderer::kTileWidth];  // marking texel from the grid's corner
 };
@@ -89,9 +88,12 @@ __attribute__((target_clones("avx2", "default"))) void ground_pass(
     sx += sxf < __builtin_convertvector(sx, Float8);  // true lanes are -1
     sy += syf < __builtin_convertvector(sy, Float8);
     const Int8 lmask = in.sand_mask >> level;
-    const Int8 sand = (((sy >> level) & lmask) << (in.sand_bits - level)) + ((sx >> level) & lmask);
+    // Index into the flat mip chain: level L starts at 4 (N^2 - (N >> L)^2) / 3.
+    const Int8 side = (in.sand_mask + 1) >> level;
+    const Int8 level_start = (in.sand_texels - side * side) / 3 * 4;
+    const Int8 sand =
+        level_start + (((sy >> level) & lmask) << (in.sand_bits - level)) + ((sx >> level) & lmask);
     std::memcpy(out.sand + k, &sand, sizeof sand);
-    std::memcpy(out.level + k, &level, sizeof level);
     const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
     Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
     mx += mxf < __builtin_convertvector(mx, Float8);
@@ -128,19 +130,29 @@ Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground)
   build_tiles();
 }
 
+std::size_t Renderer::ray_index(int x, int y) const {
+  const int tx = x / kTileWidth, ty = y / kTileHeight;
+  const std::size_t tile = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+  return tile * kTilePixels + static_cast<std::size_t>(y - ty * kTileHeight) * kTileWidth +
+         (x - tx * kTileWidth);
+}
+
 void Renderer::build_ray_table() {
   const int w = width(), h = height();
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  // Padded by one vector so the ground pass may read a whole last group of eight.
-  ray_x_.assign(n + 8, 0.f);
-  ray_y_.assign(n + 8, 0.f);
-  ray_z_.assign(n + 8, 0.f);
+  tiles_x_ = (w + kTileWidth - 1) / kTileWidth;
+  tiles_y_ = (h + kTileHeight - 1) / kTileHeight;
+  // Tile-major: a tile's rays are one contiguous block, so the per-frame pass
+  // streams through memory (row-major, every tile row would start a new page).
+  const std::size_t n = static_cast<std::size_t>(tiles_x_) * tiles_y_ * kTilePixels;
+  ray_x_.assign(n, 0.f);
+  ray_y_.assign(n, 0.f);
+  ray_z_.assign(n, 0.f);
   valid_.assign(n, 0);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
       const auto ray = camera_.lens.unproject(Eigen::Vector2d(u, v));
       if (!ray) continue;
-      const std::size_t i = static_cast<std::size_t>(v) * w + u;
+      const std::size_t i = ray_index(u, v);
       ray_x_[i] = static_cast<float>(ray->x());
       ray_y_[i] = static_cast<float>(ray->y());
       ray_z_[i] = static_cast<float>(ray->z());
@@ -151,8 +163,6 @@ void Renderer::build_ray_table() {
 
 void Renderer::build_tiles() {
   const int w = width(), h = height();
-  tiles_x_ = (w + kTileWidth - 1) / kTileWidth;
-  tiles_y_ = (h + kTileHeight - 1) / kTileHeight;
   tiles_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, TileCone{});
   for (int ty = 0; ty < tiles_y_; ++ty) {
     for (int tx = 0; tx < tiles_x_; ++tx) {
@@ -162,7 +172,7 @@ void Renderer::build_tiles() {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (int y = y0; y < y1; ++y) {
         for (int x = x0; x < x1; ++x) {
-          const std::size_t i = static_cast<std::size_t>(y) * w + x;
+          const std::size_t i = ray_index(x, y);
           if (valid_[i]) sum += Eigen::Vector3d(ray_x_[i], ray_y_[i], ray_z_[i]);
         }
       }
@@ -171,7 +181,7 @@ void Renderer::build_tiles() {
       double max_angle = 0;
       for (int y = y0; y < y1; ++y) {
         for (int x = x0; x < x1; ++x) {
-          const std::size_t i = static_cast<std::size_t>(y) * w + x;
+          const std::size_t i = ray_index(x, y);
           if (!valid_[i]) continue;
           const double c =
               std::clamp(axis.dot(Eigen::Vector3d(ray_x_[i], ray_y_[i], ray_z_[i])), -1.0, 1.0);
@@ -364,7 +374,12 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   in.mark_origin_y = marks.origin_texels_y;
   in.sand_mask = sand.size - 1;
   in.sand_bits = std::countr_zero(static_cast<unsigned>(sand.size));
+  in.sand_texels = sand.size * sand.size;
   in.top_level = sand.levels - 1;
+
+  const std::uint16_t* const sand_mono = sand.mono_flat.data();
+  const std::uint32_t* const sand_rgb = sand.rgb_flat.data();
+  const std::uint8_t* const valid = valid_.data();
 
   RenderStats stats;
   GroundPassRow g;
@@ -388,11 +403,12 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           continue;
         }
         const int m = x1 - x0;
-        ground_pass(m, &ray_x_[row + x0], &ray_y_[row + x0], &ray_z_[row + x0], in, g);
+        const std::size_t rays = tile * kTilePixels + static_cast<std::size_t>(y - y0) * kTileWidth;
+        ground_pass(m, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, g);
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
-          if (!valid_[i]) {
+          if (!valid[rays + k]) {
             for (int c = 0; c < kChannels; ++c) px[c] = 0;
             if (labels) (*labels)[i] = Label::outside_lens;
             continue;
@@ -459,13 +475,13 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           }
           unsigned facet;
           if constexpr (kChannels == 3) {
-            const std::uint32_t texel = sand.rgb[g.level[k]][g.sand[k]];
+            const std::uint32_t texel = sand_rgb[g.sand[k]];
             for (int c = 0; c < 3; ++c) {
               px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * sand_scale) >> 8);
             }
             facet = texel >> 24;
           } else {
-            const std::uint16_t texel = sand.mono[g.level[k]][g.sand[k]];
+            const std::uint16_t texel = sand_mono[g.sand[k]];
             px[0] = static_cast<std::uint16_t>(((texel & 0xffu) * sand_scale) >> 8);
             facet = texel >> 8u;
           }

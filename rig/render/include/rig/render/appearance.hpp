@@ -113,6 +113,10 @@ struct SandTexture {
   std::vector<std::vector<std::uint16_t>> mono;
   //! Per level, colour: red | green << 8 | blue << 16 | facet << 24.
   std::vector<std::vector<std::uint32_t>> rgb;
+  //! All levels in one array each (level L starts at 4 (size^2 - (size >> L)^2) / 3),
+  //! so the renderer reaches any texel with one computed index and one load.
+  std::vector<std::uint16_t> mono_flat;
+  std::vector<std::uint32_t> rgb_flat;
   //! Unit normal of each facet id (index 0 unused).
   std::vector<Eigen::Vector3f> facet_normals;
 

@@ -36,6 +36,7 @@ class Renderer {
  public:
   static constexpr int kTileWidth = 32;
   static constexpr int kTileHeight = 16;
+  static constexpr int kTilePixels = kTileWidth * kTileHeight;
 
   //! Builds the ray table and the tile cones for `camera`; `ground` must outlive the renderer.
   Renderer(const CameraConfig& camera, const GroundAppearance& ground);
@@ -78,14 +79,16 @@ class Renderer {
   template <int kChannels>
   RenderStats render_impl(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
                           std::vector<Label>* labels);
+  //! Where pixel (x, y) sits in the tile-major ray table.
+  std::size_t ray_index(int x, int y) const;
   void build_ray_table();
   void build_tiles();
 
   CameraConfig camera_;
   const GroundAppearance& ground_;
   int tiles_x_ = 0, tiles_y_ = 0;
-  std::vector<float> ray_x_, ray_y_, ray_z_;  //!< unit rays in the optical frame, per pixel
-  std::vector<std::uint8_t> valid_;           //!< 1 where a ray reaches the pixel
+  std::vector<float> ray_x_, ray_y_, ray_z_;  //!< unit rays in the optical frame, tile-major
+  std::vector<std::uint8_t> valid_;           //!< 1 where a ray reaches the pixel, tile-major
   std::vector<TileCone> tiles_;
   // Per-frame scratch, kept to avoid allocation.
   std::vector<Primitive> primitives_;
