@@ -8,35 +8,15 @@ namespace rig::render {
 namespace {
 constexpr float kNoiseScale =
     32.f;  // noise table entries are N(0,1) * 32 in int8 (clipped at 4 sigma)
-constexpr int kSigmaTableDn = 1024;      // signal range of the sigma table [DN]
 constexpr double kWhiteLevelDn = 220.0;  // white paper in full sun at the nominal exposure [DN]
 }  // namespace
 
 SensorSimulator::SensorSimulator(const CameraConfig& camera, std::uint64_t seed)
     : camera_(camera), rng_(seed), exposure_s_(camera.sensor.exposure_nominal_s) {
-  const auto& lens = camera_.lens;
-  const int w = lens.width_px, h = lens.height_px;
-  vignette_.resize(static_cast<std::size_t>(w) * h);
-  const double half_diag2 = (w * w + h * h) / 4.0;
-  for (int v = 0; v < h; ++v) {
-    for (int u = 0; u < w; ++u) {
-      const double r2 =
-          ((u - lens.cx_px) * (u - lens.cx_px) + (v - lens.cy_px) * (v - lens.cy_px)) / half_diag2;
-      const double g =
-          1.0 + camera_.sensor.vignetting_k1 * r2 + camera_.sensor.vignetting_k2 * r2 * r2;
-      vignette_[static_cast<std::size_t>(v) * w + u] = static_cast<float>(std::max(0.0, g));
-    }
-  }
   noise_.resize(std::size_t{1} << kNoiseTableBits);
   std::normal_distribution<float> normal(0.f, 1.f);
   for (auto& n : noise_) {
     n = static_cast<std::int8_t>(std::clamp(std::lround(normal(rng_) * kNoiseScale), -127L, 127L));
-  }
-  sigma_of_dn_.resize(kSigmaTableDn);
-  for (int s = 0; s < kSigmaTableDn; ++s) {
-    const double var = camera_.sensor.read_noise_dn * camera_.sensor.read_noise_dn +
-                       camera_.sensor.shot_noise_dn_per_dn * s;
-    sigma_of_dn_[s] = static_cast<float>(std::sqrt(var) / kNoiseScale);
   }
 }
 
@@ -97,18 +77,34 @@ void SensorSimulator::expose_impl(const RadianceImage& radiance, Image& out) {
                                   (exposure_s_ / s.exposure_nominal_s) * s.gain * wb);
   }
   const float black = static_cast<float>(s.black_level_dn);
-  const std::size_t mask = (std::size_t{1} << kNoiseTableBits) - 1;
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  const std::uint16_t* src = radiance.data.data();
-  std::uint8_t* dst = out.data.data();
-  std::size_t k = noise_offset_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const float g = vignette_[i];
-    for (int c = 0; c < kChannels; ++c, ++k) {
-      float v = src[i * kChannels + c] * g * scale[c] + black;
-      const int si = std::min(static_cast<int>(v), kSigmaTableDn - 1);
-      v += sigma_of_dn_[si] * noise_[k & mask];
-      dst[i * kChannels + c] = static_cast<std::uint8_t>(std::clamp(v + 0.5f, 0.f, 255.f));
+  const float read_var = static_cast<float>(s.read_noise_dn * s.read_noise_dn);
+  const float shot = static_cast<float>(s.shot_noise_dn_per_dn);
+  const std::size_t table = std::size_t{1} << kNoiseTableBits;
+  const std::size_t row_elements = static_cast<std::size_t>(w) * kChannels;
+  const auto& lens = camera_.lens;
+  const float inv_half_diag2 = static_cast<float>(4.0 / (double(w) * w + double(h) * h));
+  const float k1 = static_cast<float>(s.vignetting_k1), k2 = static_cast<float>(s.vignetting_k2);
+  const float cx = static_cast<float>(lens.cx_px), cy = static_cast<float>(lens.cy_px);
+  const std::int8_t* noise = noise_.data();
+  for (int y = 0; y < h; ++y) {
+    const std::uint16_t* src = radiance.data.data() + y * row_elements;
+    std::uint8_t* dst = out.data.data() + y * row_elements;
+    // Each row reads a contiguous stretch of the noise table that does not wrap.
+    const std::int8_t* row_noise =
+        noise + (noise_offset_ + y * row_elements) % (table - row_elements + 1);
+    const float dy2 = (y - cy) * (y - cy);
+    // Branch-free so the compiler vectorises it; vignetting computed, not looked up.
+    for (std::size_t e = 0; e < row_elements; ++e) {
+      const int u = kChannels == 1 ? static_cast<int>(e) : static_cast<int>(e / kChannels);
+      const float scale_c = kChannels == 1 ? scale[0] : scale[e % kChannels];
+      const float r2 = ((u - cx) * (u - cx) + dy2) * inv_half_diag2;
+      float g = 1.f + r2 * (k1 + k2 * r2);
+      g = g > 0.f ? g : 0.f;
+      float v = src[e] * g * scale_c + black;
+      const float signal = v > 0.f ? v : 0.f;
+      v += std::sqrt(read_var + shot * signal) * (row_noise[e] * (1.f / kNoiseScale));
+      v = v < 0.f ? 0.f : (v > 255.f ? 255.f : v);
+      dst[e] = static_cast<std::uint8_t>(v + 0.5f);
     }
   }
 }

@@ -66,7 +66,6 @@ class SensorSimulator {
   std::array<double, 3> white_balance_{1, 1, 1};
   std::vector<float> vignette_;     //!< relative gain per pixel
   std::vector<std::int8_t> noise_;  //!< N(0, 1) * kNoiseScale, seeded
-  std::vector<float> sigma_of_dn_;  //!< noise sigma per signal DN
   std::uint64_t noise_offset_ = 0;
 };
 
