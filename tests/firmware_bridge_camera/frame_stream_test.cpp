@@ -195,6 +195,32 @@ INSTANTIATE_TEST_SUITE_P(TcpAndUnix, StreamOverBoth, ::testing::Values(false, tr
                            return p.param ? "unix" : "tcp";
                          });
 
+TEST(FrameStream, ServerDrivenByTheTransportEventLoop) {
+  // The rig's device servers share one EventLoop: accepting and writing happen in its callbacks.
+  transport::EventLoop loop;
+  FrameServer server(unix_address("loop"));
+  server.attach(loop);
+  FrameClient client(server.address());
+  Frame f;
+  for (int i = 0; i < 100 && server.reader_count() == 0; ++i) {
+    client.next(f, 2ms);
+    loop.run_once(5ms);
+  }
+  ASSERT_EQ(server.reader_count(), 1u);
+  const std::uint32_t w = 512,
+                      h = 512;  // larger than the send buffer: completes over several callbacks
+  server.publish(header(0, w, h), image(w * h, 0));
+  bool got = false;
+  for (int i = 0; i < 200 && !got; ++i) {
+    loop.run_once(5ms);
+    got = client.next(f, 2ms);
+  }
+  ASSERT_TRUE(got);
+  EXPECT_EQ(f.payload, image(w * h, 0));
+  EXPECT_EQ(server.queued_frames(), 0u);
+  server.detach();
+}
+
 TEST(FrameStream, GarbageOnTheWireIsSurvived) {
   // A misbehaving peer: raw bytes, an absurd header, then a good frame.
   FileDescriptor listener = listen_stream(tcp_any());
