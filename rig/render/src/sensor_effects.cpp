@@ -9,6 +9,48 @@ namespace {
 constexpr float kNoiseScale =
     32.f;  // noise table entries are N(0,1) * 32 in int8 (clipped at 4 sigma)
 constexpr double kWhiteLevelDn = 220.0;  // white paper in full sun at the nominal exposure [DN]
+
+// Per-row constants of the sensor stage.
+struct RowSensor {
+  float scale[3];  // DN per radiance unit, per channel
+  float black, read_var, shot;
+  float k1, k2, cx, dy2, inv_half_diag2;
+};
+
+// One row: vignetting (computed), exposure and gain, shot and read noise,
+// clamping. Branch-free and cloned for AVX2 so it runs eight lanes at a time.
+__attribute__((target_clones("avx2", "default"))) void expose_row_mono(
+    const std::uint16_t* __restrict src, std::uint8_t* __restrict dst,
+    const std::int8_t* __restrict noise, int w, const RowSensor& p) {
+  for (int u = 0; u < w; ++u) {
+    const float r2 = ((u - p.cx) * (u - p.cx) + p.dy2) * p.inv_half_diag2;
+    float g = 1.f + r2 * (p.k1 + p.k2 * r2);
+    g = g > 0.f ? g : 0.f;
+    float v = src[u] * g * p.scale[0] + p.black;
+    const float signal = v > 0.f ? v : 0.f;
+    v += std::sqrt(p.read_var + p.shot * signal) * (noise[u] * (1.f / kNoiseScale));
+    v = v < 0.f ? 0.f : (v > 255.f ? 255.f : v);
+    dst[u] = static_cast<std::uint8_t>(v + 0.5f);
+  }
+}
+
+__attribute__((target_clones("avx2", "default"))) void expose_row_rgb(
+    const std::uint16_t* __restrict src, std::uint8_t* __restrict dst,
+    const std::int8_t* __restrict noise, int w, const RowSensor& p) {
+  for (int u = 0; u < w; ++u) {
+    const float r2 = ((u - p.cx) * (u - p.cx) + p.dy2) * p.inv_half_diag2;
+    float g = 1.f + r2 * (p.k1 + p.k2 * r2);
+    g = g > 0.f ? g : 0.f;
+    for (int c = 0; c < 3; ++c) {
+      const int e = 3 * u + c;
+      float v = src[e] * g * p.scale[c] + p.black;
+      const float signal = v > 0.f ? v : 0.f;
+      v += std::sqrt(p.read_var + p.shot * signal) * (noise[e] * (1.f / kNoiseScale));
+      v = v < 0.f ? 0.f : (v > 255.f ? 255.f : v);
+      dst[e] = static_cast<std::uint8_t>(v + 0.5f);
+    }
+  }
+}
 }  // namespace
 
 SensorSimulator::SensorSimulator(const CameraConfig& camera, std::uint64_t seed)
@@ -77,34 +119,29 @@ void SensorSimulator::expose_impl(const RadianceImage& radiance, Image& out) {
                                   (exposure_s_ / s.exposure_nominal_s) * s.gain * wb);
   }
   const float black = static_cast<float>(s.black_level_dn);
-  const float read_var = static_cast<float>(s.read_noise_dn * s.read_noise_dn);
-  const float shot = static_cast<float>(s.shot_noise_dn_per_dn);
   const std::size_t table = std::size_t{1} << kNoiseTableBits;
   const std::size_t row_elements = static_cast<std::size_t>(w) * kChannels;
-  const auto& lens = camera_.lens;
-  const float inv_half_diag2 = static_cast<float>(4.0 / (double(w) * w + double(h) * h));
-  const float k1 = static_cast<float>(s.vignetting_k1), k2 = static_cast<float>(s.vignetting_k2);
-  const float cx = static_cast<float>(lens.cx_px), cy = static_cast<float>(lens.cy_px);
-  const std::int8_t* noise = noise_.data();
+  RowSensor p{};
+  for (int c = 0; c < 3; ++c) p.scale[c] = scale[c < kChannels ? c : 0];
+  p.black = black;
+  p.read_var = static_cast<float>(s.read_noise_dn * s.read_noise_dn);
+  p.shot = static_cast<float>(s.shot_noise_dn_per_dn);
+  p.k1 = static_cast<float>(s.vignetting_k1);
+  p.k2 = static_cast<float>(s.vignetting_k2);
+  p.cx = static_cast<float>(camera_.lens.cx_px);
+  p.inv_half_diag2 = static_cast<float>(4.0 / (double(w) * w + double(h) * h));
+  const float cy = static_cast<float>(camera_.lens.cy_px);
   for (int y = 0; y < h; ++y) {
     const std::uint16_t* src = radiance.data.data() + y * row_elements;
     std::uint8_t* dst = out.data.data() + y * row_elements;
     // Each row reads a contiguous stretch of the noise table that does not wrap.
     const std::int8_t* row_noise =
-        noise + (noise_offset_ + y * row_elements) % (table - row_elements + 1);
-    const float dy2 = (y - cy) * (y - cy);
-    // Branch-free so the compiler vectorises it; vignetting computed, not looked up.
-    for (std::size_t e = 0; e < row_elements; ++e) {
-      const int u = kChannels == 1 ? static_cast<int>(e) : static_cast<int>(e / kChannels);
-      const float scale_c = kChannels == 1 ? scale[0] : scale[e % kChannels];
-      const float r2 = ((u - cx) * (u - cx) + dy2) * inv_half_diag2;
-      float g = 1.f + r2 * (k1 + k2 * r2);
-      g = g > 0.f ? g : 0.f;
-      float v = src[e] * g * scale_c + black;
-      const float signal = v > 0.f ? v : 0.f;
-      v += std::sqrt(read_var + shot * signal) * (row_noise[e] * (1.f / kNoiseScale));
-      v = v < 0.f ? 0.f : (v > 255.f ? 255.f : v);
-      dst[e] = static_cast<std::uint8_t>(v + 0.5f);
+        noise_.data() + (noise_offset_ + y * row_elements) % (table - row_elements + 1);
+    p.dy2 = (y - cy) * (y - cy);
+    if constexpr (kChannels == 3) {
+      expose_row_rgb(src, dst, row_noise, w, p);
+    } else {
+      expose_row_mono(src, dst, row_noise, w, p);
     }
   }
 }
