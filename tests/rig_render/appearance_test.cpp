@@ -73,16 +73,16 @@ TEST(SandTexture, SeededAndNearItsAlbedo) {
   EXPECT_EQ(a.mono[0], b.mono[0]);
   EXPECT_NE(a.mono[0], c.mono[0]);
   double sum = 0;
-  for (auto v : a.mono[0]) sum += v & 0xff;
+  for (auto v : a.mono[0]) sum += v & 0xFE;
   EXPECT_NEAR(sum / a.mono[0].size() / 255.0, luminance(m.albedo), 0.03);
   EXPECT_EQ(a.levels, 6);  // 256 down to 8
 }
 
 TEST(Glints, AppearOnlyNearTheSunsMirrorDirection) {
-  auto cam = load_camera_config(test::camera_file("landing_bottom"), 0.25);
+  auto cam = load_camera_config(test::camera_file("landing_bottom"), 0.5);
   GroundAppearance ground;
   ground.sand_model.tile_texels = 256;
-  ground.sand_model.glint_fraction = 0.05;
+  ground.sand_model.glint_fraction = 0.1;
   ground.lighting.sun_direction_world =
       Eigen::Vector3d(std::cos(50 * kDeg), 0, std::sin(50 * kDeg));
   build_ground_appearance(ground);
@@ -96,7 +96,7 @@ TEST(Glints, AppearOnlyNearTheSunsMirrorDirection) {
   const Scene scene;
   const auto stats = shiny.render(scene, mav, a);
   EXPECT_EQ(dull.render(scene, mav, b).glint_pixels, 0);
-  ASSERT_GT(stats.glint_pixels, 5);
+  ASSERT_GT(stats.glint_pixels, 20);
   // Mirror direction: the ray whose reflection about the ground's normal is the sun.
   const Eigen::Vector3d s = ground.lighting.sun_direction_world;
   const Eigen::Vector3d mirror(s.x(), s.y(), -s.z());

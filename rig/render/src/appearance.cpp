@@ -52,6 +52,21 @@ std::vector<Texel> downsample(const std::vector<Texel>& src, int size, int chann
   }
   return out;
 }
+// 2x2 box filter of mono texels: albedo bits averaged, the facet bit of the top-left child.
+std::vector<std::uint8_t> downsample_mono(const std::vector<std::uint8_t>& src, int size) {
+  const int half = size / 2;
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(half) * half);
+  for (int y = 0; y < half; ++y) {
+    for (int x = 0; x < half; ++x) {
+      auto at = [&](int xx, int yy) { return src[static_cast<std::size_t>(yy) * size + xx]; };
+      const int sum = (at(2 * x, 2 * y) & 0xFE) + (at(2 * x + 1, 2 * y) & 0xFE) +
+                      (at(2 * x, 2 * y + 1) & 0xFE) + (at(2 * x + 1, 2 * y + 1) & 0xFE);
+      out[static_cast<std::size_t>(y) * half + x] =
+          static_cast<std::uint8_t>((((sum + 2) / 4) & 0xFE) | (at(2 * x, 2 * y) & 1));
+    }
+  }
+  return out;
+}
 }  // namespace
 
 float luminance(const Colour& c) {
@@ -205,7 +220,7 @@ SandTexture SandTexture::generate(const SandModel& model) {
                      uniform(rng) * 2 * kPi, model.ripple_contrast * 0.5 * uniform(rng)});
   }
   std::vector<std::uint32_t> rgb(static_cast<std::size_t>(n) * n);
-  std::vector<std::uint16_t> mono(static_cast<std::size_t>(n) * n);
+  std::vector<std::uint8_t> mono(static_cast<std::size_t>(n) * n);
   const double max_tilt = model.glint_tilt_deg * kDeg;
   tex.facet_normals.assign(kFacetNormals + 1, Eigen::Vector3f(0, 0, 1));
   for (int f = 1; f <= kFacetNormals; ++f) {
@@ -232,13 +247,13 @@ SandTexture SandTexture::generate(const SandModel& model) {
           uniform(facet_rng) < model.glint_fraction ? facet_id(facet_rng) : 0;
       rgb[i] = to_byte(c[0]) | (std::uint32_t{to_byte(c[1])} << 8) |
                (std::uint32_t{to_byte(c[2])} << 16) | (facet << 24);
-      mono[i] = static_cast<std::uint16_t>(to_byte(luminance(c)) | (facet << 8));
+      mono[i] = static_cast<std::uint8_t>((to_byte(luminance(c)) & 0xFEu) | (facet ? 1u : 0u));
     }
   }
   tex.mono.push_back(std::move(mono));
   tex.rgb.push_back(std::move(rgb));
   for (int size = n; size > kSmallestMipTexels; size /= 2) {
-    tex.mono.push_back(downsample(tex.mono.back(), size, 1, 8));
+    tex.mono.push_back(downsample_mono(tex.mono.back(), size));
     tex.rgb.push_back(downsample(tex.rgb.back(), size, 3, 24));
   }
   tex.levels = static_cast<int>(tex.mono.size());

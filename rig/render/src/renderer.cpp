@@ -377,7 +377,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   in.sand_texels = sand.size * sand.size;
   in.top_level = sand.levels - 1;
 
-  const std::uint16_t* const sand_mono = sand.mono_flat.data();
+  const std::uint8_t* const sand_mono = sand.mono_flat.data();
   const std::uint32_t* const sand_rgb = sand.rgb_flat.data();
   const std::uint8_t* const valid = valid_.data();
 
@@ -481,9 +481,10 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             }
             facet = texel >> 24;
           } else {
-            const std::uint16_t texel = sand_mono[g.sand[k]];
-            px[0] = static_cast<std::uint16_t>(((texel & 0xffu) * sand_scale) >> 8);
-            facet = texel >> 8u;
+            const std::uint8_t texel = sand_mono[g.sand[k]];
+            px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * sand_scale) >> 8);
+            facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k]))
+                                 : 0u;
           }
           if (labels) (*labels)[i] = Label::ground;
           if (facet) {

@@ -109,18 +109,24 @@ struct SandTexture {
   int size = 0;  //!< texels per side of level 0 (power of two)
   int levels = 0;
   float inv_texel = 0;  //!< 1 / texel size [1/m]
-  //! Per level, mono: albedo byte (255 = 1.0) | facet << 8.
-  std::vector<std::vector<std::uint16_t>> mono;
+  //! Per level, mono: albedo in the upper seven bits (254 = 1.0), bit 0 set on a facet;
+  //! one byte per texel keeps the hottest lookup's cache footprint small. A mono
+  //! facet's id is mono_facet_id(index in mono_flat).
+  std::vector<std::vector<std::uint8_t>> mono;
   //! Per level, colour: red | green << 8 | blue << 16 | facet << 24.
   std::vector<std::vector<std::uint32_t>> rgb;
   //! All levels in one array each (level L starts at 4 (size^2 - (size >> L)^2) / 3),
   //! so the renderer reaches any texel with one computed index and one load.
-  std::vector<std::uint16_t> mono_flat;
+  std::vector<std::uint8_t> mono_flat;
   std::vector<std::uint32_t> rgb_flat;
   //! Unit normal of each facet id (index 0 unused).
   std::vector<Eigen::Vector3f> facet_normals;
 
   static SandTexture generate(const SandModel& model);
+  //! Facet id (1..kFacetNormals) of a mono facet texel, hashed from its flat index.
+  static unsigned mono_facet_id(std::uint32_t flat_index) {
+    return 1u + ((flat_index * 2654435761u) >> 8) % kFacetNormals;
+  }
 };
 
 //! Everything about the arena's look, ready for the renderer.
