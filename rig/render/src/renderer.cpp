@@ -1,0 +1,507 @@
+#include "rig/render/renderer.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <numbers>
+
+namespace rig::render {
+
+namespace {
+constexpr int kMaxPrimitivesPerTile = 24;  // beyond this a tile tests every primitive
+constexpr std::uint8_t kAllPrimitives = 255;
+constexpr float kConeMarginRad = 1e-3f;    // numerical slack on the tile cones
+constexpr float kMinDownRay = 1e-6f;       // rays this close to horizontal never reach the ground
+constexpr float kVerticalSkyShare = 0.5f;  // a wall sees half the sky a horizontal surface sees
+
+std::uint16_t to_radiance(float relative) {
+  const float v = relative * RadianceImage::kRadianceOne;
+  return static_cast<std::uint16_t>(std::clamp(v + 0.5f, 0.0f, 65535.0f));
+}
+
+// Constants of the per-row ground pass.
+struct GroundPassInput {
+  float r[9];             // world <- optical rotation, row-major
+  float ox, oy, oz;       // camera position [m]
+  float max_range;        // beyond: no ground [m]
+  float footprint_scale;  // pixel angle over the sand texel size [1/m]
+  float sand_inv_texel, mark_inv_texel;
+  int mark_origin_x, mark_origin_y;
+  int sand_mask, sand_bits, sand_texels, top_level;
+};
+
+// Per-row outputs of the ground pass.
+struct GroundPassRow {
+  float dx[Renderer::kTileWidth], dy[Renderer::kTileWidth], dz[Renderer::kTileWidth];
+  float t[Renderer::kTileWidth];   // ground hit distance; infinity for none
+  int sand[Renderer::kTileWidth];  // texel index within the chosen mip level
+  int mark_x[Renderer::kTileWidth],
+      mark_y[Renderer::kTileWidth];  // marking texel from the grid's corner
+};
+
+// Rotates the rays and intersects them with the ground, choosing each pixel's
+// sand texel and mip level, eight lanes at a time with GCC's vector extensions
+// (auto-vectorisation gives up on this loop); cloned for AVX2 where the CPU has
+// it, SSE2 pairs otherwise. The row arrays are padded to a multiple of eight.
+using Float8 = float __attribute__((vector_size(32)));
+using Int8 = std::int32_t __attribute__((vector_size(32)));
+
+__attribute__((target_clones("avx2", "default"))) void ground_pass(
+    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
+    const GroundPassInput& in, GroundPassRow& __restrict out) {
+  const float inf = std::numeric_limits<float>::infinity();
+  const Float8 zero8 = {};
+  const bool above = in.oz > 0.f;
+  for (int k = 0; k < m; k += 8) {
+    Float8 x, y, z;
+    std::memcpy(&x, rx + k, sizeof x);
+    std::memcpy(&y, ry + k, sizeof y);
+    std::memcpy(&z, rz + k, sizeof z);
+    const Float8 dx = in.r[0] * x + in.r[1] * y + in.r[2] * z;
+    const Float8 dy = in.r[3] * x + in.r[4] * y + in.r[5] * z;
+    const Float8 dz = in.r[6] * x + in.r[7] * y + in.r[8] * z;
+    const Float8 down = -dz > kMinDownRay ? -dz : zero8 + kMinDownRay;
+    const Float8 t_hit = in.oz / down;
+    const Int8 ground = (dz < -kMinDownRay) & (t_hit <= in.max_range) & (above ? -1 : 0);
+    // Texel arithmetic runs for every lane (clamped finite); the distance says if it hit.
+    const Float8 tc = t_hit < in.max_range ? t_hit : zero8 + in.max_range;
+    const Float8 gx = in.ox + tc * dx, gy = in.oy + tc * dy;
+    const Float8 t = ground ? t_hit : zero8 + inf;
+    std::memcpy(out.dx + k, &dx, sizeof dx);
+    std::memcpy(out.dy + k, &dy, sizeof dy);
+    std::memcpy(out.dz + k, &dz, sizeof dz);
+    std::memcpy(out.t + k, &t, sizeof t);
+    // Footprint in texels: distance times pixel angle, stretched by the grazing angle.
+    // 1/sqrt(down) to about 0.2 % (one Newton step on the classic bit-level guess):
+    // enough to pick a mip level.
+    Float8 r = __builtin_bit_cast(Float8, 0x5f3759df - (__builtin_bit_cast(Int8, down) >> 1));
+    r = r * (1.5f - 0.5f * down * r * r);
+    const Float8 footprint = tc * in.footprint_scale * r;
+    const Int8 exponent = ((__builtin_bit_cast(Int8, footprint) >> 23) & 0xff) - 127;
+    const Int8 level =
+        exponent < 0 ? Int8{} : (exponent > in.top_level ? Int8{} + in.top_level : exponent);
+    // Floors: truncation, minus one where that rounded up (negative values).
+    const Float8 sxf = gx * in.sand_inv_texel, syf = gy * in.sand_inv_texel;
+    Int8 sx = __builtin_convertvector(sxf, Int8), sy = __builtin_convertvector(syf, Int8);
+    sx += sxf < __builtin_convertvector(sx, Float8);  // true lanes are -1
+    sy += syf < __builtin_convertvector(sy, Float8);
+    const Int8 lmask = in.sand_mask >> level;
+    // Index into the flat mip chain: level L starts at 4 (N^2 - (N >> L)^2) / 3.
+    const Int8 side = (in.sand_mask + 1) >> level;
+    const Int8 level_start = (in.sand_texels - side * side) / 3 * 4;
+    const Int8 sand =
+        level_start + (((sy >> level) & lmask) << (in.sand_bits - level)) + ((sx >> level) & lmask);
+    std::memcpy(out.sand + k, &sand, sizeof sand);
+    const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
+    Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
+    mx += mxf < __builtin_convertvector(mx, Float8);
+    my += myf < __builtin_convertvector(my, Float8);
+    mx -= in.mark_origin_x;
+    my -= in.mark_origin_y;
+    std::memcpy(out.mark_x + k, &mx, sizeof mx);
+    std::memcpy(out.mark_y + k, &my, sizeof my);
+  }
+}
+
+// A facet mirrors the sun into the camera when its normal is near the half vector
+// between the sun and the direction back to the camera; returns 1 if it brightened the pixel.
+template <int kChannels>
+int shade_glint(const Eigen::Vector3f& normal, const Eigen::Vector3f& sun, float dx, float dy,
+                float dz, float cos_glint, float glint_radiance, std::uint16_t* px) {
+  const float hx = sun.x() - dx, hy = sun.y() - dy, hz = sun.z() - dz;
+  const float cos_h = (hx * normal.x() + hy * normal.y() + hz * normal.z()) /
+                      std::sqrt(hx * hx + hy * hy + hz * hz);
+  if (cos_h < cos_glint) return 0;
+  const std::uint16_t value = to_radiance(glint_radiance * (cos_h - cos_glint) / (1.f - cos_glint));
+  bool brighter = false;
+  for (int c = 0; c < kChannels; ++c) {
+    brighter |= value > px[c];
+    px[c] = std::max(px[c], value);
+  }
+  return brighter ? 1 : 0;
+}
+}  // namespace
+
+Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground)
+    : camera_(camera), ground_(ground) {
+  build_ray_table();
+  build_tiles();
+}
+
+std::size_t Renderer::ray_index(int x, int y) const {
+  const int tx = x / kTileWidth, ty = y / kTileHeight;
+  const std::size_t tile = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+  return tile * kTilePixels + static_cast<std::size_t>(y - ty * kTileHeight) * kTileWidth +
+         (x - tx * kTileWidth);
+}
+
+void Renderer::build_ray_table() {
+  const int w = width(), h = height();
+  tiles_x_ = (w + kTileWidth - 1) / kTileWidth;
+  tiles_y_ = (h + kTileHeight - 1) / kTileHeight;
+  // Tile-major: a tile's rays are one contiguous block, so the per-frame pass
+  // streams through memory (row-major, every tile row would start a new page).
+  const std::size_t n = static_cast<std::size_t>(tiles_x_) * tiles_y_ * kTilePixels;
+  ray_x_.assign(n, 0.f);
+  ray_y_.assign(n, 0.f);
+  ray_z_.assign(n, 0.f);
+  valid_.assign(n, 0);
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const auto ray = camera_.lens.unproject(Eigen::Vector2d(u, v));
+      if (!ray) continue;
+      const std::size_t i = ray_index(u, v);
+      ray_x_[i] = static_cast<float>(ray->x());
+      ray_y_[i] = static_cast<float>(ray->y());
+      ray_z_[i] = static_cast<float>(ray->z());
+      valid_[i] = 1;
+    }
+  }
+}
+
+void Renderer::build_tiles() {
+  const int w = width(), h = height();
+  tiles_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, TileCone{});
+  for (int ty = 0; ty < tiles_y_; ++ty) {
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      TileCone& cone = tiles_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
+      const int x0 = tx * kTileWidth, x1 = std::min(w, x0 + kTileWidth);
+      const int y0 = ty * kTileHeight, y1 = std::min(h, y0 + kTileHeight);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+          const std::size_t i = ray_index(x, y);
+          if (valid_[i]) sum += Eigen::Vector3d(ray_x_[i], ray_y_[i], ray_z_[i]);
+        }
+      }
+      if (sum.norm() == 0.0) continue;
+      const Eigen::Vector3d axis = sum.normalized();
+      double max_angle = 0;
+      for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) {
+          const std::size_t i = ray_index(x, y);
+          if (!valid_[i]) continue;
+          const double c =
+              std::clamp(axis.dot(Eigen::Vector3d(ray_x_[i], ray_y_[i], ray_z_[i])), -1.0, 1.0);
+          max_angle = std::max(max_angle, std::acos(c));
+        }
+      }
+      max_angle += kConeMarginRad;
+      cone.ax = static_cast<float>(axis.x());
+      cone.ay = static_cast<float>(axis.y());
+      cone.az = static_cast<float>(axis.z());
+      cone.cos_half = static_cast<float>(std::cos(max_angle));
+      cone.sin_half = static_cast<float>(std::sin(max_angle));
+      cone.half_angle_rad = static_cast<float>(max_angle);
+      // Angular pixel size at the tile centre, from the lens itself.
+      const double uc = (x0 + x1) / 2.0, vc = (y0 + y1) / 2.0;
+      const auto r0 = camera_.lens.unproject({uc, vc});
+      const auto r1 = camera_.lens.unproject({uc + 1.0, vc});
+      cone.pixel_angle_rad =
+          (r0 && r1) ? static_cast<float>(std::acos(std::clamp(r0->dot(*r1), -1.0, 1.0)))
+                     : static_cast<float>(max_angle / kTileWidth);
+      cone.empty = false;
+    }
+  }
+  tile_lists_.assign(tiles_.size() * kMaxPrimitivesPerTile, 0);
+  tile_counts_.assign(tiles_.size(), 0);
+}
+
+Pose Renderer::camera_pose(const Pose& vehicle) const {
+  Pose out;
+  out.p_world_m = vehicle.p_world_m + vehicle.q_world_body * camera_.mount.p_body_m;
+  out.q_world_body = vehicle.q_world_body * Eigen::Quaterniond(camera_.mount.R_body_camera);
+  return out;
+}
+
+RenderStats Renderer::render(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
+                             std::vector<Label>* labels) {
+  return channels() == 3 ? render_impl<3>(scene, vehicle_pose, out, labels)
+                         : render_impl<1>(scene, vehicle_pose, out, labels);
+}
+
+template <int kChannels>
+RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
+                                  std::vector<Label>* labels) {
+  const int w = width(), h = height();
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  out.width = w;
+  out.height = h;
+  out.channels = kChannels;
+  out.data.resize(n * kChannels);
+  if (labels) labels->resize(n);
+
+  const Pose cam = camera_pose(vehicle_pose);
+  const Eigen::Matrix3f R = cam.q_world_body.toRotationMatrix().cast<float>();  // world <- optical
+  const float ox = static_cast<float>(cam.p_world_m.x());
+  const float oy = static_cast<float>(cam.p_world_m.y());
+  const float oz = static_cast<float>(cam.p_world_m.z());
+  const Lighting& light = ground_.lighting;
+  const Eigen::Vector3f sun = light.sun_direction_world.normalized().cast<float>();
+  const float horizontal_light =
+      static_cast<float>(light.ambient + light.sun * std::max(0.0f, sun.z()));
+
+  auto radiance_of = [&](const Colour& albedo, float lighting, std::uint16_t* dst) {
+    if constexpr (kChannels == 3) {
+      for (int c = 0; c < 3; ++c) dst[c] = to_radiance(albedo[c] * lighting);
+    } else {
+      dst[0] = to_radiance(luminance(albedo) * lighting);
+    }
+  };
+
+  // Flatten the scene's primitives for this frame.
+  primitives_.clear();
+  for (const auto& p : scene.patches) {
+    Primitive q;
+    q.disk = p.shape == HorizontalPatch::Shape::disk;
+    q.pattern = p.material == HorizontalPatch::Material::landing_pattern && scene.pattern;
+    q.cx = static_cast<float>(p.centre_world_m.x());
+    q.cy = static_cast<float>(p.centre_world_m.y());
+    q.z = static_cast<float>(p.centre_world_m.z());
+    q.c = static_cast<float>(std::cos(p.yaw_rad));
+    q.s = static_cast<float>(std::sin(p.yaw_rad));
+    q.half_x = static_cast<float>(p.half_x_m);
+    q.half_y = static_cast<float>(q.disk ? p.half_x_m * p.half_x_m : p.half_y_m);
+    radiance_of(q.pattern ? scene.pattern->white : p.albedo, horizontal_light, q.radiance);
+    if (q.pattern) radiance_of(scene.pattern->black, horizontal_light, q.radiance_back);
+    q.label = p.label;
+    q.bound_x = q.cx;
+    q.bound_y = q.cy;
+    q.bound_z = q.z;
+    q.bound_radius = static_cast<float>(q.disk ? p.half_x_m : std::hypot(p.half_x_m, p.half_y_m));
+    primitives_.push_back(q);
+  }
+  for (const auto& wall : scene.walls) {
+    const Eigen::Vector2d d = wall.b_world_m - wall.a_world_m;
+    const double length = d.norm();
+    if (length <= 0.0 || wall.z_top_m <= wall.z_bottom_m) continue;
+    Primitive q;
+    q.wall = true;
+    q.cx = static_cast<float>(wall.a_world_m.x());
+    q.cy = static_cast<float>(wall.a_world_m.y());
+    q.z = static_cast<float>(wall.z_bottom_m);
+    q.z_top = static_cast<float>(wall.z_top_m);
+    q.c = static_cast<float>(d.x() / length);
+    q.s = static_cast<float>(d.y() / length);
+    q.half_x = static_cast<float>(length);
+    q.nx = -q.s;
+    q.ny = q.c;
+    // Each side is lit by half the sky plus the sun when it faces it.
+    const float sun_front = std::max(0.0f, q.nx * sun.x() + q.ny * sun.y());
+    const float sun_back = std::max(0.0f, -(q.nx * sun.x() + q.ny * sun.y()));
+    const float sky = static_cast<float>(light.ambient) * kVerticalSkyShare;
+    radiance_of(wall.albedo, sky + static_cast<float>(light.sun) * sun_front, q.radiance);
+    radiance_of(wall.albedo, sky + static_cast<float>(light.sun) * sun_back, q.radiance_back);
+    q.label = wall.label;
+    const Eigen::Vector2d mid = (wall.a_world_m + wall.b_world_m) / 2;
+    q.bound_x = static_cast<float>(mid.x());
+    q.bound_y = static_cast<float>(mid.y());
+    q.bound_z = static_cast<float>((wall.z_bottom_m + wall.z_top_m) / 2);
+    q.bound_radius =
+        static_cast<float>(std::hypot(length / 2, (wall.z_top_m - wall.z_bottom_m) / 2));
+    primitives_.push_back(q);
+  }
+
+  // Cull: which primitives can each tile's rays reach?
+  const std::size_t prim_count = std::min<std::size_t>(primitives_.size(), 65535);
+  std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
+  const Eigen::Matrix3f Rt = R.transpose();
+  for (std::size_t k = 0; k < prim_count; ++k) {
+    const Primitive& q = primitives_[k];
+    const Eigen::Vector3f v = Rt * Eigen::Vector3f(q.bound_x - ox, q.bound_y - oy, q.bound_z - oz);
+    const float dist = v.norm();
+    const bool everywhere = dist <= q.bound_radius * 1.001f + 1e-4f;
+    const float sin_b = everywhere ? 1.f : q.bound_radius / dist;
+    const float cos_b = std::sqrt(std::max(0.f, 1.f - sin_b * sin_b));
+    const float half_b = std::asin(std::min(1.f, sin_b));
+    const Eigen::Vector3f dir = everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
+    for (std::size_t t = 0; t < tiles_.size(); ++t) {
+      const TileCone& cone = tiles_[t];
+      if (cone.empty || tile_counts_[t] == kAllPrimitives) continue;
+      bool hit = everywhere;
+      if (!hit) {
+        // Angle to the sphere's centre within the sum of the two half angles.
+        const float cos_sum = cone.cos_half * cos_b - cone.sin_half * sin_b;
+        const bool wraps = cone.half_angle_rad + half_b >= std::numbers::pi_v<float>;
+        hit = wraps || cone.ax * dir.x() + cone.ay * dir.y() + cone.az * dir.z() >= cos_sum;
+      }
+      if (!hit) continue;
+      if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
+        tile_counts_[t] = kAllPrimitives;
+      } else {
+        tile_lists_[t * kMaxPrimitivesPerTile + tile_counts_[t]++] = static_cast<std::uint16_t>(k);
+      }
+    }
+  }
+
+  // Ground constants.
+  const SandTexture& sand = ground_.sand;
+  const MarkingMap& marks = ground_.marking_map;
+  std::uint16_t palette_radiance[256][3] = {};
+  for (std::size_t i = 1; i < marks.palette().size(); ++i) {
+    radiance_of(marks.palette()[i], horizontal_light, palette_radiance[i]);
+  }
+  std::uint16_t sky_radiance[3];
+  radiance_of(light.sky, 1.0f, sky_radiance);
+  // Sand texel byte -> radiance, as a multiplier in 1/256 steps.
+  const std::uint32_t sand_scale = static_cast<std::uint32_t>(
+      std::lround(horizontal_light * RadianceImage::kRadianceOne * 256.0 / 255.0));
+  const float cos_glint =
+      static_cast<float>(std::cos(ground_.sand_model.glint_cone_deg * std::numbers::pi / 180.0));
+  const float glint_rad = static_cast<float>(ground_.sand_model.glint_radiance);
+  const int tile_shift = MarkingMap::kTileShift;
+  const int tile_mask = (1 << tile_shift) - 1;
+  // Raw tile pointers of the marking grid for the inner loop.
+  mark_tiles_.resize(marks.tiles.size());
+  for (std::size_t i = 0; i < marks.tiles.size(); ++i) mark_tiles_[i] = marks.tiles[i].get();
+  const std::uint8_t* const* mark_tiles = mark_tiles_.data();
+  const unsigned mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
+  const unsigned mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
+
+  GroundPassInput in{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) in.r[3 * r + c] = R(r, c);
+  }
+  in.ox = ox;
+  in.oy = oy;
+  in.oz = oz;
+  in.max_range = static_cast<float>(light.max_ground_range_m);
+  in.sand_inv_texel = sand.inv_texel;
+  in.mark_inv_texel = marks.inv_texel;
+  in.mark_origin_x = marks.origin_texels_x;
+  in.mark_origin_y = marks.origin_texels_y;
+  in.sand_mask = sand.size - 1;
+  in.sand_bits = std::countr_zero(static_cast<unsigned>(sand.size));
+  in.sand_texels = sand.size * sand.size;
+  in.top_level = sand.levels - 1;
+
+  const std::uint8_t* const sand_mono = sand.mono_flat.data();
+  const std::uint32_t* const sand_rgb = sand.rgb_flat.data();
+  const std::uint8_t* const valid = valid_.data();
+
+  RenderStats stats;
+  GroundPassRow g;
+  for (int ty = 0; ty < tiles_y_; ++ty) {
+    for (int tx = 0; tx < tiles_x_; ++tx) {
+      const std::size_t tile = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+      const TileCone& cone = tiles_[tile];
+      const int x0 = tx * kTileWidth, x1 = std::min(w, x0 + kTileWidth);
+      const int y0 = ty * kTileHeight, y1 = std::min(h, y0 + kTileHeight);
+      const bool all = tile_counts_[tile] == kAllPrimitives;
+      const int count = all ? static_cast<int>(prim_count) : tile_counts_[tile];
+      const std::uint16_t* list = &tile_lists_[tile * kMaxPrimitivesPerTile];
+      in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
+      for (int y = y0; y < y1; ++y) {
+        const std::size_t row = static_cast<std::size_t>(y) * w;
+        std::uint16_t* dst = &out.data[(row + x0) * kChannels];
+        if (cone.empty) {
+          std::fill(dst, dst + (x1 - x0) * kChannels, std::uint16_t{0});
+          if (labels)
+            std::fill(labels->begin() + row + x0, labels->begin() + row + x1, Label::outside_lens);
+          continue;
+        }
+        const int m = x1 - x0;
+        const std::size_t rays = tile * kTilePixels + static_cast<std::size_t>(y - y0) * kTileWidth;
+        ground_pass(m, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, g);
+        for (int k = 0; k < m; ++k) {
+          std::uint16_t* px = dst + k * kChannels;
+          const std::size_t i = row + x0 + k;
+          if (!valid[rays + k]) {
+            for (int c = 0; c < kChannels; ++c) px[c] = 0;
+            if (labels) (*labels)[i] = Label::outside_lens;
+            continue;
+          }
+          float best = g.t[k];
+          int hit = -1;
+          bool back = false;
+          for (int j = 0; j < count; ++j) {
+            const int idx = all ? j : list[j];
+            const Primitive& q = primitives_[idx];
+            ++stats.primitive_tests;
+            if (!q.wall) {
+              const float t = (q.z - oz) / g.dz[k];
+              if (!(t > 0.f && t < best)) continue;
+              const float px_m = ox + t * g.dx[k] - q.cx;
+              const float py_m = oy + t * g.dy[k] - q.cy;
+              const float u = q.c * px_m + q.s * py_m;
+              const float v = -q.s * px_m + q.c * py_m;
+              const bool inside = q.disk ? px_m * px_m + py_m * py_m <= q.half_y
+                                         : std::abs(u) <= q.half_x && std::abs(v) <= q.half_y;
+              if (inside) {
+                best = t;
+                hit = idx;
+                back = q.pattern && scene.pattern->is_black(u, v);
+              }
+            } else {
+              const float denom = q.nx * g.dx[k] + q.ny * g.dy[k];
+              if (std::abs(denom) < 1e-9f) continue;
+              const float t = (q.nx * (q.cx - ox) + q.ny * (q.cy - oy)) / denom;
+              if (!(t > 0.f && t < best)) continue;
+              const float along = q.c * (ox + t * g.dx[k] - q.cx) + q.s * (oy + t * g.dy[k] - q.cy);
+              const float z = oz + t * g.dz[k];
+              if (along >= 0.f && along <= q.half_x && z >= q.z && z <= q.z_top) {
+                best = t;
+                hit = idx;
+                back = denom > 0.f;  // the ray runs along the normal: it sees the back side
+              }
+            }
+          }
+          if (hit >= 0) {
+            const Primitive& q = primitives_[hit];
+            const std::uint16_t* r = back ? q.radiance_back : q.radiance;
+            for (int c = 0; c < kChannels; ++c) px[c] = r[c];
+            if (labels) (*labels)[i] = q.label;
+            continue;
+          }
+          if (!(best < std::numeric_limits<float>::infinity())) {
+            for (int c = 0; c < kChannels; ++c) px[c] = sky_radiance[c];
+            if (labels) (*labels)[i] = Label::sky;
+            continue;
+          }
+          // Ground: paint where the marking grid has it, else sand.
+          const unsigned mtx = static_cast<unsigned>(g.mark_x[k]) >> tile_shift;
+          const unsigned mty = static_cast<unsigned>(g.mark_y[k]) >> tile_shift;
+          std::uint8_t paint = 0;
+          if (mtx < mark_tiles_x && mty < mark_tiles_y) {  // unsigned: negative indices fail too
+            const std::uint8_t* t = mark_tiles[mty * mark_tiles_x + mtx];
+            if (t) paint = t[((g.mark_y[k] & tile_mask) << tile_shift) + (g.mark_x[k] & tile_mask)];
+          }
+          if (paint) {
+            for (int c = 0; c < kChannels; ++c) px[c] = palette_radiance[paint][c];
+            if (labels) (*labels)[i] = Label::marking;
+            continue;
+          }
+          unsigned facet;
+          if constexpr (kChannels == 3) {
+            const std::uint32_t texel = sand_rgb[g.sand[k]];
+            for (int c = 0; c < 3; ++c) {
+              px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * sand_scale) >> 8);
+            }
+            facet = texel >> 24;
+          } else {
+            const std::uint8_t texel = sand_mono[g.sand[k]];
+            px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * sand_scale) >> 8);
+            facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k]))
+                                 : 0u;
+          }
+          if (labels) (*labels)[i] = Label::ground;
+          if (facet) {
+            stats.glint_pixels +=
+                shade_glint<kChannels>(sand.facet_normals[facet], sun, g.dx[k], g.dy[k], g.dz[k],
+                                       cos_glint, glint_rad, px);
+          }
+        }
+      }
+    }
+  }
+  return stats;
+}
+
+template RenderStats Renderer::render_impl<1>(const Scene&, const Pose&, RadianceImage&,
+                                              std::vector<Label>*);
+template RenderStats Renderer::render_impl<3>(const Scene&, const Pose&, RadianceImage&,
+                                              std::vector<Label>*);
+
+}  // namespace rig::render
