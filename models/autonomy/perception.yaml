@@ -14,17 +14,19 @@ pattern:
 # optical axis in the body frame: yaw from forward towards right, pitch down from
 # the horizontal; image x stays horizontal (to the right) for pitch < 90 deg, and
 # points along body +y at pitch 90 deg (image top towards forward).
+# The intrinsics and mounts must equal models/cameras/landing_{bottom,front}.yaml, with which
+# the rig renders (tests/params checks it); the mount here is in body FRD.
 cameras:
   - name: bottom
     id: {value: 0, unit: "1", min: 0, max: 15, description: camera id carried by detections}
     lens: {value: fisheye, unit: "1", description: "lens model: fisheye (equidistant) or pinhole (radial-tangential)"}
     width_px: {value: 1920, unit: px, min: 16, max: 8192, description: image width}
     height_px: {value: 1200, unit: px, min: 16, max: 8192, description: image height}
-    fx_px: {value: 350.0, unit: px, min: 10, max: 20000, description: focal length x (equidistant 195 deg circle inside 1200 rows)}
-    fy_px: {value: 350.0, unit: px, min: 10, max: 20000, description: focal length y}
+    fx_px: {value: 344.21, unit: px, min: 10, max: 20000, description: focal length x (equidistant 195 deg circle inside 1200 rows)}
+    fy_px: {value: 344.21, unit: px, min: 10, max: 20000, description: focal length y}
     cx_px: {value: 959.5, unit: px, min: 0, max: 8192, description: principal point x}
     cy_px: {value: 599.5, unit: px, min: 0, max: 8192, description: principal point y}
-    distortion: {value: [0.02, -0.005, 0.001, 0.0], unit: "1", description: "cv::fisheye k1 k2 k3 k4"}
+    distortion: {value: [0.01, -0.002, 0.0005, 0.0], unit: "1", description: "cv::fisheye k1 k2 k3 k4"}
     field_of_view_deg: {value: 195.0, unit: deg, min: 10, max: 220, description: full apex angle of the lens}
     mount_pitch_down_deg: {value: 90.0, unit: deg, min: -90, max: 90, description: optical axis below the body horizontal}
     mount_yaw_deg: {value: 0.0, unit: deg, min: -180, max: 180, description: optical axis azimuth from body forward towards right}
@@ -34,15 +36,15 @@ cameras:
     lens: {value: pinhole, unit: "1", description: "lens model: fisheye (equidistant) or pinhole (radial-tangential)"}
     width_px: {value: 1920, unit: px, min: 16, max: 8192, description: image width}
     height_px: {value: 1200, unit: px, min: 16, max: 8192, description: image height}
-    fx_px: {value: 1047.6, unit: px, min: 10, max: 20000, description: focal length x (85 deg horizontal field of view)}
-    fy_px: {value: 1047.6, unit: px, min: 10, max: 20000, description: focal length y (square pixels)}
+    fx_px: {value: 1114.7, unit: px, min: 10, max: 20000, description: focal length x (85 deg horizontal field of view)}
+    fy_px: {value: 1114.7, unit: px, min: 10, max: 20000, description: focal length y (square pixels)}
     cx_px: {value: 959.5, unit: px, min: 0, max: 8192, description: principal point x}
     cy_px: {value: 599.5, unit: px, min: 0, max: 8192, description: principal point y}
-    distortion: {value: [-0.05, 0.01, 0.0, 0.0, 0.0], unit: "1", description: k1 k2 p1 p2 k3 (radial-tangential)}
+    distortion: {value: [-0.08, 0.01, 0.0005, -0.0003, 0.0], unit: "1", description: k1 k2 p1 p2 k3 (radial-tangential)}
     field_of_view_deg: {value: 100.0, unit: deg, min: 10, max: 220, description: full diagonal apex angle used to reject rays}
     mount_pitch_down_deg: {value: 30.0, unit: deg, min: -90, max: 90, description: optical axis below the body horizontal}
     mount_yaw_deg: {value: 0.0, unit: deg, min: -180, max: 180, description: optical axis azimuth from body forward towards right}
-    p_body_camera_m: {value: [0.10, 0.0, 0.05], unit: m, description: camera centre in body FRD}
+    p_body_camera_m: {value: [0.15, 0.0, 0.05], unit: m, description: camera centre in body FRD}
 
 detector:
   rho_target_px: {value: 60, unit: px, min: 10, max: 400, description: "desired pattern diameter in the bird's-eye image (paper rho)"}

@@ -123,7 +123,8 @@ TEST(PerceptionConfig, BadFilesAreReportedWithFileLineAndKey) {
   bad_lens.replace(bad_lens.find("value: fisheye"), 14, "value: fishy");
   EXPECT_NE(error_of(bad_lens).find("lens"), std::string::npos) << error_of(bad_lens);
   std::string bad_dist = good;
-  bad_dist.replace(bad_dist.find("[0.02, -0.005, 0.001, 0.0]"), 26, "[0.02]");
+  const std::string distortion = "[0.01, -0.002, 0.0005, 0.0]";
+  bad_dist.replace(bad_dist.find(distortion), distortion.size(), "[0.02]");
   EXPECT_NE(error_of(bad_dist).find("distortion"), std::string::npos) << error_of(bad_dist);
   std::string bad_range = good;
   bad_range.replace(bad_range.find("rho_min_px: {value: 20"), 22, "rho_min_px: {value: 2");
