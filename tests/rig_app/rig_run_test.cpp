@@ -145,6 +145,51 @@ TEST(RigRun, ABadScenarioIsAConfigurationErrorNamingTheLine) {
   fs::remove_all(out);
 }
 
+TEST(RigServe, ExposesTheDevicesForAnExternalDriver) {
+  const fs::path out = fresh_dir("serve");
+  ChildProcess rig({.name = "rig serve",
+                    .argv = {(kBinary / "bin/rig").string(), "serve",
+                             (kSource / "models/scenarios/fc_validation.yaml").string(), "--out",
+                             (out / "run").string()},
+                    .log_path = out / "serve.log"});
+  const fs::path map_file = out / "run/devices.json";
+  for (int i = 0; i < 200 && !fs::exists(map_file); ++i) std::this_thread::sleep_for(25ms);
+  ASSERT_TRUE(fs::exists(map_file)) << read_text(out / "serve.log");
+  const auto map = read_json(map_file);
+  // The same map is printed as one JSON line on stdout.
+  EXPECT_THAT(read_text(out / "serve.log"), HasSubstr(R"("scenario":"fc_validation")"));
+  const std::string fc = map["vehicles"][0]["flight_controller"];
+  EXPECT_TRUE(fs::is_symlink(fc));
+  // An onboard program configured with nothing but the printed paths flies against it.
+  const fs::path config = out / "external.yaml";
+  std::ofstream(config)
+      << "vehicle: mav1\nmodels: " << (kSource / "models").string() << "\n"
+      << "flight_controller: {device: " << fc
+      << ", baud: 230400, app_id: " << map["vehicles"][0]["app_id"].get<int>()
+      << ", app_key: 8bd0c6d1e4bde9be7d0bd3d85a3bbaf2b71ae27f71ea9f0c3a10a4ec7e8f6c35}\n"
+      << "foot_switches: {device: " << map["vehicles"][0]["foot_switches"].get<std::string>()
+      << "}\n"
+      << "field: {latitude_deg: 24.4539, longitude_deg: 54.3773, height_m: 5, x_bearing_deg: 90}\n"
+      << "mission: landing\n";
+  ChildProcess autonomy({.name = "autonomy",
+                         .argv = {(kBinary / "bin/autonomy").string(), "--config", config.string()},
+                         .log_path = out / "autonomy.log"});
+  std::this_thread::sleep_for(4s);  // real time: handshake, control, take-off
+  autonomy.request_stop();
+  const auto stopped = autonomy.wait_for(5s);
+  ASSERT_TRUE(stopped);
+  EXPECT_TRUE(stopped->exited && stopped->code == 0) << stopped->describe();
+  const std::string log = read_text(out / "autonomy.log");
+  EXPECT_THAT(log, HasSubstr("connected to M100 firmware 3.1.10.0"));
+  EXPECT_THAT(log, HasSubstr("enter_take_off"));
+  EXPECT_THAT(log, HasSubstr("released control authority"));
+  rig.request_stop();  // SIGTERM ends serve cleanly
+  const auto rig_status = rig.wait_for(5s);
+  ASSERT_TRUE(rig_status);
+  EXPECT_EQ(rig_status->code, 0) << rig_status->describe();
+  fs::remove_all(out);
+}
+
 TEST(RigRun, EveryProgramExplainsItself) {
   for (const char* program : {"rig", "autonomy", "plan-trajectory"}) {
     const fs::path log = fresh_dir(std::string("help-") + program) / "help.txt";

@@ -422,8 +422,10 @@ std::optional<RunResult> RunSession::Impl::judge(double t_s) {
 
 void RunSession::Impl::progress(double t_s, double wall_s) const {
   if (!options.progress) return;
-  std::string line = "[rig] t=" + std::to_string(static_cast<int>(t_s)) + " s  x" +
-                     std::to_string(static_cast<int>(wall_s > 0 ? t_s / wall_s : 0)) + " real time";
+  char head[96];
+  std::snprintf(head, sizeof head, "[rig] t=%.0f s  %.1fx real time", t_s,
+                wall_s > 0 ? t_s / wall_s : 0.0);
+  std::string line = head;
   for (const auto& m : mavs) {
     const auto p = m->body->state().p_world_m;
     char buf[160];
@@ -445,7 +447,9 @@ void RunSession::Impl::write_device_map() const {
          {"app_id", m->setup.flight_controller.app_id}});
   }
   map["downlink"] = "udp:" + downlink.local_address().to_string();
-  std::ofstream(options.out_dir / "devices.json") << map.dump(2) << "\n";
+  const fs::path tmp = options.out_dir / "devices.json.tmp";
+  std::ofstream(tmp) << map.dump(2) << "\n";
+  fs::rename(tmp, options.out_dir / "devices.json");  // a reader never sees half a map
   std::printf("%s\n", map.dump().c_str());
   std::fflush(stdout);
 }
@@ -492,7 +496,9 @@ RunResult RunSession::run() {
   const bool lockstep = s.scenario.clock.kind == clock::ClockKind::kLockstep;
   if (s.options.serve) s.write_device_map();
   if (!s.options.serve) {
-    for (auto& m : s.mavs) s.start_autonomy(*m);
+    for (auto& m : s.mavs) {
+      if (m->setup.start_autonomy) s.start_autonomy(*m);
+    }
   }
   RunResult result;
   std::int64_t period = 0;
