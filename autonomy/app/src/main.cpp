@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   cli.add_option("--fc", fc_device, "override flight_controller.device");
   cli.add_option("--downlink", downlink, "override downlink (udp:HOST:PORT)");
   cli.add_option("--models", models, "override the models/ folder");
+  bool verbose = false;
+  cli.add_flag("-v,--verbose", verbose, "log the mission state and position once a second");
   CLI11_PARSE(cli, argc, argv);
 
   autonomy::app::AutonomyConfig config;
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     if (!fc_device.empty()) config.fc_device = fc_device;
     if (!downlink.empty()) config.downlink = downlink;
     if (!models.empty()) config.models_dir = models;
+    config.verbose = verbose;
     config.validate();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "autonomy: bad configuration: %s\n", e.what());

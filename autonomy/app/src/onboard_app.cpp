@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <thread>
 
@@ -151,10 +150,26 @@ void OnboardApp::control_step(const FcState& s) {
       closed[static_cast<std::size_t>(i)] = (*feet_->switches() >> i) & 1u;
     in.foot_switches = closed;
   }
+  if (airborne_since_s_ && !safety_landing_ &&
+      s.t_s - *airborne_since_s_ > config_.max_flight_time_s) {
+    // A safety net independent of the mission: the battery and the rules bound a flight.
+    log("flight time limit of " + std::to_string(config_.max_flight_time_s) +
+        " s reached: landing");
+    safety_landing_ = true;
+    carry_out(missions::FcRequest::land);
+  }
+  if (safety_landing_) {
+    driver_.send_movement(
+        movement_from_attitude({}));  // the landing task flies; keep the period's frame
+    return;
+  }
   const auto out = mission_.step(in);
-  if (std::getenv("AUTONOMY_TRACE") && steps_ % 50 == 0) {
-    log("status " + std::to_string(static_cast<int>(s.status)) + " z " +
-        std::to_string(s.mav.p_world_m[2]) + " state " + out.state);
+  if (config_.verbose && steps_ % 50 == 0) {  // once a second
+    char line[160];
+    std::snprintf(line, sizeof line, "%s: flight status %d, p = (%.2f, %.2f, %.2f) m",
+                  out.state.c_str(), static_cast<int>(s.status), s.mav.p_world_m[0],
+                  s.mav.p_world_m[1], s.mav.p_world_m[2]);
+    log(line);
   }
   for (const auto& e : out.events) {
     log(e);

@@ -38,6 +38,7 @@ struct AutonomyConfig {
   std::string mission = "landing";
   std::optional<std::string> downlink{};  //!< udp:HOST:PORT
   double max_flight_time_s = 600;
+  bool verbose = false;  //!< log state and position once a second (--verbose)
 
   //! Loads and validates; throws firmware_bridge::params::ParameterError naming file, line, key.
   static AutonomyConfig load(const std::filesystem::path& file);

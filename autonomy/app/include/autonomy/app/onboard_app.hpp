@@ -70,6 +70,7 @@ class OnboardApp {
   planning::AttitudeCommand last_command_{};
   std::string last_state_;
   bool finished_ = false;
+  bool safety_landing_ = false;
   std::optional<double> airborne_since_s_;
   static std::atomic<bool> stop_requested_;
 };
