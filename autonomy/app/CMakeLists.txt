@@ -1,6 +1,8 @@
 hilrig_module(NAME autonomy_app
   SOURCES src/autonomy_config.cpp src/fc_clock_port.cpp src/fc_state.cpp src/onboard_app.cpp
-  DEPENDS autonomy_drivers autonomy_missions autonomy_planning firmware_bridge_field_frame
+          src/target_tracker.cpp
+  DEPENDS autonomy_drivers autonomy_missions autonomy_perception autonomy_estimation
+          autonomy_camera_source autonomy_planning firmware_bridge_field_frame
           firmware_bridge_telemetry firmware_bridge_transport firmware_bridge_params CLI11::CLI11)
 
 hilrig_program(NAME autonomy SOURCES src/main.cpp DEPENDS autonomy_app)

@@ -16,5 +16,6 @@ landing_mission:
   decision_relative_speed_m_s: {value: 0.6, unit: m/s, min: 0.05, max: 5.0, description: landing decision needs the speed relative to the pattern below this (assumed)}
   final_descent_depth_m: {value: 0.4, unit: m, min: 0.0, max: 2.0, description: the final descent aims this far below the pattern (paper 40 cm)}
   lost_timeout_s: {value: 1.0, unit: s, min: 0.05, max: 30.0, description: abort to the search point when the pattern was not seen for longer than this (assumed)}
+  touchdown_press_rate_m_s: {value: 2.0, unit: m/s, min: 0.1, max: 10.0, description: "after touchdown the MAV commands this descent until the rotors are off, so it cannot lift off again (paper: the setpoint is set to a large negative value); the flight controller detects the landing and stops the rotors"}
   touchdown_switches: {value: 2, unit: count, min: 1, max: 8, description: closed foot switches that mean touchdown}
   home_arrival_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: home counts as reached within this distance}

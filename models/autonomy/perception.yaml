@@ -64,7 +64,7 @@ detector:
   radius_tolerance: {value: 0.25, unit: "1", min: 0.01, max: 0.9, description: relative ring radius range searched by the circular Hough transform (height uncertainty)}
   circle_min_support: {value: 0.30, unit: "1", min: 0.01, max: 2.0, description: circle Hough peak needed relative to the votes of a complete ring}
   max_circle_candidates: {value: 6, unit: "1", min: 1, max: 64, description: circle hypotheses checked per frame}
-  line_angle_bin_deg: {value: 2.0, unit: deg, min: 0.25, max: 10, description: angle bin of the line Hough transform}
+  line_angle_bin_deg: {value: 5.0, unit: deg, min: 0.25, max: 10, description: angle bin of the line Hough transform}
   line_max_offset_px: {value: 4.0, unit: px, min: 0.5, max: 20, description: largest distance of a cross line from the circle hypothesis centre}
   line_min_support: {value: 0.30, unit: "1", min: 0.01, max: 2.0, description: line Hough peak needed relative to the votes of a complete cross arm pair}
   perpendicular_tolerance_deg: {value: 8.0, unit: deg, min: 0.5, max: 45, description: allowed deviation of the two cross lines from perpendicular}

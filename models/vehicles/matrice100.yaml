@@ -62,6 +62,8 @@ flight_controller:
   landing_descent_rate_m_s: {value: 0.8, unit: m/s, min: 0.1, max: 4.0, description: descent rate of the automatic landing}
   touchdown_speed_m_s: {value: 0.15, unit: m/s, min: 0.01, max: 1.0, description: landing counts as touched down when descending slower than this while commanding descent}
   touchdown_time_s: {value: 0.5, unit: s, min: 0.05, max: 5.0, description: for this long}
+  ground_detect_descent_m_s: {value: 1.0, unit: m/s, min: 0.1, max: 5.0, description: "under SDK control, a commanded descent at least this fast that does not descend (slower than touchdown_speed_m_s) for ground_detect_time_s is a landing: the N1 spins the motors down as after its landing task (assumed; the stick-down motor stop of DJI flight controllers)"}
+  ground_detect_time_s: {value: 1.0, unit: s, min: 0.1, max: 10.0, description: see ground_detect_descent_m_s}
   finishing_landing_time_s: {value: 1.0, unit: s, min: 0.1, max: 10.0, description: time spent spinning down after touchdown before the motors stop}
   go_home_height_m: {value: 10.0, unit: m, min: 1.0, max: 100.0, description: go-home climbs to at least this height above home before flying back}
   go_home_speed_m_s: {value: 6.0, unit: m/s, min: 0.5, max: 17.0, description: horizontal speed of go-home}

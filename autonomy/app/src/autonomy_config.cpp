@@ -31,6 +31,16 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
   c.field_x_bearing_deg = field.number_or("x_bearing_deg", 90.0);
   c.mission = root.choice("mission", {"landing", "hover_test"});
   if (root.has("downlink")) c.downlink = root.text("downlink");
+  if (root.has("cameras")) {
+    const auto cams = root.child("cameras");
+    if (!cams.is_sequence()) root.fail("cameras", "a list of {name, uri}");
+    for (std::size_t i = 0; i < cams.size(); ++i) {
+      const auto cam = cams.element(i);
+      c.cameras.push_back({cam.text("name"), cam.text("uri")});
+    }
+  }
+  if (root.has("perception"))
+    c.perception_synchronous = root.child("perception").boolean("synchronous");
   if (root.has("max_flight_time_s"))
     c.max_flight_time_s = root.number("max_flight_time_s", 1, 7200);
   try {

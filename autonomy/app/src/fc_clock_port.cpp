@@ -16,6 +16,22 @@ void FcClockPort::on_fc_time(std::chrono::nanoseconds fc_time) {
   local_at_fc_time_ = inner_.now();
 }
 
+void FcClockPort::wait(std::chrono::nanoseconds timeout) {
+  if (!side_fds_) {
+    inner_.wait(timeout);
+    return;
+  }
+  // Local time bounds the wait: the FC clock stands still between broadcasts.
+  const auto deadline = inner_.now() + timeout;
+  for (;;) {
+    const auto fds = side_fds_();
+    const auto remaining = std::max(std::chrono::nanoseconds(0), deadline - inner_.now());
+    if (!inner_.wait_also(remaining, fds)) return;  // the FC's bytes, or the time is up
+    serve_side_();
+    if (inner_.now() >= deadline) return;
+  }
+}
+
 std::chrono::nanoseconds FcClockPort::now() const {
   if (!fc_time_) return inner_.now();
   const auto silent = inner_.now() - local_at_fc_time_;

@@ -59,6 +59,15 @@ OnboardApp::OnboardApp(AutonomyConfig config)
     downlink_.emplace();
     downlink_to_ = transport::UdpAddress{uri.host, uri.port};
   }
+  if (!config_.cameras.empty()) {
+    tracker_ = std::make_unique<TargetTracker>(
+        perception::load_perception_config(config_.models_dir / "autonomy/perception.yaml"),
+        estimation::load_estimation_params(config_.models_dir / "autonomy/estimation.yaml"),
+        TargetTrackerParams::load(config_.models_dir / "autonomy/onboard.yaml"), config_.cameras,
+        field_, config_.perception_synchronous);
+    clock_port_.serve_while_waiting([this] { return tracker_->wait_fds(); },
+                                    [this] { tracker_->read_cameras(); });
+  }
   driver_.on_broadcast([this](const drivers::DjiBroadcast& b) { on_broadcast(b); });
   driver_.on_lost_authority([this] { log("flight controller took control authority away"); });
 }
@@ -103,6 +112,14 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
   if (!b.data.has(dji::BroadcastItem::time)) return;
   clock_port_.on_fc_time(
       std::chrono::nanoseconds(static_cast<std::int64_t>(std::llround(b.fc_time_s * 1e9))));
+  if (tracker_ && b.data.has(dji::BroadcastItem::quaternion)) {
+    const auto& merged = *driver_.latest();  // position may come in another frame
+    const auto& q = merged.data.q_ground_body;
+    const FcState s = fc_state_from_broadcast(merged, field_);
+    tracker_->add_navigation({s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
+                              Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1],
+                                              s.mav.p_world_m[2])});
+  }
   const std::uint32_t ticks = b.data.time.ticks;
   const std::uint32_t period = ticks / ticks_per_period_;
   // The step runs on the broadcast that closes its period: the next broadcast
@@ -144,6 +161,10 @@ void OnboardApp::control_step(const FcState& s) {
   in.mav = s.mav;
   in.fc_status = s.status;
   in.has_authority = driver_.has_authority();
+  if (tracker_) {
+    last_target_ = tracker_->step(s.t_s);
+    in.target = last_target_;
+  }
   if (feet_ && feet_->switches()) {
     std::array<bool, 8> closed{};
     for (int i = 0; i < 8; ++i)
@@ -170,6 +191,7 @@ void OnboardApp::control_step(const FcState& s) {
                   out.state.c_str(), static_cast<int>(s.status), s.mav.p_world_m[0],
                   s.mav.p_world_m[1], s.mav.p_world_m[2]);
     log(line);
+    if (tracker_ && steps_ % 250 == 0) log("perception: " + tracker_->summary());
   }
   for (const auto& e : out.events) {
     log(e);
@@ -182,6 +204,7 @@ void OnboardApp::control_step(const FcState& s) {
     command = mpc_.step(s.mav, *out.navigation, out.mode);
     if (!command.status.ok()) log("MPC: " + command.status.message);
   }
+  if (!out.navigation && out.climb_rate_m_s) command.climb_rate_m_s = *out.climb_rate_m_s;
   if (out.yaw_rate_rad_s && s.status == missions::FcStatus::in_air)
     command.yaw_rate_rad_s = *out.yaw_rate_rad_s;
   last_command_ = command;
@@ -210,6 +233,10 @@ void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs&
   m.yaw_rad = s.mav.yaw_rad;
   m.setpoint = {last_command_.roll_rad, last_command_.pitch_rad, last_command_.climb_rate_m_s,
                 last_command_.yaw_rate_rad_s};
+  if (last_target_) {
+    m.target = firmware_bridge::telemetry::DownlinkTarget{
+        last_target_->p_world_m, last_target_->v_world_m_s, last_target_->visible};
+  }
   m.events = std::move(pending_events_);
   pending_events_.clear();
   const std::string datagram = firmware_bridge::telemetry::encode(m);
@@ -219,6 +246,7 @@ void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs&
 }
 
 void OnboardApp::shutdown() {
+  if (tracker_) log("perception: " + tracker_->summary());
   if (driver_.has_authority()) {
     driver_.send_movement(movement_from_attitude({}));  // hover first
     const auto r = driver_.release_control();

@@ -33,6 +33,7 @@ class StreamSource final : public CameraSource {
     return true;
   }
   const std::string& uri() const override { return uri_; }
+  int wait_fd() const override { return client_.fd(); }
   SourceStats stats() const override {
     SourceStats s;
     s.frames = frames_;

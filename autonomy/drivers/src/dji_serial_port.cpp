@@ -1,5 +1,8 @@
 #include "autonomy/drivers/dji_serial_port.hpp"
 
+#include <algorithm>
+#include <vector>
+
 #include <poll.h>
 
 #include <system_error>
@@ -35,14 +38,24 @@ PortIo DjiSerialPort::write(std::span<const std::uint8_t> bytes) {
 }
 
 void DjiSerialPort::wait(std::chrono::nanoseconds timeout) {
+  wait_also(timeout, {});
+}
+
+bool DjiSerialPort::wait_also(std::chrono::nanoseconds timeout, std::span<const int> others) {
   if (port_.pending_write_bytes() > 0) port_.flush();
   const auto ms = std::chrono::ceil<std::chrono::milliseconds>(timeout).count();
-  if (!port_.is_open()) {
+  std::vector<pollfd> fds;
+  if (port_.is_open()) fds.push_back({port_.fd(), POLLIN, 0});
+  for (int fd : others) fds.push_back({fd, POLLIN, 0});
+  if (fds.empty()) {
     std::this_thread::sleep_for(timeout);
-    return;
+    return false;
   }
-  pollfd p{port_.fd(), POLLIN, 0};
-  ::poll(&p, 1, static_cast<int>(std::max<long long>(ms, 0)));
+  if (::poll(fds.data(), fds.size(), static_cast<int>(std::max<long long>(ms, 0))) <= 0)
+    return false;
+  const std::size_t first_other = port_.is_open() ? 1 : 0;
+  return std::any_of(fds.begin() + static_cast<std::ptrdiff_t>(first_other), fds.end(),
+                     [](const pollfd& p) { return p.revents != 0; });
 }
 
 std::chrono::nanoseconds DjiSerialPort::now() const {

@@ -52,7 +52,9 @@ void LandingMission::enter(State s, double t_s, MissionOutputs& out) {
 }
 
 bool LandingMission::target_fresh(const MissionInputs& in) const {
-  return in.target && in.target->visible && in.t_s - in.target->last_seen_s <= p_.lost_timeout_s;
+  // Lost only after lost_timeout_s without a detection: single frames without
+  // one (motion, a glint, the other camera's view) do not end an approach.
+  return in.target && in.t_s - in.target->last_seen_s <= p_.lost_timeout_s;
 }
 
 bool LandingMission::touchdown(const MissionInputs& in) const {
@@ -110,7 +112,9 @@ bool LandingMission::landing_decision(const MissionInputs& in) const {
   const double above = in.mav.p_world_m[2] - t.pattern_height_m;
   const double rel_speed = std::hypot(in.mav.v_world_m_s[0] - t.v_world_m_s[0],
                                       in.mav.v_world_m_s[1] - t.v_world_m_s[1]);
-  return target_fresh(in) && distance < p_.decision_distance_m && above < p_.decision_height_m &&
+  // Visibility: the decision needs the pattern in the current frames.
+  return target_fresh(in) && t.visible && distance < p_.decision_distance_m &&
+         above < p_.decision_height_m &&
          rel_speed < p_.decision_relative_speed_m_s;
 }
 
@@ -178,8 +182,12 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       hold.yaw_rad =
           std::atan2(t.p_world_m[1] - in.mav.p_world_m[1], t.p_world_m[0] - in.mav.p_world_m[0]);
       out.navigation = hold;
-      if (std::abs(planning::wrap_angle(hold.yaw_rad - in.mav.yaw_rad)) <
-          p_.rotate_yaw_tolerance_rad) {
+      // Close by, the approach yaws along the flight direction anyway: turning
+      // the front camera to a pattern passing below would only lose time.
+      const bool close = horizontal_distance(in.mav.p_world_m, t.p_world_m) <
+                         p_.yaw_along_flight_distance_m;
+      if (close || std::abs(planning::wrap_angle(hold.yaw_rad - in.mav.yaw_rad)) <
+                       p_.rotate_yaw_tolerance_rad) {
         enter(State::approach, in.t_s, out);
       }
       break;
@@ -220,12 +228,19 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       approach_target(in, out, in.target->pattern_height_m - p_.final_descent_depth_m);
       break;
     case State::touchdown:
+      // Rotors off is requested once (the paper's blue ring); pressing down
+      // keeps the MAV on the platform until the flight controller has them
+      // off (the red ring), by the request or by its own landing detection.
       if (!request_sent_) {
         out.request = FcRequest::motors_off;
         request_sent_ = true;
       }
-      out.finished = true;
-      outcome_ = "landed";
+      out.climb_rate_m_s = -p_.touchdown_press_rate_m_s;
+      if (in.fc_status == FcStatus::standby) {
+        out.events.push_back("rotors_off");
+        outcome_ = "landed";
+        enter(State::done, in.t_s, out);
+      }
       break;
     case State::fly_home: {
       planning::NavigationTarget home;
@@ -252,7 +267,7 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       out.finished = true;
       break;
   }
-  if (state_ == State::done || state_ == State::touchdown) {
+  if (state_ == State::done) {
     out.finished = true;
     out.outcome = outcome_.empty() ? "landed" : outcome_;
   }

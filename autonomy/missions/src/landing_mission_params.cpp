@@ -24,6 +24,7 @@ LandingMissionParams LandingMissionParams::load(
   p.final_descent_depth_m = m.number("final_descent_depth_m");
   p.lost_timeout_s = m.number("lost_timeout_s");
   p.touchdown_switches = static_cast<int>(m.integer("touchdown_switches", 1, 8));
+  p.touchdown_press_rate_m_s = m.number("touchdown_press_rate_m_s", 0.1, 10.0);
   p.home_arrival_radius_m = m.number("home_arrival_radius_m");
   return p;
 }

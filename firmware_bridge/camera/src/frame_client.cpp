@@ -51,19 +51,26 @@ bool FrameClient::next(Frame& out, std::chrono::milliseconds timeout) {
     if (decoder_.pop(out)) return true;
     try_connect();
     const auto now = Clock::now();
-    if (now >= deadline) return false;
-    auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now);
+    // Even with no time left, what the socket already holds is read (a zero
+    // timeout means "without waiting", not "without reading").
+    const auto left = now >= deadline
+                          ? std::chrono::milliseconds(0)
+                          : std::chrono::ceil<std::chrono::milliseconds>(deadline - now);
     if (!fd_) {
+      if (left.count() == 0) return false;
       // Sleep until the next connection attempt or the deadline.
-      wait = std::min(wait,
-                      std::chrono::duration_cast<std::chrono::milliseconds>(next_attempt_ - now) +
-                          std::chrono::milliseconds(1));
-      ::poll(nullptr, 0, static_cast<int>(wait.count()));
+      const auto wait = std::min(
+          left, std::chrono::duration_cast<std::chrono::milliseconds>(next_attempt_ - now) +
+                    std::chrono::milliseconds(1));
+      ::poll(nullptr, 0, static_cast<int>(std::max<std::int64_t>(wait.count(), 0)));
       continue;
     }
     pollfd p{fd_.get(), POLLIN, 0};
-    const int n = ::poll(&p, 1, static_cast<int>(std::max<std::int64_t>(wait.count(), 1)));
-    if (n > 0) read_available();
+    if (::poll(&p, 1, static_cast<int>(left.count())) > 0) {
+      read_available();
+      continue;
+    }
+    if (Clock::now() >= deadline) return false;
   }
 }
 

@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
   run->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
   run->add_option("--autonomy", autonomy_binary, "the autonomy program")->check(CLI::ExistingFile);
   run->add_option("--plot-script", plot_script, "picture script (empty: no pictures)");
+  double camera_scale = 1.0;
+  run->add_option("--camera-scale", camera_scale,
+                  "camera resolution factor (1 = the camera files'; 0.5 for quick runs)")
+      ->check(CLI::Range(0.05, 1.0));
 
   auto* serve = cli.add_subcommand(
       "serve", "real time, no autonomy: expose the devices for an external onboard PC");
@@ -63,6 +67,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   serve->add_option("--out", out_dir, "run folder (default runs/<scenario>-serve)");
   serve->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
+  serve->add_option("--camera-scale", camera_scale, "camera resolution factor")
+      ->check(CLI::Range(0.05, 1.0));
   CLI11_PARSE(cli, argc, argv);
 
   const bool serving = serve->parsed();
@@ -86,6 +92,7 @@ int main(int argc, char** argv) {
   options.autonomy_binary = autonomy_binary;
   options.plot_script = serving ? "" : plot_script;
   options.serve = serving;
+  options.camera_scale = camera_scale;
 
   struct sigaction action {};
   action.sa_handler = on_signal;

@@ -17,10 +17,12 @@
 #include "firmware_bridge/transport/virtual_serial_device.hpp"
 #include "rig/aircraft/fc_vehicle_adapter.hpp"
 #include "rig/app/autonomy_config_writer.hpp"
+#include "rig/app/mav_cameras.hpp"
 #include "rig/clock/lockstep_barrier.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
 #include "rig/devices/foot_switch_emulator.hpp"
 #include "rig/record/run_series.hpp"
+#include "rig/render/scene.hpp"
 #include "rig/supervisor/child_process.hpp"
 #include "rig/vehicle/matrice100.hpp"
 #include "rig/world/landing_vehicle.hpp"
@@ -76,6 +78,7 @@ struct MavSlot {
   std::unique_ptr<transport::VirtualSerialDevice> fc_link;
   std::unique_ptr<devices::FootSwitchEmulator> feet;
   std::unique_ptr<transport::VirtualSerialDevice> feet_link;
+  std::unique_ptr<MavCameras> cameras;  // none for a role without cameras
   std::unique_ptr<supervisor::ChildProcess> autonomy;
   int participant = -1;
   std::uint64_t replies_seen = 0;  // movement frames + requests answered so far
@@ -100,6 +103,8 @@ struct RunSession::Impl {
   transport::UdpEndpoint downlink;
   clock::LockstepBarrier barrier;
   std::unique_ptr<record::RunSeriesWriter> series;
+  std::unique_ptr<render::GroundAppearance> ground;  // loaded once if any MAV has cameras
+  render::LandingPattern pattern;
   std::int64_t step_ns = 1'000'000;
   int steps_per_period = 20;
 
@@ -116,6 +121,8 @@ struct RunSession::Impl {
   void start_devices(MavSlot& m);
   void start_autonomy(MavSlot& m);
   void step_physics();
+  void capture_frames(std::int64_t t_ns);
+  render::Scene scene_at(double t_s) const;
   void write_outputs(std::int64_t t_ns);
   std::uint64_t replies(const MavSlot& m) const;
   void pump_inputs(MavSlot& m, std::int64_t t_ns);
@@ -243,17 +250,58 @@ void RunSession::Impl::start_devices(MavSlot& m) {
                                      .baud_rate = feet_config.baud_rate,
                                      .throttle = true,
                                      .seed = seed + 1});
+  const auto cameras = cameras_of_role(options.models_dir, m.setup.role);
+  if (!cameras.empty()) {
+    if (!ground) {
+      ground = std::make_unique<render::GroundAppearance>(
+          render::load_ground_appearance(options.models_dir / "render/arena_appearance.yaml"));
+      pattern = render::load_landing_pattern(options.models_dir / "arenas/landing_pattern.yaml");
+    }
+    // Lockstep: a frame is complete at the autonomy before the period's broadcast.
+    const auto mode = scenario.clock.kind == clock::ClockKind::kLockstep
+                          ? firmware_bridge::camera::DeliveryMode::lockstep
+                          : firmware_bridge::camera::DeliveryMode::realtime;
+    m.cameras = std::make_unique<MavCameras>(cameras, options.camera_scale, *ground, dir, mode,
+                                             seed + 2);
+  }
+}
+
+// What the cameras see at `t_s`: the landing vehicle and the other MAVs.
+render::Scene RunSession::Impl::scene_at(double t_s) const {
+  render::Scene scene;
+  if (landing_vehicle) {
+    const Eigen::Vector3d top = landing_vehicle->platform_top_world_m(t_s);
+    render::add_landing_vehicle(scene, pattern, top.head<2>(),
+                                landing_vehicle->pose_at(t_s).heading_rad);
+  }
+  return scene;
+}
+
+void RunSession::Impl::capture_frames(std::int64_t t_ns) {
+  std::optional<render::Scene> scene;
+  for (auto& m : mavs) {
+    if (!m->cameras || !m->cameras->due(t_ns)) continue;
+    if (!scene) scene = scene_at(t_ns * 1e-9);
+    const auto s = m->body->state();
+    m->cameras->capture_due(t_ns, *scene, render::Pose{s.p_world_m, s.q_world_body});
+  }
 }
 
 void RunSession::Impl::start_autonomy(MavSlot& m) {
   const fs::path dir = options.out_dir / "devices" / m.setup.id;
   const fs::path config = options.out_dir / (m.setup.id + "-autonomy.yaml");
-  std::ofstream(config) << autonomy_config_yaml(
-      m.setup, fs::absolute(options.models_dir), fs::absolute(dir / "fc"),
-      fs::absolute(dir / "feet"), origin, downlink.local_address().port);
+  AutonomyDevices devices{.fc_device = fs::absolute(dir / "fc"),
+                          .feet_device = fs::absolute(dir / "feet"),
+                          .cameras = {},
+                          .synchronous_perception =
+                              scenario.clock.kind == clock::ClockKind::kLockstep,
+                          .downlink_port = downlink.local_address().port};
+  if (m.cameras) devices.cameras = m.cameras->streams();
+  std::ofstream(config) << autonomy_config_yaml(m.setup, fs::absolute(options.models_dir), devices,
+                                                origin);
   m.autonomy = std::make_unique<supervisor::ChildProcess>(supervisor::ChildSpec{
       .name = "autonomy-" + m.setup.id,
-      .argv = {options.autonomy_binary.string(), "--config", config.string()},
+      .argv = {options.autonomy_binary.string(), "--config", config.string(), "--verbose"},
       .log_path = options.out_dir / "logs" / ("autonomy-" + m.setup.id + ".log")});
 }
 
@@ -278,11 +326,15 @@ void RunSession::Impl::step_physics() {
     if (m->body->flight_controller().status() == vehicle::FlightStatus::kInAir)
       m->ever_airborne = true;
   }
+  capture_frames(t_ns);
 }
 
 void RunSession::Impl::write_outputs(std::int64_t t_ns) {
   // Foot switches first, the flight controller's broadcast last: it closes the period.
   for (auto& m : mavs) m->feet_link->service(sim_time_point(t_ns));
+  for (auto& m : mavs) {
+    if (m->cameras) m->cameras->service();
+  }
   for (auto& m : mavs) m->fc_link->service(sim_time_point(t_ns));
 }
 
@@ -436,6 +488,16 @@ void RunSession::Impl::progress(double t_s, double wall_s) const {
   std::fprintf(stderr, "%s\n", line.c_str());
 }
 
+namespace {
+nlohmann::json camera_map(const MavSlot& m) {
+  nlohmann::json cams = nlohmann::json::object();
+  if (m.cameras) {
+    for (const auto& [name, uri] : m.cameras->streams()) cams[name] = uri;
+  }
+  return cams;
+}
+}  // namespace
+
 void RunSession::Impl::write_device_map() const {
   nlohmann::json map = {{"scenario", scenario.name}, {"vehicles", nlohmann::json::array()}};
   for (const auto& m : mavs) {
@@ -444,7 +506,8 @@ void RunSession::Impl::write_device_map() const {
          {"flight_controller", fs::absolute(m->fc_link->link_path()).string()},
          {"foot_switches", fs::absolute(m->feet_link->link_path()).string()},
          {"baud", 230400},
-         {"app_id", m->setup.flight_controller.app_id}});
+         {"app_id", m->setup.flight_controller.app_id},
+         {"cameras", camera_map(*m)}});
   }
   map["downlink"] = "udp:" + downlink.local_address().to_string();
   const fs::path tmp = options.out_dir / "devices.json.tmp";
@@ -482,6 +545,17 @@ void RunSession::Impl::write_result(const RunResult& r) const {
         {"fc_broadcasts", c.broadcasts_sent},
         {"fc_parser_frames", m->fc->parser_counters().frames},
         {"fc_parser_rejected_frames", m->fc->parser_counters().rejected_frames()}};
+    if (m->cameras) {
+      for (const auto& cam : m->cameras->counters()) {
+        children[m->setup.id]["cameras"][cam.name] = {
+            {"exposures", cam.exposures},
+            {"published", cam.published},
+            {"frames_sent", cam.stream.frames_sent},
+            {"frames_dropped", cam.stream.frames_dropped},
+            {"frames_unread", cam.stream.frames_unread},
+            {"lockstep_timeouts", cam.stream.lockstep_timeouts}};
+      }
+    }
   }
   j["vehicles"] = children;
   // Write beside and rename: a crash never leaves half a result.

@@ -250,6 +250,23 @@ FlightController::Command FlightController::choose_command(const VehicleState& s
   return setpoint_cmd_;
 }
 
+// The N1's landing detection under SDK control: a descent commanded and none
+// happening (the feet stand on something) ends the flight as the landing task
+// does, so the autonomy can press a MAV onto a moving platform and have the
+// rotors stop there.
+bool FlightController::ground_detected(const Command& c, const VehicleState& s, double t_s) {
+  const bool pressing = status_ == FlightStatus::kInAir && task_ == FlightTask::kNone &&
+                        !hovering_ && c.vertical == VerticalMode::kClimbRate &&
+                        c.z <= -p_.ground_detect_descent_m_s &&
+                        s.v_world_m_s.z() > -p_.touchdown_speed_m_s;
+  if (!pressing) {
+    ground_since_s_ = -1.0;
+    return false;
+  }
+  if (ground_since_s_ < 0.0) ground_since_s_ = t_s;
+  return t_s - ground_since_s_ >= p_.ground_detect_time_s;
+}
+
 std::array<double, 4> FlightController::idle() const {
   const double w = mixer_.params().omega_idle_rad_s;
   return {w, w, w, w};
@@ -278,6 +295,12 @@ std::array<double, 4> FlightController::update(const VehicleState& s, double t_s
     if (height_m(s) > p_.in_air_height_m) status_ = FlightStatus::kInAir;
   }
   const Command c = choose_command(s, t_s);
+  if (ground_detected(c, s, t_s)) {
+    status_ = FlightStatus::kFinishingLanding;
+    finishing_since_s_ = t_s;
+    have_setpoint_ = false;
+    return idle();
+  }
   if (status_ == FlightStatus::kLanding) {
     const bool slow = s.v_world_m_s.z() > -p_.touchdown_speed_m_s;
     if (!slow) {

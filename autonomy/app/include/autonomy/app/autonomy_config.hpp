@@ -12,6 +12,10 @@
 //   field: {latitude_deg: 24.4539, longitude_deg: 54.3773, height_m: 5, x_bearing_deg: 90}
 //   mission: landing                                # landing | hover_test
 //   downlink: udp:127.0.0.1:14550                   # optional, 5 Hz telemetry
+//   cameras:                                        # optional; names from models/autonomy/perception.yaml
+//     - {name: bottom, uri: "stream://unix:/run/rig/mav1/bottom.sock"}
+//     - {name: front, uri: "stream://tcp:192.168.1.20:7001"}
+//   perception: {synchronous: false}                # true: every frame before the step (lockstep rigs)
 //   max_flight_time_s: 600                          # safety: land after this long in the air
 
 #include <cstdint>
@@ -19,6 +23,9 @@
 #include <optional>
 #include <string>
 
+#include <vector>
+
+#include "autonomy/app/target_tracker.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 
 namespace autonomy::app {
@@ -37,6 +44,8 @@ struct AutonomyConfig {
   double field_x_bearing_deg = 90;
   std::string mission = "landing";
   std::optional<std::string> downlink{};  //!< udp:HOST:PORT
+  std::vector<CameraStreamConfig> cameras{};  //!< the landing pattern's cameras
+  bool perception_synchronous = false;        //!< see TargetTracker
   double max_flight_time_s = 600;
   bool verbose = false;  //!< log state and position once a second (--verbose)
 

@@ -8,6 +8,8 @@
 // Before the first broadcast it is the local monotonic clock.
 
 #include <chrono>
+#include <functional>
+#include <vector>
 #include <optional>
 
 #include "autonomy/drivers/dji_port.hpp"
@@ -25,7 +27,15 @@ class FcClockPort : public drivers::DjiPort {
   drivers::PortIo write(std::span<const std::uint8_t> bytes) override {
     return inner_.write(bytes);
   }
-  void wait(std::chrono::nanoseconds timeout) override { inner_.wait(timeout); }
+  //! Waits for the flight controller; meanwhile serves the side devices (see serve_while_waiting).
+  void wait(std::chrono::nanoseconds timeout) override;
+  //! While waiting, whenever one of `fds()` is readable, call `serve()`: cameras
+  //! keep being read even while the driver blocks on a request (a rig in
+  //! lockstep may be delivering a frame before it can answer).
+  void serve_while_waiting(std::function<std::vector<int>()> fds, std::function<void()> serve) {
+    side_fds_ = std::move(fds);
+    serve_side_ = std::move(serve);
+  }
   std::chrono::nanoseconds now() const override;
   bool reopen() override { return inner_.reopen(); }
 
@@ -34,7 +44,9 @@ class FcClockPort : public drivers::DjiPort {
   std::chrono::nanoseconds hold_;
   std::optional<std::chrono::nanoseconds> fc_time_;
   std::chrono::nanoseconds local_at_fc_time_{};
-  std::chrono::nanoseconds offset_{};  // keeps now() monotonic across the switch to FC time
+  std::chrono::nanoseconds offset_{};
+  std::function<std::vector<int>()> side_fds_;
+  std::function<void()> serve_side_;  // keeps now() monotonic across the switch to FC time
 };
 
 }  // namespace autonomy::app

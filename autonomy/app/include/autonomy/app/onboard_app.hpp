@@ -15,6 +15,7 @@
 #include "autonomy/app/autonomy_config.hpp"
 #include "autonomy/app/fc_clock_port.hpp"
 #include "autonomy/app/fc_state.hpp"
+#include "autonomy/app/target_tracker.hpp"
 #include "autonomy/drivers/dji_driver.hpp"
 #include "autonomy/drivers/dji_serial_port.hpp"
 #include "autonomy/drivers/foot_switch_driver.hpp"
@@ -57,6 +58,8 @@ class OnboardApp {
   missions::LandingMission mission_;
   firmware_bridge::transport::EventLoop loop_;
   std::unique_ptr<drivers::FootSwitchDriver> feet_;
+  std::unique_ptr<TargetTracker> tracker_;  // none without cameras
+  std::optional<missions::TargetEstimate> last_target_;
   std::optional<firmware_bridge::transport::UdpEndpoint> downlink_;
   std::optional<firmware_bridge::transport::UdpAddress> downlink_to_;
 

@@ -55,6 +55,9 @@ class CameraSource {
   //! The URI it was opened with.
   virtual const std::string& uri() const = 0;
   virtual SourceStats stats() const = 0;
+  //! A descriptor that becomes readable when data arrives, for the caller's poll
+  //! loop; -1 when there is none (file sources, v4l2, a stream while disconnected).
+  virtual int wait_fd() const { return -1; }
 };
 
 //! Opens a source by URI; throws CameraSourceError.

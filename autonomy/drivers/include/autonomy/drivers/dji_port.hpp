@@ -32,6 +32,13 @@ class DjiPort {
   virtual PortIo write(std::span<const std::uint8_t> bytes) = 0;
   //! Blocks until bytes may be readable or `timeout` has passed (a fake advances its clock).
   virtual void wait(std::chrono::nanoseconds timeout) = 0;
+  //! Like wait(), but also returns when one of `others` (descriptors of other
+  //! devices) is readable; true if one is. Ports without descriptors just wait.
+  virtual bool wait_also(std::chrono::nanoseconds timeout, std::span<const int> others) {
+    (void)others;
+    wait(timeout);
+    return false;
+  }
   //! Monotonic time of this port's clock.
   virtual std::chrono::nanoseconds now() const = 0;
   //! Tries to reopen after a hang-up; true when open again.

@@ -21,6 +21,7 @@ class DjiSerialPort : public DjiPort {
   PortIo read(std::span<std::uint8_t> buffer) override;
   PortIo write(std::span<const std::uint8_t> bytes) override;
   void wait(std::chrono::nanoseconds timeout) override;
+  bool wait_also(std::chrono::nanoseconds timeout, std::span<const int> others) override;
   std::chrono::nanoseconds now() const override;
   bool reopen() override;
 

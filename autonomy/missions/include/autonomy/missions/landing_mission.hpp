@@ -48,6 +48,7 @@ struct LandingMissionParams {
   double final_descent_depth_m = 0.4;        //!< final descent aims this far below the pattern [m]
   double lost_timeout_s = 1.0;               //!< abort when unseen for longer [s]
   int touchdown_switches = 2;                //!< foot switches closed that mean touchdown
+  double touchdown_press_rate_m_s = 2.0;     //!< descent commanded after touchdown until rotors off
   double home_arrival_radius_m = 1.0;        //!< home reached within [m]
 
   static LandingMissionParams load(const firmware_bridge::params::ParameterNode& root);

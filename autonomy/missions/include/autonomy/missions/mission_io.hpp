@@ -51,6 +51,8 @@ struct MissionOutputs {
   std::optional<planning::NavigationTarget> navigation{};
   planning::OperationMode mode = planning::OperationMode::kNormal;
   std::optional<double> yaw_rate_rad_s{};  //!< replaces the MPC's yaw control (search rotation)
+  //! Without navigation: level attitude with this climb rate (after touchdown: press down).
+  std::optional<double> climb_rate_m_s{};
   std::string state{};                     //!< name of the state, for the downlink
   std::vector<std::string> events{};       //!< things that happened this period
   bool finished = false;                   //!< the mission has ended

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rig/scenario/scenario.hpp"
 
@@ -16,11 +18,18 @@ struct FieldOrigin {
   double latitude_deg = 0, longitude_deg = 0, height_m = 0, x_bearing_deg = 90;
 };
 
+//! What the rig created for one MAV's autonomy.
+struct AutonomyDevices {
+  std::filesystem::path fc_device{};    //!< the flight controller's pty
+  std::filesystem::path feet_device{};  //!< the foot-switch bridge's pty
+  std::vector<std::pair<std::string, std::string>> cameras{};  //!< (name, stream URI)
+  bool synchronous_perception = false;  //!< lockstep: every frame before its control step
+  std::uint16_t downlink_port = 0;      //!< the rig's downlink receiver on loopback
+};
+
 //! The YAML text.
 std::string autonomy_config_yaml(const scenario::VehicleSetup& vehicle,
                                  const std::filesystem::path& models_dir,
-                                 const std::filesystem::path& fc_device,
-                                 const std::filesystem::path& feet_device, const FieldOrigin& field,
-                                 std::uint16_t downlink_port);
+                                 const AutonomyDevices& devices, const FieldOrigin& field);
 
 }  // namespace rig::app

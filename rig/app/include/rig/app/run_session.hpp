@@ -27,6 +27,7 @@ struct RunOptions {
   std::filesystem::path plot_script{};      //!< scripts/plot_run.py (empty: no pictures)
   bool serve = false;                       //!< `rig serve`: no autonomy, run until SIGINT
   bool progress = true;                     //!< progress lines on stderr
+  double camera_scale = 1.0;                //!< camera resolution factor (1 = the camera files')
 };
 
 //! What result.json holds.

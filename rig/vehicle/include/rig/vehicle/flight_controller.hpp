@@ -106,6 +106,7 @@ class FlightController {
   Command resolve(const FlightControllerSetpoint& sp, const VehicleState& s) const;
   Command hold_here(const VehicleState& s) const;
   void process_requests(const VehicleState& s);
+  bool ground_detected(const Command& c, const VehicleState& s, double t_s);
   Command choose_command(const VehicleState& s, double t_s);
   std::array<double, 4> control(const Command& c, const VehicleState& s, double dt);
   std::array<double, 4> idle() const;
@@ -141,6 +142,7 @@ class FlightController {
   Eigen::Vector3d home_world_m_ = Eigen::Vector3d::Zero();
   double go_home_height_m_ = 0.0;
   double touchdown_since_s_ = -1.0;
+  double ground_since_s_ = -1.0;  // SDK descent commanded without descending since
   double finishing_since_s_ = 0.0;
   double last_t_s_ = -1.0;
 

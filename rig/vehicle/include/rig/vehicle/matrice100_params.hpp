@@ -83,6 +83,8 @@ struct FlightControllerParams {
   double landing_descent_rate_m_s = 0.0;      //!< auto landing descent [m/s]
   double touchdown_speed_m_s = 0.0;           //!< touchdown detection speed [m/s]
   double touchdown_time_s = 0.0;              //!< ... held this long [s]
+  double ground_detect_descent_m_s = 0.0;     //!< SDK descent command that detects ground [m/s]
+  double ground_detect_time_s = 0.0;          //!< ... not descending for this long [s]
   double finishing_landing_time_s = 0.0;      //!< spin-down time [s]
   double go_home_height_m = 0.0;              //!< go-home minimum height [m]
   double go_home_speed_m_s = 0.0;             //!< go-home speed [m/s]

@@ -1,0 +1,70 @@
+#pragma once
+// The emulated cameras of one MAV in a run: which cameras a role carries
+// (models/cameras/roles.yaml), one rig::render::CameraDevice each on a Unix
+// socket, and the exposure schedule on the simulated clock. The run session
+// asks for the exposures due after every physics step, so each frame shows
+// the world at its own exposure time and reaches the autonomy before the
+// flight controller's broadcast that closes the period.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "firmware_bridge/camera/frame_server.hpp"
+#include "rig/render/camera_device.hpp"
+
+namespace rig::app {
+
+//! One camera a role carries: the autonomy's name for it and the rig's camera file.
+struct RoleCamera {
+  std::string name;                  //!< the perception's camera name, e.g. "bottom"
+  std::filesystem::path camera_file;  //!< models/cameras/<file>.yaml
+};
+
+//! The cameras of `role` from models/cameras/roles.yaml (none for a role not listed).
+//! Throws firmware_bridge::params::ParameterError naming file and line.
+std::vector<RoleCamera> cameras_of_role(const std::filesystem::path& models_dir,
+                                        const std::string& role);
+
+//! Counters of one camera for result.json.
+struct CameraCounters {
+  std::string name;
+  std::uint64_t exposures = 0;
+  std::uint64_t published = 0;
+  firmware_bridge::camera::FrameServerStats stream;
+};
+
+class MavCameras {
+ public:
+  //! Opens a stream per camera at `socket_dir`/<name>.sock; `scale` scales the resolution.
+  MavCameras(const std::vector<RoleCamera>& cameras, double scale,
+             const render::GroundAppearance& ground, const std::filesystem::path& socket_dir,
+             firmware_bridge::camera::DeliveryMode mode, std::uint64_t seed);
+
+  //! True if some camera's exposure is due at or before `t_ns`.
+  bool due(std::int64_t t_ns) const;
+  //! Exposes and publishes every frame due at or before `t_ns`, stamped with its
+  //! exposure time on the flight controller's clock (the run's time).
+  void capture_due(std::int64_t t_ns, const render::Scene& scene, const render::Pose& vehicle);
+  //! Accepts readers and moves queued bytes (realtime delivery).
+  void service();
+
+  //! (name, stream URI) of each camera, for the autonomy's configuration.
+  std::vector<std::pair<std::string, std::string>> streams() const;
+  std::vector<CameraCounters> counters() const;
+
+ private:
+  struct Camera {
+    std::string name;
+    std::string uri;
+    std::unique_ptr<render::CameraDevice> device;
+    std::int64_t period_ns = 0;
+    std::int64_t next_ns = 0;
+    std::uint64_t exposures = 0;
+    std::uint64_t published = 0;
+  };
+  std::vector<Camera> cameras_;
+};
+
+}  // namespace rig::app
