@@ -3,7 +3,8 @@
 // built from their own models: the rig renders with models/cameras/*.yaml and
 // models/arenas/landing_pattern.yaml, the detector reads
 // models/autonomy/perception.yaml. The truth is the scene's geometry: where
-// the pattern was placed relative to the MAV.
+// the pattern was placed relative to the MAV. HILRIG_EVAL_DUMP=/tmp/x writes
+// each frame's source, bird's-eye and vote images and prints the candidates.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -129,40 +130,69 @@ class Evaluator {
   autonomy::perception::CameraModel model_;
 };
 
-// Prints the envelope: detection and error by height and horizontal distance.
-void print_envelope(Evaluator& e, const char* name, double bearing_rad) {
-  std::printf("%s: rows height [m], columns distance [m]; '.' missed, else error [cm]\n", name);
-  const double distances[] = {0, 1, 2, 3, 4, 6, 8, 10, 12, 15, 20, 25, 30};
-  std::printf("      ");
-  for (double d : distances) std::printf("%5.0f", d);
+// One row of the envelope: the pattern at each distance along `bearing_rad`
+// from a MAV at `height_m`; prints '.' for a miss, else the error in cm.
+std::vector<Outcome> row(Evaluator& e, double height_m, double bearing_rad,
+                         const std::vector<double>& distances_m) {
+  std::vector<Outcome> out;
+  std::printf("  height %.1f m:", height_m);
+  for (double d : distances_m) {
+    const Eigen::Vector2d p(d * std::cos(bearing_rad), d * std::sin(bearing_rad));
+    out.push_back(e.run(height_m, 0.0, p, 11 + static_cast<std::uint64_t>(d * 10)));
+    if (out.back().detected)
+      std::printf(" %4.0f m: %3.0f cm", d, out.back().error_m * 100);
+    else
+      std::printf(" %4.0f m:   miss", d);
+  }
   std::printf("\n");
-  for (double h : {3.0, 4.0, 6.0, 8.0}) {
-    std::printf("%5.1f ", h);
-    for (double d : distances) {
-      const Eigen::Vector2d p(d * std::cos(bearing_rad), d * std::sin(bearing_rad));
-      const auto o = e.run(h, 0.0, p, 11);
-      if (o.detected)
-        std::printf("%5.0f", o.error_m * 100);
-      else
-        std::printf("    .");
+  return out;
+}
+
+void expect_all_within(const std::vector<Outcome>& r, double max_error_m) {
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    EXPECT_TRUE(r[i].detected) << "distance index " << i;
+    if (r[i].detected) {
+      EXPECT_LT(r[i].error_m, max_error_m) << "distance index " << i;
     }
-    std::printf("\n");
   }
 }
 
-TEST(DetectionEnvelope, DumpOne) {
-  if (!std::getenv("HILRIG_EVAL_DUMP")) GTEST_SKIP();
+// The MAV at full resolution: the bottom fisheye finds the pattern below and
+// beside it from 3 to 8 m height, to centimetres.
+TEST(DetectionEnvelope, BottomCameraFindsThePatternBelowAndBeside) {
   Evaluator bottom("landing_bottom", "bottom", 1.0);
-  bottom.run(std::atof(std::getenv("H")), 0.0, {std::atof(std::getenv("X")), std::atof(std::getenv("Y"))}, 11);
+  for (double h : {3.0, 4.0, 6.0, 8.0})
+    expect_all_within(row(bottom, h, 90 * kDeg, {0, 1, 2, 3, 4}), 0.05);
+  expect_all_within(row(bottom, 5.0, -30 * kDeg, {0, 2, 4}), 0.05);
 }
 
-TEST(DetectionEnvelope, PrintBottomAndFront) {
-  for (double scale : {0.5, 1.0}) {
-    Evaluator bottom("landing_bottom", "bottom", scale);
-    Evaluator front("landing_front", "front", scale);
-    std::printf("scale %.2f\n", scale);
-    print_envelope(bottom, "bottom, pattern to the side", 90 * kDeg);
-    print_envelope(front, "front, pattern ahead", 0.0);
+// The front camera (pitched 30 deg down) finds it ahead over the range where
+// the approach uses it.
+TEST(DetectionEnvelope, FrontCameraFindsThePatternAhead) {
+  Evaluator front("landing_front", "front", 1.0);
+  expect_all_within(row(front, 4.0, 0.0, {2, 4, 6, 8}), 0.1);
+  expect_all_within(row(front, 6.0, 0.0, {3, 6, 8, 10}), 0.1);
+  expect_all_within(row(front, 8.0, 0.0, {6, 8, 10, 12}), 0.1);
+  expect_all_within(row(front, 6.0, 25 * kDeg, {4, 8}), 0.1);
+}
+
+// At half resolution (quick runs) the range shrinks with the pixels.
+TEST(DetectionEnvelope, HalfResolutionStillFindsItNearby) {
+  Evaluator bottom("landing_bottom", "bottom", 0.5);
+  Evaluator front("landing_front", "front", 0.5);
+  for (double h : {3.0, 4.0, 6.0}) expect_all_within(row(bottom, h, 90 * kDeg, {0, 1, 2}), 0.05);
+  for (double h : {4.0, 6.0}) expect_all_within(row(front, h, 0.0, {3, 4}), 0.1);
+}
+
+// Sand, field lines and the vehicle without its pattern are not a pattern.
+TEST(DetectionEnvelope, NoPatternNoDetection) {
+  Evaluator bottom("landing_bottom", "bottom", 1.0);
+  Evaluator front("landing_front", "front", 1.0);
+  for (double h : {2.5, 4.0, 8.0}) {
+    for (const Eigen::Vector2d& p : {Eigen::Vector2d(40, 40), Eigen::Vector2d(-60, 10)}) {
+      EXPECT_FALSE(bottom.run(h, 0.3, p, 5).detected) << h;
+      EXPECT_FALSE(front.run(h, 0.3, p, 5).detected) << h;
+    }
   }
 }
 
