@@ -54,39 +54,60 @@ std::vector<std::string> last_row(const fs::path& csv, const std::string& body) 
   return fields;
 }
 
-TEST(RigRun, LandingScenarioFliesToTheSearchPointInLockstep) {
-  const fs::path out = fresh_dir("c1");
-  ChildProcess rig(
-      {.name = "rig",
-       .argv = {(kBinary / "bin/rig").string(), "run",
-                (kSource / "models/scenarios/c1_landing.yaml").string(), "--out", out.string()},
-       .log_path = out.string() + ".log"});
-  const auto status = rig.wait_for(240s);
+// The main job: the unmodified autonomy lands on the vehicle driving the figure
+// eight at 15 km/h, seeing it only through the rendered cameras. Half
+// resolution keeps CI quick (the detector's range shrinks with it; see
+// tests/perception_on_render).
+class LandingSeeds : public ::testing::TestWithParam<int> {};
+
+TEST_P(LandingSeeds, LandsOnTheMovingVehicleInLockstep) {
+  const int seed = GetParam();
+  const fs::path out = fresh_dir("c1-" + std::to_string(seed));
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run",
+                             (kSource / "models/scenarios/c1_landing.yaml").string(), "--seed",
+                             std::to_string(seed), "--camera-scale", "0.5", "--out", out.string()},
+                    .log_path = out.string() + ".log"});
+  const auto status = rig.wait_for(400s);
   ASSERT_TRUE(status) << "rig run did not finish; " << read_text(out.string() + ".log");
   const auto result = read_json(out / "result.json");
-  // Without perception the pattern is never seen: the mission searches until the time limit.
-  EXPECT_EQ(status->code, 1) << read_text(out.string() + ".log");
-  EXPECT_EQ(result["outcome"], "timeout");
+  EXPECT_EQ(status->code, 0) << read_text(out.string() + ".log");
+  ASSERT_EQ(result["outcome"], "landed") << result.dump(2);
+  EXPECT_EQ(result["seed"], seed);
   EXPECT_EQ(result["clock"], "lockstep");
   EXPECT_EQ(result["missed_deadlines"], 0);
-  EXPECT_EQ(result["vehicles"]["mav1"]["mission_state"], "search");
-  EXPECT_NEAR(result["sim_time_s"].get<double>(), 60.0, 0.05);
-  EXPECT_GT(result["vehicles"]["mav1"]["fc_movement_accepted"].get<int>(), 2000);
+  EXPECT_EQ(result["vehicles"]["mav1"]["mission_state"], "done");
+  // Touchdown on the platform (1.5 m square), after the first detection, upright.
+  EXPECT_LT(result["touchdown_offset_m"].get<double>(), 0.75);
+  ASSERT_TRUE(result["t_first_detection_s"].is_number());
+  EXPECT_LT(result["t_first_detection_s"].get<double>(), result["t_landed_s"].get<double>());
   EXPECT_LT(result["max_tilt_deg"].get<double>(), 36.0);  // the N1's tilt limit (35 deg) held
-  // The truth: the MAV hovers over the field centre at the search height.
-  const auto pose = last_row(out / "series/trajectories.csv", "mav1");
-  ASSERT_GE(pose.size(), 6u);
-  EXPECT_NEAR(std::stod(pose[3]), 0.0, 1.0);
-  EXPECT_NEAR(std::stod(pose[4]), 0.0, 1.0);
-  const auto height = last_row(out / "series/heights.csv", "mav1");
-  ASSERT_GE(height.size(), 3u);
-  EXPECT_NEAR(std::stod(height[2]), 8.0, 0.5);
+  // Every frame the cameras exposed reached the autonomy.
+  for (const char* cam : {"bottom", "front"}) {
+    const auto& c = result["vehicles"]["mav1"]["cameras"][cam];
+    EXPECT_GT(c["published"].get<int>(), 1000) << cam;
+    EXPECT_EQ(c["lockstep_timeouts"], 0) << cam;
+  }
+  // The truth agrees: the MAV ends on the platform's top, riding along with it.
+  const auto mav = last_row(out / "series/trajectories.csv", "mav1");
+  const auto platform = last_row(out / "series/trajectories.csv", "landing_platform");
+  ASSERT_GE(mav.size(), 6u);
+  ASSERT_GE(platform.size(), 6u);
+  EXPECT_LT(std::hypot(std::stod(mav[3]) - std::stod(platform[3]),
+                       std::stod(mav[4]) - std::stod(platform[4])),
+            0.75);
+  EXPECT_GT(std::stod(mav[5]), std::stod(platform[5]));
+  EXPECT_LT(std::stod(mav[5]), std::stod(platform[5]) + 0.5);
   // The pictures a person looks at, and the autonomy's clean stop.
   EXPECT_TRUE(fs::exists(out / "top_view.png"));
   EXPECT_TRUE(fs::exists(out / "height_mav1.png"));
-  EXPECT_THAT(read_text(out / "logs/autonomy-mav1.log"), HasSubstr("released control authority"));
+  const std::string log = read_text(out / "logs/autonomy-mav1.log");
+  EXPECT_THAT(log, HasSubstr("landing_decision"));
+  EXPECT_THAT(log, HasSubstr("mission finished: landed"));
   fs::remove_all(out);
 }
+
+INSTANTIATE_TEST_SUITE_P(ThreeSeeds, LandingSeeds, ::testing::Values(1, 2, 3));
 
 // Finds the autonomy started for `config` by its command line.
 pid_t find_autonomy(const fs::path& config) {
@@ -105,7 +126,8 @@ TEST(RigRun, AnAutonomyKilledMidRunEndsTheRunAsCrashedWithEveryChildReaped) {
   ChildProcess rig({.name = "rig",
                     .argv = {(kBinary / "bin/rig").string(), "run",
                              (kSource / "models/scenarios/c1_landing.yaml").string(), "--out",
-                             out.string(), "--clock", "realtime", "--plot-script", ""},
+                             out.string(), "--clock", "realtime", "--plot-script", "",
+                             "--camera-scale", "0.25"},
                     .log_path = out.string() + ".log"});
   const fs::path config = out / "mav1-autonomy.yaml";
   pid_t autonomy = -1;
