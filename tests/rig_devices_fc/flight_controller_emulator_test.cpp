@@ -212,6 +212,35 @@ TEST(FcEmulator, MovementIsConvertedAndClampedToTheLimits) {
   EXPECT_EQ(h.fc.counters().movement_ignored, 1U);
 }
 
+TEST(FcEmulator, ObserverSeesEveryBroadcastOnTheWireAndEveryAcceptedMovement) {
+  FcHarness h;
+  std::vector<std::pair<dji::FlightData, std::int64_t>> seen;
+  std::vector<std::tuple<dji::MovementControl, bool, std::int64_t>> moves;
+  h.fc.set_observer({.broadcast = [&](const dji::FlightData& fd,
+                                      std::int64_t t_ns) { seen.emplace_back(fd, t_ns); },
+                     .movement = [&](const dji::MovementControl& m, bool clamped,
+                                     std::int64_t t_ns) { moves.emplace_back(m, clamped, t_ns); }});
+  h.run(0.5);
+  const dji::MovementMode mpc{dji::HorizontalMode::angle_deg, dji::VerticalMode::velocity_m_s,
+                              dji::YawMode::rate_deg_s, dji::HorizontalFrame::body, false};
+  h.send(dji::MovementControl{mpc, 1, 2, 3, 4}, 0);
+  EXPECT_TRUE(moves.empty()) << "without authority the frame is ignored, not observed";
+  h.activate_and_obtain();
+  h.send(dji::MovementControl{mpc, 1, -50, 0.5f, 4}, 0);
+  ASSERT_EQ(moves.size(), 1u);
+  EXPECT_EQ(std::get<0>(moves[0]), (dji::MovementControl{mpc, 1, -50, 0.5f, 4}))
+      << "as received, before clamping";
+  EXPECT_TRUE(std::get<1>(moves[0]));
+  EXPECT_EQ(std::get<2>(moves[0]), h.t_ns);
+  h.run(0.1);
+  const auto wire = h.pushes<dji::FlightData>();
+  ASSERT_EQ(seen.size(), wire.size()) << "one call per broadcast that left";
+  for (std::size_t i = 0; i < wire.size(); ++i) {
+    EXPECT_TRUE(seen[i].first.same_items(wire[i].first)) << i;
+    EXPECT_EQ(seen[i].second, wire[i].second) << i;
+  }
+}
+
 TEST(FcEmulator, BrakesAndHoversWhenCommandsStop) {
   FcHarness h;
   h.activate_and_obtain();

@@ -292,6 +292,7 @@ void FlightControllerEmulator::on_movement(const dji::MovementControl& m, std::i
   braked_after_timeout_ = false;
   ++counters_.movement_accepted;
   if (clamped) ++counters_.movement_clamped;
+  if (observer_.movement) observer_.movement(m, clamped, t_ns);
 }
 
 // ---- wire out ---------------------------------------------------------------------
@@ -419,6 +420,7 @@ void FlightControllerEmulator::run_broadcasts(const FcVehicleState& s, std::int6
         dji::make_message(dji::FrameHeader{0, false, dji::Encryption::none, next_seq()}, fd);
     ++counters_.broadcasts_sent;
     enqueue(tick_ns, frame.view());
+    if (observer_.broadcast) observer_.broadcast(fd, tick_ns);
   }
 }
 

@@ -19,8 +19,10 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "firmware_bridge/dji/aes.hpp"
@@ -56,6 +58,18 @@ struct FlightControllerCounters {
   std::uint64_t virtual_rc = 0;             //!< 05:00 frames
 };
 
+//! Optional hooks that see what the emulator does, e.g. for the run's
+//! recording (rig/record/run_recording.hpp). Called synchronously; they must
+//! not call back into the emulator.
+struct FlightControllerObserver {
+  //! A flight-data broadcast as queued for the wire, stamped `t_ns` [ns].
+  std::function<void(const firmware_bridge::dji::FlightData&, std::int64_t t_ns)> broadcast;
+  //! A movement-control frame accepted at `t_ns` [ns], as received (before
+  //! clamping); `clamped` if a value was clamped to a limit.
+  std::function<void(const firmware_bridge::dji::MovementControl&, bool clamped, std::int64_t t_ns)>
+      movement;
+};
+
 class FlightControllerEmulator {
  public:
   //! `vehicle` must outlive the emulator; `t0_ns` is the simulated start time.
@@ -83,6 +97,8 @@ class FlightControllerEmulator {
     return rates_hz_;
   }
   const FlightControllerCounters& counters() const { return counters_; }
+  //! Installs hooks (empty functions are skipped); replaces earlier ones.
+  void set_observer(FlightControllerObserver observer) { observer_ = std::move(observer); }
   const firmware_bridge::dji::ParserCounters& parser_counters() const { return parser_.counters(); }
 
  private:
@@ -141,6 +157,7 @@ class FlightControllerEmulator {
   std::uint64_t tick_index_ = 0;
 
   FlightControllerCounters counters_;
+  FlightControllerObserver observer_;
 };
 
 }  // namespace rig::devices
