@@ -4,10 +4,14 @@ hilrig_module(NAME rig_record
     src/crc32.cpp
     src/csv_series_writer.cpp
     src/foxglove_image.cpp
+    src/json_text.cpp
     src/mcap_format.cpp
     src/mcap_reader.cpp
     src/recorder.cpp
     src/recover.cpp
+    src/run_recording.cpp
+    src/run_recording_schemas.cpp
     src/run_series.cpp
-  DEPENDS firmware_bridge_params
+  DEPENDS firmware_bridge_params firmware_bridge_dji firmware_bridge_telemetry
+    firmware_bridge_transport rig_devices rig_vehicle rig_world
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
