@@ -20,6 +20,7 @@
 #include "rig/clock/lockstep_barrier.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
 #include "rig/devices/foot_switch_emulator.hpp"
+#include "rig/record/run_recording.hpp"
 #include "rig/record/run_series.hpp"
 #include "rig/supervisor/child_process.hpp"
 #include "rig/vehicle/matrice100.hpp"
@@ -100,6 +101,7 @@ struct RunSession::Impl {
   transport::UdpEndpoint downlink;
   clock::LockstepBarrier barrier;
   std::unique_ptr<record::RunSeriesWriter> series;
+  std::unique_ptr<record::RunRecording> recording;  // RUN/run.mcap
   std::int64_t step_ns = 1'000'000;
   int steps_per_period = 20;
 
@@ -206,6 +208,12 @@ void RunSession::Impl::build_world() {
     start_devices(*m);
     mavs.push_back(std::move(m));
   }
+  std::vector<std::string> ids;
+  for (const auto& m : mavs) ids.push_back(m->setup.id);
+  recording = std::make_unique<record::RunRecording>(
+      options.out_dir / record::kRunRecordingFile,
+      record::load_run_recording_options(options.models_dir), ids, landing_vehicle != nullptr);
+  for (auto& m : mavs) m->fc->set_observer(recording->fc_observer(m->setup.id));
   series = std::make_unique<record::RunSeriesWriter>(options.out_dir);
   const double hx = arena.length_x_m / 2, hy = arena.width_y_m / 2;
   series->shape("arena", {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}, true);
@@ -339,6 +347,7 @@ void RunSession::Impl::read_downlink() {
     const auto message = firmware_bridge::telemetry::decode_downlink(
         std::span(buffer.data(), std::min(*n, buffer.size())));
     if (!message) continue;
+    recording->downlink(*message);
     for (auto& m : mavs) {
       if (m->setup.id != message->vehicle) continue;
       if (message->mission_state != m->mission_state) {
@@ -484,6 +493,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
         {"fc_parser_rejected_frames", m->fc->parser_counters().rejected_frames()}};
   }
   j["vehicles"] = children;
+  j["recording"] = nlohmann::json::parse(recording->summary_json());
   // Write beside and rename: a crash never leaves half a result.
   const fs::path tmp = options.out_dir / "result.json.tmp";
   std::ofstream(tmp) << j.dump(2) << "\n";
@@ -533,6 +543,13 @@ RunResult RunSession::run() {
       }
     }
     s.read_downlink();
+    for (const auto& m : s.mavs) {
+      s.recording->mav_truth(t_ns, m->setup.id, *m->body);
+      s.recording->fc_counters(t_ns, m->setup.id, *m->fc, *m->fc_link);
+      s.recording->feet_counters(t_ns, m->setup.id, *m->feet, *m->feet_link);
+    }
+    if (s.landing_vehicle) s.recording->platform_truth(t_ns, *s.landing_vehicle);
+    s.recording->advance_to(t_ns);
     if (period % 2 == 0) s.record_series(t_s);
     if (period % 50 == 0) s.series->flush();
     if (Clock::now() - last_progress > 1s) {
@@ -546,6 +563,7 @@ RunResult RunSession::run() {
     }
   }
   result.sim_time_s = s.now_ns() * 1e-9;
+  s.recording->finish(s.now_ns());  // the shutdown that follows is not part of the run
   s.stop_autonomies();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   result.missed_deadlines = s.barrier.missed_deadlines();
