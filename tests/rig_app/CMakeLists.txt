@@ -5,3 +5,13 @@ hilrig_test(NAME rig_run_test
   TIMEOUT 300)
 # The programs under test must exist before the test runs.
 add_dependencies(rig_run_test rig autonomy)
+
+# The recording of a real run: counts, schemas (@mcap/core, as tests/rig_record
+# installs it), byte-identical lockstep runs, a run killed with SIGKILL.
+hilrig_test(NAME rig_recording_test
+  SOURCES rig_recording_test.cpp
+  DEPENDS rig_record rig_supervisor nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 400)
+target_include_directories(rig_recording_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../rig_record)
+add_dependencies(rig_recording_test rig autonomy)

@@ -5,12 +5,65 @@
 //                                                   readMessages() (optionally a time window)
 //   node check.mjs stream FILE                      McapStreamReader: records until EOF
 //
+// The indexed mode also checks every message against its channel's JSON schema
+// (the subset the rig's schemas use: type, enum, properties, required,
+// additionalProperties, items, minItems, maxItems), written here independently
+// of the C++ side: "schemaViolations" counts the messages that do not conform.
+//
 // Exits 1 with {"error": ...} if the reader throws.
 import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { crc32 } from "@foxglove/crc";
 import { open, readFile } from "node:fs/promises";
 
 const [mode, path, startNs, endNs] = process.argv.slice(2);
+
+function typeIs(v, t) {
+  switch (t) {
+    case "object":
+      return v !== null && typeof v === "object" && !Array.isArray(v);
+    case "array":
+      return Array.isArray(v);
+    case "string":
+      return typeof v === "string";
+    case "boolean":
+      return typeof v === "boolean";
+    case "integer":
+      return Number.isInteger(v);
+    case "number":
+      return typeof v === "number";
+    case "null":
+      return v === null;
+    default:
+      return false;
+  }
+}
+
+// Problems of value `v` against `schema`, appended to `out` as "path: what".
+function validate(schema, v, path, out) {
+  if (schema.type !== undefined) {
+    const types = Array.isArray(schema.type) ? schema.type : [schema.type];
+    if (!types.some((t) => typeIs(v, t))) {
+      out.push(`${path}: expected ${types.join("|")}, got ${JSON.stringify(v)}`);
+      return;
+    }
+  }
+  if (schema.enum && !schema.enum.some((e) => e === v)) out.push(`${path}: ${v} not in enum`);
+  if (typeIs(v, "object")) {
+    const props = schema.properties ?? {};
+    for (const r of schema.required ?? []) if (!(r in v)) out.push(`${path}: missing ${r}`);
+    for (const [k, child] of Object.entries(v)) {
+      if (k in props) validate(props[k], child, `${path}.${k}`, out);
+      else if (schema.additionalProperties === false) out.push(`${path}: unexpected ${k}`);
+      else if (typeof schema.additionalProperties === "object")
+        validate(schema.additionalProperties, child, `${path}.${k}`, out);
+    }
+  }
+  if (Array.isArray(v)) {
+    if (schema.minItems !== undefined && v.length < schema.minItems) out.push(`${path}: too few`);
+    if (schema.maxItems !== undefined && v.length > schema.maxItems) out.push(`${path}: too many`);
+    if (schema.items) v.forEach((x, i) => validate(schema.items, x, `${path}[${i}]`, out));
+  }
+}
 
 function countsByTopic(counts, channels) {
   const out = {};
@@ -30,14 +83,31 @@ async function readIndexed() {
   };
   const reader = await McapIndexedReader.Initialize({ readable });
   const counts = new Map();
+  const schemas = new Map();
+  for (const [id, c] of reader.channelsById) {
+    const schema = reader.schemasById.get(c.schemaId);
+    if (schema?.encoding === "jsonschema")
+      schemas.set(id, JSON.parse(new TextDecoder().decode(schema.data)));
+  }
+  let schemaViolations = 0;
+  const firstViolations = [];
   let parsedJson = 0;
   let lastLogTime = -1n;
   let ordered = true;
   const args = startNs ? { startTime: BigInt(startNs), endTime: BigInt(endNs) } : {};
   for await (const m of reader.readMessages(args)) {
     counts.set(m.channelId, (counts.get(m.channelId) ?? 0) + 1);
-    JSON.parse(new TextDecoder().decode(m.data));
+    const value = JSON.parse(new TextDecoder().decode(m.data));
     ++parsedJson;
+    if (schemas.has(m.channelId)) {
+      const problems = [];
+      validate(schemas.get(m.channelId), value, "$", problems);
+      if (problems.length > 0) {
+        ++schemaViolations;
+        if (firstViolations.length < 5)
+          firstViolations.push(`${reader.channelsById.get(m.channelId).topic}: ${problems[0]}`);
+      }
+    }
     if (m.logTime < lastLogTime) ordered = false;
     lastLogTime = m.logTime;
   }
@@ -68,6 +138,8 @@ async function readIndexed() {
     summaryOffsetOpcodes: [...reader.summaryOffsetsByOpcode.keys()].sort((a, b) => a - b),
     countsByTopic: countsByTopic(counts, reader.channelsById),
     parsedJson,
+    schemaViolations,
+    firstViolations,
     orderedByLogTime: ordered,
     dataSectionCrc: reader.dataSectionCrc ?? 0,
     computedDataSectionCrc: crc32(whole.subarray(0, Number(reader.dataEndOffset))),
