@@ -189,6 +189,10 @@ std::uint16_t FlightControllerEmulator::on_authority(const dji::ControlAuthority
     return static_cast<std::uint16_t>(A::released);
   }
   if (vehicle_.state().rc.mode != RcMode::f) return static_cast<std::uint16_t>(A::rc_not_in_f_mode);
+  if (compass_failsafe_) {
+    ++counters_.refused_in_failsafe;
+    return static_cast<std::uint16_t>(A::needs_f_mode);  // the N1 flies ATTI, not GPS mode
+  }
   authority_ = true;
   last_movement_ns_.reset();
   return static_cast<std::uint16_t>(A::obtained);
@@ -352,12 +356,39 @@ void FlightControllerEmulator::step(std::int64_t t_ns) {
   run_broadcasts(s, now_ns_);
 }
 
+void FlightControllerEmulator::set_compass_failsafe(bool on) {
+  if (on && !compass_failsafe_) ++counters_.compass_failsafes;
+  compass_failsafe_ = on;
+  failsafe_handled_ = false;
+}
+
 void FlightControllerEmulator::update_authority(const FcVehicleState& s, std::int64_t t_ns) {
+  if (compass_failsafe_ && !failsafe_handled_) {
+    failsafe_handled_ = true;
+    if (authority_) revoke_authority(t_ns);
+    if (airborne_status() || !s.on_ground) {
+      // ATTI: level attitude, hold height and heading, no position hold.
+      FcSetpoint atti;
+      atti.horizontal = FcSetpoint::Horizontal::tilt;
+      atti.vertical = FcSetpoint::Vertical::velocity;
+      atti.yaw_mode = FcSetpoint::Yaw::rate;
+      vehicle_.set_setpoint(atti);
+    }
+    return;
+  }
+  if (!compass_failsafe_ && !failsafe_handled_) {
+    failsafe_handled_ = true;  // back in GPS mode: hold position until commanded
+    if (airborne_status() || !s.on_ground) vehicle_.brake_and_hover();
+  }
   if (!authority_ || s.rc.mode == RcMode::f) return;
   // The pilot moved the switch out of F: the RC takes over at once.
+  revoke_authority(t_ns);
+  vehicle_.brake_and_hover();
+}
+
+void FlightControllerEmulator::revoke_authority(std::int64_t t_ns) {
   authority_ = false;
   virtual_rc_enabled_ = false;
-  vehicle_.brake_and_hover();
   const auto push = dji::make_message(dji::FrameHeader{0, false, dji::Encryption::none, next_seq()},
                                       dji::LostAuthority{});
   ++counters_.lost_authority_pushes;

@@ -27,6 +27,10 @@ PayloadNodeEmulator::PayloadNodeEmulator(PayloadNodeConfig config) : config_(con
 
 void PayloadNodeEmulator::receive(double t_s, const pl::PayloadFrame& frame) {
   if (frame.id != config_.ids.magnet_command()) return;  // other traffic on the bus
+  if (bus_off_) {
+    ++counters_.dropped_bus_off;  // a bus-off controller hears nothing
+    return;
+  }
   const auto decoded = pl::decode(config_.ids, frame);
   const auto* msg = std::get_if<pl::Message>(&decoded);
   const auto* cmd = msg ? std::get_if<pl::MagnetCommand>(msg) : nullptr;
@@ -85,6 +89,10 @@ std::vector<pl::PayloadFrame> PayloadNodeEmulator::update(double t_s, const Payl
     h.rx_errors = static_cast<std::uint16_t>(std::min<std::uint64_t>(counters_.rejected, 0xffff));
     out.push_back(pl::encode_heartbeat(config_.ids, h));
     ++counters_.heartbeats_sent;
+  }
+  if (bus_off_) {
+    counters_.dropped_bus_off += out.size();
+    out.clear();
   }
   return out;
 }

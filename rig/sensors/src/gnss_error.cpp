@@ -31,6 +31,12 @@ void GnssAtmosphericError::step(double dt_s) {
   down_.step(dt_s, normal_(rng_));
 }
 
+void GnssAtmosphericError::advance_to(double t_s) {
+  if (t_s <= t_s_) return;
+  step(t_s - t_s_);
+  t_s_ = t_s;
+}
+
 Eigen::Vector3d GnssAtmosphericError::error_ned_m() const {
   return scale_ * Eigen::Vector3d(north_.value(), east_.value(), down_.value()) + offset_ned_m_;
 }
@@ -95,7 +101,7 @@ GnssMeasurement GnssReceiverModel::step(double dt_s, const Eigen::Vector3d& p_tr
   GnssMeasurement m;
   if (in_outage()) return m;
   m.has_fix = true;
-  m.p_ned_m = p_true_ned_m + atmosphere_ned_m + white +
+  m.p_ned_m = p_true_ned_m + atmosphere_ned_m + offset_ned_m_ + white +
               Eigen::Vector3d(multipath_north_.value(), multipath_east_.value(), 0.0);
   m.v_ned_m_s = v_true_ned_m_s + white_v;
   m.satellites_used = satellites_;

@@ -85,7 +85,16 @@ VehicleState Matrice100::state() const {
 }
 
 double Matrice100::rotor_thrust_n(int i) const {
-  return mixer_.thrust_n(motors_.omega_rad_s().at(static_cast<std::size_t>(i)));
+  const auto k = static_cast<std::size_t>(i);
+  return rotor_thrust_scale_.at(k) * mixer_.thrust_n(motors_.omega_rad_s().at(k));
+}
+
+void Matrice100::set_rotor_thrust_scale(int i, double scale) {
+  rotor_thrust_scale_.at(static_cast<std::size_t>(i)) = std::clamp(scale, 0.0, 1.0);
+}
+
+void Matrice100::set_magnet_force_scale(double scale) {
+  magnet_force_scale_ = std::clamp(scale, 0.0, 1.0);
 }
 
 void Matrice100::before_step(world::World& world, double t_s, double h_s) {
@@ -102,10 +111,10 @@ void Matrice100::apply_rotor_forces() {
   const auto& omega = motors_.omega_rad_s();
   double torque_z = 0.0;
   for (std::size_t i = 0; i < 4; ++i) {
-    const double t = mixer_.thrust_n(omega[i]);
+    const double t = rotor_thrust_scale_[i] * mixer_.thrust_n(omega[i]);
     dBodyAddRelForceAtRelPos(body_, 0, 0, t, pos[i].x(), pos[i].y(), pos[i].z());
-    torque_z -=
-        params_.rotors.spin_directions[i] * params_.rotors.torque_coefficient * omega[i] * omega[i];
+    torque_z -= rotor_thrust_scale_[i] * params_.rotors.spin_directions[i] *
+                params_.rotors.torque_coefficient * omega[i] * omega[i];
   }
   dBodyAddRelTorque(body_, 0, 0, torque_z);
 }
@@ -117,7 +126,7 @@ void Matrice100::apply_magnets(const world::World& world) {
   if (!magnets_on_) return;
   const FeetParams& f = params_.feet;
   const double half = 0.5 * f.pad_box_m.z();
-  const double per_foot = f.magnet_force_total_n / 4.0;
+  const double per_foot = magnet_force_scale_ * f.magnet_force_total_n / 4.0;
   dVector3 down;
   dBodyVectorToWorld(body_, 0, 0, -1, down);
   const Eigen::Vector3d dir(down[0], down[1], down[2]);

@@ -30,8 +30,13 @@ void WindModel::set_steady_world_m_s(const Eigen::Vector3d& steady) {
   compose();
 }
 
+void WindModel::set_fault_gust_world_m_s(const Eigen::Vector3d& gust) {
+  fault_gust_world_m_s_ = gust;
+  compose();
+}
+
 void WindModel::compose() {
-  wind_world_m_s_ = params_.steady_world_m_s + gust_world_m_s_;
+  wind_world_m_s_ = params_.steady_world_m_s + gust_world_m_s_ + fault_gust_world_m_s_;
   const double speed = wind_world_m_s_.norm();
   if (speed > params_.max_speed_m_s) {
     wind_world_m_s_ *= params_.max_speed_m_s / speed;

@@ -54,6 +54,8 @@ struct FlightControllerCounters {
   std::uint64_t movement_timeouts = 0;      //!< brake-and-hover after silence
   std::uint64_t data_to_mobile = 0;         //!< 00:FE frames (dropped: no mobile app)
   std::uint64_t virtual_rc = 0;             //!< 05:00 frames
+  std::uint64_t compass_failsafes = 0;      //!< times the compass failsafe engaged
+  std::uint64_t refused_in_failsafe = 0;    //!< obtain-control requests refused meanwhile
 };
 
 class FlightControllerEmulator {
@@ -76,6 +78,14 @@ class FlightControllerEmulator {
   bool activated() const { return activated_; }
   //! True while the onboard computer holds control authority.
   bool has_authority() const { return authority_; }
+  //! Fault hook (compass failsafe): the N1 finds its compass inconsistent and
+  //! leaves GPS mode for ATTI. At the next step it revokes the computer's
+  //! authority (02:01 push, as when the RC switch leaves F), holds level attitude
+  //! and height in the air (drifting with the wind), and answers obtain-control
+  //! with 0x0006 (needs F / GPS mode) until the fault clears; authority is not
+  //! given back by itself.
+  void set_compass_failsafe(bool on);
+  bool compass_failsafe() const { return compass_failsafe_; }
   //! The flight status the N1 reports.
   firmware_bridge::dji::FlightStatus flight_status() const { return status_; }
   //! Current broadcast rate of each item [Hz].
@@ -110,6 +120,7 @@ class FlightControllerEmulator {
   void on_movement(const firmware_bridge::dji::MovementControl& m, std::int64_t t_ns);
 
   void update_authority(const FcVehicleState& s, std::int64_t t_ns);
+  void revoke_authority(std::int64_t t_ns);
   void update_status(const FcVehicleState& s, std::int64_t t_ns);
   void update_movement_timeout(std::int64_t t_ns);
   void run_broadcasts(const FcVehicleState& s, std::int64_t t_ns);
@@ -134,6 +145,8 @@ class FlightControllerEmulator {
   std::optional<std::int64_t> last_movement_ns_;
   bool braked_after_timeout_ = false;
   std::uint8_t last_mode_byte_ = 0;
+  bool compass_failsafe_ = false;
+  bool failsafe_handled_ = true;
 
   std::array<unsigned, firmware_bridge::dji::kBroadcastItems> rates_hz_{};
   std::int64_t t0_ns_ = 0;

@@ -45,6 +45,7 @@ struct PayloadNodeCounters {
   std::uint64_t commands = 0;          //!< magnet commands applied
   std::uint64_t rejected = 0;          //!< frames to the node it rejected (bad dlc/value)
   std::uint64_t command_timeouts = 0;  //!< times the magnet was forced off
+  std::uint64_t dropped_bus_off = 0;   //!< frames made or heard while the controller was bus-off
 };
 
 class PayloadNodeEmulator {
@@ -57,6 +58,12 @@ class PayloadNodeEmulator {
                                                              const PayloadNodeInputs& in);
   //! Whether the electromagnet is energised (for the world's magnet physics).
   bool magnet_on() const { return magnet_on_; }
+  //! Fault hook (CAN bus off): the node's CAN controller has left the bus. The
+  //! node keeps running (its status sequence goes on, so the host sees the gap
+  //! afterwards) but nothing it makes reaches the bus and it hears no command,
+  //! so its command timeout switches the magnet off.
+  void set_bus_off(bool on) { bus_off_ = on; }
+  bool bus_off() const { return bus_off_; }
   const PayloadNodeCounters& counters() const { return counters_; }
 
  private:
@@ -66,6 +73,7 @@ class PayloadNodeEmulator {
   std::optional<double> next_heartbeat_s_;
   std::optional<double> last_command_s_;
   bool magnet_on_ = false;
+  bool bus_off_ = false;
   bool command_timeout_ = false;
   bool fresh_pending_ = false;
   std::uint8_t status_sequence_ = 0;

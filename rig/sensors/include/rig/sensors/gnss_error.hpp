@@ -35,8 +35,12 @@ class GnssAtmosphericError {
   void set_scale(double scale) { scale_ = scale; }
   //! Fault hook: adds a constant offset [m] (GNSS jump).
   void set_offset_ned_m(const Eigen::Vector3d& offset) { offset_ned_m_ = offset; }
+  //! Steps once up to the simulated time `t_s` [s]; later calls for the same
+  //! time do nothing, so every receiver sharing this error may call it.
+  void advance_to(double t_s);
 
  private:
+  double t_s_ = 0.0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   GaussMarkov north_, east_, down_;
@@ -85,6 +89,9 @@ class GnssReceiverModel {
                        const Eigen::Vector3d& atmosphere_ned_m);
   //! Fault hook: forces an outage while true.
   void set_forced_outage(bool on) { forced_outage_ = on; }
+  //! Fault hook: adds a constant offset to this receiver's position [m, NED] (GNSS jump).
+  void set_offset_ned_m(const Eigen::Vector3d& offset) { offset_ned_m_ = offset; }
+  const Eigen::Vector3d& offset_ned_m() const { return offset_ned_m_; }
   //! True while a random or forced outage lasts.
   bool in_outage() const { return forced_outage_ || outage_left_s_ > 0.0; }
 
@@ -100,6 +107,7 @@ class GnssReceiverModel {
   int satellites_;
   double outage_left_s_ = 0.0;
   bool forced_outage_ = false;
+  Eigen::Vector3d offset_ned_m_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace rig::sensors

@@ -42,6 +42,15 @@ class Matrice100 : public world::Actor {
   const FlightController& flight_controller() const { return fc_; }
   //! Switches the foot magnets on or off.
   void set_magnets(bool on) { magnets_on_ = on; }
+  //! Fault hook (weak magnet): scales the pull of every foot magnet, 1 = nominal.
+  void set_magnet_force_scale(double scale);
+  double magnet_force_scale() const { return magnet_force_scale_; }
+  //! Fault hook (motor failure): scales rotor `i`'s thrust and reaction torque,
+  //! 0 = a dead motor or ESC, 1 = nominal. The inner loop does not know.
+  void set_rotor_thrust_scale(int i, double scale);
+  double rotor_thrust_scale(int i) const {
+    return rotor_thrust_scale_.at(static_cast<std::size_t>(i));
+  }
   bool magnets_on() const { return magnets_on_; }
   //! Foot switch states, foot-major (foot i has switches 2i and 2i+1).
   const std::array<bool, kSwitches>& foot_switches() const { return switches_; }
@@ -96,6 +105,8 @@ class Matrice100 : public world::Actor {
   std::array<double, 4> magnet_force_n_{};
   std::array<double, 4> omega_cmd_{};
   bool magnets_on_ = false;
+  double magnet_force_scale_ = 1.0;
+  std::array<double, 4> rotor_thrust_scale_{1.0, 1.0, 1.0, 1.0};
   double mass_kg_ = 0.0;
   double payload_kg_ = 0.0;
   Eigen::Vector3d payload_p_body_m_ = Eigen::Vector3d::Zero();

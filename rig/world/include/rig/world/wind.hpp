@@ -25,6 +25,9 @@ class WindModel {
   const Eigen::Vector3d& gust_world_m_s() const { return gust_world_m_s_; }
   //! Replaces the steady component (a scenario event).
   void set_steady_world_m_s(const Eigen::Vector3d& steady);
+  //! Fault hook: an extra gust [m/s, world frame] added to steady + gust (zero clears it).
+  void set_fault_gust_world_m_s(const Eigen::Vector3d& gust);
+  const Eigen::Vector3d& fault_gust_world_m_s() const { return fault_gust_world_m_s_; }
 
  private:
   void compose();
@@ -34,6 +37,7 @@ class WindModel {
   std::normal_distribution<double> normal_{0.0, 1.0};
   Eigen::Vector3d gust_world_m_s_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d wind_world_m_s_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d fault_gust_world_m_s_ = Eigen::Vector3d::Zero();
 };
 
 //! Quadratic drag per body axis: F_i = -1/2 rho CdA_i |u_i| u_i with u the body's
