@@ -8,3 +8,4 @@ attitude_sigma_rad: {value: 0.0087, unit: rad, min: 0.0, max: 0.1, description: 
 attitude_time_s: {value: 10.0, unit: s, min: 0.01, max: 1000.0, description: correlation time of the attitude error (assumption)}
 satellites_for_health_1: {value: 6, unit: count, min: 4, max: 20, description: fewest satellites for GPS health 1 in the broadcast (assumption)}
 satellites_for_health_5: {value: 10, unit: count, min: 5, max: 30, description: satellites for GPS health 5 (assumption)}
+gnss_epoch_rate_hz: {value: 5.0, unit: Hz, min: 0.1, max: 20.0, description: GNSS solutions per second the N1 fuses (u-blox class receiver at 5 Hz)}

@@ -22,9 +22,35 @@ FcVehicleAdapter::FcVehicleAdapter(vehicle::Matrice100& mav,
   v_prev_world_m_s_ = mav.state().v_world_m_s;
 }
 
+void FcVehicleAdapter::use_realistic_sensors(const sensors::NavigationSensorParams& params,
+                                             sensors::GnssAtmosphericError& atmosphere,
+                                             std::uint64_t seed) {
+  navigation_ = std::make_unique<sensors::NavigationSensors>(params, atmosphere, seed);
+  motors_were_on_ = mav_.flight_controller().motors_are_on();
+  step_navigation(t_s_);
+}
+
+void FcVehicleAdapter::step_navigation(double t_s) {
+  const vehicle::VehicleState s = mav_.state();
+  sensors::NavigationSensorTruth truth;
+  truth.state.p_ned_m = field_.ned_from_field(s.p_world_m);
+  truth.state.v_ned_m_s = field_.ned_from_field(s.v_world_m_s);
+  truth.state.q_ned_body = field_.q_ned_frd(s.q_world_body);
+  truth.altitude_m = field_.geodetic_from_field(s.p_world_m).height_m;
+  // The surface below is taken as the take-off level (the ground effect fades by 2 m).
+  truth.height_agl_m = s.p_world_m.z() - takeoff_z_m_;
+  const bool motors_on = mav_.flight_controller().motors_are_on();
+  truth.rotors_on = motors_on;
+  navigation_->step(t_s, truth);
+  // The N1 latches its take-off height reference when the motors start.
+  if (motors_on && !motors_were_on_) navigation_->latch_takeoff_reference();
+  motors_were_on_ = motors_on;
+}
+
 void FcVehicleAdapter::update(double t_s) {
   const double dt = t_s - t_s_;
   if (dt <= 0) return;
+  if (navigation_) step_navigation(t_s);
   const Eigen::Vector3d v = mav_.state().v_world_m_s;
   const Eigen::Vector3d a = (v - v_prev_world_m_s_) / dt;
   const double k = dt / (kAccelerationFilterTau_s + dt);
@@ -47,6 +73,17 @@ devices::FcVehicleState FcVehicleAdapter::state() const {
   out.altitude_m = g.height_m;
   out.height_above_takeoff_m = s.p_world_m.z() - takeoff_z_m_;
   out.gps_health = 5;
+  if (navigation_) {
+    const sensors::FusedNavigation& e = navigation_->estimate();
+    out.q_ground_body = e.q_ned_body;
+    out.v_ground_m_s = e.v_ned_m_s;
+    const auto ge = field_.geodetic_from_field(field_.field_from_ned(e.p_ned_m));
+    out.latitude_rad = ge.latitude_deg * kRad;
+    out.longitude_rad = ge.longitude_deg * kRad;
+    out.altitude_m = e.altitude_m;
+    out.height_above_takeoff_m = e.height_above_takeoff_m;
+    out.gps_health = static_cast<std::uint8_t>(e.gps_health);
+  }
   out.battery_pct = 100.0 * mav_.battery().state_of_charge();
   const auto& switches = mav_.foot_switches();
   out.on_ground = std::any_of(switches.begin(), switches.end(), [](bool b) { return b; });

@@ -73,6 +73,11 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   s.reply_timeout_s =
       root.has("reply_timeout_s") ? root.number("reply_timeout_s", 0.001, 60.0) : 0.5;
   if (root.has("basestation")) s.basestation = root.boolean("basestation");
+  if (root.has("sensors")) {
+    s.sensors = root.choice("sensors", {"ideal", "realistic"}) == "realistic"
+                    ? SensorMode::realistic
+                    : SensorMode::ideal;
+  }
 
   if (root.has("landing_vehicle")) {
     const auto lv = root.child("landing_vehicle");

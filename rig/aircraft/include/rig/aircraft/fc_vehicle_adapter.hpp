@@ -6,12 +6,18 @@
 // changes go through firmware_bridge::field_frame, which the autonomy's driver
 // uses too.
 //
-// The state it reports is the flight controller's fused estimate. For now that
-// is the truth (ideal sensors, as DJI's own simulator reports it); the sensor
-// error models of rig/sensors plug in here.
+// The state it reports is the flight controller's fused estimate: the truth
+// with ideal sensors (as DJI's own simulator reports it), or with realistic
+// sensors (use_realistic_sensors) the outcome model of rig/sensors: position =
+// truth + GNSS error, height above take-off = barometric with its drift and
+// ground effect, velocity and attitude with small correlated errors, GPS health
+// from the satellites. Angular rate and acceleration stay truth-derived.
+
+#include <memory>
 
 #include "firmware_bridge/field_frame/field_frame.hpp"
 #include "rig/devices/flight_controller_vehicle.hpp"
+#include "rig/sensors/navigation_sensors.hpp"
 #include "rig/vehicle/matrice100.hpp"
 
 namespace rig::aircraft {
@@ -26,6 +32,12 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
   void update(double t_s);
   //! The pilot's RC mode switch (scenario state).
   void set_rc_mode(devices::RcMode mode) { rc_mode_ = mode; }
+  //! Reports the N1's estimate from the sensor error models from now on.
+  //! `atmosphere` is the arena's common GNSS error and must outlive the adapter.
+  void use_realistic_sensors(const sensors::NavigationSensorParams& params,
+                             sensors::GnssAtmosphericError& atmosphere, std::uint64_t seed);
+  //! The sensors behind the estimate (their fault hooks); null with ideal sensors.
+  sensors::NavigationSensors* navigation() { return navigation_.get(); }
 
   devices::FcVehicleState state() const override;
   void set_motors(bool on) override;
@@ -39,6 +51,8 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
       double max_total_thrust_n);
 
  private:
+  void step_navigation(double t_s);
+
   vehicle::Matrice100& mav_;
   const firmware_bridge::field_frame::FieldFrame& field_;
   double t_s_;
@@ -46,6 +60,8 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
   Eigen::Vector3d v_prev_world_m_s_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_world_m_s2_ = Eigen::Vector3d::Zero();
   devices::RcMode rc_mode_ = devices::RcMode::f;
+  std::unique_ptr<sensors::NavigationSensors> navigation_;
+  bool motors_were_on_ = false;
 };
 
 }  // namespace rig::aircraft

@@ -48,6 +48,10 @@ struct WindSetup {
   double gust_correlation_time_s = 2.0;
 };
 
+//! What the flight controller's broadcast carries: truth (`ideal`) or the N1's
+//! estimate from the sensor error models of rig/sensors (`realistic`).
+enum class SensorMode : std::uint8_t { ideal, realistic };
+
 //! One entry of the fault schedule, kept as written; the fault module validates kinds.
 struct FaultEntry {
   std::string device{};
@@ -67,6 +71,7 @@ struct Scenario {
   double reply_timeout_s = 0.5;    //!< lockstep bounded wait for each reply (wall clock)
   LandingVehicleSetup landing_vehicle{};
   WindSetup wind{};
+  SensorMode sensors = SensorMode::ideal;  //!< `sensors:` key; ideal when absent
   std::vector<VehicleSetup> vehicles{};
   std::vector<FaultEntry> faults{};
   bool basestation = false;
