@@ -1,0 +1,97 @@
+#pragma once
+// Applies a fault schedule where the faults act: the caller registers the
+// fault hooks of its run (serial links, the N1 emulator, sensor models, switch
+// banks, the payload node, the vehicles, the wind) under their device names,
+// then calls step() once per physics step. On every start or end event the
+// device's hooks are recomputed from all the faults active on it, so
+// overlapping faults combine (losses compound, latencies add, scales multiply,
+// offsets add); a wind gust is re-evaluated every step while it acts.
+//
+//   FaultInjector injector(FaultSchedule::load(scenario));
+//   injector.add_serial("mav1/fc", fc_link);
+//   injector.add_flight_controller("mav1/fc", fc);
+//   ...
+//   for each step: injector.step(t_s, heights);
+
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "firmware_bridge/transport/virtual_serial_device.hpp"
+#include "rig/devices/flight_controller_emulator.hpp"
+#include "rig/devices/payload_node_emulator.hpp"
+#include "rig/faults/fault_schedule.hpp"
+#include "rig/sensors/barometer.hpp"
+#include "rig/sensors/contact_switch.hpp"
+#include "rig/sensors/gnss_error.hpp"
+#include "rig/sensors/lidar_lite.hpp"
+#include "rig/vehicle/matrice100.hpp"
+#include "rig/world/wind.hpp"
+
+namespace rig::faults {
+
+//! The 1-cos gust profile: 0 at the start, `peak` after `rise_time_s`, held.
+Eigen::Vector3d gust_profile_m_s(const Eigen::Vector3d& peak, double rise_time_s,
+                                 double since_start_s);
+
+//! The fault hooks of one MAV in `rig run`; null members are not emulated.
+struct MavFaultTargets {
+  std::string id{};                                                      //!< vehicle id
+  vehicle::Matrice100* body = nullptr;                                   //!< motors, foot magnets
+  devices::FlightControllerEmulator* fc = nullptr;                       //!< compass failsafe
+  firmware_bridge::transport::VirtualSerialDevice* fc_link = nullptr;    //!< id/fc serial
+  firmware_bridge::transport::VirtualSerialDevice* feet_link = nullptr;  //!< id/feet serial
+  sensors::ContactSwitchBank* foot_switches = nullptr;                   //!< eight foot switches
+  sensors::GnssReceiverModel* gnss = nullptr;                            //!< id/gnss
+  sensors::BarometerModel* baro = nullptr;                               //!< id/baro
+};
+
+class FaultInjector {
+ public:
+  explicit FaultInjector(FaultSchedule schedule);
+  //! Registers every hook of one MAV under its device names.
+  void add_mav(const MavFaultTargets& t);
+
+  // Targets; each must outlive the injector. `device` is the schedule's name.
+  void add_serial(const std::string& device, firmware_bridge::transport::VirtualSerialDevice& link);
+  void add_flight_controller(const std::string& device, devices::FlightControllerEmulator& fc);
+  void add_gnss_receiver(const std::string& device, sensors::GnssReceiverModel& receiver);
+  void add_gnss_atmosphere(sensors::GnssAtmosphericError& atmosphere);
+  void add_barometer(const std::string& device, sensors::BarometerModel& barometer);
+  //! Foot switches ("mav1/feet") or the rod switch ("mav1/gripper", switch 0).
+  void add_switches(const std::string& device, sensors::ContactSwitchBank& bank, int count);
+  void add_lidar(const std::string& device, sensors::LidarLiteModel& lidar);
+  void add_payload_node(const std::string& device, devices::PayloadNodeEmulator& node);
+  //! The vehicle `id`: "id/motors" (motor failure) and "id/feet" (weak foot magnets).
+  void add_vehicle(const std::string& id, vehicle::Matrice100& mav);
+  void add_wind(world::WindModel& wind);
+
+  //! Faults with no registered target for their kind (device not in this run).
+  std::vector<const Fault*> unbound() const;
+  //! Evaluates the schedule at `t_s`, applies what changed; returns this step's events.
+  const std::vector<FaultEvent>& step(double t_s, std::span<const VehicleHeight> heights);
+
+  FaultSchedule& schedule() { return schedule_; }
+  const FaultSchedule& schedule() const { return schedule_; }
+
+ private:
+  bool bound(const Fault& f) const;
+  void apply(const std::string& device, double t_s);
+  std::vector<std::size_t> active_on(const std::string& device) const;
+
+  FaultSchedule schedule_;
+  std::map<std::string, firmware_bridge::transport::VirtualSerialDevice*> serial_;
+  std::map<std::string, devices::FlightControllerEmulator*> fc_;
+  std::map<std::string, sensors::GnssReceiverModel*> gnss_;
+  sensors::GnssAtmosphericError* atmosphere_ = nullptr;
+  std::map<std::string, sensors::BarometerModel*> baro_;
+  std::map<std::string, std::pair<sensors::ContactSwitchBank*, int>> switches_;
+  std::map<std::string, sensors::LidarLiteModel*> lidar_;
+  std::map<std::string, devices::PayloadNodeEmulator*> payload_;
+  std::map<std::string, vehicle::Matrice100*> vehicles_;  // by vehicle id
+  world::WindModel* wind_ = nullptr;
+  bool gust_active_ = false;
+};
+
+}  // namespace rig::faults
