@@ -14,6 +14,7 @@
 
 #include "firmware_bridge/params/parameter_file.hpp"
 #include "rig/app/run_session.hpp"
+#include "rig/faults/fault_schedule.hpp"
 
 namespace fs = std::filesystem;
 
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
   rig::scenario::Scenario scenario;
   try {
     scenario = rig::scenario::Scenario::load(scenario_file);
+    rig::faults::FaultSchedule::load(scenario);  // kinds and parameters, before anything starts
     if (seed) scenario.seed = *seed;
     if (!clock_text.empty()) scenario.clock = rig::clock::ClockMode::parse(clock_text);
     if (serving) scenario.clock = rig::clock::ClockMode::parse("realtime");

@@ -20,6 +20,7 @@
 #include "rig/clock/lockstep_barrier.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
 #include "rig/devices/foot_switch_emulator.hpp"
+#include "rig/faults/fault_injector.hpp"
 #include "rig/record/run_series.hpp"
 #include "rig/supervisor/child_process.hpp"
 #include "rig/vehicle/matrice100.hpp"
@@ -74,6 +75,7 @@ struct MavSlot {
   std::unique_ptr<aircraft::FcVehicleAdapter> adapter;
   std::unique_ptr<devices::FlightControllerEmulator> fc;
   std::unique_ptr<transport::VirtualSerialDevice> fc_link;
+  std::unique_ptr<sensors::ContactSwitchBank> foot_switches;  // contacts -> switch outputs
   std::unique_ptr<devices::FootSwitchEmulator> feet;
   std::unique_ptr<transport::VirtualSerialDevice> feet_link;
   std::unique_ptr<supervisor::ChildProcess> autonomy;
@@ -100,6 +102,9 @@ struct RunSession::Impl {
   transport::UdpEndpoint downlink;
   clock::LockstepBarrier barrier;
   std::unique_ptr<record::RunSeriesWriter> series;
+  std::unique_ptr<sensors::GnssAtmosphericError> atmosphere;  // sensors: realistic
+  std::unique_ptr<faults::FaultInjector> fault_injector;
+  std::vector<faults::VehicleHeight> heights;  // the truth the fault conditions read
   std::int64_t step_ns = 1'000'000;
   int steps_per_period = 20;
 
@@ -127,6 +132,7 @@ struct RunSession::Impl {
   void progress(double t_s, double wall_s) const;
   void write_device_map() const;
   void stop_autonomies();
+  void start_faults();
 };
 
 // The autonomy releases control authority when asked to stop; the world keeps
@@ -186,6 +192,12 @@ void RunSession::Impl::build_world() {
                                                               scenario.landing_vehicle.start_s_m);
   }
   const auto mav_params = vehicle::Matrice100Params::load_default(options.models_dir.string());
+  std::optional<sensors::NavigationSensorParams> nav_params;
+  if (scenario.sensors == scenario::SensorMode::realistic) {
+    nav_params = sensors::NavigationSensorParams::load(options.models_dir / "sensors");
+    atmosphere = std::make_unique<sensors::GnssAtmosphericError>(nav_params->atmosphere,
+                                                                 world->derive_seed(0x61746d6fULL));
+  }
   fs::create_directories(options.out_dir / "logs");
   for (const auto& setup : scenario.vehicles) {
     auto m = std::make_unique<MavSlot>();
@@ -202,6 +214,11 @@ void RunSession::Impl::build_world() {
     m->rest_z_m = feet_depth_m;
     m->adapter = std::make_unique<aircraft::FcVehicleAdapter>(*m->body, field, 0.0);
     m->adapter->set_rc_mode(rc_mode(setup.flight_controller.rc_mode));
+    if (nav_params) {
+      m->adapter->use_realistic_sensors(
+          *nav_params, *atmosphere,
+          world->derive_seed(std::hash<std::string>{}(setup.id + "/nav")));
+    }
     m->participant = barrier.add_participant(setup.id);
     start_devices(*m);
     mavs.push_back(std::move(m));
@@ -218,6 +235,38 @@ void RunSession::Impl::build_world() {
     }
     series->shape("track", track, true);
   }
+  start_faults();
+}
+
+// The fault schedule (docs/faults.md) on this run's devices, sensors, vehicles and wind.
+void RunSession::Impl::start_faults() {
+  fault_injector = std::make_unique<faults::FaultInjector>(faults::FaultSchedule::load(scenario));
+  fault_injector->add_wind(world->wind());
+  if (atmosphere) fault_injector->add_gnss_atmosphere(*atmosphere);
+  for (auto& m : mavs) {
+    auto* nav = m->adapter->navigation();
+    fault_injector->add_mav({.id = m->setup.id,
+                             .body = m->body.get(),
+                             .fc = m->fc.get(),
+                             .fc_link = m->fc_link.get(),
+                             .feet_link = m->feet_link.get(),
+                             .foot_switches = m->foot_switches.get(),
+                             .gnss = nav ? &nav->receiver() : nullptr,
+                             .baro = nav ? &nav->barometer() : nullptr});
+    heights.push_back({m->setup.id, 0.0});
+  }
+  for (const auto* f : fault_injector->unbound()) {
+    std::fprintf(stderr,
+                 "[rig] %s: fault %s on %s: that device is not emulated in rig run yet; "
+                 "ignored\n",
+                 f->where.c_str(), std::string(faults::to_string(f->kind)).c_str(),
+                 f->device.c_str());
+  }
+  fault_injector->schedule().set_on_event([](const faults::FaultEvent& e) {
+    std::fprintf(stderr, "[rig] t=%.3f s fault %s %s on %s\n", e.t_s,
+                 std::string(faults::to_string(e.kind)).c_str(),
+                 std::string(faults::to_string(e.phase)).c_str(), e.device.c_str());
+  });
 }
 
 void RunSession::Impl::start_devices(MavSlot& m) {
@@ -238,6 +287,12 @@ void RunSession::Impl::start_devices(MavSlot& m) {
       ParameterNode::load_file(options.models_dir / "devices/foot_switch_bridge.yaml");
   const auto feet_config = devices::FootSwitchBridgeConfig::load(feet_node);
   m.feet = std::make_unique<devices::FootSwitchEmulator>(feet_config);
+  // Ideal sensors: the switches follow the contacts exactly (stuck faults still apply).
+  auto switch_params = sensors::ContactSwitchParams::load(
+      ParameterNode::load_file(options.models_dir / "sensors/contact_switches.yaml"));
+  if (scenario.sensors == scenario::SensorMode::ideal) switch_params.bounce_duration_s = 0.0;
+  m.foot_switches = std::make_unique<sensors::ContactSwitchBank>(
+      switch_params, vehicle::Matrice100::kSwitches, seed + 2);
   m.feet_link = std::make_unique<transport::VirtualSerialDevice>(
       transport::VirtualSerialConfig{.link_path = dir / "feet",
                                      .baud_rate = feet_config.baud_rate,
@@ -261,6 +316,9 @@ void RunSession::Impl::step_physics() {
   world->step();
   const std::int64_t t_ns = now_ns();
   const double t_s = world->time_s();
+  for (std::size_t i = 0; i < mavs.size(); ++i)
+    heights[i].height_m = mavs[i]->body->state().p_world_m.z() - mavs[i]->rest_z_m;
+  fault_injector->step(t_s, heights);
   for (auto& m : mavs) {
     m->adapter->update(t_s);
     m->fc->step(t_ns);
@@ -271,6 +329,7 @@ void RunSession::Impl::step_physics() {
     const auto& switches = m->body->foot_switches();
     for (std::size_t i = 0; i < switches.size(); ++i)
       bits |= static_cast<std::uint8_t>(switches[i] ? 1u << i : 0u);
+    bits = m->foot_switches->step(step_ns * 1e-9, bits);
     const auto feet_bytes = m->feet->update(t_s, bits);
     if (!feet_bytes.empty()) m->feet_link->send(feet_bytes, sim_time_point(t_ns));
     const double tilt = tilt_deg(m->body->state().q_world_body);
@@ -484,6 +543,14 @@ void RunSession::Impl::write_result(const RunResult& r) const {
         {"fc_parser_rejected_frames", m->fc->parser_counters().rejected_frames()}};
   }
   j["vehicles"] = children;
+  nlohmann::json fault_events = nlohmann::json::array();
+  for (const auto& e : fault_injector->schedule().history()) {
+    fault_events.push_back({{"t_s", e.t_s},
+                            {"device", e.device},
+                            {"kind", faults::to_string(e.kind)},
+                            {"phase", faults::to_string(e.phase)}});
+  }
+  j["fault_events"] = fault_events;
   // Write beside and rename: a crash never leaves half a result.
   const fs::path tmp = options.out_dir / "result.json.tmp";
   std::ofstream(tmp) << j.dump(2) << "\n";
