@@ -4,3 +4,8 @@ hilrig_test(NAME rig_faults_test
           firmware_bridge_dji firmware_bridge_footswitch firmware_bridge_gnss
           firmware_bridge_payload
   LABELS unit)
+
+hilrig_test(NAME rig_faults_pty_test
+  SOURCES serial_faults_pty_test.cpp
+  DEPENDS rig_faults firmware_bridge_transport
+  LABELS integration)

@@ -479,6 +479,8 @@ TEST(FaultOnTheWire, MotorFailureTipsTheMavAndTheBroadcastShowsIt) {
     max_descent_m_s = std::max(max_descent_m_s, s.v_ground_m_s.z());
   });
   EXPECT_GT(max_tilt_deg, 30.0);  // a quad with a dead rotor cannot hold its attitude
+  RecordProperty("max_tilt_deg", std::to_string(max_tilt_deg));
+  RecordProperty("max_descent_m_s", std::to_string(max_descent_m_s));
 }
 
 TEST(FaultOnTheWire, WeakMagnetScalesTheFootMagnetPull) {

@@ -172,7 +172,9 @@ TEST(FaultSchedule, TimeStartDurationEndAndCallback) {
       "  - {device: mav1/fc, kind: compass_failsafe, at_s: 1.0, duration_s: 0.5}\n"
       "  - {device: mav1/fc, kind: serial_disconnect, at_s: 1.2}\n");
   std::vector<std::string> seen;
-  s.set_on_event([&](const FaultEvent& e) {
+  int second_listener = 0;
+  s.add_event_listener([&](const FaultEvent&) { ++second_listener; });
+  s.add_event_listener([&](const FaultEvent& e) {
     seen.push_back(std::string(to_string(e.kind)) + " " + std::string(to_string(e.phase)));
   });
   const std::vector<VehicleHeight> h{{"mav1", 0.0}};
@@ -200,6 +202,7 @@ TEST(FaultSchedule, TimeStartDurationEndAndCallback) {
   EXPECT_EQ(seen, (std::vector<std::string>{"compass_failsafe start", "serial_disconnect start",
                                             "compass_failsafe end", "serial_disconnect end"}));
   EXPECT_EQ(s.history().size(), 4u);
+  EXPECT_EQ(second_listener, 4);
 }
 
 TEST(FaultSchedule, HeightConditionsStartOnTheFirstStepTheyHold) {

@@ -95,6 +95,14 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
   EXPECT_THAT(msg, HasSubstr("seed: missing"));
 }
 
+TEST(Scenario, SensorsAreIdealUnlessTheScenarioAsksForRealisticOnes) {
+  EXPECT_EQ(Scenario::load(write(good_text())).sensors, SensorMode::ideal);
+  const auto realistic = replace(good_text(), "seed: 7\n", "seed: 7\nsensors: realistic\n");
+  EXPECT_EQ(Scenario::load(write(realistic)).sensors, SensorMode::realistic);
+  EXPECT_THAT(error_of(replace(good_text(), "seed: 7\n", "seed: 7\nsensors: noisy\n")),
+              HasSubstr(":4: sensors: expected one of ideal, realistic"));
+}
+
 TEST(Scenario, DuplicateVehicleIdsAreRejected) {
   std::string text = good_text();
   const auto start = text.find("  - id: mav1");

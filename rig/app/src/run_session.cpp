@@ -262,7 +262,7 @@ void RunSession::Impl::start_faults() {
                  f->where.c_str(), std::string(faults::to_string(f->kind)).c_str(),
                  f->device.c_str());
   }
-  fault_injector->schedule().set_on_event([](const faults::FaultEvent& e) {
+  fault_injector->schedule().add_event_listener([](const faults::FaultEvent& e) {
     std::fprintf(stderr, "[rig] t=%.3f s fault %s %s on %s\n", e.t_s,
                  std::string(faults::to_string(e.kind)).c_str(),
                  std::string(faults::to_string(e.phase)).c_str(), e.device.c_str());

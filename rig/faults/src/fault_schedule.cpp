@@ -213,7 +213,7 @@ void FaultSchedule::emit(double t_s, std::size_t index, FaultPhase phase) {
   FaultEvent e{t_s, index, faults_[index].device, faults_[index].kind, phase};
   step_events_.push_back(e);
   history_.push_back(e);
-  if (on_event_) on_event_(e);
+  for (const auto& listener : listeners_) listener(e);
 }
 
 const std::vector<FaultEvent>& FaultSchedule::step(double t_s,

@@ -103,8 +103,11 @@ class FaultSchedule {
   std::optional<double> started_at_s(std::size_t index) const { return states_.at(index).start_s; }
   //! Every event so far.
   const std::vector<FaultEvent>& history() const { return history_; }
-  //! Called for every event as it happens (e.g. the recorder's fault_event).
-  void set_on_event(std::function<void(const FaultEvent&)> f) { on_event_ = std::move(f); }
+  //! Adds a listener called for every event as it happens (e.g. the recorder's
+  //! fault_event); listeners are called in the order they were added.
+  void add_event_listener(std::function<void(const FaultEvent&)> f) {
+    listeners_.push_back(std::move(f));
+  }
 
  private:
   enum class Phase : std::uint8_t { pending, active, done };
@@ -119,7 +122,7 @@ class FaultSchedule {
   std::vector<State> states_;
   std::vector<FaultEvent> step_events_;
   std::vector<FaultEvent> history_;
-  std::function<void(const FaultEvent&)> on_event_;
+  std::vector<std::function<void(const FaultEvent&)>> listeners_;
 };
 
 }  // namespace rig::faults
