@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -142,6 +143,66 @@ TEST(RigRun, ABadScenarioIsAConfigurationErrorNamingTheLine) {
   EXPECT_THAT(read_text(out / "rig.log"), HasSubstr("bad.yaml:"));
   EXPECT_THAT(read_text(out / "rig.log"),
               HasSubstr("clock: expected lockstep, realtime or scaled:N"));
+  fs::remove_all(out);
+}
+
+TEST(RigRun, ABadFaultIsAConfigurationErrorNamingTheLineAndTheValidKinds) {
+  const fs::path out = fresh_dir("badfault");
+  const fs::path scenario = out / "badfault.yaml";
+  std::string text = read_text(kSource / "models/scenarios/c1_landing_faults.yaml");
+  const std::string kind = "kind: serial_latency";
+  text.replace(text.find(kind), kind.size(), "kind: serial_hiccup");
+  std::ofstream(scenario) << text;
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--out",
+                             (out / "run").string()},
+                    .log_path = out / "rig.log"});
+  const auto status = rig.wait_for(30s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->code, 2);
+  const std::string log = read_text(out / "rig.log");
+  EXPECT_THAT(log, HasSubstr("badfault.yaml:"));
+  EXPECT_THAT(log, HasSubstr("faults[3].kind: expected one of the fault kinds gnss_drift_scale"));
+  EXPECT_THAT(log, HasSubstr("wind_gust, got 'serial_hiccup'"));
+  EXPECT_FALSE(fs::exists(out / "run")) << "nothing may start before the schedule is valid";
+  fs::remove_all(out);
+}
+
+TEST(RigRun, FaultScenarioRunsWithRealisticSensorsAndListsItsFaultEvents) {
+  const fs::path out = fresh_dir("c1faults");
+  const fs::path scenario = out / "c1_landing_faults_25s.yaml";
+  std::string text = read_text(kSource / "models/scenarios/c1_landing_faults.yaml");
+  const std::string limit = "time_limit_s: {value: 60";
+  text.replace(text.find(limit), limit.size(), "time_limit_s: {value: 25");
+  std::ofstream(scenario) << text;
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--out",
+                             (out / "run").string()},
+                    .log_path = out / "rig.log"});
+  const auto status = rig.wait_for(240s);
+  ASSERT_TRUE(status) << "rig run did not finish; " << read_text(out / "rig.log");
+  EXPECT_EQ(status->code, 1) << read_text(out / "rig.log");
+  const auto result = read_json(out / "run/result.json");
+  EXPECT_EQ(result["outcome"], "timeout") << result.dump(2);
+  std::map<std::string, double> starts;
+  for (const auto& e : result["fault_events"]) {
+    if (e["phase"] == "start") starts[e["kind"].get<std::string>()] = e["t_s"].get<double>();
+  }
+  ASSERT_TRUE(starts.contains("baro_drift_ramp")) << result["fault_events"].dump(2);
+  EXPECT_NEAR(starts["baro_drift_ramp"], 5.0, 0.0011);
+  ASSERT_TRUE(starts.contains("serial_byte_loss"));
+  EXPECT_NEAR(starts["serial_byte_loss"], 20.0, 0.0011);
+  // The condition faults start on the way up to the 8 m search height.
+  ASSERT_TRUE(starts.contains("foot_switch_stuck"));
+  ASSERT_TRUE(starts.contains("gnss_jump"));
+  EXPECT_LT(starts["foot_switch_stuck"], starts["gnss_jump"]);
+  EXPECT_FALSE(starts.contains("wind_gust"));  // at 30 s, after this run's end
+  EXPECT_FALSE(result["t_landed_s"].is_number());  // one stuck switch is no touchdown
+  // Realistic sensors: the broadcast height (the N1's barometric estimate) is not the truth.
+  const auto height = last_row(out / "run/series/heights.csv", "mav1");
+  ASSERT_GE(height.size(), 4u);
+  EXPECT_GT(std::abs(std::stod(height[3]) - std::stod(height[2])), 1e-3);
+  EXPECT_THAT(read_text(out / "rig.log"), HasSubstr("fault gnss_jump start on mav1/gnss"));
   fs::remove_all(out);
 }
 
