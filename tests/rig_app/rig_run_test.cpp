@@ -196,7 +196,7 @@ TEST(RigRun, FaultScenarioRunsWithRealisticSensorsAndListsItsFaultEvents) {
   ASSERT_TRUE(starts.contains("foot_switch_stuck"));
   ASSERT_TRUE(starts.contains("gnss_jump"));
   EXPECT_LT(starts["foot_switch_stuck"], starts["gnss_jump"]);
-  EXPECT_FALSE(starts.contains("wind_gust"));  // at 30 s, after this run's end
+  EXPECT_FALSE(starts.contains("wind_gust"));      // at 30 s, after this run's end
   EXPECT_FALSE(result["t_landed_s"].is_number());  // one stuck switch is no touchdown
   // Realistic sensors: the broadcast height (the N1's barometric estimate) is not the truth.
   const auto height = last_row(out / "run/series/heights.csv", "mav1");

@@ -196,6 +196,7 @@ TEST(FaultSchedule, TimeStartDurationEndAndCallback) {
   EXPECT_EQ(all[2].phase, FaultPhase::end);
   EXPECT_EQ(all[2].index, 0u);
   EXPECT_TRUE(s.active(1));  // no duration: to the end of the run
+  EXPECT_EQ(s.active_indices(), (std::vector<std::size_t>{1}));
   const auto& last = s.finish(2.0);
   ASSERT_EQ(last.size(), 1u);
   EXPECT_EQ(last[0].index, 1u);

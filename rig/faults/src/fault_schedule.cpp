@@ -256,6 +256,14 @@ const std::vector<FaultEvent>& FaultSchedule::step(double t_s,
   return step_events_;
 }
 
+std::vector<std::size_t> FaultSchedule::active_indices() const {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    if (states_[i].phase == Phase::active) out.push_back(i);
+  }
+  return out;
+}
+
 const std::vector<FaultEvent>& FaultSchedule::finish(double t_s) {
   step_events_.clear();
   for (std::size_t i = 0; i < faults_.size(); ++i) {

@@ -99,6 +99,8 @@ class FaultSchedule {
 
   //! True while fault `index` acts.
   bool active(std::size_t index) const { return states_.at(index).phase == Phase::active; }
+  //! Indices of the faults acting now, in schedule order.
+  std::vector<std::size_t> active_indices() const;
   //! When fault `index` started, if it has.
   std::optional<double> started_at_s(std::size_t index) const { return states_.at(index).start_s; }
   //! Every event so far.
