@@ -1,0 +1,11 @@
+hilrig_test(NAME rig_faults_test
+  SOURCES fault_schedule_test.cpp fault_effects_test.cpp
+  DEPENDS rig_faults rig_aircraft rig_devices rig_sensors rig_vehicle rig_world
+          firmware_bridge_dji firmware_bridge_footswitch firmware_bridge_gnss
+          firmware_bridge_payload
+  LABELS unit)
+
+hilrig_test(NAME rig_faults_pty_test
+  SOURCES serial_faults_pty_test.cpp
+  DEPENDS rig_faults firmware_bridge_transport
+  LABELS integration)
