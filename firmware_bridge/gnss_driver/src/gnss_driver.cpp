@@ -1,6 +1,6 @@
-#include "autonomy/drivers/gnss_driver.hpp"
+#include "firmware_bridge/gnss_driver/gnss_driver.hpp"
 
-namespace autonomy::drivers {
+namespace firmware_bridge::gnss_driver {
 
 namespace gnss = firmware_bridge::gnss;
 namespace transport = firmware_bridge::transport;
@@ -49,4 +49,4 @@ bool GnssDriver::receiving(Clock::time_point now) const {
          now - *last_fix_time_ <= std::chrono::duration<double>(config_.no_data_timeout_s);
 }
 
-}  // namespace autonomy::drivers
+}  // namespace firmware_bridge::gnss_driver
