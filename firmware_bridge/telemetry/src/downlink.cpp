@@ -3,49 +3,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "json_fields.hpp"
+
 namespace firmware_bridge::telemetry {
 
 using nlohmann::json;
 
 namespace {
 
-// A decoding failure that names the field.
-struct FieldError {
-  std::string what;
-};
-
-const json& field(const json& object, const char* key) {
-  const auto it = object.find(key);
-  if (it == object.end()) throw FieldError{std::string(key) + ": missing"};
-  return *it;
-}
-
-double number(const json& object, const char* key) {
-  const json& v = field(object, key);
-  if (!v.is_number() || !std::isfinite(v.get<double>()))
-    throw FieldError{std::string(key) + ": expected a finite number"};
-  return v.get<double>();
-}
-
-template <std::size_t N>
-std::array<double, N> numbers(const json& object, const char* key) {
-  const json& v = field(object, key);
-  if (!v.is_array() || v.size() != N)
-    throw FieldError{std::string(key) + ": expected " + std::to_string(N) + " numbers"};
-  std::array<double, N> out{};
-  for (std::size_t i = 0; i < N; ++i) {
-    if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
-      throw FieldError{std::string(key) + ": expected finite numbers"};
-    out[i] = v[i].get<double>();
-  }
-  return out;
-}
-
-std::string text(const json& object, const char* key) {
-  const json& v = field(object, key);
-  if (!v.is_string()) throw FieldError{std::string(key) + ": expected a string"};
-  return v.get<std::string>();
-}
+using namespace detail;
 
 DownlinkMessage parse(const json& j) {
   if (!j.is_object()) throw FieldError{"datagram: expected a JSON object"};

@@ -1,0 +1,68 @@
+#pragma once
+// Typed field access for the telemetry messages' JSON (private to this
+// module): each accessor throws FieldError naming the field and what was
+// expected, which the decoders turn into their error text.
+
+#include <array>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace firmware_bridge::telemetry::detail {
+
+using nlohmann::json;
+
+//! A decoding failure that names the field.
+struct FieldError {
+  std::string what;
+};
+
+inline const json& field(const json& object, const char* key) {
+  const auto it = object.find(key);
+  if (it == object.end()) throw FieldError{std::string(key) + ": missing"};
+  return *it;
+}
+
+inline double number(const json& object, const char* key) {
+  const json& v = field(object, key);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw FieldError{std::string(key) + ": expected a finite number"};
+  return v.get<double>();
+}
+
+template <std::size_t N>
+std::array<double, N> numbers(const json& object, const char* key) {
+  const json& v = field(object, key);
+  if (!v.is_array() || v.size() != N)
+    throw FieldError{std::string(key) + ": expected " + std::to_string(N) + " numbers"};
+  std::array<double, N> out{};
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+      throw FieldError{std::string(key) + ": expected finite numbers"};
+    out[i] = v[i].get<double>();
+  }
+  return out;
+}
+
+inline std::string text(const json& object, const char* key) {
+  const json& v = field(object, key);
+  if (!v.is_string()) throw FieldError{std::string(key) + ": expected a string"};
+  return v.get<std::string>();
+}
+
+//! A non-negative integer written as a JSON number.
+inline std::uint64_t count(const json& object, const char* key) {
+  const double v = number(object, key);
+  if (v < 0 || std::floor(v) != v || v > 9.007199254740992e15)
+    throw FieldError{std::string(key) + ": expected a non-negative integer"};
+  return static_cast<std::uint64_t>(v);
+}
+
+//! A nested object.
+inline const json& object(const json& parent, const char* key) {
+  const json& v = field(parent, key);
+  if (!v.is_object()) throw FieldError{std::string(key) + ": expected an object"};
+  return v;
+}
+
+}  // namespace firmware_bridge::telemetry::detail
