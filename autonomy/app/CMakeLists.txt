@@ -1,5 +1,6 @@
 hilrig_module(NAME autonomy_app
-  SOURCES src/autonomy_config.cpp src/fc_clock_port.cpp src/fc_state.cpp src/onboard_app.cpp
+  SOURCES src/autonomy_config.cpp src/fc_clock_port.cpp src/fc_state.cpp src/gnss_correction.cpp
+          src/onboard_app.cpp
           src/target_tracker.cpp
   DEPENDS autonomy_drivers autonomy_missions autonomy_perception autonomy_estimation
           autonomy_camera_source autonomy_planning firmware_bridge_field_frame

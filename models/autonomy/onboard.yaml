@@ -5,3 +5,8 @@ target_tracker:
   body_origin_above_ground_on_feet_m: {value: 0.27, unit: m, min: 0.0, max: 2.0, description: "height of the body origin (where the flight controller's height refers to) above the ground when the MAV stands on its feet; the barometric height reads 0 there (M100 with its landing gear, measured from the feet's pads)"}
   visible_timeout_s: {value: 0.2, unit: s, min: 0.001, max: 10.0, description: the pattern counts as visible while its last accepted detection is at most this old (8 frames at 40 Hz)}
   history_s: {value: 1.0, unit: s, min: 0.05, max: 10.0, description: broadcast history kept to find the attitude and height at each frame's exposure}
+
+gnss_correction:
+  stale_timeout_s: {value: 3.0, unit: s, min: 0.1, max: 600.0, description: "the base station's correction is applied while its last correcting message is at most this old in flight-controller time (three 1 Hz broadcasts: two may be lost); then the raw GNSS position is used until the next one"}
+  max_field_mismatch_m: {value: 1.0, unit: m, min: 0.0, max: 1000.0, description: messages whose field centre lies farther than this from the configured one are refused (another field or a misconfigured station)}
+  max_bearing_mismatch_deg: {value: 1.0, unit: deg, min: 0.0, max: 180.0, description: messages whose field x bearing differs from the configured one by more than this are refused}

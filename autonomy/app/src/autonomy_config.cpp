@@ -31,6 +31,7 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
   c.field_x_bearing_deg = field.number_or("x_bearing_deg", 90.0);
   c.mission = root.choice("mission", {"landing", "hover_test"});
   if (root.has("downlink")) c.downlink = root.text("downlink");
+  if (root.has("corrections")) c.corrections = root.text("corrections");
   if (root.has("cameras")) {
     const auto cams = root.child("cameras");
     if (!cams.is_sequence()) root.fail("cameras", "a list of {name, uri}");
@@ -62,6 +63,13 @@ void AutonomyConfig::validate() const {
     const auto uri = firmware_bridge::transport::parse_device_uri(*downlink);  // throws UriError
     if (uri.scheme != firmware_bridge::transport::UriScheme::udp) {
       throw std::invalid_argument("downlink: expected udp:HOST:PORT, got '" + *downlink + "'");
+    }
+  }
+  if (corrections) {
+    const auto uri = firmware_bridge::transport::parse_device_uri(*corrections);  // throws UriError
+    if (uri.scheme != firmware_bridge::transport::UriScheme::udp || uri.port == 0) {
+      throw std::invalid_argument("corrections: expected udp:HOST:PORT to listen on, got '" +
+                                  *corrections + "'");
     }
   }
 }

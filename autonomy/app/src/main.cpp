@@ -1,6 +1,7 @@
 // autonomy: the onboard program of a MAV (drivers, mission, MPC).
 //
 //   autonomy --config mav1.yaml [--fc /dev/ttyUSB0] [--downlink udp:127.0.0.1:14550]
+//            [--corrections udp:127.0.0.1:14561]
 //
 // Exit codes: 0 mission finished or stopped by SIGINT/SIGTERM, 1 runtime
 // failure, 2 bad configuration.
@@ -22,12 +23,14 @@ int main(int argc, char** argv) {
       "flies the mission, sends telemetry; the same binary runs on the aircraft and against the "
       "rig."};
   std::string config_file;
-  std::string fc_device, downlink, models;
+  std::string fc_device, downlink, corrections, models;
   cli.add_option("-c,--config", config_file,
                  "YAML configuration (devices, registration, field, mission)")
       ->required();
   cli.add_option("--fc", fc_device, "override flight_controller.device");
   cli.add_option("--downlink", downlink, "override downlink (udp:HOST:PORT)");
+  cli.add_option("--corrections", corrections,
+                 "override corrections (udp:HOST:PORT to listen on for the base station)");
   cli.add_option("--models", models, "override the models/ folder");
   bool verbose = false;
   cli.add_flag("-v,--verbose", verbose, "log the mission state and position once a second");
@@ -38,6 +41,7 @@ int main(int argc, char** argv) {
     config = autonomy::app::AutonomyConfig::load(config_file);
     if (!fc_device.empty()) config.fc_device = fc_device;
     if (!downlink.empty()) config.downlink = downlink;
+    if (!corrections.empty()) config.corrections = corrections;
     if (!models.empty()) config.models_dir = models;
     config.verbose = verbose;
     config.validate();

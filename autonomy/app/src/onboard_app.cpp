@@ -1,5 +1,7 @@
 #include "autonomy/app/onboard_app.hpp"
 
+#include <sys/epoll.h>
+
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -59,6 +61,13 @@ OnboardApp::OnboardApp(AutonomyConfig config)
     downlink_.emplace();
     downlink_to_ = transport::UdpAddress{uri.host, uri.port};
   }
+  if (config_.corrections) {
+    const auto uri = transport::parse_device_uri(*config_.corrections);
+    correction_ = std::make_unique<GnssCorrection>(
+        GnssCorrectionParams::load(config_.models_dir / "autonomy/onboard.yaml"), field_);
+    corrections_socket_.emplace(transport::UdpAddress{uri.host, uri.port});
+    loop_.add_fd(corrections_socket_->fd(), EPOLLIN, [this](std::uint32_t) { read_corrections(); });
+  }
   if (!config_.cameras.empty()) {
     tracker_ = std::make_unique<TargetTracker>(
         perception::load_perception_config(config_.models_dir / "autonomy/perception.yaml"),
@@ -74,6 +83,18 @@ OnboardApp::OnboardApp(AutonomyConfig config)
 
 OnboardApp::~OnboardApp() {
   if (feet_) feet_->detach();
+  if (corrections_socket_) loop_.remove_fd(corrections_socket_->fd());
+}
+
+void OnboardApp::read_corrections() {
+  std::array<std::uint8_t, 2048> buffer{};
+  while (const auto n = corrections_socket_->receive(buffer)) {
+    const auto before = correction_->counters().malformed + correction_->counters().wrong_field;
+    correction_->on_datagram(std::span(buffer.data(), std::min(*n, buffer.size())));
+    const auto& c = correction_->counters();
+    if (c.malformed + c.wrong_field > before && c.malformed + c.wrong_field <= 3)
+      log("GNSS correction refused: " + correction_->last_error());  // the first few only
+  }
 }
 
 void OnboardApp::log(const std::string& line) const {
@@ -115,7 +136,8 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
   if (tracker_ && b.data.has(dji::BroadcastItem::quaternion)) {
     const auto& merged = *driver_.latest();  // position may come in another frame
     const auto& q = merged.data.q_ground_body;
-    const FcState s = fc_state_from_broadcast(merged, field_);
+    FcState s = fc_state_from_broadcast(merged, field_);
+    if (correction_) correction_->apply(s.mav);  // the offset adopted at the last step
     tracker_->add_navigation({s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
                               Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1],
                                               s.mav.p_world_m[2])});
@@ -154,8 +176,28 @@ void OnboardApp::carry_out(missions::FcRequest r) {
   if (!result) log("request failed: " + result.message);
 }
 
-void OnboardApp::control_step(const FcState& s) {
-  loop_.run_once(0ms);  // foot switches and anything else stamped before this broadcast
+void OnboardApp::control_step(const FcState& raw) {
+  loop_.run_once(
+      0ms);  // foot switches, corrections and anything else stamped before this broadcast
+  FcState s = raw;
+  if (correction_) {
+    const auto change = correction_->step(s.t_s);
+    if (change != GnssCorrection::Change::none) {
+      const Eigen::Vector2d o = correction_->offset_field_m();
+      char line[160];
+      if (change == GnssCorrection::Change::started) {
+        std::snprintf(line, sizeof line,
+                      "GNSS corrections from the base station start: offset (%.2f, %.2f) m", o.x(),
+                      o.y());
+      } else {
+        std::snprintf(line, sizeof line,
+                      "GNSS corrections stop: none for %.1f s; using the raw GNSS position",
+                      correction_->params().stale_timeout_s);
+      }
+      log(line);
+    }
+    correction_->apply(s.mav);
+  }
   missions::MissionInputs in;
   in.t_s = s.t_s;
   in.mav = s.mav;
@@ -208,13 +250,16 @@ void OnboardApp::control_step(const FcState& s) {
   if (out.yaw_rate_rad_s && s.status == missions::FcStatus::in_air)
     command.yaw_rate_rad_s = *out.yaw_rate_rad_s;
   last_command_ = command;
+  // The downlink goes out before the movement frame: a lockstep rig takes that
+  // frame as the step's reply, and then finds the step's downlink already
+  // waiting at its radio relay, so the relay stamps it with this period.
+  if (++steps_ % 10 == 0 || !out.events.empty()) send_downlink(s, out);
   driver_.send_movement(movement_from_attitude(command));
 
   if (s.status == missions::FcStatus::in_air) {
     if (!airborne_since_s_) airborne_since_s_ = s.t_s;
   }
   last_state_ = out.state;
-  if (++steps_ % 10 == 0 || !out.events.empty()) send_downlink(s, out);
   if (out.finished && !finished_) {
     finished_ = true;
     log("mission finished: " + out.outcome);

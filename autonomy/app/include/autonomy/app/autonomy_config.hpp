@@ -12,6 +12,8 @@
 //   field: {latitude_deg: 24.4539, longitude_deg: 54.3773, height_m: 5, x_bearing_deg: 90}
 //   mission: landing                                # landing | hover_test
 //   downlink: udp:127.0.0.1:14550                   # optional, 5 Hz telemetry
+//   corrections: udp:127.0.0.1:14561                # optional: listen here for the base
+//                                                   # station's GNSS corrections (1 Hz)
 //   cameras:                                        # optional; names from models/autonomy/perception.yaml
 //     - {name: bottom, uri: "stream://unix:/run/rig/mav1/bottom.sock"}
 //     - {name: front, uri: "stream://tcp:192.168.1.20:7001"}
@@ -44,6 +46,7 @@ struct AutonomyConfig {
   double field_x_bearing_deg = 90;
   std::string mission = "landing";
   std::optional<std::string> downlink{};  //!< udp:HOST:PORT
+  std::optional<std::string> corrections{};   //!< udp:HOST:PORT to listen on for GNSS corrections
   std::vector<CameraStreamConfig> cameras{};  //!< the landing pattern's cameras
   bool perception_synchronous = false;        //!< see TargetTracker
   double max_flight_time_s = 600;

@@ -15,6 +15,7 @@
 #include "autonomy/app/autonomy_config.hpp"
 #include "autonomy/app/fc_clock_port.hpp"
 #include "autonomy/app/fc_state.hpp"
+#include "autonomy/app/gnss_correction.hpp"
 #include "autonomy/app/target_tracker.hpp"
 #include "autonomy/drivers/dji_driver.hpp"
 #include "autonomy/drivers/dji_serial_port.hpp"
@@ -43,7 +44,8 @@ class OnboardApp {
  private:
   bool connect();
   void on_broadcast(const drivers::DjiBroadcast& b);
-  void control_step(const FcState& s);
+  void control_step(const FcState& raw);
+  void read_corrections();
   void carry_out(missions::FcRequest r);
   void send_downlink(const FcState& s, const missions::MissionOutputs& out);
   void log(const std::string& line) const;
@@ -62,6 +64,8 @@ class OnboardApp {
   std::optional<missions::TargetEstimate> last_target_;
   std::optional<firmware_bridge::transport::UdpEndpoint> downlink_;
   std::optional<firmware_bridge::transport::UdpAddress> downlink_to_;
+  std::unique_ptr<GnssCorrection> correction_;  // none without `corrections:`
+  std::optional<firmware_bridge::transport::UdpEndpoint> corrections_socket_;
 
   std::deque<FcState> due_steps_;
   std::optional<std::uint32_t> last_step_period_;

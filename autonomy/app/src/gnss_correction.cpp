@@ -1,0 +1,89 @@
+#include "autonomy/app/gnss_correction.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "firmware_bridge/params/parameter_file.hpp"
+
+namespace autonomy::app {
+
+namespace telemetry = firmware_bridge::telemetry;
+using firmware_bridge::params::ParameterNode;
+
+GnssCorrectionParams GnssCorrectionParams::load(const std::filesystem::path& onboard_yaml) {
+  const auto node = ParameterNode::load_file(onboard_yaml).child("gnss_correction");
+  GnssCorrectionParams p;
+  p.stale_timeout_s = node.number("stale_timeout_s");
+  p.max_field_mismatch_m = node.number("max_field_mismatch_m");
+  p.max_bearing_mismatch_deg = node.number("max_bearing_mismatch_deg");
+  return p;
+}
+
+GnssCorrection::GnssCorrection(GnssCorrectionParams params,
+                               const firmware_bridge::field_frame::FieldFrame& field)
+    : params_(params), field_(field) {}
+
+void GnssCorrection::on_datagram(std::span<const std::uint8_t> datagram) {
+  ++counters_.datagrams;
+  auto m = telemetry::decode_gnss_correction(datagram, &last_error_);
+  if (!m) {
+    ++counters_.malformed;
+    return;
+  }
+  const Eigen::Vector3d origin = field_.field_from_geodetic(
+      {m->field.latitude_deg, m->field.longitude_deg, m->field.height_m});
+  const double bearing_error_deg =
+      std::abs(firmware_bridge::field_frame::wrap_pi(
+          m->field.x_bearing_deg * std::numbers::pi / 180.0 - field_.x_bearing_rad())) *
+      180.0 / std::numbers::pi;
+  if (origin.head<2>().norm() > params_.max_field_mismatch_m ||
+      bearing_error_deg > params_.max_bearing_mismatch_deg) {
+    ++counters_.wrong_field;
+    last_error_ = "field: the station announces another field frame";
+    return;
+  }
+  if (m->status != telemetry::CorrectionStatus::correcting) {
+    ++counters_.not_correcting;
+    return;
+  }
+  // Ordered by sample time, not seq: a restarted station counts from 0 again.
+  if ((last_t_utc_s_ && m->t_utc_s <= *last_t_utc_s_) ||
+      (pending_ && m->t_utc_s <= pending_->t_utc_s)) {
+    ++counters_.out_of_order;
+    return;
+  }
+  pending_ = std::move(*m);
+}
+
+GnssCorrection::Change GnssCorrection::step(double t_s) {
+  const bool was_active = active_;
+  if (pending_) {
+    const auto& o = *pending_->offset_ned_m;
+    const Eigen::Vector3d d = field_.field_from_ned({o[0], o[1], o[2]});
+    offset_field_m_ = d.head<2>();
+    adopted_at_s_ = t_s;
+    last_t_utc_s_ = pending_->t_utc_s;
+    pending_.reset();
+    ++counters_.adopted;
+  }
+  active_ = adopted_at_s_ && t_s - *adopted_at_s_ <= params_.stale_timeout_s;
+  if (active_ == was_active) return Change::none;
+  if (active_) {
+    ++counters_.starts;
+    return Change::started;
+  }
+  ++counters_.stops;
+  return Change::stopped;
+}
+
+Eigen::Vector2d GnssCorrection::offset_field_m() const {
+  return active_ ? offset_field_m_ : Eigen::Vector2d::Zero();
+}
+
+void GnssCorrection::apply(planning::MavState& mav) const {
+  if (!active_) return;
+  mav.p_world_m[0] -= offset_field_m_.x();
+  mav.p_world_m[1] -= offset_field_m_.y();
+}
+
+}  // namespace autonomy::app
