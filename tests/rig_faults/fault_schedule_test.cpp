@@ -80,7 +80,10 @@ TEST(FaultSchedule, EveryKindLoadsWithItsParameters) {
       "  - {device: mav1/fc, kind: compass_failsafe, at_s: 0.5}\n"
       "  - {device: mav1/motors, kind: motor_failure, at_s: 1, rotor: 2, thrust_scale: 0}\n"
       "  - {device: world/wind, kind: wind_gust, when: {height_above_m: 3, vehicle: mav1}, "
-      "duration_s: 5, gust_world_m_s: [6, 0, 0], rise_time_s: 1.5}\n");
+      "duration_s: 5, gust_world_m_s: [6, 0, 0], rise_time_s: 1.5}\n"
+      "  - {device: mav1/radio, kind: radio_loss, at_s: 1, probability: 0.2}\n"
+      "  - {device: world/radio, kind: radio_latency, at_s: 1, latency_s: 0.3}\n"
+      "  - {device: world/basestation_radio, kind: radio_partition, at_s: 2, duration_s: 5}\n");
   ASSERT_EQ(s.faults().size(), fault_kinds().size());
   for (std::size_t i = 0; i < fault_kinds().size(); ++i) {
     EXPECT_EQ(s.faults()[i].kind, fault_kinds()[i].kind) << i;

@@ -62,6 +62,13 @@ void FaultInjector::add_vehicle(const std::string& id, vehicle::Matrice100& mav)
 void FaultInjector::add_wind(world::WindModel& wind) {
   wind_ = &wind;
 }
+void FaultInjector::add_radio(devices::RadioRelay& relay, const std::vector<std::string>& mav_nodes,
+                              const std::string& basestation_node) {
+  radio_ = &relay;
+  radio_nodes_["world/radio"] = "";
+  for (const auto& id : mav_nodes) radio_nodes_[id + "/radio"] = id;
+  if (!basestation_node.empty()) radio_nodes_["world/basestation_radio"] = basestation_node;
+}
 
 bool FaultInjector::bound(const Fault& f) const {
   const std::string& d = f.device;
@@ -94,6 +101,10 @@ bool FaultInjector::bound(const Fault& f) const {
       return vehicles_.contains(f.vehicle);
     case FaultKind::wind_gust:
       return wind_ != nullptr;
+    case FaultKind::radio_loss:
+    case FaultKind::radio_latency:
+    case FaultKind::radio_partition:
+      return radio_ != nullptr && radio_nodes_.contains(d);
   }
   return false;
 }
@@ -223,6 +234,17 @@ void FaultInjector::apply(const std::string& device, double t_s) {
       }
       mav.set_magnet_force_scale(scale);
     }
+  }
+  if (const auto it = radio_nodes_.find(device); it != radio_nodes_.end() && radio_) {
+    devices::RadioFaults f;
+    for (auto i : active) {
+      const auto& p = faults[i].parameters;
+      if (faults[i].kind == FaultKind::radio_loss)
+        f.loss_probability = 1.0 - (1.0 - f.loss_probability) * (1.0 - p.probability);
+      if (faults[i].kind == FaultKind::radio_latency) f.latency_s += p.latency_s;
+      if (faults[i].kind == FaultKind::radio_partition) f.partitioned = true;
+    }
+    radio_->set_faults(it->second, f);
   }
   if (device == "world/wind" && wind_) {
     Eigen::Vector3d gust = Eigen::Vector3d::Zero();

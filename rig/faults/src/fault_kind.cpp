@@ -8,8 +8,8 @@ namespace {
 
 // Device names: "<vehicle id>/<device>" for the names without a slash here,
 // the name itself for world devices.
-const std::array<FaultKindInfo, 17>& table() {
-  static const std::array<FaultKindInfo, 17> kinds{{
+const std::array<FaultKindInfo, 20>& table() {
+  static const std::array<FaultKindInfo, 20> kinds{{
       {FaultKind::gnss_drift_scale, "gnss_drift_scale", {"world/gnss_atmosphere"}, {"scale"}, true},
       {FaultKind::gnss_jump, "gnss_jump", {"gnss"}, {"offset_ned_m"}, true},
       {FaultKind::gnss_outage, "gnss_outage", {"gnss"}, {}, true},
@@ -39,6 +39,22 @@ const std::array<FaultKindInfo, 17>& table() {
       {FaultKind::compass_failsafe, "compass_failsafe", {"fc"}, {}, false},
       {FaultKind::motor_failure, "motor_failure", {"motors"}, {"rotor", "thrust_scale"}, false},
       {FaultKind::wind_gust, "wind_gust", {"world/wind"}, {"gust_world_m_s", "rise_time_s"}, false},
+      // The radio relay: a MAV's links both ways, every link, or the base station's.
+      {FaultKind::radio_loss,
+       "radio_loss",
+       {"radio", "world/radio", "world/basestation_radio"},
+       {"probability"},
+       false},
+      {FaultKind::radio_latency,
+       "radio_latency",
+       {"radio", "world/radio", "world/basestation_radio"},
+       {"latency_s"},
+       false},
+      {FaultKind::radio_partition,
+       "radio_partition",
+       {"radio", "world/radio", "world/basestation_radio"},
+       {},
+       false},
   }};
   return kinds;
 }

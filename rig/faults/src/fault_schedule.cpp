@@ -91,6 +91,12 @@ FaultParameters load_parameters(FaultKind kind, const ParameterNode& n) {
       p.latency_s = n.number("latency_s", 0.0, 10.0);
       p.direction = direction(n);
       break;
+    case FaultKind::radio_loss:
+      p.probability = n.number("probability", 0.0, 1.0);
+      break;
+    case FaultKind::radio_latency:
+      p.latency_s = n.number("latency_s", 0.0, 10.0);
+      break;
     case FaultKind::motor_failure:
       p.rotor = static_cast<int>(n.integer("rotor", 0, 3));
       p.thrust_scale = n.number("thrust_scale", 0.0, 1.0);
@@ -105,6 +111,7 @@ FaultParameters load_parameters(FaultKind kind, const ParameterNode& n) {
     case FaultKind::serial_disconnect:
     case FaultKind::can_bus_off:
     case FaultKind::compass_failsafe:
+    case FaultKind::radio_partition:
       break;  // no parameters
   }
   return p;

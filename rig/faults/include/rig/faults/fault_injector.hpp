@@ -21,6 +21,7 @@
 #include "firmware_bridge/transport/virtual_serial_device.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
 #include "rig/devices/payload_node_emulator.hpp"
+#include "rig/devices/radio_relay.hpp"
 #include "rig/faults/fault_schedule.hpp"
 #include "rig/sensors/barometer.hpp"
 #include "rig/sensors/contact_switch.hpp"
@@ -66,6 +67,10 @@ class FaultInjector {
   //! The vehicle `id`: "id/motors" (motor failure) and "id/feet" (weak foot magnets).
   void add_vehicle(const std::string& id, vehicle::Matrice100& mav);
   void add_wind(world::WindModel& wind);
+  //! The radio relay: "<id>/radio" for each MAV node in `mav_nodes`, "world/radio"
+  //! (every link) and, if `basestation_node` is not empty, "world/basestation_radio".
+  void add_radio(devices::RadioRelay& relay, const std::vector<std::string>& mav_nodes,
+                 const std::string& basestation_node);
 
   //! Faults with no registered target for their kind (device not in this run).
   std::vector<const Fault*> unbound() const;
@@ -91,6 +96,8 @@ class FaultInjector {
   std::map<std::string, devices::PayloadNodeEmulator*> payload_;
   std::map<std::string, vehicle::Matrice100*> vehicles_;  // by vehicle id
   world::WindModel* wind_ = nullptr;
+  devices::RadioRelay* radio_ = nullptr;
+  std::map<std::string, std::string> radio_nodes_;  // device -> relay node ("" = every link)
   bool gust_active_ = false;
 };
 

@@ -29,6 +29,9 @@ enum class FaultKind : std::uint8_t {
   compass_failsafe,
   motor_failure,
   wind_gust,
+  radio_loss,
+  radio_latency,
+  radio_partition,
 };
 
 //! What a kind needs to know about itself for validation.

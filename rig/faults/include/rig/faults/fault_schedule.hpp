@@ -35,8 +35,8 @@ struct FaultParameters {
   std::uint8_t switch_mask = 0;                            //!< foot_switch_stuck: bit i = switch i
   StuckState state = StuckState::closed;                   //!< *_switch_stuck
   double force_scale = 1.0;                                //!< weak_magnet [1]
-  double probability = 0.0;                                //!< serial_byte_loss/corruption [1]
-  double latency_s = 0.0;                                  //!< serial_latency [s]
+  double probability = 0.0;  //!< serial_byte_loss/corruption, radio_loss [1]
+  double latency_s = 0.0;    //!< serial_latency, radio_latency [s]
   SerialDirection direction = SerialDirection::both;       //!< serial_* faults
   int rotor = 0;                                           //!< motor_failure: rotor index 0..3
   double thrust_scale = 0.0;                               //!< motor_failure [1]
