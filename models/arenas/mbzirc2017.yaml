@@ -31,3 +31,6 @@ geodetic:
   origin_longitude_deg: {value: 54.3773, unit: deg, min: -180.0, max: 180.0, description: WGS84 longitude of the field centre (assumed)}
   origin_height_m: {value: 5.0, unit: m, min: -500.0, max: 9000.0, description: ellipsoidal height of the ground at the field centre (assumed)}
   x_bearing_deg: {value: 90.0, unit: deg, min: -180.0, max: 360.0, description: compass bearing of the field x axis (90 makes the field frame east-north-up)}
+  geoid_separation_m: {value: -33.0, unit: m, min: -120.0, max: 100.0, description: "ellipsoid minus mean sea level at the field, as a receiver reports it (EGM96 near Abu Dhabi, roughly; assumed)"}
+basestation:
+  antenna_p_world_m: {value: [-48.0, -33.0, 2.0], unit: m, description: "surveyed position of the base station's GNSS antenna in the field frame: just outside the arena's south-west corner, on a 2 m mast (assumed)"}

@@ -1,5 +1,6 @@
 hilrig_module(NAME rig_app
   SOURCES src/run_session.cpp src/autonomy_config_writer.cpp src/mav_cameras.cpp
+          src/radio_network.cpp
   DEPENDS rig_aircraft rig_clock rig_devices rig_faults rig_record rig_render rig_scenario rig_supervisor rig_vehicle rig_world
           firmware_bridge_field_frame firmware_bridge_telemetry firmware_bridge_transport nlohmann_json::nlohmann_json)
 

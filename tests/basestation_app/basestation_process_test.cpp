@@ -182,7 +182,7 @@ TEST(BasestationProcess, HelpAndBadConfiguration) {
       run_to_exit({kBinary.string(), "--config", (dir / "bad2.yaml").string()}, dir / "bad2.log"),
       2);
   EXPECT_THAT(read_text(dir / "bad2.log"),
-              ::testing::HasSubstr("corrections: expected udp:HOST:PORT"));
+              ::testing::HasSubstr("bad2.yaml: corrections: device address 'udp:127.0.0.1:0'"));
   fs::remove_all(dir);
 }
 

@@ -4,7 +4,7 @@ hilrig_test(NAME rig_run_test
   LABELS integration
   TIMEOUT 600)
 # The programs under test must exist before the test runs.
-add_dependencies(rig_run_test rig autonomy)
+add_dependencies(rig_run_test rig autonomy basestation)
 
 # The recording of a real run: counts, schemas (@mcap/core, as tests/rig_record
 # installs it), byte-identical lockstep runs, a run killed with SIGKILL.

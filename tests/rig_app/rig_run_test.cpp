@@ -228,6 +228,54 @@ TEST(RigRun, FaultScenarioRunsWithRealisticSensorsAndListsItsFaultEvents) {
   fs::remove_all(out);
 }
 
+// The base station in a run: its emulated receiver on a pty at the surveyed
+// antenna with the arena's atmospheric error, the basestation program as a
+// child, its corrections through the radio relay (50 ms latency) to the
+// autonomy, which applies them; the downlink reaches the rig through the relay.
+TEST(RigRun, BasestationCorrectionsReachTheAutonomyThroughTheRelay) {
+  const fs::path out = fresh_dir("c1base");
+  const fs::path scenario = out / "c1_landing_basestation_12s.yaml";
+  std::string text = read_text(kSource / "models/scenarios/c1_landing_basestation.yaml");
+  const std::string limit = "time_limit_s: {value: 60";
+  text.replace(text.find(limit), limit.size(), "time_limit_s: {value: 12");
+  std::ofstream(scenario) << text;
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--out",
+                             (out / "run").string(), "--camera-scale", "0.25", "--plot-script", ""},
+                    .log_path = out / "rig.log"});
+  const auto status = rig.wait_for(240s);
+  ASSERT_TRUE(status) << "rig run did not finish; " << read_text(out / "rig.log");
+  EXPECT_EQ(status->code, 1) << read_text(out / "rig.log");  // 12 s: no landing yet
+  const auto result = read_json(out / "run/result.json");
+  EXPECT_EQ(result["outcome"], "timeout") << result.dump(2);
+  EXPECT_EQ(result["missed_deadlines"], 0);
+  const auto& radio = result["radio"];
+  // 12 s of GNSS time at 5 Hz from t = 0, one broadcast per second from the first epoch.
+  EXPECT_NEAR(radio["basestation"]["gnss_epochs"].get<int>(), 60.5, 0.5) << radio.dump(2);
+  EXPECT_NEAR(radio["basestation"]["broadcasts_expected"].get<int>(), 12.5, 0.5);
+  EXPECT_GE(radio["basestation"]["broadcasts_waited"], 12);
+  EXPECT_EQ(radio["basestation"]["broadcasts_missed"], 0);
+  std::map<std::string, nlohmann::json> links;
+  for (const auto& l : radio["links"])
+    links[l["from"].get<std::string>() + ">" + l["to"].get<std::string>()] = l;
+  ASSERT_TRUE(links.contains("basestation>mav1")) << radio.dump(2);
+  ASSERT_TRUE(links.contains("mav1>ground"));
+  const auto& corrections = links["basestation>mav1"];
+  EXPECT_GE(corrections["sent"].get<int>(), 12);
+  EXPECT_EQ(corrections["sent"].get<int>(),
+            corrections["delivered"].get<int>() + corrections["lost"].get<int>());
+  EXPECT_EQ(corrections["send_failures"], 0);
+  EXPECT_GT(links["mav1>ground"]["delivered"].get<int>(), 40);  // 5 Hz downlink
+  const std::string autonomy_log = read_text(out / "run/logs/autonomy-mav1.log");
+  EXPECT_THAT(autonomy_log, HasSubstr("GNSS corrections from the base station start"));
+  const std::string station_log = read_text(out / "run/logs/basestation.log");
+  EXPECT_THAT(station_log, HasSubstr("status surveying -> correcting"));
+  EXPECT_THAT(station_log, HasSubstr("stopping;"));  // stopped by the rig, cleanly
+  EXPECT_TRUE(fs::is_symlink(out / "run/devices/basestation/gnss"));
+  EXPECT_THAT(read_text(out / "run/basestation.yaml"), HasSubstr("corrections: udp:127.0.0.1:"));
+  fs::remove_all(out);
+}
+
 TEST(RigServe, ExposesTheDevicesForAnExternalDriver) {
   const fs::path out = fresh_dir("serve");
   ChildProcess rig({.name = "rig serve",
@@ -274,7 +322,7 @@ TEST(RigServe, ExposesTheDevicesForAnExternalDriver) {
 }
 
 TEST(RigRun, EveryProgramExplainsItself) {
-  for (const char* program : {"rig", "autonomy", "plan-trajectory"}) {
+  for (const char* program : {"rig", "autonomy", "basestation", "plan-trajectory"}) {
     const fs::path log = fresh_dir(std::string("help-") + program) / "help.txt";
     ChildProcess p({.name = program,
                     .argv = {(kBinary / "bin" / program).string(), "--help"},

@@ -66,7 +66,12 @@ void AutonomyConfig::validate() const {
     }
   }
   if (corrections) {
-    const auto uri = firmware_bridge::transport::parse_device_uri(*corrections);  // throws UriError
+    firmware_bridge::transport::DeviceUri uri;
+    try {
+      uri = firmware_bridge::transport::parse_device_uri(*corrections);
+    } catch (const firmware_bridge::transport::UriError& e) {
+      throw std::invalid_argument(std::string("corrections: ") + e.what());
+    }
     if (uri.scheme != firmware_bridge::transport::UriScheme::udp || uri.port == 0) {
       throw std::invalid_argument("corrections: expected udp:HOST:PORT to listen on, got '" +
                                   *corrections + "'");

@@ -57,7 +57,12 @@ void StationConfig::validate() const {
     throw std::invalid_argument("models: expected the models/ folder, got '" + models_dir.string() +
                                 "'");
   }
-  const auto uri = firmware_bridge::transport::parse_device_uri(corrections);  // throws UriError
+  firmware_bridge::transport::DeviceUri uri;
+  try {
+    uri = firmware_bridge::transport::parse_device_uri(corrections);
+  } catch (const firmware_bridge::transport::UriError& e) {
+    throw std::invalid_argument(std::string("corrections: ") + e.what());
+  }
   if (uri.scheme != firmware_bridge::transport::UriScheme::udp || uri.port == 0) {
     throw std::invalid_argument("corrections: expected udp:HOST:PORT, got '" + corrections + "'");
   }

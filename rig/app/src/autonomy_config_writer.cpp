@@ -21,6 +21,8 @@ std::string autonomy_config_yaml(const scenario::VehicleSetup& v,
     << ", height_m: " << field.height_m << ", x_bearing_deg: " << field.x_bearing_deg << "}\n"
     << "mission: " << v.mission << "\n"
     << "downlink: udp:127.0.0.1:" << devices.downlink_port << "\n";
+  if (devices.corrections_port)
+    y << "corrections: udp:127.0.0.1:" << *devices.corrections_port << "\n";
   if (!devices.cameras.empty()) {
     y << "cameras:\n";
     for (const auto& [name, uri] : devices.cameras)

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   std::string scenario_file, clock_text, out_dir, models_dir = HILRIG_SOURCE_DIR "/models";
   std::string autonomy_binary = (self_dir() / "autonomy").string();
+  std::string basestation_binary = (self_dir() / "basestation").string();
   std::string plot_script = HILRIG_SOURCE_DIR "/scripts/plot_run.py";
   std::optional<std::uint64_t> seed;
 
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "run folder (default runs/<scenario>-<seed>)");
   run->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
   run->add_option("--autonomy", autonomy_binary, "the autonomy program")->check(CLI::ExistingFile);
+  run->add_option("--basestation", basestation_binary,
+                  "the basestation program (scenarios with basestation: true)")
+      ->check(CLI::ExistingFile);
   run->add_option("--plot-script", plot_script, "picture script (empty: no pictures)");
   double camera_scale = 1.0;
   run->add_option("--camera-scale", camera_scale,
@@ -92,6 +96,7 @@ int main(int argc, char** argv) {
   options.models_dir = models_dir;
   options.out_dir = out_dir;
   options.autonomy_binary = autonomy_binary;
+  options.basestation_binary = basestation_binary;
   options.plot_script = serving ? "" : plot_script;
   options.serve = serving;
   options.camera_scale = camera_scale;

@@ -18,6 +18,7 @@
 #include "rig/aircraft/fc_vehicle_adapter.hpp"
 #include "rig/app/autonomy_config_writer.hpp"
 #include "rig/app/mav_cameras.hpp"
+#include "rig/app/radio_network.hpp"
 #include "rig/clock/lockstep_barrier.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
 #include "rig/devices/foot_switch_emulator.hpp"
@@ -103,7 +104,7 @@ struct RunSession::Impl {
   std::unique_ptr<world::World> world;
   std::unique_ptr<world::LandingVehicle> landing_vehicle;
   std::vector<std::unique_ptr<MavSlot>> mavs;
-  transport::UdpEndpoint downlink;
+  std::unique_ptr<RadioNetwork> radio;  // relay, ground station, base station
   clock::LockstepBarrier barrier;
   std::unique_ptr<record::RunSeriesWriter> series;
   std::unique_ptr<render::GroundAppearance> ground;  // loaded once if any MAV has cameras
@@ -167,6 +168,7 @@ void RunSession::Impl::stop_autonomies() {
   for (auto& m : mavs) {
     if (m->autonomy && !m->exit) m->exit = m->autonomy->terminate(1s);
   }
+  radio->stop_basestation(1s);
 }
 
 void RunSession::request_stop() {
@@ -208,6 +210,15 @@ void RunSession::Impl::build_world() {
                                                                  world->derive_seed(0x61746d6fULL));
   }
   fs::create_directories(options.out_dir / "logs");
+  const RadioNetworkSetup radio_setup{.models_dir = options.models_dir,
+                                      .out_dir = options.out_dir,
+                                      .arena = scenario.arena,
+                                      .seed = world->derive_seed(0x726164696fULL),
+                                      .period_ns = steps_per_period * step_ns,
+                                      .radio_override = scenario.radio,
+                                      .basestation = scenario.basestation,
+                                      .atmosphere = atmosphere.get()};
+  radio = std::make_unique<RadioNetwork>(radio_setup, field);
   for (const auto& setup : scenario.vehicles) {
     auto m = std::make_unique<MavSlot>();
     m->setup = setup;
@@ -229,6 +240,7 @@ void RunSession::Impl::build_world() {
           world->derive_seed(std::hash<std::string>{}(setup.id + "/nav")));
     }
     m->participant = barrier.add_participant(setup.id);
+    radio->add_mav(setup.id);
     start_devices(*m);
     mavs.push_back(std::move(m));
   }
@@ -257,6 +269,10 @@ void RunSession::Impl::build_world() {
 void RunSession::Impl::start_faults() {
   fault_injector = std::make_unique<faults::FaultInjector>(faults::FaultSchedule::load(scenario));
   fault_injector->add_wind(world->wind());
+  std::vector<std::string> radio_mavs;
+  for (const auto& m : mavs) radio_mavs.push_back(m->setup.id);
+  fault_injector->add_radio(radio->relay(), radio_mavs,
+                            radio->has_basestation() ? kBasestationNode : "");
   if (atmosphere) fault_injector->add_gnss_atmosphere(*atmosphere);
   for (auto& m : mavs) {
     auto* nav = m->adapter->navigation();
@@ -362,7 +378,8 @@ void RunSession::Impl::start_autonomy(MavSlot& m) {
                           .cameras = {},
                           .synchronous_perception =
                               scenario.clock.kind == clock::ClockKind::kLockstep,
-                          .downlink_port = downlink.local_address().port};
+                          .downlink_port = radio->downlink_port(m.setup.id)};
+  devices.corrections_port = radio->corrections_port(m.setup.id);
   if (m.cameras) devices.cameras = m.cameras->streams();
   std::ofstream(config) << autonomy_config_yaml(m.setup, fs::absolute(options.models_dir), devices,
                                                 origin);
@@ -397,6 +414,7 @@ void RunSession::Impl::step_physics() {
     if (m->body->flight_controller().status() == vehicle::FlightStatus::kInAir)
       m->ever_airborne = true;
   }
+  radio->step(t_ns);
   capture_frames(t_ns);
 }
 
@@ -406,6 +424,7 @@ void RunSession::Impl::write_outputs(std::int64_t t_ns) {
   for (auto& m : mavs) {
     if (m->cameras) m->cameras->service();
   }
+  radio->write_outputs(t_ns);  // corrections due by t reach the autonomies before the broadcast
   for (auto& m : mavs) m->fc_link->service(sim_time_point(t_ns));
 }
 
@@ -457,10 +476,8 @@ bool RunSession::Impl::wait_for_replies(std::int64_t period, std::chrono::nanose
 }
 
 void RunSession::Impl::read_downlink() {
-  std::array<std::uint8_t, 2048> buffer{};
-  while (const auto n = downlink.receive(buffer)) {
-    const auto message = firmware_bridge::telemetry::decode_downlink(
-        std::span(buffer.data(), std::min(*n, buffer.size())));
+  for (const auto& datagram : radio->take_downlink()) {  // what the relay delivered to the ground
+    const auto message = firmware_bridge::telemetry::decode_downlink(datagram);
     if (!message) continue;
     recording->downlink(*message);
     for (auto& m : mavs) {
@@ -497,6 +514,11 @@ void RunSession::Impl::record_series(double t_s) {
 
 std::optional<RunResult> RunSession::Impl::judge(double t_s) {
   RunResult r;
+  if (const auto exit = radio->basestation_exit(); exit && !exit->ok()) {
+    r.outcome = "crashed";
+    r.detail = "basestation " + exit->describe();
+    return r;
+  }
   for (const auto& m : mavs) {
     if (m->max_tilt_deg > 70.0) {
       r.outcome = "crashed";
@@ -581,7 +603,9 @@ void RunSession::Impl::write_device_map() const {
          {"app_id", m->setup.flight_controller.app_id},
          {"cameras", camera_map(*m)}});
   }
-  map["downlink"] = "udp:" + downlink.local_address().to_string();
+  map["downlink"] = "udp:127.0.0.1:" + std::to_string(radio->downlink_port(mavs.front()->setup.id));
+  if (const auto gnss = radio->basestation_gnss_link())
+    map["basestation"] = {{"gnss", fs::absolute(*gnss).string()}};
   const fs::path tmp = options.out_dir / "devices.json.tmp";
   std::ofstream(tmp) << map.dump(2) << "\n";
   fs::rename(tmp, options.out_dir / "devices.json");  // a reader never sees half a map
@@ -639,6 +663,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
                             {"phase", faults::to_string(e.phase)}});
   }
   j["fault_events"] = fault_events;
+  j["radio"] = radio->summary();
   // Write beside and rename: a crash never leaves half a result.
   const fs::path tmp = options.out_dir / "result.json.tmp";
   std::ofstream(tmp) << j.dump(2) << "\n";
@@ -651,6 +676,7 @@ RunResult RunSession::run() {
   const bool lockstep = s.scenario.clock.kind == clock::ClockKind::kLockstep;
   if (s.options.serve) s.write_device_map();
   if (!s.options.serve) {
+    s.radio->start_basestation(s.options.basestation_binary);
     for (auto& m : s.mavs) {
       if (m->setup.start_autonomy) s.start_autonomy(*m);
     }
@@ -673,8 +699,9 @@ RunResult RunSession::run() {
     const double t_s = t_ns * 1e-9;
     s.write_outputs(t_ns);
     if (lockstep) {
-      s.wait_for_replies(period + 1,
-                         std::chrono::nanoseconds(std::llround(s.scenario.reply_timeout_s * 1e9)));
+      const auto timeout = std::chrono::nanoseconds(std::llround(s.scenario.reply_timeout_s * 1e9));
+      s.wait_for_replies(period + 1, timeout);
+      s.radio->wait_for_basestation(t_ns, timeout);
     } else {
       // Paced: follow the wall clock, taking what the autonomy sends meanwhile.
       const auto due =
@@ -687,6 +714,7 @@ RunResult RunSession::run() {
         if (m->autonomy && !m->exit) m->exit = m->autonomy->poll();
       }
     }
+    s.radio->receive(t_ns);
     s.read_downlink();
     for (const auto& m : s.mavs) {
       s.recording->mav_truth(t_ns, m->setup.id, *m->body);

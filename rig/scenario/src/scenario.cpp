@@ -73,6 +73,11 @@ Scenario Scenario::load(const std::filesystem::path& file) {
   s.reply_timeout_s =
       root.has("reply_timeout_s") ? root.number("reply_timeout_s", 0.001, 60.0) : 0.5;
   if (root.has("basestation")) s.basestation = root.boolean("basestation");
+  if (root.has("radio")) {
+    s.radio = root.child("radio");
+    if (!s.radio->is_map())
+      root.fail("radio", "a map such as {latency_s: 0.05, loss_probability: 0.01}");
+  }
   if (root.has("sensors")) {
     s.sensors = root.choice("sensors", {"ideal", "realistic"}) == "realistic"
                     ? SensorMode::realistic

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,7 +25,8 @@ struct AutonomyDevices {
   std::filesystem::path feet_device{};  //!< the foot-switch bridge's pty
   std::vector<std::pair<std::string, std::string>> cameras{};  //!< (name, stream URI)
   bool synchronous_perception = false;  //!< lockstep: every frame before its control step
-  std::uint16_t downlink_port = 0;      //!< the rig's downlink receiver on loopback
+  std::uint16_t downlink_port = 0;      //!< the MAV's port at the rig's radio relay
+  std::optional<std::uint16_t> corrections_port{};  //!< where it listens for GNSS corrections
 };
 
 //! The YAML text.

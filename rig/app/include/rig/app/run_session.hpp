@@ -24,6 +24,7 @@ struct RunOptions {
   std::filesystem::path models_dir{};       //!< models/
   std::filesystem::path out_dir{};          //!< the run folder
   std::filesystem::path autonomy_binary{};  //!< the autonomy program
+  std::filesystem::path basestation_binary{};  //!< the basestation program (`basestation: true`)
   std::filesystem::path plot_script{};      //!< scripts/plot_run.py (empty: no pictures)
   bool serve = false;                       //!< `rig serve`: no autonomy, run until SIGINT
   bool progress = true;                     //!< progress lines on stderr

@@ -74,7 +74,10 @@ struct Scenario {
   SensorMode sensors = SensorMode::ideal;  //!< `sensors:` key; ideal when absent
   std::vector<VehicleSetup> vehicles{};
   std::vector<FaultEntry> faults{};
-  bool basestation = false;
+  bool basestation = false;  //!< `basestation:` key: run the base station (corrections)
+  //! `radio:` map overriding models/devices/radio.yaml (latency_s, loss_probability, queue_limit);
+  //! validated where the relay is made.
+  std::optional<firmware_bridge::params::ParameterNode> radio{};
 
   //! Loads and validates; throws firmware_bridge::params::ParameterError.
   static Scenario load(const std::filesystem::path& file);
