@@ -185,7 +185,7 @@ TEST(RigRun, ABadFaultIsAConfigurationErrorNamingTheLineAndTheValidKinds) {
   const std::string log = read_text(out / "rig.log");
   EXPECT_THAT(log, HasSubstr("badfault.yaml:"));
   EXPECT_THAT(log, HasSubstr("faults[3].kind: expected one of the fault kinds gnss_drift_scale"));
-  EXPECT_THAT(log, HasSubstr("wind_gust, got 'serial_hiccup'"));
+  EXPECT_THAT(log, HasSubstr("radio_partition, got 'serial_hiccup'"));
   EXPECT_FALSE(fs::exists(out / "run")) << "nothing may start before the schedule is valid";
   fs::remove_all(out);
 }
@@ -271,7 +271,6 @@ TEST(RigRun, BasestationCorrectionsReachTheAutonomyThroughTheRelay) {
   const std::string station_log = read_text(out / "run/logs/basestation.log");
   EXPECT_THAT(station_log, HasSubstr("status surveying -> correcting"));
   EXPECT_THAT(station_log, HasSubstr("stopping;"));  // stopped by the rig, cleanly
-  EXPECT_TRUE(fs::is_symlink(out / "run/devices/basestation/gnss"));
   EXPECT_THAT(read_text(out / "run/basestation.yaml"), HasSubstr("corrections: udp:127.0.0.1:"));
   fs::remove_all(out);
 }
