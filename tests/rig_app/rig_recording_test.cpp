@@ -54,7 +54,9 @@ std::vector<std::string> rig_argv(const fs::path& out) {
           "--out",
           out.string(),
           "--plot-script",
-          ""};
+          "",
+          "--camera-scale",
+          "0.25"};  // the cameras are not what these tests are about
 }
 
 // Where two recordings first differ, as a sentence: the message (topic, sequence,

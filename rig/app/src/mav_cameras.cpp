@@ -65,9 +65,14 @@ bool MavCameras::due(std::int64_t t_ns) const {
 }
 
 void MavCameras::capture_due(std::int64_t t_ns, const render::Scene& scene,
-                             const render::Pose& vehicle) {
+                             const render::Pose& vehicle, bool skip) {
   for (auto& c : cameras_) {
     while (c.next_ns <= t_ns) {
+      if (skip) {
+        ++c.skipped_late;
+        c.next_ns += c.period_ns;
+        continue;
+      }
       const auto r =
           c.device->capture(scene, vehicle, static_cast<std::uint64_t>(c.next_ns / 1000));
       ++c.exposures;
@@ -90,7 +95,7 @@ std::vector<std::pair<std::string, std::string>> MavCameras::streams() const {
 std::vector<CameraCounters> MavCameras::counters() const {
   std::vector<CameraCounters> out;
   for (const auto& c : cameras_)
-    out.push_back({c.name, c.exposures, c.published, c.device->server().stats()});
+    out.push_back({c.name, c.exposures, c.published, c.skipped_late, c.device->server().stats()});
   return out;
 }
 

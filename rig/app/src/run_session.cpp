@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -84,7 +85,8 @@ struct MavSlot {
   std::unique_ptr<MavCameras> cameras;  // none for a role without cameras
   std::unique_ptr<supervisor::ChildProcess> autonomy;
   int participant = -1;
-  std::uint64_t replies_seen = 0;  // movement frames + requests answered so far
+  std::deque<std::uint8_t> fc_inbox;  // read from the FC line, not yet given to the emulator
+  bool streaming = false;             // its control loop runs: one movement frame per period
   std::string mission_state = "-";
   std::optional<double> t_first_detection_s;
   std::optional<double> t_touchdown_s;
@@ -129,10 +131,12 @@ struct RunSession::Impl {
   void start_autonomy(MavSlot& m);
   void step_physics();
   void capture_frames(std::int64_t t_ns);
+  bool late = false;  // paced clock: the rig runs behind the wall clock
   render::Scene scene_at(double t_s) const;
   void write_outputs(std::int64_t t_ns);
   std::uint64_t replies(const MavSlot& m) const;
-  void pump_inputs(MavSlot& m, std::int64_t t_ns);
+  bool pump_inputs(MavSlot& m, std::int64_t t_ns, bool one_reply = false);
+  void answer_now(MavSlot& m, std::int64_t t_ns);
   bool wait_for_replies(std::int64_t period, std::chrono::nanoseconds timeout);
   void read_downlink();
   void record_series(double t_s);
@@ -350,7 +354,7 @@ void RunSession::Impl::capture_frames(std::int64_t t_ns) {
     if (!m->cameras || !m->cameras->due(t_ns)) continue;
     if (!scene) scene = scene_at(t_ns * 1e-9);
     const auto s = m->body->state();
-    m->cameras->capture_due(t_ns, *scene, render::Pose{s.p_world_m, s.q_world_body});
+    m->cameras->capture_due(t_ns, *scene, render::Pose{s.p_world_m, s.q_world_body}, late);
   }
 }
 
@@ -409,12 +413,29 @@ void RunSession::Impl::write_outputs(std::int64_t t_ns) {
   for (auto& m : mavs) m->fc_link->service(sim_time_point(t_ns));
 }
 
+// Lockstep replies. Until the autonomy's first movement frame (the
+// handshake), each request it waits on is the period's reply; once its control
+// loop streams, only the movement frame that ends each step is, and requests
+// inside a step are answered within the period.
 std::uint64_t RunSession::Impl::replies(const MavSlot& m) const {
   const auto& c = m.fc->counters();
-  return c.movement_accepted + c.movement_ignored + c.acks_sent;
+  const std::uint64_t movement = c.movement_accepted + c.movement_ignored;
+  return m.streaming ? movement : movement + c.acks_sent;
 }
 
-void RunSession::Impl::pump_inputs(MavSlot& m, std::int64_t t_ns) {
+// Sends what the emulator has answered so far without waiting for the next
+// physics step: the requester blocks on it while simulated time stands still.
+void RunSession::Impl::answer_now(MavSlot& m, std::int64_t t_ns) {
+  const std::int64_t horizon_ns = t_ns + steps_per_period * step_ns;
+  std::vector<devices::TimedBytes> out;
+  m.fc->pop_due(horizon_ns, out);
+  if (out.empty()) return;
+  for (const auto& frame : out) m.fc_link->send(frame.bytes, sim_time_point(t_ns));
+  m.fc_link->flush_to_driver(sim_time_point(horizon_ns));
+}
+
+// Returns true when the period's reply came (one_reply) or any byte was taken.
+bool RunSession::Impl::pump_inputs(MavSlot& m, std::int64_t t_ns, bool one_reply) {
   std::array<std::uint8_t, 4096> buffer{};
   // Simulated time stands still while the rig waits for a reply; the bytes the
   // autonomy sends meanwhile cross the line within the coming period (the line
@@ -424,8 +445,29 @@ void RunSession::Impl::pump_inputs(MavSlot& m, std::int64_t t_ns) {
     const std::size_t n =
         m.fc_link->receive(buffer, sim_time_point(t_ns), sim_time_point(line_horizon_ns));
     if (n == 0) break;
-    m.fc->receive(std::span(buffer.data(), n), t_ns);
+    m.fc_inbox.insert(m.fc_inbox.end(), buffer.begin(), buffer.begin() + n);
   }
+  if (!one_reply) {
+    const std::vector<std::uint8_t> all(m.fc_inbox.begin(), m.fc_inbox.end());
+    m.fc_inbox.clear();
+    m.fc->receive(all, t_ns);
+    return !all.empty();
+  }
+  // Lockstep: the emulator takes the bytes up to the period's reply and no
+  // further; anything after it waits for the next period. How much one read
+  // gets depends on wall-clock timing; which period each frame lands in must not.
+  const std::uint64_t before = replies(m);
+  const std::uint64_t acks_before = m.fc->counters().acks_sent;
+  while (!m.fc_inbox.empty() && replies(m) == before) {
+    const std::uint8_t byte = m.fc_inbox.front();
+    m.fc_inbox.pop_front();
+    m.fc->receive(std::span(&byte, 1), t_ns);
+    if (m.streaming && m.fc->counters().acks_sent != acks_before) answer_now(m, t_ns);
+  }
+  const bool replied = replies(m) != before;
+  const auto& c = m.fc->counters();
+  if (!m.streaming && c.movement_accepted + c.movement_ignored > 0) m.streaming = true;
+  return replied;
 }
 
 bool RunSession::Impl::wait_for_replies(std::int64_t period, std::chrono::nanoseconds timeout) {
@@ -439,10 +481,7 @@ bool RunSession::Impl::wait_for_replies(std::int64_t period, std::chrono::nanose
     for (std::size_t i = 0; i < mavs.size(); ++i) {
       MavSlot& m = *mavs[i];
       if (!m.autonomy || replied[i]) continue;
-      pump_inputs(m, t_ns);
-      const std::uint64_t r = replies(m);
-      if (r > m.replies_seen) {
-        m.replies_seen = r;
+      if (pump_inputs(m, t_ns, /*one_reply=*/true)) {
         replied[i] = true;
         barrier.mark_reply(m.participant, period);
       } else if (!m.exit && !(m.exit = m.autonomy->poll())) {
@@ -622,6 +661,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
         children[m->setup.id]["cameras"][cam.name] = {
             {"exposures", cam.exposures},
             {"published", cam.published},
+            {"skipped_late", cam.skipped_late},
             {"frames_sent", cam.stream.frames_sent},
             {"frames_dropped", cam.stream.frames_dropped},
             {"frames_unread", cam.stream.frames_unread},
@@ -676,13 +716,18 @@ RunResult RunSession::run() {
       s.wait_for_replies(period + 1,
                          std::chrono::nanoseconds(std::llround(s.scenario.reply_timeout_s * 1e9)));
     } else {
-      // Paced: follow the wall clock, taking what the autonomy sends meanwhile.
+      // Paced: follow the wall clock, taking what the autonomy sends meanwhile
+      // (at least once a period, however late the rig runs).
       const auto due =
           wall_start + std::chrono::nanoseconds(std::llround(t_s / s.scenario.clock.scale * 1e9));
+      for (auto& m : s.mavs) s.pump_inputs(*m, t_ns);
       while (Clock::now() < due) {
-        for (auto& m : s.mavs) s.pump_inputs(*m, t_ns);
         std::this_thread::sleep_for(200us);
+        for (auto& m : s.mavs) s.pump_inputs(*m, t_ns);
       }
+      // A rig behind the wall clock drops exposures rather than slow the world
+      // down: a real camera does not stop time while it is read out.
+      s.late = Clock::now() - due > 25ms;
       for (auto& m : s.mavs) {
         if (m->autonomy && !m->exit) m->exit = m->autonomy->poll();
       }

@@ -294,7 +294,9 @@ void link_json(JsonText& j, const transport::VirtualSerialDevice& link) {
       .begin_object()
       .field("connected", link.connected())
       .field("bytes_to_driver", s.bytes_to_driver)
-      .field("bytes_from_driver", s.bytes_from_driver)
+      // Not bytes_from_driver: how far the rig has read ahead of what the
+      // device took depends on wall-clock timing (the device's own counters,
+      // parser_bytes, say what arrived), and the recording must not.
       .field("bytes_unread_dropped", s.bytes_unread_dropped)
       .field("disconnects", s.disconnects)
       .field("to_driver_lost", to.bytes_lost)

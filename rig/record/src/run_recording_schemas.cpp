@@ -186,7 +186,6 @@ std::string_view device_counters() {
             "the pty link (both directions through line shapers)",
             {{"connected", boolean("the pty is open")},
              {"bytes_to_driver", integer("bytes written to the pty")},
-             {"bytes_from_driver", integer("bytes read from the pty")},
              {"bytes_unread_dropped", integer("dropped while the pty buffer was full")},
              {"disconnects", integer("disconnect faults")},
              {"to_driver_lost", integer("bytes lost on the line, device to driver")},

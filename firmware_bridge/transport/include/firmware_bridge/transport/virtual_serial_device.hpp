@@ -64,6 +64,10 @@ class VirtualSerialDevice {
   //! Moves bytes between the pty and the shapers up to `now`; bytes from the
   //! driver that have crossed the line go to the data callback (or receive()).
   void service(ShaperClock::time_point now);
+  //! Writes to the pty what the device sent that has crossed the line by
+  //! `until`, and nothing else (a lockstep rig answering a request while its
+  //! time stands still; the driver's side is left for the next service()).
+  void flush_to_driver(ShaperClock::time_point until) { write_master(until); }
   //! Bytes from the driver that have crossed the line, when no callback is set.
   std::size_t receive(std::span<std::uint8_t> out, ShaperClock::time_point now);
   //! As receive(), for a caller whose time stands still (a lockstep rig waiting

@@ -32,6 +32,7 @@ struct CameraCounters {
   std::string name;
   std::uint64_t exposures = 0;
   std::uint64_t published = 0;
+  std::uint64_t skipped_late = 0;  //!< exposures dropped because the rig ran late
   firmware_bridge::camera::FrameServerStats stream;
 };
 
@@ -45,8 +46,10 @@ class MavCameras {
   //! True if some camera's exposure is due at or before `t_ns`.
   bool due(std::int64_t t_ns) const;
   //! Exposes and publishes every frame due at or before `t_ns`, stamped with its
-  //! exposure time on the flight controller's clock (the run's time).
-  void capture_due(std::int64_t t_ns, const render::Scene& scene, const render::Pose& vehicle);
+  //! exposure time on the flight controller's clock (the run's time); `skip`
+  //! drops the due exposures instead (a paced rig running late), counted.
+  void capture_due(std::int64_t t_ns, const render::Scene& scene, const render::Pose& vehicle,
+                   bool skip = false);
   //! Accepts readers and moves queued bytes (realtime delivery).
   void service();
 
@@ -63,6 +66,7 @@ class MavCameras {
     std::int64_t next_ns = 0;
     std::uint64_t exposures = 0;
     std::uint64_t published = 0;
+    std::uint64_t skipped_late = 0;
   };
   std::vector<Camera> cameras_;
 };
