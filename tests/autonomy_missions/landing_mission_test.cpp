@@ -49,9 +49,13 @@ struct Outcome {
   std::string outcome;
   double t_first_detection = -1, t_touchdown = -1, offset_m = 99;
   std::string final_state;
+  int pressing_steps = 0;  // touchdown steps that commanded a descent
 };
 
-Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit_s) {
+// `refuse_motors_off`: the N1 refuses the disarm request in the air (as the
+// M100 does) and stops the rotors itself only after `refused_steps` steps.
+Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit_s,
+            bool refuse_motors_off = false, int refused_steps = 50) {
   const auto params = LandingMissionParams::load_file(models() / "autonomy/landing_mission.yaml");
   const auto mpc_params = planning::MpcParameters::load_file(models() / "autonomy/navigation.yaml");
   LandingMission mission(params);
@@ -92,10 +96,14 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
         mav.status = FcStatus::taking_off;
         break;
       case FcRequest::motors_off:
-        mav.status = FcStatus::standby;
+        if (!refuse_motors_off) mav.status = FcStatus::standby;
         break;
       default:
         break;
+    }
+    if (out.state == "touchdown" && out.climb_rate_m_s && *out.climb_rate_m_s < 0 &&
+        !out.navigation) {
+      if (++result.pressing_steps >= refused_steps) mav.status = FcStatus::standby;
     }
     if (out.finished) {
       result.landed = out.outcome == "landed";
@@ -131,6 +139,16 @@ TEST(LandingMission, LandsOnAPatternMovingAt15KmH) {
   EXPECT_GT(r.t_first_detection, 0);
   // The paper's best from first detection to touchdown was 7.8 s.
   EXPECT_LT(r.t_touchdown - r.t_first_detection, 12.0);
+}
+
+// The M100 refuses to disarm in the air, and on a moving platform it is in the
+// air: the mission presses down (the paper's large negative setpoint) until
+// the flight controller has the rotors off, and only then has landed.
+TEST(LandingMission, AfterTouchdownItPressesDownUntilTheRotorsAreOff) {
+  const auto r = fly(15.0, 4.1667, 120.0, /*refuse_motors_off=*/true, /*refused_steps=*/50);
+  ASSERT_TRUE(r.landed) << "ended in " << r.final_state << " outcome " << r.outcome;
+  EXPECT_EQ(r.pressing_steps, 50);
+  EXPECT_LT(r.offset_m, 0.75);
 }
 
 TEST(LandingMission, KeepsSearchingWhenNothingIsSeen) {

@@ -190,6 +190,26 @@ TEST_P(StreamOverBoth, ReaderReconnectsAfterTheRigRestartsTheCamera) {
   EXPECT_EQ(client.decoder_stats().sequence_restarts, 1u);
 }
 
+// What the autonomy's lockstep perception relies on: once a lockstep publish
+// has returned, a zero-timeout read gets the whole frame (a zero timeout means
+// "without waiting", not "without reading").
+TEST_P(StreamOverBoth, AfterALockstepPublishAZeroTimeoutReadHasTheFrame) {
+  FrameServerOptions options;
+  options.mode = DeliveryMode::lockstep;
+  FrameServer server(address(), options);
+  FrameClient client(server.address());
+  wait_connected(server, client);
+  Frame f;
+  EXPECT_FALSE(client.next(f, 0ms)) << "nothing published yet";
+  for (std::uint32_t s = 0; s < 3; ++s) {
+    ASSERT_TRUE(server.publish(header(s, 160, 120), image(160 * 120, s)));
+    ASSERT_TRUE(client.next(f, 0ms)) << "frame " << s;
+    EXPECT_EQ(f.header.sequence, s);
+    EXPECT_EQ(f.payload, image(160 * 120, s));
+  }
+  EXPECT_FALSE(client.next(f, 0ms));
+}
+
 INSTANTIATE_TEST_SUITE_P(TcpAndUnix, StreamOverBoth, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& p) {
                            return p.param ? "unix" : "tcp";

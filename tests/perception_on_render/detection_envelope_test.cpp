@@ -10,8 +10,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <cstdlib>
+#include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -40,13 +40,13 @@ struct Outcome {
 class Evaluator {
  public:
   Evaluator(const std::string& rig_camera, const std::string& perception_camera, double scale)
-      : rig_camera_(rig::render::load_camera_config(
-            kModels / "cameras" / (rig_camera + ".yaml"), scale)),
+      : rig_camera_(
+            rig::render::load_camera_config(kModels / "cameras" / (rig_camera + ".yaml"), scale)),
         ground_(rig::render::load_ground_appearance(kModels / "render/arena_appearance.yaml")),
         pattern_(rig::render::load_landing_pattern(kModels / "arenas/landing_pattern.yaml")),
         renderer_(rig_camera_, ground_),
-        config_(autonomy::perception::load_perception_config(kModels /
-                                                             "autonomy/perception.yaml")) {
+        config_(
+            autonomy::perception::load_perception_config(kModels / "autonomy/perception.yaml")) {
     for (const auto& c : config_.cameras) {
       if (c.name == perception_camera) model_ = scaled(c, scale);
     }
@@ -75,14 +75,18 @@ class Evaluator {
     const auto d = detector.detect(mat.clone(), 0.0, q_ground_body, height_m);
     if (const char* dump = std::getenv("HILRIG_EVAL_DUMP")) {
       const auto& g = detector.debug();
-      std::printf("\n[h %.1f p (%.1f %.1f)] rect %.1f %.1f %.1f %.1f scale %.1f px/m votes %zu cands %zu scores:",
-                  height_m, p_pattern_xy.x(), p_pattern_xy.y(), g.rect.x0_m, g.rect.y0_m,
-                  g.rect.x1_m, g.rect.y1_m, g.scale_px_per_m, g.votes, g.candidates.size());
+      std::printf(
+          "\n[h %.1f p (%.1f %.1f)] rect %.1f %.1f %.1f %.1f scale %.1f px/m votes %zu cands %zu "
+          "scores:",
+          height_m, p_pattern_xy.x(), p_pattern_xy.y(), g.rect.x0_m, g.rect.y0_m, g.rect.x1_m,
+          g.rect.y1_m, g.scale_px_per_m, g.votes, g.candidates.size());
       for (const auto& c : g.candidates) {
         const auto pl = detector.view().to_plane(c.x_px, c.y_px);
-        std::printf(" cand px (%.0f %.0f) plane (%.2f %.2f) votes %.0f;", c.x_px, c.y_px, pl.x(), pl.y(), c.votes);
+        std::printf(" cand px (%.0f %.0f) plane (%.2f %.2f) votes %.0f;", c.x_px, c.y_px, pl.x(),
+                    pl.y(), c.votes);
       }
-      const Eigen::Vector3d expect = kGroundFromWorld * Eigen::Vector3d(p_pattern_xy.x(), p_pattern_xy.y(), 0);
+      const Eigen::Vector3d expect =
+          kGroundFromWorld * Eigen::Vector3d(p_pattern_xy.x(), p_pattern_xy.y(), 0);
       const auto ex = detector.view().to_pixel(expect.x(), expect.y());
       std::printf(" expected px (%.0f %.0f)", ex.x(), ex.y());
       for (const auto& sc : g.scores)
@@ -91,10 +95,12 @@ class Evaluator {
       cv::Mat votes_img = cv::Mat::zeros(detector.view().image.size(), CV_8UC1);
       for (const auto& v : detector.votes()) {
         const int u = static_cast<int>(v.x_px), w = static_cast<int>(v.y_px);
-        if (u >= 0 && w >= 0 && u < votes_img.cols && w < votes_img.rows) votes_img.at<std::uint8_t>(w, u) = 255;
+        if (u >= 0 && w >= 0 && u < votes_img.cols && w < votes_img.rows)
+          votes_img.at<std::uint8_t>(w, u) = 255;
       }
       cv::imwrite(std::string(dump) + "_votes.png", votes_img);
-      const cv::Rect crop(std::max(0, static_cast<int>(ex.x()) - 60), std::max(0, static_cast<int>(ex.y()) - 60), 120, 120);
+      const cv::Rect crop(std::max(0, static_cast<int>(ex.x()) - 60),
+                          std::max(0, static_cast<int>(ex.y()) - 60), 120, 120);
       const cv::Rect in_image = crop & cv::Rect(0, 0, votes_img.cols, votes_img.rows);
       cv::Mat both;
       cv::hconcat(detector.view().image(in_image), votes_img(in_image), both);

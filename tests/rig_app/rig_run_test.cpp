@@ -128,12 +128,12 @@ pid_t find_autonomy(const fs::path& config) {
 
 TEST(RigRun, AnAutonomyKilledMidRunEndsTheRunAsCrashedWithEveryChildReaped) {
   const fs::path out = fresh_dir("kill");
-  ChildProcess rig({.name = "rig",
-                    .argv = {(kBinary / "bin/rig").string(), "run",
-                             (kSource / "models/scenarios/c1_landing.yaml").string(), "--out",
-                             out.string(), "--clock", "realtime", "--plot-script", "",
-                             "--camera-scale", "0.25"},
-                    .log_path = out.string() + ".log"});
+  ChildProcess rig(
+      {.name = "rig",
+       .argv = {(kBinary / "bin/rig").string(), "run",
+                (kSource / "models/scenarios/c1_landing.yaml").string(), "--out", out.string(),
+                "--clock", "realtime", "--plot-script", "", "--camera-scale", "0.25"},
+       .log_path = out.string() + ".log"});
   const fs::path config = out / "mav1-autonomy.yaml";
   pid_t autonomy = -1;
   for (int i = 0; i < 200 && autonomy < 0; ++i) {
@@ -203,7 +203,7 @@ TEST(RigRun, FaultScenarioRunsWithRealisticSensorsAndListsItsFaultEvents) {
   std::ofstream(scenario) << text;
   ChildProcess rig({.name = "rig",
                     .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--out",
-                             (out / "run").string()},
+                             (out / "run").string(), "--camera-scale", "0.25"},
                     .log_path = out / "rig.log"});
   const auto status = rig.wait_for(240s);
   ASSERT_TRUE(status) << "rig run did not finish; " << read_text(out / "rig.log");

@@ -196,6 +196,34 @@ TEST(FlightController, LandingTouchesDownAndStopsTheMotors) {
   EXPECT_NEAR(f.state().p_world_m.z(), test::standing_height_m(f.params), 0.01);
 }
 
+// Under SDK control: the autonomy presses the MAV down after touchdown (the
+// paper's large negative setpoint); the N1 sees a descent commanded and none
+// happening, and stops the rotors as after its landing task. A descent in the
+// air is not a landing, however long.
+TEST(FlightController, PressingDownOnTheGroundStopsTheMotorsButDescendingDoesNot) {
+  Flight f;
+  f.hover_at(6.0);
+  auto& fc = f.mav->flight_controller();
+  const auto& p = f.params.flight_controller;
+  FlightControllerSetpoint down;
+  down.horizontal = HorizontalMode::kVelocity;
+  down.vertical = VerticalMode::kClimbRate;
+  down.z = -(p.ground_detect_descent_m_s + 0.5);
+  // Descending from 6 m at that rate takes longer than ground_detect_time_s.
+  bool stopped_in_the_air = false;
+  double touchdown_s = -1;
+  f.fly(down, 12.0, true, [&] {
+    const bool on_ground = f.state().p_world_m.z() < test::standing_height_m(f.params) + 0.02;
+    if (on_ground && touchdown_s < 0) touchdown_s = f.world->time_s();
+    if (!on_ground && fc.status() != FlightStatus::kInAir) stopped_in_the_air = true;
+  });
+  EXPECT_FALSE(stopped_in_the_air);
+  ASSERT_GT(touchdown_s, 0) << "never reached the ground";
+  EXPECT_EQ(fc.status(), FlightStatus::kStandby);
+  EXPECT_FALSE(fc.motors_are_on());
+  EXPECT_NEAR(f.state().p_world_m.z(), test::standing_height_m(f.params), 0.01);
+}
+
 TEST(FlightController, GoHomeClimbsReturnsAndLands) {
   Flight f;
   f.hover_at(3.0);

@@ -116,9 +116,9 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
     const auto& merged = *driver_.latest();  // position may come in another frame
     const auto& q = merged.data.q_ground_body;
     const FcState s = fc_state_from_broadcast(merged, field_);
-    tracker_->add_navigation({s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
-                              Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1],
-                                              s.mav.p_world_m[2])});
+    tracker_->add_navigation(
+        {s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
+         Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1], s.mav.p_world_m[2])});
   }
   const std::uint32_t ticks = b.data.time.ticks;
   const std::uint32_t period = ticks / ticks_per_period_;

@@ -83,8 +83,9 @@ TargetTracker::TargetTracker(perception::PerceptionConfig perception,
       synchronous_(synchronous),
       filter_(estimation_.target) {
   for (const auto& c : cameras) {
-    const auto it = std::find_if(perception_.cameras.begin(), perception_.cameras.end(),
-                                 [&](const perception::CameraModel& m) { return m.name == c.name; });
+    const auto it =
+        std::find_if(perception_.cameras.begin(), perception_.cameras.end(),
+                     [&](const perception::CameraModel& m) { return m.name == c.name; });
     if (it == perception_.cameras.end()) {
       throw std::invalid_argument("cameras: '" + c.name +
                                   "' is not a camera of models/autonomy/perception.yaml");
@@ -221,12 +222,13 @@ void TargetTracker::fuse(const perception::PatternDetection& d) {
   const auto nav = navigation_at(d.stamp_s);
   if (!nav) return;
   Eigen::Matrix3d R_world_ground;  // ground = NED, world = the field frame
-  for (int i = 0; i < 3; ++i) R_world_ground.col(i) = field_.field_from_ned(Eigen::Vector3d::Unit(i));
+  for (int i = 0; i < 3; ++i)
+    R_world_ground.col(i) = field_.field_from_ned(Eigen::Vector3d::Unit(i));
   const Eigen::Vector3d p_world_body =
       nav->p_world_m + Eigen::Vector3d(0, 0, params_.body_origin_above_ground_on_feet_m);
-  const auto obs = estimation::observation_from_relative(d.stamp_s, d.camera_id, d.p_rel_ground_m,
-                                                         p_world_body, R_world_ground,
-                                                         d.horizontal_distance_m, estimation_.target);
+  const auto obs = estimation::observation_from_relative(
+      d.stamp_s, d.camera_id, d.p_rel_ground_m, p_world_body, R_world_ground,
+      d.horizontal_distance_m, estimation_.target);
   const auto r = filter_.update(obs);
   if (r == estimation::UpdateResult::kAccepted || r == estimation::UpdateResult::kInitialised) {
     ++stats_.accepted;
@@ -236,11 +238,10 @@ void TargetTracker::fuse(const perception::PatternDetection& d) {
 }
 
 std::string TargetTracker::summary() const {
-  std::string line = "frames " + std::to_string(stats_.frames) + " (bad " +
-                     std::to_string(stats_.frames_bad) + ", no state " +
-                     std::to_string(stats_.frames_no_state) + "), detections " +
-                     std::to_string(stats_.detections) + ", fused " +
-                     std::to_string(stats_.accepted);
+  std::string line =
+      "frames " + std::to_string(stats_.frames) + " (bad " + std::to_string(stats_.frames_bad) +
+      ", no state " + std::to_string(stats_.frames_no_state) + "), detections " +
+      std::to_string(stats_.detections) + ", fused " + std::to_string(stats_.accepted);
   for (const auto& c : cameras_) {
     if (!c->runner) continue;
     const auto w = c->runner->stats(c->model.id);

@@ -1,12 +1,11 @@
 #include "autonomy/drivers/dji_serial_port.hpp"
 
-#include <algorithm>
-#include <vector>
-
 #include <poll.h>
 
+#include <algorithm>
 #include <system_error>
 #include <thread>
+#include <vector>
 
 namespace autonomy::drivers {
 

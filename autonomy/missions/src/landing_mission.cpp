@@ -114,8 +114,7 @@ bool LandingMission::landing_decision(const MissionInputs& in) const {
                                       in.mav.v_world_m_s[1] - t.v_world_m_s[1]);
   // Visibility: the decision needs the pattern in the current frames.
   return target_fresh(in) && t.visible && distance < p_.decision_distance_m &&
-         above < p_.decision_height_m &&
-         rel_speed < p_.decision_relative_speed_m_s;
+         above < p_.decision_height_m && rel_speed < p_.decision_relative_speed_m_s;
 }
 
 MissionOutputs LandingMission::step(const MissionInputs& in) {
@@ -184,8 +183,8 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       out.navigation = hold;
       // Close by, the approach yaws along the flight direction anyway: turning
       // the front camera to a pattern passing below would only lose time.
-      const bool close = horizontal_distance(in.mav.p_world_m, t.p_world_m) <
-                         p_.yaw_along_flight_distance_m;
+      const bool close =
+          horizontal_distance(in.mav.p_world_m, t.p_world_m) < p_.yaw_along_flight_distance_m;
       if (close || std::abs(planning::wrap_angle(hold.yaw_rad - in.mav.yaw_rad)) <
                        p_.rotate_yaw_tolerance_rad) {
         enter(State::approach, in.t_s, out);

@@ -22,8 +22,8 @@
 #include "rig/clock/lockstep_barrier.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
 #include "rig/devices/foot_switch_emulator.hpp"
-#include "rig/record/run_recording.hpp"
 #include "rig/faults/fault_injector.hpp"
+#include "rig/record/run_recording.hpp"
 #include "rig/record/run_series.hpp"
 #include "rig/render/scene.hpp"
 #include "rig/supervisor/child_process.hpp"
@@ -110,7 +110,7 @@ struct RunSession::Impl {
   std::unique_ptr<record::RunSeriesWriter> series;
   std::unique_ptr<render::GroundAppearance> ground;  // loaded once if any MAV has cameras
   render::LandingPattern pattern;
-  std::unique_ptr<record::RunRecording> recording;  // RUN/run.mcap
+  std::unique_ptr<record::RunRecording> recording;            // RUN/run.mcap
   std::unique_ptr<sensors::GnssAtmosphericError> atmosphere;  // sensors: realistic
   std::unique_ptr<faults::FaultInjector> fault_injector;
   std::vector<faults::VehicleHeight> heights;  // the truth the fault conditions read
@@ -332,8 +332,8 @@ void RunSession::Impl::start_devices(MavSlot& m) {
     const auto mode = scenario.clock.kind == clock::ClockKind::kLockstep
                           ? firmware_bridge::camera::DeliveryMode::lockstep
                           : firmware_bridge::camera::DeliveryMode::realtime;
-    m.cameras = std::make_unique<MavCameras>(cameras, options.camera_scale, *ground, dir, mode,
-                                             seed + 2);
+    m.cameras =
+        std::make_unique<MavCameras>(cameras, options.camera_scale, *ground, dir, mode, seed + 2);
   }
 }
 
@@ -361,12 +361,12 @@ void RunSession::Impl::capture_frames(std::int64_t t_ns) {
 void RunSession::Impl::start_autonomy(MavSlot& m) {
   const fs::path dir = options.out_dir / "devices" / m.setup.id;
   const fs::path config = options.out_dir / (m.setup.id + "-autonomy.yaml");
-  AutonomyDevices devices{.fc_device = fs::absolute(dir / "fc"),
-                          .feet_device = fs::absolute(dir / "feet"),
-                          .cameras = {},
-                          .synchronous_perception =
-                              scenario.clock.kind == clock::ClockKind::kLockstep,
-                          .downlink_port = downlink.local_address().port};
+  AutonomyDevices devices{
+      .fc_device = fs::absolute(dir / "fc"),
+      .feet_device = fs::absolute(dir / "feet"),
+      .cameras = {},
+      .synchronous_perception = scenario.clock.kind == clock::ClockKind::kLockstep,
+      .downlink_port = downlink.local_address().port};
   if (m.cameras) devices.cameras = m.cameras->streams();
   std::ofstream(config) << autonomy_config_yaml(m.setup, fs::absolute(options.models_dir), devices,
                                                 origin);

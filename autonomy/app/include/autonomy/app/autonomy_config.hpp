@@ -12,17 +12,17 @@
 //   field: {latitude_deg: 24.4539, longitude_deg: 54.3773, height_m: 5, x_bearing_deg: 90}
 //   mission: landing                                # landing | hover_test
 //   downlink: udp:127.0.0.1:14550                   # optional, 5 Hz telemetry
-//   cameras:                                        # optional; names from models/autonomy/perception.yaml
+//   cameras:                                        # optional; names from
+//   models/autonomy/perception.yaml
 //     - {name: bottom, uri: "stream://unix:/run/rig/mav1/bottom.sock"}
 //     - {name: front, uri: "stream://tcp:192.168.1.20:7001"}
-//   perception: {synchronous: false}                # true: every frame before the step (lockstep rigs)
-//   max_flight_time_s: 600                          # safety: land after this long in the air
+//   perception: {synchronous: false}                # true: every frame before the step (lockstep
+//   rigs) max_flight_time_s: 600                          # safety: land after this long in the air
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
-
 #include <vector>
 
 #include "autonomy/app/target_tracker.hpp"
@@ -43,7 +43,7 @@ struct AutonomyConfig {
   double field_height_m = 0;
   double field_x_bearing_deg = 90;
   std::string mission = "landing";
-  std::optional<std::string> downlink{};  //!< udp:HOST:PORT
+  std::optional<std::string> downlink{};      //!< udp:HOST:PORT
   std::vector<CameraStreamConfig> cameras{};  //!< the landing pattern's cameras
   bool perception_synchronous = false;        //!< see TargetTracker
   double max_flight_time_s = 600;

@@ -9,8 +9,8 @@
 
 #include <chrono>
 #include <functional>
-#include <vector>
 #include <optional>
+#include <vector>
 
 #include "autonomy/drivers/dji_port.hpp"
 

@@ -49,18 +49,18 @@ struct TargetTrackerParams {
 
 //! The flight controller's state at one broadcast, for interpolation at a frame's stamp.
 struct NavigationSample {
-  double t_s = 0;                                                  //!< FC time [s]
+  double t_s = 0;                                                 //!< FC time [s]
   Eigen::Quaterniond q_ned_frd = Eigen::Quaterniond::Identity();  //!< attitude
   Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();            //!< field frame, z = baro [m]
 };
 
 //! Counters for the log and the downlink.
 struct TargetTrackerStats {
-  long frames = 0;             //!< frames received
-  long frames_bad = 0;         //!< refused: unknown camera, size or format
-  long frames_no_state = 0;    //!< refused: no broadcast near the stamp
-  long detections = 0;         //!< detections fused or offered to the filter
-  long accepted = 0;           //!< detections the filter accepted
+  long frames = 0;           //!< frames received
+  long frames_bad = 0;       //!< refused: unknown camera, size or format
+  long frames_no_state = 0;  //!< refused: no broadcast near the stamp
+  long detections = 0;       //!< detections fused or offered to the filter
+  long accepted = 0;         //!< detections the filter accepted
 };
 
 class TargetTracker {

@@ -53,10 +53,10 @@ struct MissionOutputs {
   std::optional<double> yaw_rate_rad_s{};  //!< replaces the MPC's yaw control (search rotation)
   //! Without navigation: level attitude with this climb rate (after touchdown: press down).
   std::optional<double> climb_rate_m_s{};
-  std::string state{};                     //!< name of the state, for the downlink
-  std::vector<std::string> events{};       //!< things that happened this period
-  bool finished = false;                   //!< the mission has ended
-  std::string outcome{};                   //!< when finished: landed, landed_at_home, aborted, ...
+  std::string state{};                //!< name of the state, for the downlink
+  std::vector<std::string> events{};  //!< things that happened this period
+  bool finished = false;              //!< the mission has ended
+  std::string outcome{};              //!< when finished: landed, landed_at_home, aborted, ...
 };
 
 }  // namespace autonomy::missions

@@ -25,10 +25,10 @@
 namespace firmware_bridge::transport {
 
 struct VirtualSerialConfig {
-  std::filesystem::path link_path{}; //!< stable symlink to the slave end; parents are created
-  std::uint32_t baud_rate = 230400;  //!< line rate for throttling (8N1)
-  bool throttle = true;              //!< limit both directions to baud/10 bytes per second
-  std::uint64_t seed = 0;            //!< seeds the fault draws
+  std::filesystem::path link_path{};  //!< stable symlink to the slave end; parents are created
+  std::uint32_t baud_rate = 230400;   //!< line rate for throttling (8N1)
+  bool throttle = true;               //!< limit both directions to baud/10 bytes per second
+  std::uint64_t seed = 0;             //!< seeds the fault draws
 };
 
 enum class LinkDirection {

@@ -20,8 +20,8 @@ struct FieldOrigin {
 
 //! What the rig created for one MAV's autonomy.
 struct AutonomyDevices {
-  std::filesystem::path fc_device{};    //!< the flight controller's pty
-  std::filesystem::path feet_device{};  //!< the foot-switch bridge's pty
+  std::filesystem::path fc_device{};                           //!< the flight controller's pty
+  std::filesystem::path feet_device{};                         //!< the foot-switch bridge's pty
   std::vector<std::pair<std::string, std::string>> cameras{};  //!< (name, stream URI)
   bool synchronous_perception = false;  //!< lockstep: every frame before its control step
   std::uint16_t downlink_port = 0;      //!< the rig's downlink receiver on loopback

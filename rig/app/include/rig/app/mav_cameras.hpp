@@ -18,7 +18,7 @@ namespace rig::app {
 
 //! One camera a role carries: the autonomy's name for it and the rig's camera file.
 struct RoleCamera {
-  std::string name;                  //!< the perception's camera name, e.g. "bottom"
+  std::string name;                   //!< the perception's camera name, e.g. "bottom"
   std::filesystem::path camera_file;  //!< models/cameras/<file>.yaml
 };
 
