@@ -138,9 +138,9 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
     const auto& q = merged.data.q_ground_body;
     FcState s = fc_state_from_broadcast(merged, field_);
     if (correction_) correction_->apply(s.mav);  // the offset adopted at the last step
-    tracker_->add_navigation({s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
-                              Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1],
-                                              s.mav.p_world_m[2])});
+    tracker_->add_navigation(
+        {s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
+         Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1], s.mav.p_world_m[2])});
   }
   const std::uint32_t ticks = b.data.time.ticks;
   const std::uint32_t period = ticks / ticks_per_period_;

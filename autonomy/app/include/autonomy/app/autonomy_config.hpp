@@ -14,17 +14,17 @@
 //   downlink: udp:127.0.0.1:14550                   # optional, 5 Hz telemetry
 //   corrections: udp:127.0.0.1:14561                # optional: listen here for the base
 //                                                   # station's GNSS corrections (1 Hz)
-//   cameras:                                        # optional; names from models/autonomy/perception.yaml
+//   cameras:                                        # optional; names from
+//   models/autonomy/perception.yaml
 //     - {name: bottom, uri: "stream://unix:/run/rig/mav1/bottom.sock"}
 //     - {name: front, uri: "stream://tcp:192.168.1.20:7001"}
-//   perception: {synchronous: false}                # true: every frame before the step (lockstep rigs)
-//   max_flight_time_s: 600                          # safety: land after this long in the air
+//   perception: {synchronous: false}                # true: every frame before the step (lockstep
+//   rigs) max_flight_time_s: 600                          # safety: land after this long in the air
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
-
 #include <vector>
 
 #include "autonomy/app/target_tracker.hpp"
@@ -45,7 +45,7 @@ struct AutonomyConfig {
   double field_height_m = 0;
   double field_x_bearing_deg = 90;
   std::string mission = "landing";
-  std::optional<std::string> downlink{};  //!< udp:HOST:PORT
+  std::optional<std::string> downlink{};      //!< udp:HOST:PORT
   std::optional<std::string> corrections{};   //!< udp:HOST:PORT to listen on for GNSS corrections
   std::vector<CameraStreamConfig> cameras{};  //!< the landing pattern's cameras
   bool perception_synchronous = false;        //!< see TargetTracker
