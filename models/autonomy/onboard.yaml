@@ -4,6 +4,7 @@
 target_tracker:
   body_origin_above_ground_on_feet_m: {value: 0.27, unit: m, min: 0.0, max: 2.0, description: "height of the body origin (where the flight controller's height refers to) above the ground when the MAV stands on its feet; the barometric height reads 0 there (M100 with its landing gear, measured from the feet's pads)"}
   visible_timeout_s: {value: 0.2, unit: s, min: 0.001, max: 10.0, description: the pattern counts as visible while its last accepted detection is at most this old (8 frames at 40 Hz)}
+  nearest_sample_s: {value: 0.02, unit: s, min: 0.0, max: 1.0, description: "a frame stamped up to this far before or after the broadcast history uses the nearest broadcast (two broadcast periods); farther, the frame is refused as without state"}
   history_s: {value: 1.0, unit: s, min: 0.05, max: 10.0, description: broadcast history kept to find the attitude and height at each frame's exposure}
 
 gnss_correction:

@@ -48,7 +48,7 @@ class Evaluator {
         config_(
             autonomy::perception::load_perception_config(kModels / "autonomy/perception.yaml")) {
     for (const auto& c : config_.cameras) {
-      if (c.name == perception_camera) model_ = scaled(c, scale);
+      if (c.name == perception_camera) model_ = c.scaled(scale);
     }
   }
 
@@ -118,16 +118,6 @@ class Evaluator {
   }
 
  private:
-  static autonomy::perception::CameraModel scaled(autonomy::perception::CameraModel m, double s) {
-    m.width_px = static_cast<int>(std::lround(m.width_px * s));
-    m.height_px = static_cast<int>(std::lround(m.height_px * s));
-    m.fx_px *= s;
-    m.fy_px *= s;
-    m.cx_px = (m.cx_px + 0.5) * s - 0.5;
-    m.cy_px = (m.cy_px + 0.5) * s - 0.5;
-    return m;
-  }
-
   rig::render::CameraConfig rig_camera_;
   rig::render::GroundAppearance ground_;
   rig::render::LandingPattern pattern_;

@@ -14,22 +14,6 @@ using namespace std::chrono_literals;
 
 namespace {
 
-// A frame's stamp may lie this far outside the broadcast history and still use
-// its nearest sample (two broadcast periods).
-constexpr double kNavigationExtrapolationS = 0.02;
-
-perception::CameraModel scaled_model(const perception::CameraModel& m, double s) {
-  perception::CameraModel out = m;
-  out.width_px = static_cast<int>(std::lround(m.width_px * s));
-  out.height_px = static_cast<int>(std::lround(m.height_px * s));
-  out.fx_px = m.fx_px * s;
-  out.fy_px = m.fy_px * s;
-  // Pixel centres sit at integers, the image edge at -0.5: scale about the edge.
-  out.cx_px = (m.cx_px + 0.5) * s - 0.5;
-  out.cy_px = (m.cy_px + 0.5) * s - 0.5;
-  return out;
-}
-
 // The frame as an 8-bit grey image the detector owns.
 std::optional<cv::Mat> grey_image(const camera_source::CameraFrame& f) {
   if (f.width <= 0 || f.height <= 0) return std::nullopt;
@@ -60,6 +44,7 @@ TargetTrackerParams TargetTrackerParams::load(const std::filesystem::path& onboa
   p.body_origin_above_ground_on_feet_m = node.number("body_origin_above_ground_on_feet_m", 0, 2);
   p.visible_timeout_s = node.number("visible_timeout_s", 0.001, 10);
   p.history_s = node.number("history_s", 0.05, 10);
+  p.nearest_sample_s = node.number("nearest_sample_s", 0.0, 1.0);
   return p;
 }
 
@@ -129,11 +114,11 @@ void TargetTracker::read_cameras() {
 std::optional<NavigationSample> TargetTracker::navigation_at(double t_s) const {
   if (history_.empty()) return std::nullopt;
   if (t_s <= history_.front().t_s) {
-    if (history_.front().t_s - t_s > kNavigationExtrapolationS) return std::nullopt;
+    if (history_.front().t_s - t_s > params_.nearest_sample_s) return std::nullopt;
     return history_.front();
   }
   if (t_s >= history_.back().t_s) {
-    if (t_s - history_.back().t_s > kNavigationExtrapolationS) return std::nullopt;
+    if (t_s - history_.back().t_s > params_.nearest_sample_s) return std::nullopt;
     return history_.back();
   }
   const auto after = std::find_if(history_.begin(), history_.end(),
@@ -163,7 +148,7 @@ bool TargetTracker::submit(Camera& camera, camera_source::CameraFrame& frame) {
   }
   if (!camera.runner || scale != camera.scale) {
     perception::PerceptionConfig one = perception_;
-    one.cameras = {scaled_model(camera.model, scale)};
+    one.cameras = {camera.model.scaled(scale)};
     camera.runner.reset();  // joins its thread before the new one starts
     camera.runner = std::make_unique<perception::PerceptionRunner>(one);
     camera.scale = scale;

@@ -78,17 +78,8 @@ std::string encode(const DownlinkMessage& m) {
 
 std::optional<DownlinkMessage> decode_downlink(std::span<const std::uint8_t> datagram,
                                                std::string* error) {
-  const json j = json::parse(datagram.begin(), datagram.end(), nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) {
-    if (error) *error = "datagram: not valid JSON";
-    return std::nullopt;
-  }
-  try {
-    return parse(j);
-  } catch (const FieldError& e) {
-    if (error) *error = e.what;
-    return std::nullopt;
-  }
+  return detail::decode_json<DownlinkMessage>(datagram, error,
+                                              [](const nlohmann::json& j) { return parse(j); });
 }
 
 }  // namespace firmware_bridge::telemetry

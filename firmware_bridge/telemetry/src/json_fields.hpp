@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
 #include <string>
 
 namespace firmware_bridge::telemetry::detail {
@@ -63,6 +65,24 @@ inline const json& object(const json& parent, const char* key) {
   const json& v = field(parent, key);
   if (!v.is_object()) throw FieldError{std::string(key) + ": expected an object"};
   return v;
+}
+
+//! Parses a datagram as JSON and hands it to `parse` (which throws FieldError):
+//! nullopt with `error` naming the bad field when it does not decode.
+template <typename Message, typename Parse>
+std::optional<Message> decode_json(std::span<const std::uint8_t> datagram, std::string* error,
+                                   Parse parse) {
+  const json j = json::parse(datagram.begin(), datagram.end(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) {
+    if (error) *error = "datagram: not valid JSON";
+    return std::nullopt;
+  }
+  try {
+    return parse(j);
+  } catch (const FieldError& e) {
+    if (error) *error = e.what;
+    return std::nullopt;
+  }
 }
 
 }  // namespace firmware_bridge::telemetry::detail

@@ -44,6 +44,7 @@ struct TargetTrackerParams {
   double body_origin_above_ground_on_feet_m = 0.27;  //!< body origin height when standing [m]
   double visible_timeout_s = 0.2;  //!< a detection this recent makes the pattern visible [s]
   double history_s = 1.0;          //!< broadcast history kept for frame stamps [s]
+  double nearest_sample_s = 0.02;  //!< a stamp this far outside the history uses its end [s]
   static TargetTrackerParams load(const std::filesystem::path& onboard_yaml);
 };
 

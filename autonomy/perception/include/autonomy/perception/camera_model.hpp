@@ -7,6 +7,7 @@
 // Frames: camera x right, y down, z along the optical axis; body FRD.
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -34,6 +35,19 @@ struct CameraModel {
   cv::Matx33d K() const;
   //! Distortion coefficients as a cv::Mat row.
   cv::Mat D() const;
+  //! The calibration for images `factor` times this size (binned or rendered
+  //! smaller): focal lengths scale, the principal point scales about the
+  //! image edge at -0.5 (pixel centres sit at integers).
+  CameraModel scaled(double factor) const {
+    CameraModel out = *this;
+    out.width_px = static_cast<int>(std::lround(width_px * factor));
+    out.height_px = static_cast<int>(std::lround(height_px * factor));
+    out.fx_px = fx_px * factor;
+    out.fy_px = fy_px * factor;
+    out.cx_px = (cx_px + 0.5) * factor - 0.5;
+    out.cy_px = (cy_px + 0.5) * factor - 0.5;
+    return out;
+  }
   //! True if the pixel lies inside the image (with `border` pixels of margin).
   bool inside(double u, double v, double border = 0.0) const {
     return u >= border && v >= border && u <= width_px - 1 - border && v <= height_px - 1 - border;
