@@ -5,7 +5,6 @@ landing_mission:
   search_yaw_rate_rad_s: {value: 0.6283, unit: rad/s, min: 0.0, max: 2.0, description: rotation while flying to and at the search point (0.1 Hz)}
   search_arrival_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: the search point counts as reached within this distance}
   search_timeout_s: {value: 0.0, unit: s, min: 0.0, max: 3600.0, description: fly home and land after searching this long without a detection (0 never)}
-  takeoff_complete_height_m: {value: 1.0, unit: m, min: 0.2, max: 5.0, description: the take-off task is done above this height}
   rotate_yaw_tolerance_rad: {value: 0.349, unit: rad, min: 0.01, max: 3.14, description: approach begins once the front camera points within this of the pattern (20 deg)}
   yaw_along_flight_distance_m: {value: 5.0, unit: m, min: 0.0, max: 50.0, description: closer than this the MAV yaws along the flight direction}
   glide_slope: {value: 0.5, unit: m/m, min: 0.05, max: 5.0, description: desired height above the pattern per metre of horizontal distance (glide path; assumed)}
@@ -16,6 +15,8 @@ landing_mission:
   decision_relative_speed_m_s: {value: 0.6, unit: m/s, min: 0.05, max: 5.0, description: landing decision needs the speed relative to the pattern below this (assumed)}
   final_descent_depth_m: {value: 0.4, unit: m, min: 0.0, max: 2.0, description: the final descent aims this far below the pattern (paper 40 cm)}
   lost_timeout_s: {value: 1.0, unit: s, min: 0.05, max: 30.0, description: abort to the search point when the pattern was not seen for longer than this (assumed)}
+  final_descent_blind_height_m: {value: 0.5, unit: m, min: 0.0, max: 3.0, description: "in the final descent, closer than this above the pattern (own height estimate) a lost pattern does not abort at once: the bottom camera is too close to see it (assumed)"}
+  final_descent_blind_s: {value: 1.5, unit: s, min: 0.0, max: 10.0, description: "how long beyond lost_timeout_s the final descent goes on blind, on the filter's prediction, before it aborts (assumed; the vehicle's 20 m curve leaves a constant-velocity prediction 0.4 m off after 1 s)"}
   touchdown_press_rate_m_s: {value: 2.0, unit: m/s, min: 0.1, max: 10.0, description: "after touchdown the MAV commands this descent until the rotors are off, so it cannot lift off again (paper: the setpoint is set to a large negative value); the flight controller detects the landing and stops the rotors"}
   touchdown_switches: {value: 2, unit: count, min: 1, max: 8, description: closed foot switches that mean touchdown}
   home_arrival_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: home counts as reached within this distance}

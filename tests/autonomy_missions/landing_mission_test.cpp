@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <optional>
 
 namespace autonomy::missions {
 namespace {
@@ -52,10 +53,19 @@ struct Outcome {
   int pressing_steps = 0;  // touchdown steps that commanded a descent
 };
 
-// `refuse_motors_off`: the N1 refuses the disarm request in the air (as the
-// M100 does) and stops the rotors itself only after `refused_steps` steps.
+struct FlyOptions {
+  // The N1 refuses the disarm request in the air (as the M100 does) and stops the
+  // rotors itself only after `refused_steps` steps.
+  bool refuse_motors_off = false;
+  int refused_steps = 50;
+  // The camera cannot see the pattern when the feet are closer to it than this [m].
+  double blind_above_pattern_m = 0.0;
+  // The height the mission gets is this much below the truth (barometer error) [m].
+  double height_reads_low_m = 0.0;
+};
+
 Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit_s,
-            bool refuse_motors_off = false, int refused_steps = 50) {
+            const FlyOptions& options = {}) {
   const auto params = LandingMissionParams::load_file(models() / "autonomy/landing_mission.yaml");
   const auto mpc_params = planning::MpcParameters::load_file(models() / "autonomy/navigation.yaml");
   LandingMission mission(params);
@@ -64,6 +74,7 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
   mav.p = {-25, -15, 0};
   constexpr double dt = 0.02, pattern_h = 1.7, g = 9.81;
   Outcome result;
+  std::optional<double> last_seen_s;
   for (double t = 0; t < time_limit_s; t += dt) {
     // A circle of the figure eight: radius 20 m through the field centre.
     const double angle = target_speed_m_s * t / 20.0;
@@ -73,14 +84,17 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
     MissionInputs in;
     in.t_s = t;
     in.mav.p_world_m = mav.p;
+    in.mav.p_world_m[2] -= options.height_reads_low_m;
     in.mav.v_world_m_s = mav.v;
     in.mav.a_world_m_s2 = mav.a;  // the flight controller broadcasts it
     in.mav.yaw_rad = mav.yaw;
     in.fc_status = mav.status;
     in.has_authority = mav.authority;
     const double dist = std::hypot(target[0] - mav.p[0], target[1] - mav.p[1]);
-    if (dist < detection_range_m) {
-      in.target = TargetEstimate{target, target_v, pattern_h, 0, true, t};
+    const bool too_close = mav.p[2] - pattern_h < options.blind_above_pattern_m;
+    if (dist < detection_range_m && !too_close) last_seen_s = t;
+    if (last_seen_s) {  // an ideal filter: predicts exactly, remembers when it last saw
+      in.target = TargetEstimate{target, target_v, pattern_h, 0, *last_seen_s == t, *last_seen_s};
     }
     const bool on_platform = std::abs(target[0] - mav.p[0]) < 0.75 &&
                              std::abs(target[1] - mav.p[1]) < 0.75 && mav.p[2] <= pattern_h + 0.01;
@@ -96,14 +110,14 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
         mav.status = FcStatus::taking_off;
         break;
       case FcRequest::motors_off:
-        if (!refuse_motors_off) mav.status = FcStatus::standby;
+        if (!options.refuse_motors_off) mav.status = FcStatus::standby;
         break;
       default:
         break;
     }
     if (out.state == "touchdown" && out.climb_rate_m_s && *out.climb_rate_m_s < 0 &&
         !out.navigation) {
-      if (++result.pressing_steps >= refused_steps) mav.status = FcStatus::standby;
+      if (++result.pressing_steps >= options.refused_steps) mav.status = FcStatus::standby;
     }
     if (out.finished) {
       result.landed = out.outcome == "landed";
@@ -118,6 +132,7 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
     } else if (mav.status == FcStatus::in_air) {
       planning::AttitudeCommand c;
       if (out.navigation) c = mpc.step(in.mav, *out.navigation, out.mode);
+      if (!out.navigation && out.climb_rate_m_s) c.climb_rate_m_s = *out.climb_rate_m_s;
       if (out.yaw_rate_rad_s) c.yaw_rate_rad_s = *out.yaw_rate_rad_s;
       mav.step(c, dt, g);
       if (on_platform) {  // riding on the platform
@@ -145,10 +160,20 @@ TEST(LandingMission, LandsOnAPatternMovingAt15KmH) {
 // air: the mission presses down (the paper's large negative setpoint) until
 // the flight controller has the rotors off, and only then has landed.
 TEST(LandingMission, AfterTouchdownItPressesDownUntilTheRotorsAreOff) {
-  const auto r = fly(15.0, 4.1667, 120.0, /*refuse_motors_off=*/true, /*refused_steps=*/50);
+  const auto r = fly(15.0, 4.1667, 120.0, {.refuse_motors_off = true, .refused_steps = 50});
   ASSERT_TRUE(r.landed) << "ended in " << r.final_state << " outcome " << r.outcome;
   EXPECT_EQ(r.pressing_steps, 50);
   EXPECT_LT(r.offset_m, 0.75);
+}
+
+// The last decimetres are flown blind: the bottom camera is too close to see the
+// pattern, and a barometer that reads low near the platform (ground effect) makes
+// the MAV believe it is nearly down. The final descent goes on until the feet touch.
+TEST(LandingMission, FinalDescentGoesOnWhenTheCameraIsTooCloseToSeeThePattern) {
+  const auto r =
+      fly(15.0, 4.1667, 120.0, {.blind_above_pattern_m = 0.5, .height_reads_low_m = 0.45});
+  ASSERT_TRUE(r.landed) << "ended in " << r.final_state << " outcome " << r.outcome;
+  EXPECT_LT(r.offset_m, 0.75) << "touched down off the platform";
 }
 
 TEST(LandingMission, KeepsSearchingWhenNothingIsSeen) {
@@ -171,6 +196,28 @@ TEST(LandingMission, StartsByAskingForControlThenTakingOff) {
   EXPECT_EQ(mission.step(in).request, FcRequest::take_off);
   in.t_s = 0.06;
   EXPECT_EQ(mission.step(in).request, FcRequest::none) << "the take-off task is requested once";
+}
+
+TEST(LandingMission, TakeOffEndsWhenTheFlightControllerReportsInAir) {
+  // With ground effect the fused (barometric) height can stay below 1 m for a long time
+  // after the N1 has finished its take-off task; the N1's status decides.
+  const auto params = LandingMissionParams::load_file(models() / "autonomy/landing_mission.yaml");
+  LandingMission mission(params);
+  MissionInputs in;
+  in.has_authority = true;
+  in.fc_status = FcStatus::standby;
+  EXPECT_EQ(mission.step(in).state, "take_off");
+  in.t_s = 0.02;
+  EXPECT_EQ(mission.step(in).request, FcRequest::take_off);
+  in.fc_status = FcStatus::taking_off;
+  in.mav.p_world_m = {0.0, 0.0, 0.92};
+  for (int i = 0; i < 100; ++i) {
+    in.t_s += 0.02;
+    EXPECT_EQ(mission.step(in).state, "take_off") << "still taking off at " << in.t_s << " s";
+  }
+  in.fc_status = FcStatus::in_air;
+  in.t_s += 0.02;
+  EXPECT_EQ(mission.step(in).state, "fly_to_search");
 }
 
 }  // namespace

@@ -151,6 +151,22 @@ TEST(FcEmulator, TakeOffAndLandingStatusSequence) {
   EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4, 5, 1}));
 }
 
+TEST(FcEmulator, OffTheGroundWithMotorsOffIsNotFlight) {
+  // The airframe settling onto its feet at start-up (or carried by hand) lifts the gear
+  // off the ground without any thrust: the N1 stays in standby.
+  FcHarness h;
+  h.activate_and_obtain();
+  h.vehicle.s.on_ground = false;
+  h.vehicle.s.height_above_takeoff_m = 0.5;  // sinks back under gravity, motors off
+  h.run(0.2);
+  ASSERT_FALSE(h.vehicle.s.on_ground);
+  EXPECT_EQ(h.fc.flight_status(), dji::FlightStatus::standby);
+  h.vehicle.s.motors_on = true;  // a thrust take-off under movement control
+  h.vehicle.s.height_above_takeoff_m = 0.5;
+  h.run(0.05);
+  EXPECT_EQ(h.fc.flight_status(), dji::FlightStatus::in_air);
+}
+
 TEST(FcEmulator, TasksNeedAuthorityAndGoHomeNeedsGps) {
   FcHarness h;
   ASSERT_EQ(h.code(h.send(dji::ActivateRequest{kAppId, 2, 0x03010A00, {}})), 0);

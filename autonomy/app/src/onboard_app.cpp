@@ -206,6 +206,17 @@ void OnboardApp::control_step(const FcState& raw) {
   if (tracker_) {
     last_target_ = tracker_->step(s.t_s);
     in.target = last_target_;
+    // The mission, the MPC and the downlink use the visually corrected height; the N1
+    // only gets climb rates, so the offset never reaches it.
+    s.mav.p_world_m[2] += tracker_->height_offset_m();
+    in.mav = s.mav;
+    if (tracker_->height_corrected() && !height_correction_logged_) {
+      height_correction_logged_ = true;
+      char line[96];
+      std::snprintf(line, sizeof line, "visual height correction starts: offset %+.2f m",
+                    tracker_->height_offset_m());
+      log(line);
+    }
   }
   if (feet_ && feet_->switches()) {
     std::array<bool, 8> closed{};

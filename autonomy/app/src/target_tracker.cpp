@@ -1,6 +1,7 @@
 #include "autonomy/app/target_tracker.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -66,7 +67,8 @@ TargetTracker::TargetTracker(perception::PerceptionConfig perception,
       params_(params),
       field_(std::move(field)),
       synchronous_(synchronous),
-      filter_(estimation_.target) {
+      filter_(estimation_.target),
+      height_(estimation_.height, perception_.pattern.height_above_ground_m) {
   for (const auto& c : cameras) {
     const auto it =
         std::find_if(perception_.cameras.begin(), perception_.cameras.end(),
@@ -158,7 +160,7 @@ bool TargetTracker::submit(Camera& camera, camera_source::CameraFrame& frame) {
   in.stamp_s = stamp_s;
   in.camera_id = camera.model.id;
   in.q_ground_body = nav->q_ned_frd;
-  in.height_m = nav->p_world_m.z() + params_.body_origin_above_ground_on_feet_m;
+  in.height_m = nav->p_world_m.z() + params_.body_origin_above_ground_on_feet_m + height_offset_m();
   return camera.runner->submit(std::move(in));
 }
 
@@ -219,7 +221,21 @@ void TargetTracker::fuse(const perception::PatternDetection& d) {
     ++stats_.accepted;
     last_seen_s_ = std::max(last_seen_s_.value_or(d.stamp_s), d.stamp_s);
     fused_.push_back(d);
+    correct_height(d, *nav);
   }
+}
+
+void TargetTracker::correct_height(const perception::PatternDetection& d,
+                                   const NavigationSample& nav) {
+  // Only detections the target filter accepted: a spurious one off the pattern's track
+  // must not move the height either.
+  estimation::VisualHeightMeasurement m;
+  m.stamp_s = d.stamp_s;
+  m.body_height_above_pattern_m = d.p_rel_ground_m.z();  // NED: the pattern is below
+  m.baro_height_m = nav.p_world_m.z() + params_.body_origin_above_ground_on_feet_m;
+  m.ring_measured = d.ring_measured;
+  m.confidence = d.confidence;
+  if (height_.update(m) == estimation::HeightUpdate::kAccepted) ++stats_.height_used;
 }
 
 std::string TargetTracker::summary() const {
@@ -240,6 +256,10 @@ std::string TargetTracker::summary() const {
   line += "; filter: accepted " + std::to_string(f.accepted) + ", outliers " +
           std::to_string(f.outliers) + ", stale " + std::to_string(f.stale) + ", starts " +
           std::to_string(f.initialisations);
+  char height[96];
+  std::snprintf(height, sizeof height, "; height: used %ld, outliers %ld, offset %+.2f m",
+                stats_.height_used, height_.outliers(), height_offset_m());
+  line += height;
   return line;
 }
 

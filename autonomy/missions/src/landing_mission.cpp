@@ -57,6 +57,16 @@ bool LandingMission::target_fresh(const MissionInputs& in) const {
   return in.target && in.t_s - in.target->last_seen_s <= p_.lost_timeout_s;
 }
 
+bool LandingMission::final_descent_lost(const MissionInputs& in) const {
+  const double unseen_s = in.t_s - in.target->last_seen_s;
+  if (unseen_s <= p_.lost_timeout_s) return false;
+  // Close to the pattern the bottom camera cannot see it any more; the last
+  // decimetres are flown on the filter's prediction until the feet touch.
+  const double above_pattern_m = in.mav.p_world_m[2] - in.target->pattern_height_m;
+  const bool blind_zone = above_pattern_m < p_.final_descent_blind_height_m;
+  return !blind_zone || unseen_s > p_.lost_timeout_s + p_.final_descent_blind_s;
+}
+
 bool LandingMission::touchdown(const MissionInputs& in) const {
   if (!in.foot_switches) return false;
   const int closed =
@@ -140,7 +150,10 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
         out.request = FcRequest::take_off;
         request_sent_ = true;
       }
-      if (airborne(in.fc_status) && in.mav.p_world_m[2] >= p_.takeoff_complete_height_m) {
+      // The N1 reports "in air" when its take-off task is done. Its own height estimate
+      // decides, not ours: with ground effect on the barometer the fused height can hover
+      // just below any threshold of ours while the N1 considers the take-off complete.
+      if (airborne(in.fc_status)) {
         enter(State::fly_to_search, in.t_s, out);
       }
       break;
@@ -218,13 +231,21 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
         request_sent_ = true;
         break;
       }
-      if (in.target && in.t_s - in.target->last_seen_s > p_.lost_timeout_s) {
+      if (!in.target || final_descent_lost(in)) {
         out.events.push_back("target_lost");
         enter(State::fly_to_search, in.t_s, out);
         search_point_target(in, out);
         break;
       }
-      approach_target(in, out, in.target->pattern_height_m - p_.final_descent_depth_m);
+      {
+        double z_world_m = in.target->pattern_height_m - p_.final_descent_depth_m;
+        // Flying blind the own height is the only reference, and a barometer that
+        // reads low near the platform would stop the descent short of it: keep the
+        // aim below where the MAV is until the feet touch.
+        if (!target_fresh(in))
+          z_world_m = std::min(z_world_m, in.mav.p_world_m[2] - p_.final_descent_depth_m);
+        approach_target(in, out, z_world_m);
+      }
       break;
     case State::touchdown:
       // Rotors off is requested once (the paper's blue ring); pressing down

@@ -12,7 +12,6 @@ LandingMissionParams LandingMissionParams::load(
   p.search_yaw_rate_rad_s = m.number("search_yaw_rate_rad_s");
   p.search_arrival_radius_m = m.number("search_arrival_radius_m");
   p.search_timeout_s = m.number("search_timeout_s");
-  p.takeoff_complete_height_m = m.number("takeoff_complete_height_m");
   p.rotate_yaw_tolerance_rad = m.number("rotate_yaw_tolerance_rad");
   p.yaw_along_flight_distance_m = m.number("yaw_along_flight_distance_m");
   p.glide_slope = m.number("glide_slope");
@@ -23,6 +22,8 @@ LandingMissionParams LandingMissionParams::load(
   p.decision_relative_speed_m_s = m.number("decision_relative_speed_m_s");
   p.final_descent_depth_m = m.number("final_descent_depth_m");
   p.lost_timeout_s = m.number("lost_timeout_s");
+  p.final_descent_blind_height_m = m.number("final_descent_blind_height_m");
+  p.final_descent_blind_s = m.number("final_descent_blind_s");
   p.touchdown_switches = static_cast<int>(m.integer("touchdown_switches", 1, 8));
   p.touchdown_press_rate_m_s = m.number("touchdown_press_rate_m_s", 0.1, 10.0);
   p.home_arrival_radius_m = m.number("home_arrival_radius_m");

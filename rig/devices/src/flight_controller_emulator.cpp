@@ -401,7 +401,9 @@ void FlightControllerEmulator::update_status(const FcVehicleState& s, std::int64
   const F before = status_;
   switch (status_) {
     case F::standby:
-      if (!s.on_ground) status_ = F::in_air;  // e.g. a thrust take-off under movement control
+      // A thrust take-off under movement control. With the motors off, leaving the ground
+      // is the airframe settling or being carried, not flight.
+      if (!s.on_ground && s.motors_on) status_ = F::in_air;
       break;
     case F::taking_off:
       if (!s.on_ground && s.height_above_takeoff_m >= params_.takeoff_complete_height_m) {

@@ -78,6 +78,7 @@ class OnboardApp {
   std::string last_state_;
   bool finished_ = false;
   bool safety_landing_ = false;
+  bool height_correction_logged_ = false;  // "visual height correction starts" logged
   std::optional<double> airborne_since_s_;
   static std::atomic<bool> stop_requested_;
 };

@@ -13,6 +13,10 @@
 //                 outcome then depends only on the frames, not on thread timing,
 //                 so a lockstep run repeats exactly.
 //
+// Height: while the pattern's ring is measured, the visual height correction
+// (paper Sec. 5.3) estimates the barometer's offset; the detectors get the
+// corrected height, and so does the mission (height_offset_m()).
+//
 // Frames smaller than the camera's calibration by a common factor (a rig run
 // at reduced resolution, a camera gateway that bins pixels) are served by the
 // calibration scaled to their size; other sizes are counted and skipped.
@@ -26,6 +30,7 @@
 #include "autonomy/camera_source/camera_source.hpp"
 #include "autonomy/estimation/estimation_params.hpp"
 #include "autonomy/estimation/target_filter.hpp"
+#include "autonomy/estimation/visual_height.hpp"
 #include "autonomy/missions/mission_io.hpp"
 #include "autonomy/perception/config.hpp"
 #include "autonomy/perception/perception_runner.hpp"
@@ -62,6 +67,7 @@ struct TargetTrackerStats {
   long frames_no_state = 0;  //!< refused: no broadcast near the stamp
   long detections = 0;       //!< detections fused or offered to the filter
   long accepted = 0;         //!< detections the filter accepted
+  long height_used = 0;      //!< accepted detections the height correction used
 };
 
 class TargetTracker {
@@ -84,6 +90,11 @@ class TargetTracker {
   //! The detections fused by the last step().
   const std::vector<perception::PatternDetection>& last_detections() const { return fused_; }
   const TargetTrackerStats& stats() const { return stats_; }
+  //! Offset to add to the flight controller's (barometric) height [m]; 0 until the ring
+  //! has been measured.
+  double height_offset_m() const { return height_.valid() ? height_.offset_m() : 0.0; }
+  //! True once the height correction has an offset.
+  bool height_corrected() const { return height_.valid(); }
   //! One line of counters (tracker, each camera's detector, the filter) for the log.
   std::string summary() const;
 
@@ -93,6 +104,7 @@ class TargetTracker {
   bool submit(Camera& camera, camera_source::CameraFrame& frame);
   std::optional<NavigationSample> navigation_at(double t_s) const;
   void fuse(const perception::PatternDetection& d);
+  void correct_height(const perception::PatternDetection& d, const NavigationSample& nav);
 
   perception::PerceptionConfig perception_;
   estimation::EstimationParams estimation_;
@@ -102,6 +114,7 @@ class TargetTracker {
   std::vector<std::unique_ptr<Camera>> cameras_;
   std::deque<NavigationSample> history_;
   estimation::TargetFilter filter_;
+  estimation::VisualHeightCorrection height_;
   std::vector<perception::PatternDetection> fused_;
   std::optional<double> last_seen_s_;
   TargetTrackerStats stats_;

@@ -34,7 +34,6 @@ struct LandingMissionParams {
   double search_yaw_rate_rad_s = 0.628;          //!< rotation while searching (0.1 Hz) [rad/s]
   double search_arrival_radius_m = 1.0;          //!< search point reached within [m]
   double search_timeout_s = 0.0;  //!< fly home after this long without detection (0: never) [s]
-  double takeoff_complete_height_m = 1.0;   //!< take-off done above this height [m]
   double rotate_yaw_tolerance_rad = 0.349;  //!< approach starts below this yaw error (20 deg) [rad]
   double yaw_along_flight_distance_m =
       5.0;                             //!< closer than this, yaw along the flight direction [m]
@@ -44,12 +43,14 @@ struct LandingMissionParams {
       1.047;  //!< no active descent outside this downward cone (60 deg) [rad]
   double decision_distance_m = 0.35;  //!< landing decision: horizontal offset below [m]
   double decision_height_m = 1.3;     //!< landing decision: height above the pattern below [m]
-  double decision_relative_speed_m_s = 0.6;  //!< landing decision: relative speed below [m/s]
-  double final_descent_depth_m = 0.4;        //!< final descent aims this far below the pattern [m]
-  double lost_timeout_s = 1.0;               //!< abort when unseen for longer [s]
-  int touchdown_switches = 2;                //!< foot switches closed that mean touchdown
-  double touchdown_press_rate_m_s = 2.0;     //!< descent commanded after touchdown until rotors off
-  double home_arrival_radius_m = 1.0;        //!< home reached within [m]
+  double decision_relative_speed_m_s = 0.6;   //!< landing decision: relative speed below [m/s]
+  double final_descent_depth_m = 0.4;         //!< final descent aims this far below the pattern [m]
+  double lost_timeout_s = 1.0;                //!< abort when unseen for longer [s]
+  double final_descent_blind_height_m = 0.5;  //!< below this above the pattern, fly on blind [m]
+  double final_descent_blind_s = 1.5;         //!< that long beyond lost_timeout_s [s]
+  int touchdown_switches = 2;                 //!< foot switches closed that mean touchdown
+  double touchdown_press_rate_m_s = 2.0;  //!< descent commanded after touchdown until rotors off
+  double home_arrival_radius_m = 1.0;     //!< home reached within [m]
 
   static LandingMissionParams load(const firmware_bridge::params::ParameterNode& root);
   static LandingMissionParams load_file(const std::filesystem::path& path);
@@ -85,6 +86,7 @@ class LandingMission {
   void enter(State s, double t_s, MissionOutputs& out);
   bool target_fresh(const MissionInputs& in) const;
   bool touchdown(const MissionInputs& in) const;
+  bool final_descent_lost(const MissionInputs& in) const;
   void search_point_target(const MissionInputs& in, MissionOutputs& out) const;
   void approach_target(const MissionInputs& in, MissionOutputs& out, double z_world_m) const;
   bool landing_decision(const MissionInputs& in) const;
