@@ -159,7 +159,11 @@ TEST(DjiPty, HandshakeTakeOffMoveLoseAuthorityAndLand) {
   ASSERT_TRUE(spin_until(
       fc, [&] { return status(fc) == 3; }, 10s))
       << "never in air";
-  EXPECT_GT(fc.latest()->data.position.height_m, 1.0F);
+  // The status and the position may come from different broadcasts (a loaded
+  // machine delays the reader): the take-off goes on climbing past 1 m.
+  EXPECT_TRUE(spin_until(
+      fc, [&] { return fc.latest()->data.position.height_m > 1.0F; }, 3s))
+      << "stopped at " << fc.latest()->data.position.height_m << " m";
 
   // Movement control at 50 Hz: 2 m/s north for 1.5 s.
   const auto sent0 = fc.counters().movement_sent;

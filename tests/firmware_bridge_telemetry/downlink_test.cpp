@@ -23,6 +23,15 @@ DownlinkMessage random_message(std::mt19937_64& rng) {
   m.yaw_rad = u(rng) / 50;
   m.setpoint = {u(rng) / 200, u(rng) / 200, u(rng) / 50, u(rng) / 100};
   if (rng() % 2) m.target = DownlinkTarget{{u(rng), u(rng)}, {u(rng), u(rng)}, rng() % 2 == 0};
+  const auto detections = rng() % (kMaxDownlinkDetections + 1);
+  for (std::size_t i = 0; i < detections; ++i) {
+    m.detections.push_back({static_cast<int>(rng() % 2),
+                            std::abs(u(rng)),
+                            {u(rng), u(rng)},
+                            std::abs(u(rng)) / 100,
+                            rng() % 2 == 0});
+  }
+  if (rng() % 2) m.height_offset_m = u(rng) / 100;
   if (rng() % 2) m.events = {"first_detection", "landing_decision"};
   return m;
 }
@@ -53,6 +62,34 @@ TEST(Downlink, MalformedDatagramsNameTheField) {
   EXPECT_EQ(error, "version: expected 1");
   EXPECT_FALSE(decode_downlink(bytes("[1,2,3]"), &error));
   EXPECT_EQ(error, "datagram: expected a JSON object");
+}
+
+TEST(Downlink, CarriesOnlyTheNewestDetections) {
+  std::mt19937_64 rng(3);
+  auto m = random_message(rng);
+  m.detections.clear();
+  for (int i = 0; i < 40; ++i) m.detections.push_back({0, 0.025 * i, {1.0 * i, 0}, 0.9, true});
+  const auto back = decode_downlink(bytes(encode(m)));
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->detections.size(), kMaxDownlinkDetections);
+  EXPECT_EQ(back->detections.front(), m.detections[40 - kMaxDownlinkDetections]);
+  EXPECT_EQ(back->detections.back(), m.detections.back());
+}
+
+TEST(Downlink, MalformedDetectionsNameTheField) {
+  std::mt19937_64 rng(4);
+  auto m = random_message(rng);
+  m.detections = {{1, 2.5, {3, 4}, 0.9, false}};
+  const std::string good = encode(m);
+  std::string error;
+  auto bad = good;
+  bad.replace(bad.find("\"camera\":1"), 10, "\"camera\":-1");
+  EXPECT_FALSE(decode_downlink(bytes(bad), &error));
+  EXPECT_EQ(error, "detections.camera: expected an integer 0..255");
+  bad = good;
+  bad.replace(bad.find("\"tracking\":false"), 16, "\"tracking\":0");
+  EXPECT_FALSE(decode_downlink(bytes(bad), &error));
+  EXPECT_EQ(error, "detections.tracking: expected true or false");
 }
 
 TEST(Downlink, RandomBytesNeverDecodeAndNeverCrash) {

@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -199,6 +201,43 @@ TEST_F(RigRecording, TwoLockstepRunsWithTheSameSeedWriteIdenticalBytes) {
   const auto b = read_file_bytes(runs_[1] / "run.mcap");
   EXPECT_GT(a.size(), 100'000u);
   EXPECT_TRUE(a == b) << first_difference(a, b);
+}
+
+// The radio relay's datagrams (GNSS corrections) reach the autonomy between its
+// control steps; two runs at once on two cores compete for time, so how far each
+// autonomy has read differs. The recordings must not.
+TEST(RigRecordingRadio, TwoConcurrentLockstepRunsWithTheBaseStationWriteIdenticalBytes) {
+  const fs::path scenario = kSource / "tests/rig_app/data/c1_landing_basestation_short.yaml";
+  std::array<fs::path, 2> out;
+  std::vector<std::unique_ptr<ChildProcess>> rigs;
+  for (int i = 0; i < 2; ++i) {
+    out[i] = fresh_dir(i == 0 ? "radio-a" : "radio-b");
+    auto argv = rig_argv(out[i]);
+    argv[2] = scenario.string();
+    rigs.push_back(std::make_unique<ChildProcess>(rig::supervisor::ChildSpec{
+        .name = "rig", .argv = argv, .log_path = out[i].string() + ".log"}));
+  }
+  for (int i = 0; i < 2; ++i) {
+    const auto status = rigs[i]->wait_for(180s);
+    ASSERT_TRUE(status) << read_text(out[i].string() + ".log");
+    ASSERT_EQ(status->code, 1) << "a timeout is exit code 1; "
+                               << read_text(out[i].string() + ".log");
+  }
+  const auto a = read_file_bytes(out[0] / "run.mcap");
+  const auto b = read_file_bytes(out[1] / "run.mcap");
+  EXPECT_GT(a.size(), 100'000u);
+  EXPECT_TRUE(a == b) << first_difference(a, b);
+  const auto result = json::parse(read_text(out[0] / "result.json"));
+  int corrections = 0;
+  for (const auto& link : result["radio"]["links"])
+    if (link["from"] == "basestation") corrections += link["delivered"].get<int>();
+  EXPECT_GT(corrections, 10) << "corrections crossed the radio; " << result.dump();
+  if (!HasFailure()) {
+    for (const auto& o : out) {
+      fs::remove_all(o);
+      fs::remove(o.string() + ".log");
+    }
+  }
 }
 
 TEST(RigRecordingKilled, ARunKilledMidWayLeavesAReadableFileMissingAtMostTheLastSecond) {

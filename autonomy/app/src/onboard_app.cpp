@@ -206,6 +206,13 @@ void OnboardApp::control_step(const FcState& raw) {
   if (tracker_) {
     last_target_ = tracker_->step(s.t_s);
     in.target = last_target_;
+    if (downlink_) {  // the newest detections go down with the next message
+      const auto& fused = tracker_->last_detections();
+      pending_detections_.insert(pending_detections_.end(), fused.begin(), fused.end());
+      const std::size_t keep = firmware_bridge::telemetry::kMaxDownlinkDetections;
+      if (pending_detections_.size() > keep)
+        pending_detections_.erase(pending_detections_.begin(), pending_detections_.end() - keep);
+    }
     // The mission, the MPC and the downlink use the visually corrected height; the N1
     // only gets climb rates, so the offset never reaches it.
     s.mav.p_world_m[2] += tracker_->height_offset_m();
@@ -293,6 +300,12 @@ void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs&
     m.target = firmware_bridge::telemetry::DownlinkTarget{
         last_target_->p_world_m, last_target_->v_world_m_s, last_target_->visible};
   }
+  for (const auto& d : pending_detections_) {
+    m.detections.push_back(
+        {d.camera_id, d.stamp_s, {d.p_world_m.x(), d.p_world_m.y()}, d.confidence, d.tracking});
+  }
+  pending_detections_.clear();
+  if (tracker_ && tracker_->height_corrected()) m.height_offset_m = tracker_->height_offset_m();
   m.events = std::move(pending_events_);
   pending_events_.clear();
   const std::string datagram = firmware_bridge::telemetry::encode(m);

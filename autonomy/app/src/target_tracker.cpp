@@ -220,7 +220,7 @@ void TargetTracker::fuse(const perception::PatternDetection& d) {
   if (r == estimation::UpdateResult::kAccepted || r == estimation::UpdateResult::kInitialised) {
     ++stats_.accepted;
     last_seen_s_ = std::max(last_seen_s_.value_or(d.stamp_s), d.stamp_s);
-    fused_.push_back(d);
+    fused_.push_back({d.stamp_s, d.camera_id, obs.p_world_m, d.confidence, d.tracking});
     correct_height(d, *nav);
   }
 }

@@ -13,6 +13,26 @@ namespace {
 
 using namespace detail;
 
+std::vector<DownlinkDetection> parse_detections(const json& list) {
+  if (!list.is_array()) throw FieldError{"detections: expected a list of objects"};
+  if (list.size() > kMaxDownlinkDetections) {
+    throw FieldError{"detections: more than " + std::to_string(kMaxDownlinkDetections)};
+  }
+  std::vector<DownlinkDetection> out;
+  for (const auto& d : list) {
+    if (!d.is_object()) throw FieldError{"detections: expected a list of objects"};
+    const double camera = number(d, "camera");
+    if (camera < 0 || camera > 255 || std::floor(camera) != camera) {
+      throw FieldError{"detections.camera: expected an integer 0..255"};
+    }
+    const json& tracking = field(d, "tracking");
+    if (!tracking.is_boolean()) throw FieldError{"detections.tracking: expected true or false"};
+    out.push_back({static_cast<int>(camera), number(d, "t_fc_s"), numbers<2>(d, "p_world_m"),
+                   number(d, "confidence"), tracking.get<bool>()});
+  }
+  return out;
+}
+
 DownlinkMessage parse(const json& j) {
   if (!j.is_object()) throw FieldError{"datagram: expected a JSON object"};
   if (text(j, "type") != "downlink") throw FieldError{"type: expected \"downlink\""};
@@ -39,6 +59,8 @@ DownlinkMessage parse(const json& j) {
     m.target = DownlinkTarget{numbers<2>(t, "p_world_m"), numbers<2>(t, "v_world_m_s"),
                               visible.get<bool>()};
   }
+  if (j.contains("detections")) m.detections = parse_detections(j["detections"]);
+  if (j.contains("height_offset_m")) m.height_offset_m = number(j, "height_offset_m");
   if (j.contains("events")) {
     const json& e = j["events"];
     if (!e.is_array()) throw FieldError{"events: expected a list of strings"};
@@ -72,6 +94,22 @@ std::string encode(const DownlinkMessage& m) {
                    {"v_world_m_s", m.target->v_world_m_s},
                    {"visible", m.target->visible}};
   }
+  if (!m.detections.empty()) {
+    json list = json::array();
+    const std::size_t first = m.detections.size() > kMaxDownlinkDetections
+                                  ? m.detections.size() - kMaxDownlinkDetections
+                                  : 0;
+    for (std::size_t i = first; i < m.detections.size(); ++i) {
+      const auto& d = m.detections[i];
+      list.push_back({{"camera", d.camera},
+                      {"t_fc_s", d.t_fc_s},
+                      {"p_world_m", d.p_world_m},
+                      {"confidence", d.confidence},
+                      {"tracking", d.tracking}});
+    }
+    j["detections"] = std::move(list);
+  }
+  if (m.height_offset_m) j["height_offset_m"] = *m.height_offset_m;
   if (!m.events.empty()) j["events"] = m.events;
   return j.dump();
 }

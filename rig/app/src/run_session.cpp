@@ -87,8 +87,10 @@ struct MavSlot {
   std::unique_ptr<supervisor::ChildProcess> autonomy;
   int participant = -1;
   std::deque<std::uint8_t> fc_inbox;  // read from the FC line, not yet given to the emulator
-  bool streaming = false;             // its control loop runs: one movement frame per period
+  bool streaming = false;             // past its first request: one movement frame ends each period
   std::string mission_state = "-";
+  // The autonomy's own height once it corrects the barometer visually (downlink), else NaN.
+  double corrected_height_m = std::nan("");
   std::optional<double> t_first_detection_s;
   std::optional<double> t_touchdown_s;
   bool ever_airborne = false;
@@ -476,17 +478,18 @@ bool RunSession::Impl::pump_inputs(MavSlot& m, std::int64_t t_ns, bool one_reply
   // further; anything after it waits for the next period. How much one read
   // gets depends on wall-clock timing; which period each frame lands in must not.
   const std::uint64_t before = replies(m);
-  const std::uint64_t acks_before = m.fc->counters().acks_sent;
+  auto acks = [&] { return m.fc->counters().acks_sent + m.fc->counters().acks_resent; };
+  std::uint64_t acks_answered = acks();
   while (!m.fc_inbox.empty() && replies(m) == before) {
     const std::uint8_t byte = m.fc_inbox.front();
     m.fc_inbox.pop_front();
     m.fc->receive(std::span(&byte, 1), t_ns);
-    if (m.streaming && m.fc->counters().acks_sent != acks_before) answer_now(m, t_ns);
+    if (m.streaming && acks() != acks_answered) {
+      answer_now(m, t_ns);
+      acks_answered = acks();
+    }
   }
-  const bool replied = replies(m) != before;
-  const auto& c = m.fc->counters();
-  if (!m.streaming && c.movement_accepted + c.movement_ignored > 0) m.streaming = true;
-  return replied;
+  return replies(m) != before;
 }
 
 bool RunSession::Impl::wait_for_replies(std::int64_t period, std::chrono::nanoseconds timeout) {
@@ -521,6 +524,7 @@ void RunSession::Impl::read_downlink() {
     recording->downlink(*message);
     for (auto& m : mavs) {
       if (m->setup.id != message->vehicle) continue;
+      if (message->height_offset_m) m->corrected_height_m = message->p_world_m[2];
       if (message->mission_state != m->mission_state) {
         m->mission_state = message->mission_state;
         series->mission_event(message->t_fc_s, m->setup.id, m->mission_state);
@@ -541,7 +545,7 @@ void RunSession::Impl::record_series(double t_s) {
                  s.p_world_m.z(), std::atan2(x.y(), x.x()));
     const double baro = m->adapter->state().height_above_takeoff_m;
     // True height of the feet above the ground plane (the platform is not ground).
-    series->heights(t_s, m->setup.id, s.p_world_m.z() - m->rest_z_m, baro, std::nan(""),
+    series->heights(t_s, m->setup.id, s.p_world_m.z() - m->rest_z_m, baro, m->corrected_height_m,
                     std::nan(""));
   }
   if (landing_vehicle) {
@@ -728,6 +732,13 @@ RunResult RunSession::run() {
   bool started = s.options.serve || s.wait_for_replies(period, 20s);
   if (!started && !g_stop)
     std::fprintf(stderr, "[rig] no autonomy answered within 20 s of its start\n");
+  // From here on only a movement frame ends a period and requests are answered at
+  // once: the autonomy ends every control step with one, so each period holds exactly
+  // one step whatever else (the handshake, control requests) that step asked. Were
+  // ACKs to end periods too, a step with a request would take two periods, the rig
+  // would run ahead of the autonomy, and how much the autonomy read ahead (radio
+  // datagrams, foot switches) would depend on thread timing.
+  for (auto& m : s.mavs) m->streaming = true;
   for (;; ++period) {
     if (g_stop) {
       result.outcome = "aborted";

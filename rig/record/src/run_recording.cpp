@@ -421,6 +421,22 @@ void RunRecording::write_downlink(Mav& m, std::uint64_t t_ns, const telemetry::D
         .field("visible", d.target->visible)
         .end_object();
   }
+  json_.key("detections").begin_array();
+  for (const auto& det : d.detections) {
+    json_.begin_object()
+        .field("camera", det.camera)
+        .field("t_fc_s", det.t_fc_s)
+        .key("p_world_m")
+        .begin_object()
+        .field("x", det.p_world_m[0])
+        .field("y", det.p_world_m[1])
+        .end_object()
+        .field("confidence", det.confidence)
+        .field("tracking", det.tracking)
+        .end_object();
+  }
+  json_.end_array();
+  if (d.height_offset_m) json_.field("height_offset_m", *d.height_offset_m);
   json_.key("events").begin_array();
   for (const auto& e : d.events) json_.value(e);
   json_.end_array().end_object();

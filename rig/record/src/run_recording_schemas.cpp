@@ -218,11 +218,21 @@ std::string_view downlink() {
        {"target", object("landing target estimate", {{"p_world_m", vec2("position [m]")},
                                                      {"v_world_m_s", vec2("velocity [m/s]")},
                                                      {"visible", boolean("seen in the frames")}})},
+       {"detections",
+        {{"type", "array"},
+         {"items", object("a pattern detection the target filter accepted",
+                          {{"camera", integer("camera id")},
+                           {"t_fc_s", number("image time, flight-controller clock [s]")},
+                           {"p_world_m", vec2("pattern centre, field frame [m]")},
+                           {"confidence", number("overlay agreement [1]")},
+                           {"tracking", boolean("found by the window search")}})},
+         {"description", "detections since the previous message (the newest 16)"}}},
+       {"height_offset_m", number("visual height correction added to the barometric height [m]")},
        {"events",
         {{"type", "array"},
          {"items", {{"type", "string"}}},
          {"description", "mission events since the previous message"}}}},
-      {"target"});
+      {"target", "height_offset_m"});
   return s;
 }
 

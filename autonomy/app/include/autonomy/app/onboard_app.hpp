@@ -74,6 +74,7 @@ class OnboardApp {
   std::uint64_t steps_ = 0;
   std::uint64_t downlink_seq_ = 0;
   std::vector<std::string> pending_events_;
+  std::vector<FusedDetection> pending_detections_;  // fused since the last downlink message
   planning::AttitudeCommand last_command_{};
   std::string last_state_;
   bool finished_ = false;

@@ -60,6 +60,15 @@ struct NavigationSample {
   Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();            //!< field frame, z = baro [m]
 };
 
+//! A detection the target filter accepted, in the field frame (for the downlink).
+struct FusedDetection {
+  double stamp_s = 0;                                   //!< image time, FC clock [s]
+  int camera_id = 0;                                    //!< perception camera id
+  Eigen::Vector2d p_world_m = Eigen::Vector2d::Zero();  //!< pattern centre [m]
+  double confidence = 0;                                //!< overlay agreement [1]
+  bool tracking = false;                                //!< found by the window search
+};
+
 //! Counters for the log and the downlink.
 struct TargetTrackerStats {
   long frames = 0;           //!< frames received
@@ -88,7 +97,7 @@ class TargetTracker {
   //! Processes frames up to now, fuses the detections, and predicts the target to `t_s`.
   std::optional<missions::TargetEstimate> step(double t_s);
   //! The detections fused by the last step().
-  const std::vector<perception::PatternDetection>& last_detections() const { return fused_; }
+  const std::vector<FusedDetection>& last_detections() const { return fused_; }
   const TargetTrackerStats& stats() const { return stats_; }
   //! Offset to add to the flight controller's (barometric) height [m]; 0 until the ring
   //! has been measured.
@@ -115,7 +124,7 @@ class TargetTracker {
   std::deque<NavigationSample> history_;
   estimation::TargetFilter filter_;
   estimation::VisualHeightCorrection height_;
-  std::vector<perception::PatternDetection> fused_;
+  std::vector<FusedDetection> fused_;
   std::optional<double> last_seen_s_;
   TargetTrackerStats stats_;
 };

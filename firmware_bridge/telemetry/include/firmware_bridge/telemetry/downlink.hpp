@@ -10,6 +10,9 @@
 //    "p_world_m": [x, y, z], "v_world_m_s": [vx, vy, vz], "yaw_rad": 0.1,
 //    "setpoint": {"roll_rad": 0, "pitch_rad": 0, "climb_m_s": 0, "yaw_rate_rad_s": 0},
 //    "target": {"p_world_m": [x, y], "v_world_m_s": [vx, vy], "visible": true},  // optional
+//    "detections": [{"camera": 0, "t_fc_s": 12.31, "p_world_m": [x, y],        // optional,
+//                    "confidence": 0.93, "tracking": true}],   // fused since the previous one
+//    "height_offset_m": -0.42,            // optional: visual height correction in use
 //    "events": ["first_detection"]}       // optional, since the previous message
 //
 // Decoding checks every field's type and tells which one was wrong; a datagram
@@ -41,17 +44,32 @@ struct DownlinkTarget {
   bool operator==(const DownlinkTarget&) const = default;
 };
 
+//! One pattern detection the target filter accepted.
+struct DownlinkDetection {
+  int camera = 0;                     //!< camera id (perception configuration)
+  double t_fc_s = 0;                  //!< image time, flight-controller clock [s]
+  std::array<double, 2> p_world_m{};  //!< pattern centre, field frame [m]
+  double confidence = 0;              //!< overlay agreement [1]
+  bool tracking = false;              //!< found in tracking mode (window search)
+  bool operator==(const DownlinkDetection&) const = default;
+};
+
+//! At most this many detections per message (the newest): a datagram stays small.
+inline constexpr std::size_t kMaxDownlinkDetections = 16;
+
 struct DownlinkMessage {
-  std::string vehicle{};                   //!< vehicle id, e.g. "mav1"
-  std::uint64_t seq = 0;                   //!< counts from 0 per sender
-  double t_fc_s = 0;                       //!< flight-controller time of the sample [s]
-  std::string mission_state{};             //!< state-machine state name
-  std::array<double, 3> p_world_m{};       //!< position estimate, field frame [m]
-  std::array<double, 3> v_world_m_s{};     //!< velocity estimate [m/s]
-  double yaw_rad = 0;                      //!< heading about +z from field x [rad]
-  DownlinkSetpoint setpoint{};             //!< last command to the flight controller
-  std::optional<DownlinkTarget> target{};  //!< landing target estimate, when there is one
-  std::vector<std::string> events{};       //!< mission events since the previous message
+  std::string vehicle{};                        //!< vehicle id, e.g. "mav1"
+  std::uint64_t seq = 0;                        //!< counts from 0 per sender
+  double t_fc_s = 0;                            //!< flight-controller time of the sample [s]
+  std::string mission_state{};                  //!< state-machine state name
+  std::array<double, 3> p_world_m{};            //!< position estimate, field frame [m]
+  std::array<double, 3> v_world_m_s{};          //!< velocity estimate [m/s]
+  double yaw_rad = 0;                           //!< heading about +z from field x [rad]
+  DownlinkSetpoint setpoint{};                  //!< last command to the flight controller
+  std::optional<DownlinkTarget> target{};       //!< landing target estimate, when there is one
+  std::vector<DownlinkDetection> detections{};  //!< accepted since the previous message
+  std::optional<double> height_offset_m{};      //!< visual height correction added to the baro [m]
+  std::vector<std::string> events{};            //!< mission events since the previous message
 
   bool operator==(const DownlinkMessage&) const = default;
 };
