@@ -32,6 +32,22 @@ bool is_dynamic(dBodyID body) {
   return body != nullptr && dBodyIsKinematic(body) == 0;
 }
 
+// One ray query's state for World::ray_callback.
+struct RayQuery {
+  dGeomID ray;
+  Eigen::Vector3d dir_world;
+  std::span<const dBodyID> ignore_bodies;
+  std::optional<RayHit> best;
+};
+
+RayHit make_hit(GeomId id, dGeomID geom, const dContactGeom& cg, const Eigen::Vector3d& dir) {
+  RayHit h{id, cg.depth, dGeomGetBody(geom), Eigen::Vector3d(cg.pos[0], cg.pos[1], cg.pos[2]),
+           Eigen::Vector3d(cg.normal[0], cg.normal[1], cg.normal[2])};
+  // ODE's sign of a ray contact's normal differs between colliders; face the ray.
+  if (h.n_world.dot(dir) > 0.0) h.n_world = -h.n_world;
+  return h;
+}
+
 bool finite(const dReal* v, int n) {
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(v[i])) return false;
@@ -207,18 +223,47 @@ void World::collide_pair(dGeomID a, dGeomID b) {
   }
 }
 
-std::optional<RayHit> World::cast_ray_to_ferromagnetic(const Eigen::Vector3d& origin_world_m,
-                                                       const Eigen::Vector3d& dir_world,
-                                                       double length_m) const {
+void World::aim_ray(const Eigen::Vector3d& origin_world_m, const Eigen::Vector3d& dir_world,
+                    double length_m) const {
   dGeomRaySetLength(ray_, length_m);
   dGeomRaySet(ray_, origin_world_m.x(), origin_world_m.y(), origin_world_m.z(), dir_world.x(),
               dir_world.y(), dir_world.z());
+}
+
+// dSpaceCollide2 calls this for every geom of the space whose bounding box the
+// ray's overlaps; the narrow phase is ODE's ray collider for that geom class.
+void World::ray_callback(void* data, dGeomID a, dGeomID b) {
+  auto* q = static_cast<RayQuery*>(data);
+  dGeomID geom = a == q->ray ? b : a;
+  const GeomId id = geom_id(geom);
+  if (id < 0) return;  // unregistered helper geom
+  dBodyID body = dGeomGetBody(geom);
+  const auto& ignore = q->ignore_bodies;
+  if (body != nullptr && std::find(ignore.begin(), ignore.end(), body) != ignore.end()) return;
+  dContactGeom cg;
+  if (dCollide(q->ray, geom, 1, &cg, sizeof(dContactGeom)) <= 0) return;
+  if (!q->best || cg.depth < q->best->distance_m) q->best = make_hit(id, geom, cg, q->dir_world);
+}
+
+std::optional<RayHit> World::cast_ray(const Eigen::Vector3d& origin_world_m,
+                                      const Eigen::Vector3d& dir_world, double length_m,
+                                      std::span<const dBodyID> ignore_bodies) const {
+  aim_ray(origin_world_m, dir_world, length_m);
+  RayQuery q{ray_, dir_world, ignore_bodies, std::nullopt};
+  dSpaceCollide2(ray_, reinterpret_cast<dGeomID>(space_), &q, &World::ray_callback);
+  return q.best;
+}
+
+std::optional<RayHit> World::cast_ray_to_ferromagnetic(const Eigen::Vector3d& origin_world_m,
+                                                       const Eigen::Vector3d& dir_world,
+                                                       double length_m) const {
+  aim_ray(origin_world_m, dir_world, length_m);
   std::optional<RayHit> best;
   for (GeomId id : ferromagnetic_geoms_) {
     dGeomID g = geoms_[static_cast<std::size_t>(id)].geom;
     dContactGeom cg;
     if (dCollide(ray_, g, 1, &cg, sizeof(dContactGeom)) > 0) {
-      if (!best || cg.depth < best->distance_m) best = RayHit{id, cg.depth, dGeomGetBody(g)};
+      if (!best || cg.depth < best->distance_m) best = make_hit(id, g, cg, dir_world);
     }
   }
   return best;

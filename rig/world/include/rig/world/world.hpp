@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,9 +47,12 @@ struct ContactPoint {
 
 //! Result of a ray cast.
 struct RayHit {
-  GeomId geom = -1;         //!< geom hit
-  double distance_m = 0.0;  //!< from the ray origin [m]
-  dBodyID body = nullptr;   //!< its body (nullptr for static geoms)
+  GeomId geom = -1;                                     //!< geom hit
+  double distance_m = 0.0;                              //!< from the ray origin [m]
+  dBodyID body = nullptr;                               //!< its body (nullptr for static geoms)
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();  //!< hit point [m]
+  //! Surface normal at the hit, unit, turned to face the ray (n . dir <= 0).
+  Eigen::Vector3d n_world = Eigen::Vector3d::UnitZ();
 };
 
 class World;
@@ -121,6 +125,14 @@ class World {
 
   //! Contact points of the last step's collision pass.
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
+  //! Nearest registered geom along a ray from `origin_world_m` (unit `dir_world`, both
+  //! world frame) within `length_m`, skipping every geom attached to one of
+  //! `ignore_bodies` (a MAV's range finder must not see the MAV). ODE's ray geom
+  //! against the space (dSpaceCollide2), so any geom class ODE collides with a ray
+  //! counts. Empty when nothing lies within `length_m`.
+  std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_world_m,
+                                 const Eigen::Vector3d& dir_world, double length_m,
+                                 std::span<const dBodyID> ignore_bodies = {}) const;
   //! Nearest ferromagnetic geom along a ray from `origin_world_m` (unit `dir_world`).
   std::optional<RayHit> cast_ray_to_ferromagnetic(const Eigen::Vector3d& origin_world_m,
                                                   const Eigen::Vector3d& dir_world,
@@ -148,6 +160,9 @@ class World {
   };
 
   static void near_callback(void* data, dGeomID a, dGeomID b);
+  static void ray_callback(void* data, dGeomID ray, dGeomID geom);
+  void aim_ray(const Eigen::Vector3d& origin_world_m, const Eigen::Vector3d& dir_world,
+               double length_m) const;
   void collide_pair(dGeomID a, dGeomID b);
   void apply_drag();
   void guard_finite();
