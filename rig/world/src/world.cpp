@@ -134,6 +134,13 @@ BodyId World::add_body(dBodyID body, const std::string& name,
   return static_cast<BodyId>(bodies_.size() - 1);
 }
 
+std::optional<BodyId> World::body_id(dBodyID body) const {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i].body == body) return static_cast<BodyId>(i);
+  }
+  return std::nullopt;
+}
+
 void World::set_body_drag(BodyId id, const Eigen::Vector3d& drag_area_body_m2) {
   bodies_.at(static_cast<std::size_t>(id)).drag_area_body_m2 = drag_area_body_m2;
 }
@@ -197,6 +204,11 @@ void World::collide_pair(dGeomID a, dGeomID b) {
   dBodyID bb = dGeomGetBody(b);
   if (ba == bb) return;                            // same body, or both static
   if (!is_dynamic(ba) && !is_dynamic(bb)) return;  // static/kinematic pairs never touch
+  // Bodies joined by a joint (a gripper's links, a held disk) do not collide: the
+  // joint already fixes how they meet, and overlapping links would fight it.
+  if (ba != nullptr && bb != nullptr && dAreConnectedExcluding(ba, bb, dJointTypeContact) != 0) {
+    return;
+  }
   const GeomId ia = geom_id(a);
   const GeomId ib = geom_id(b);
   if (ia < 0 || ib < 0) return;  // unregistered helper geom (rays)

@@ -8,7 +8,8 @@
 // A step is split in stages (as MuJoCo's mj_step1/mj_step2):
 //   1. actors' before_step (controls, kinematic poses, magnets, faults)
 //   2. wind update and drag on every registered body
-//   3. collision detection -> contact joints (and the contact list)
+//   3. collision detection -> contact joints (and the contact list); bodies joined
+//      by a joint (gripper links, a held disk) do not collide with each other
 //   4. dWorldQuickStep
 //   5. actors' after_step (switches, sensors), then the truth frame
 
@@ -99,6 +100,10 @@ class World {
   GeomId add_geom(dGeomID geom, const std::string& name, MaterialId material, ActorId owner);
   const std::string& geom_name(GeomId id) const { return geoms_.at(static_cast<size_t>(id)).name; }
   ActorId geom_owner(GeomId id) const { return geoms_.at(static_cast<size_t>(id)).owner; }
+  //! The body a geom is attached to (nullptr for static geoms).
+  dBodyID geom_body(GeomId id) const {
+    return dGeomGetBody(geoms_.at(static_cast<size_t>(id)).geom);
+  }
   //! The ground plane's geom and material.
   GeomId ground_geom() const { return ground_geom_; }
   MaterialId ground_material() const { return ground_material_; }
@@ -112,6 +117,8 @@ class World {
                   const Eigen::Vector3d& drag_area_body_m2 = Eigen::Vector3d::Zero());
   dBodyID body(BodyId id) const { return bodies_.at(static_cast<size_t>(id)).body; }
   const std::string& body_name(BodyId id) const { return bodies_.at(static_cast<size_t>(id)).name; }
+  //! The id of a registered body (empty for a body the world does not know).
+  std::optional<BodyId> body_id(dBodyID body) const;
   //! Changes a body's drag areas [m^2, body frame].
   void set_body_drag(BodyId id, const Eigen::Vector3d& drag_area_body_m2);
 
