@@ -8,4 +8,5 @@ hilrig_module(NAME rig_world
     src/figure_eight_track.cpp
     src/speed_schedule.cpp
     src/landing_vehicle.cpp
+    src/disks.cpp
   DEPENDS firmware_bridge_params PkgConfig::ODE Eigen3::Eigen)
