@@ -4,4 +4,5 @@
 hilrig_module(NAME rig_payload
   SOURCES
     src/lidar_rangefinder.cpp
+    src/gripper.cpp
   DEPENDS rig_world rig_sensors firmware_bridge_params PkgConfig::ODE Eigen3::Eigen)

@@ -1,0 +1,304 @@
+// The gripper against physics: hanging free, gravity extends the rod to 31 cm
+// in the time a frictional slide predicts; lowered onto a disk the rod shortens
+// by the overlap and the switch closes at its travel; with the magnet on the disk
+// is held, lifted and hangs under the face; switched off it falls and lands;
+// the pull follows F0 / (1 + gap/g0)^2 and lifts a disk exactly below the gap
+// where it equals the weight; a switched-off magnet exerts nothing; a hold
+// loaded beyond the hold force lets go; hovering, the rotors carry the 220 g.
+#include "rig/payload/gripper.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "payload_fixture.hpp"
+#include "rig/world/disks.hpp"
+
+namespace rig::payload {
+namespace {
+
+using test::hold_pose;
+
+GripperParams gripper_params() {
+  return GripperParams::load(test::load_model("devices/gripper.yaml"));
+}
+Eigen::Vector3d pivot_p_body_m() {
+  const auto v = test::load_model("vehicles/picking_payload.yaml")
+                     .child("gripper")
+                     .numbers("pivot_p_body_m", 3);
+  return {v[0], v[1], v[2]};
+}
+
+// A kinematic Matrice 100 (moved by setting its velocity) with the gripper, and
+// one disk on the ground at the origin.
+struct Picking {
+  explicit Picking(double mav_z_m, GripperParams gp = gripper_params(),
+                   std::optional<double> rod_length_m = std::nullopt)
+      : world(test::physics(), 7),
+        mav(world, test::matrice100(), "mav", {0, 0, mav_z_m}, 0.0),
+        disks(world, one_disk()),
+        gripper(world, mav.ode_body(), pivot_p_body_m(), gp, "mav", rod_length_m) {
+    hold_pose(mav.ode_body(), {0, 0, mav_z_m});
+  }
+  static world::DiskFieldParams one_disk() {
+    auto p = world::DiskFieldParams::load_named(test::models_dir(), "treasure_hunt_disks");
+    p.disks.resize(1);
+    p.disks[0].p_world_m.setZero();
+    return p;
+  }
+  //! Moves the MAV vertically at `v_m_s` for `seconds`, then holds it still.
+  void move_vertically(double v_m_s, double seconds) {
+    dBodySetLinearVel(mav.ode_body(), 0, 0, v_m_s);
+    world.step_until(world.time_s() + seconds);
+    dBodySetLinearVel(mav.ode_body(), 0, 0, 0);
+  }
+  double mav_z() const { return dBodyGetPosition(mav.ode_body())[2]; }
+  double disk_top_z() const { return disks.top_centre_world_m(0).z(); }
+  //! MAV height that puts the extended magnet face `gap_m` above the disk's top.
+  static double z_for_gap(double gap_m) {
+    return gap_m + Picking::one_disk().body.thickness_m + gripper_params().length_extended_m -
+           pivot_p_body_m().z();
+  }
+
+  world::World world;
+  vehicle::Matrice100 mav;
+  world::Disks disks;
+  Gripper gripper;
+};
+
+TEST(Gripper, FileHasTheRodLengthsAndMassOfTheHardware) {
+  const GripperParams p = gripper_params();
+  EXPECT_DOUBLE_EQ(p.length_extended_m, 0.31);
+  EXPECT_DOUBLE_EQ(p.length_shortest_m, 0.19);
+  EXPECT_DOUBLE_EQ(p.mass_total_kg, 0.22);
+  Picking r(3.0);
+  EXPECT_NEAR(r.gripper.mass_kg(), 0.22, 1e-12);
+}
+
+TEST(Gripper, RodHangsExtendedUnderGravityWhenFree) {
+  const GripperParams p = gripper_params();
+  Picking r(3.0, p, p.length_shortest_m);  // starts pushed in, far above the disk
+  EXPECT_NEAR(r.gripper.rod_length_m(), p.length_shortest_m, 1e-12);
+  // Frictional slide: the rod falls 0.12 m at g - F/m.
+  const double g = r.world.params().gravity_m_s2;
+  const double a = g - p.rod_friction_n / p.mass_moving_kg;
+  const double travel = p.length_extended_m - p.length_shortest_m;
+  const double t_expected = std::sqrt(2.0 * travel / a);
+  double t_extended = -1.0;
+  while (r.world.time_s() < 1.0) {
+    r.world.step();
+    if (t_extended < 0 && r.gripper.rod_length_m() > p.length_extended_m - 1e-3)
+      t_extended = r.world.time_s();
+  }
+  EXPECT_NEAR(t_extended, t_expected, 0.05 * t_expected);
+  EXPECT_NEAR(r.gripper.rod_length_m(), p.length_extended_m, 1e-3);
+  // The geometry agrees: the face hangs 31 cm straight below the ball joint.
+  const Eigen::Vector3d d = r.gripper.magnet_face_world_m() - r.gripper.pivot_world_m();
+  EXPECT_NEAR(d.norm(), p.length_extended_m, 1e-3);
+  EXPECT_NEAR(d.head<2>().norm(), 0.0, 1e-3);
+  EXPECT_FALSE(r.gripper.rod_switch_closed());
+}
+
+TEST(Gripper, LoweringOntoADiskShortensTheRodAndClosesTheSwitch) {
+  const GripperParams p = gripper_params();
+  Picking r(Picking::z_for_gap(0.05));
+  r.world.step_until(0.5);
+  EXPECT_FALSE(r.gripper.rod_switch_closed());
+  EXPECT_NEAR(r.gripper.rod_length_m(), p.length_extended_m, 1e-3);
+  const double z_touch = Picking::z_for_gap(0.0);
+  // Down 10 cm at 5 cm/s: the face would end 5 cm inside the disk.
+  double z_closed = -1.0;
+  dBodySetLinearVel(r.mav.ode_body(), 0, 0, -0.05);
+  while (r.world.time_s() < 2.5 - 1e-9) {
+    r.world.step();
+    if (z_closed < 0 && r.gripper.rod_switch_closed()) z_closed = r.mav_z();
+  }
+  dBodySetLinearVel(r.mav.ode_body(), 0, 0, 0);
+  r.world.step_until(3.0);
+  const double overlap = z_touch - r.mav_z();
+  ASSERT_NEAR(overlap, 0.05, 1e-3);
+  EXPECT_NEAR(r.gripper.rod_length_m(), p.length_extended_m - overlap, 2e-3);
+  EXPECT_TRUE(r.gripper.rod_switch_closed());
+  // It closed when the shortening passed the switch travel.
+  EXPECT_NEAR(z_touch - z_closed, p.switch_shortening_m, 2e-3);
+  // The disk still lies on the ground and the face sits on it.
+  EXPECT_NEAR(r.disk_top_z(), r.disks.body_params().thickness_m, 1e-3);
+  EXPECT_NEAR(r.gripper.magnet_face_world_m().z(), r.disk_top_z(), 1e-3);
+}
+
+TEST(Gripper, MagnetOnHoldsTheDiskWhichLiftsAndHangsBelowThenFallsWhenOff) {
+  const GripperParams p = gripper_params();
+  Picking r(Picking::z_for_gap(0.03));
+  r.move_vertically(-0.1, 0.5);  // 2 cm into the disk: the rod gives way
+  ASSERT_TRUE(r.gripper.rod_switch_closed());
+  r.gripper.set_magnet(true);
+  r.world.step_until(r.world.time_s() + 0.1);
+  ASSERT_TRUE(r.gripper.held_body());
+  EXPECT_EQ(*r.gripper.held_body(), r.disks.body(0));
+  r.move_vertically(0.5, 2.0);  // 1 m up
+  r.world.step_until(r.world.time_s() + 3.0);
+  // Hanging: the rod extended by the disk's weight, the disk's top on the face,
+  // straight under the ball joint.
+  EXPECT_NEAR(r.gripper.rod_length_m(), p.length_extended_m, 2e-3);
+  EXPECT_FALSE(r.gripper.rod_switch_closed());
+  const Eigen::Vector3d top = r.disks.top_centre_world_m(0);
+  const Eigen::Vector3d pivot = r.gripper.pivot_world_m();
+  EXPECT_NEAR(top.z(), pivot.z() - p.length_extended_m, 3e-3);
+  EXPECT_NEAR((top - pivot).head<2>().norm(), 0.0, 3e-3);
+  EXPECT_GT(top.z(), 0.9);
+  EXPECT_LT(dBodyGetLinearVel(r.disks.ode_body(0))[2], 1e-3);
+  // Off: it falls freely (1 m in about sqrt(2 h / g)) and lands flat.
+  r.gripper.set_magnet(false);
+  const double h = top.z() - r.disks.body_params().thickness_m;
+  const double t_fall = std::sqrt(2.0 * h / r.world.params().gravity_m_s2);
+  const double t0 = r.world.time_s();
+  double t_landed = -1.0;
+  while (r.world.time_s() < t0 + 2.0) {
+    r.world.step();
+    if (t_landed < 0 && r.disk_top_z() < r.disks.body_params().thickness_m + 1e-3)
+      t_landed = r.world.time_s() - t0;
+  }
+  EXPECT_FALSE(r.gripper.held_body());
+  EXPECT_NEAR(t_landed, t_fall, 0.05 * t_fall);
+  EXPECT_NEAR(r.disk_top_z(), r.disks.body_params().thickness_m, 1e-3);
+  EXPECT_LT(std::abs(dBodyGetLinearVel(r.disks.ode_body(0))[2]), 1e-2);
+}
+
+TEST(Gripper, PullFollowsTheLawByGapAndScalesWithTheWeakMagnetFault) {
+  const GripperParams p = gripper_params();
+  // The gap from the geometry at the step's start (face and disk top as ODE has
+  // them), against the law written out here.
+  const auto law_now = [&](const Picking& r) {
+    const double gap = r.gripper.magnet_face_world_m().z() - r.disk_top_z();
+    const double x = 1.0 + gap / p.magnet_gap_scale_m;
+    return gap < p.magnet_range_m ? p.magnet_hold_force_n / (x * x) : 0.0;
+  };
+  for (const double gap : {0.001, 0.003, 0.008, 0.02, p.magnet_range_m + 0.002}) {
+    Picking r(Picking::z_for_gap(gap));
+    r.gripper.set_magnet(true);
+    const double law = law_now(r);
+    r.world.step();
+    EXPECT_NEAR(r.gripper.magnet_force_n(), law, 1e-9 * p.magnet_hold_force_n) << gap;
+    if (gap >= p.magnet_range_m) {
+      EXPECT_EQ(r.gripper.magnet_force_n(), 0.0);
+    }
+    r.gripper.set_magnet_force_scale(0.5);
+    const double law_later = law_now(r);
+    r.world.step();
+    EXPECT_NEAR(r.gripper.magnet_force_n(), 0.5 * law_later, 1e-9 * p.magnet_hold_force_n) << gap;
+  }
+}
+
+TEST(Gripper, PullLiftsADiskOnlyWithinTheGapWhereItExceedsTheWeight) {
+  const GripperParams p = gripper_params();
+  const auto disk = Picking::one_disk().body;
+  const double weight = disk.mass_kg * test::physics().gravity_m_s2;
+  // F0 / (1 + g*/g0)^2 = m g.
+  const double critical = p.magnet_gap_scale_m * (std::sqrt(p.magnet_hold_force_n / weight) - 1.0);
+  {
+    Picking r(Picking::z_for_gap(0.8 * critical));
+    r.gripper.set_magnet(true);
+    r.world.step_until(0.5);
+    ASSERT_TRUE(r.gripper.held_body()) << "gap " << 0.8 * critical;
+    EXPECT_GT(r.disk_top_z(), disk.thickness_m + 0.5 * 0.8 * critical);
+  }
+  {
+    Picking r(Picking::z_for_gap(1.25 * critical));
+    r.gripper.set_magnet(true);
+    r.world.step_until(0.5);
+    EXPECT_FALSE(r.gripper.held_body()) << "gap " << 1.25 * critical;
+    EXPECT_NEAR(r.disk_top_z(), disk.thickness_m, r.world.params().contact_surface_layer_m + 1e-4);
+    EXPECT_GT(r.gripper.magnet_force_n(), 0.0);
+  }
+}
+
+TEST(Gripper, SwitchedOffMagnetExertsNoForceAndLeavesTheDisk) {
+  Picking r(Picking::z_for_gap(0.001));
+  // Resting on the ground the disk sinks by at most ODE's contact surface layer.
+  const double rest_tolerance_m = r.world.params().contact_surface_layer_m + 1e-4;
+  r.world.step_until(0.3);
+  EXPECT_EQ(r.gripper.magnet_force_n(), 0.0);
+  EXPECT_NEAR(r.disk_top_z(), r.disks.body_params().thickness_m, rest_tolerance_m);
+  r.move_vertically(-0.1, 0.3);  // pressed onto it, then away again
+  r.move_vertically(0.5, 1.0);
+  r.world.step_until(r.world.time_s() + 0.5);
+  EXPECT_FALSE(r.gripper.held_body());
+  EXPECT_NEAR(r.disk_top_z(), r.disks.body_params().thickness_m, 1e-3);
+}
+
+TEST(Gripper, HoldLoadedBeyondTheHoldForceLetsGo) {
+  GripperParams weak = gripper_params();
+  weak.magnet_hold_force_n = 3.0;  // below the disk's 4.9 N weight
+  Picking r(Picking::z_for_gap(0.02), weak);
+  r.move_vertically(-0.1, 0.4);
+  r.gripper.set_magnet(true);
+  r.world.step_until(r.world.time_s() + 0.1);
+  ASSERT_TRUE(r.gripper.held_body());
+  r.move_vertically(0.5, 1.0);
+  r.world.step_until(r.world.time_s() + 1.0);
+  EXPECT_FALSE(r.gripper.held_body());
+  EXPECT_NEAR(r.disk_top_z(), r.disks.body_params().thickness_m, 2e-3);
+}
+
+TEST(Gripper, TruthCarriesTheRodSwitchAndTheSignals) {
+  Picking r(Picking::z_for_gap(0.05));
+  r.world.step();
+  const world::TruthFrame& f = r.world.truth();
+  int switches = 0;
+  for (const auto& s : f.switches) switches += s.actor == r.gripper.actor();
+  EXPECT_EQ(switches, 1);
+  bool rod = false;
+  for (const auto& s : f.signals) {
+    if (s.actor == r.gripper.actor() && std::string(s.name) == "rod_length_m") {
+      rod = true;
+      EXPECT_DOUBLE_EQ(s.value, r.gripper.rod_length_m());
+    }
+  }
+  EXPECT_TRUE(rod);
+}
+
+// A dynamic Matrice 100 that takes off with the gripper and hovers: the rotors
+// carry the MAV's and the gripper's weight.
+TEST(Gripper, HoverThrustCarriesTheGrippersMass) {
+  const auto mp = test::matrice100();
+  const GripperParams gp = gripper_params();
+  world::World w(test::physics(), 2);
+  const double standing = vehicle::Matrice100::standing_height_m(mp) + 0.002;
+  vehicle::Matrice100 mav(w, mp, "mav", {0, 0, standing}, 0.0);
+  // Standing on the ground the rod is pushed in so the face just clears it.
+  const double rod = standing + pivot_p_body_m().z() - 0.001;
+  Gripper gripper(w, mav.ode_body(), pivot_p_body_m(), gp, "mav", rod);
+  w.step();
+  EXPECT_TRUE(gripper.rod_switch_closed());
+  auto& fc = mav.flight_controller();
+  fc.take_off();
+  while (fc.status() != vehicle::FlightStatus::kInAir && w.time_s() < 20.0) w.step();
+  vehicle::FlightControllerSetpoint sp;
+  sp.horizontal = vehicle::HorizontalMode::kVelocity;
+  sp.vertical = vehicle::VerticalMode::kHeight;
+  sp.yaw_mode = vehicle::YawMode::kRate;
+  sp.z = 3.0;
+  const double end = w.time_s() + 10.0;
+  double thrust_sum = 0.0;
+  int n = 0;
+  while (w.time_s() < end) {
+    if (w.steps() % 20 == 0) fc.set_setpoint(sp, w.time_s());
+    w.step();
+    if (w.time_s() > end - 2.0) {
+      for (int i = 0; i < 4; ++i) thrust_sum += mav.rotor_thrust_n(i);
+      ++n;
+    }
+  }
+  const double g = w.params().gravity_m_s2;
+  const double expected = (mp.airframe.mass_kg + gp.mass_total_kg) * g;
+  EXPECT_NEAR(thrust_sum / n, expected, 0.005 * expected);
+  // Without the gripper it would be 2.2 N less: the test tells the two apart.
+  EXPECT_GT(thrust_sum / n, mp.airframe.mass_kg * g + 0.5 * gp.mass_total_kg * g);
+  EXPECT_FALSE(gripper.rod_switch_closed());
+  EXPECT_NEAR(gripper.rod_length_m(), gp.length_extended_m, 2e-3);
+  EXPECT_EQ(w.nan_resets(), 0);
+}
+
+}  // namespace
+}  // namespace rig::payload
