@@ -11,6 +11,9 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
+#include <utility>
+#include <vector>
 
 #include "payload_fixture.hpp"
 #include "rig/world/disks.hpp"
@@ -98,6 +101,90 @@ TEST(Gripper, RodHangsExtendedUnderGravityWhenFree) {
   EXPECT_NEAR(d.norm(), p.length_extended_m, 1e-3);
   EXPECT_NEAR(d.head<2>().norm(), 0.0, 1e-3);
   EXPECT_FALSE(r.gripper.rod_switch_closed());
+}
+
+// Swing about the world x axis: the tube and rod set turning about the ball joint
+// at `w0_rad_s`, then the angle of the face from the vertical every step.
+std::vector<double> swing_angles_rad(const GripperParams& gp, double w0_rad_s, double seconds) {
+  Picking r(3.0, gp);
+  r.world.step_until(0.2);  // settle at full extension
+  const Eigen::Vector3d pivot = r.gripper.pivot_world_m();
+  for (dBodyID b : {r.gripper.tube_body(), r.gripper.rod_body()}) {
+    const Eigen::Vector3d w(w0_rad_s, 0, 0);
+    const dReal* p = dBodyGetPosition(b);
+    const Eigen::Vector3d v = w.cross(Eigen::Vector3d(p[0], p[1], p[2]) - pivot);
+    dBodySetAngularVel(b, w.x(), w.y(), w.z());
+    dBodySetLinearVel(b, v.x(), v.y(), v.z());
+  }
+  std::vector<double> theta;
+  while (r.world.time_s() < 0.2 + seconds) {
+    r.world.step();
+    const Eigen::Vector3d d = r.gripper.magnet_face_world_m() - pivot;
+    theta.push_back(std::atan2(d.y(), -d.z()));
+  }
+  return theta;
+}
+
+// Tube (cylinder from the joint down) and magnet (box at the rod's end) as one
+// compound pendulum about the ball joint: moment of inertia and m d.
+std::pair<double, double> pendulum_inertia_and_moment(const GripperParams& p) {
+  const double m_tube = p.mass_total_kg - p.mass_moving_kg;
+  const double d_tube = 0.5 * p.tube_length_m;
+  const double i_tube =
+      m_tube * (3 * p.tube_radius_m * p.tube_radius_m + p.tube_length_m * p.tube_length_m) / 12.0;
+  const double m_mag = p.mass_moving_kg;
+  const double d_mag = p.length_extended_m - 0.5 * p.magnet_thickness_m;
+  const double i_mag =
+      m_mag * (p.magnet_face_m * p.magnet_face_m + p.magnet_thickness_m * p.magnet_thickness_m) /
+      12.0;
+  const double inertia = i_tube + m_tube * d_tube * d_tube + i_mag + m_mag * d_mag * d_mag;
+  return {inertia, m_tube * d_tube + m_mag * d_mag};
+}
+
+TEST(Gripper, UndampedSwingHasTheCompoundPendulumsPeriod) {
+  GripperParams p = gripper_params();
+  p.ball_damping_n_m_s = 0.0;
+  const auto [inertia, md] = pendulum_inertia_and_moment(p);
+  const double g = test::physics().gravity_m_s2;
+  const double period = 2.0 * std::numbers::pi * std::sqrt(inertia / (md * g));
+  const auto theta = swing_angles_rad(p, 0.3, 6.0 * period);
+  const double h = test::physics().step_s;
+  std::vector<double> up;  // upward zero crossings, interpolated [s]
+  for (std::size_t k = 1; k < theta.size(); ++k) {
+    if (theta[k - 1] < 0.0 && theta[k] >= 0.0)
+      up.push_back(h * (k - 1 + theta[k - 1] / (theta[k - 1] - theta[k])));
+  }
+  ASSERT_GE(up.size(), 5u);
+  const double measured = (up.back() - up.front()) / static_cast<double>(up.size() - 1);
+  EXPECT_NEAR(measured, period, 0.01 * period);
+  // Without damping the amplitude stays.
+  const auto peak = [&](std::size_t from, std::size_t to) {
+    double m = 0.0;
+    for (std::size_t k = from; k < to; ++k) m = std::max(m, std::abs(theta[k]));
+    return m;
+  };
+  const auto n = static_cast<std::size_t>(period / h);
+  EXPECT_NEAR(peak(theta.size() - n, theta.size()), peak(0, n), 0.02 * peak(0, n));
+}
+
+TEST(Gripper, BallJointDampingDecaysTheSwingAtCOverTwoI) {
+  const GripperParams p = gripper_params();
+  ASSERT_GT(p.ball_damping_n_m_s, 0.0);
+  const auto [inertia, md] = pendulum_inertia_and_moment(p);
+  const double g = test::physics().gravity_m_s2;
+  const double period = 2.0 * std::numbers::pi * std::sqrt(inertia / (md * g));
+  const double decay_1_s = p.ball_damping_n_m_s / (2.0 * inertia);  // envelope e^(-c t / 2I)
+  const double span_s = 2.0;
+  const auto theta = swing_angles_rad(p, 0.3, span_s + 2.0 * period);
+  const double h = test::physics().step_s;
+  const auto n = static_cast<std::size_t>(period / h);
+  const auto peak = [&](std::size_t from) {
+    double m = 0.0;
+    for (std::size_t k = from; k < from + n; ++k) m = std::max(m, std::abs(theta[k]));
+    return m;
+  };
+  const double ratio = peak(static_cast<std::size_t>(span_s / h)) / peak(0);
+  EXPECT_NEAR(ratio, std::exp(-decay_1_s * span_s), 0.05 * std::exp(-decay_1_s * span_s));
 }
 
 TEST(Gripper, LoweringOntoADiskShortensTheRodAndClosesTheSwitch) {
