@@ -2,14 +2,17 @@
 // in the time a frictional slide predicts; lowered onto a disk the rod shortens
 // by the overlap and the switch closes at its travel; with the magnet on the disk
 // is held, lifted and hangs under the face; switched off it falls and lands;
-// the pull follows F0 / (1 + gap/g0)^2 and lifts a disk exactly below the gap
+// the pull follows F0 / (1 + gap/g0)^2 and lifts a disk from inside, not outside, the gap
 // where it equals the weight; a switched-off magnet exerts nothing; a hold
-// loaded beyond the hold force lets go; hovering, the rotors carry the 220 g.
+// loaded beyond the hold force lets go; the swing has the compound pendulum's
+// period and decays as exp(-c t / 2I); hovering, the rotors carry the 220 g, and a
+// flying MAV picks, carries and drops a disk.
 #include "rig/payload/gripper.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <utility>
@@ -385,6 +388,105 @@ TEST(Gripper, HoverThrustCarriesTheGrippersMass) {
   EXPECT_FALSE(gripper.rod_switch_closed());
   EXPECT_NEAR(gripper.rod_length_m(), gp.length_extended_m, 2e-3);
   EXPECT_EQ(w.nan_resets(), 0);
+}
+
+// The whole pick with a flying Matrice 100 under its emulated N1: fly over a
+// disk, descend with the magnet on until the rod switch closes or the disk is
+// held, climb to 3 m with it dangling below: the rotors then carry MAV, gripper
+// and disk; switched off, the disk falls and lands.
+struct FlyingPick {
+  FlyingPick()
+      : world(test::physics(), 4),
+        mav(world, test::matrice100(), "mav", {0, 0, standing_m() + 0.002}, 0.0),
+        disks(world, disk_at(disk_xy)),
+        gripper(world, mav.ode_body(), pivot_p_body_m(), gripper_params(), "mav",
+                standing_m() + 0.002 + pivot_p_body_m().z() - 0.001) {}
+  static double standing_m() { return vehicle::Matrice100::standing_height_m(test::matrice100()); }
+  static world::DiskFieldParams disk_at(const Eigen::Vector2d& xy) {
+    auto p = Picking::one_disk();
+    p.disks[0].p_world_m = {xy.x(), xy.y(), 0.0};
+    return p;
+  }
+  // Flies for `seconds` toward the disk's x, y with `vertical` and `z`; stops early
+  // when `done` says so. Setpoints every 20 ms, like the autonomy.
+  bool fly(vehicle::VerticalMode vertical, double z, double seconds,
+           const std::function<bool()>& done = {}) {
+    const double end = world.time_s() + seconds;
+    while (world.time_s() < end) {
+      if (world.steps() % 20 == 0) {
+        vehicle::FlightControllerSetpoint sp;
+        sp.horizontal = vehicle::HorizontalMode::kPositionOffset;
+        const Eigen::Vector3d p = mav.state().p_world_m;
+        sp.x = disk_xy.x() - p.x();
+        sp.y = disk_xy.y() - p.y();
+        sp.vertical = vertical;
+        sp.z = z;
+        sp.yaw_mode = vehicle::YawMode::kRate;
+        mav.flight_controller().set_setpoint(sp, world.time_s());
+      }
+      world.step();
+      if (done && done()) return true;
+    }
+    return false;
+  }
+  double mean_thrust_n(double seconds) {
+    double sum = 0.0;
+    int n = 0;
+    fly(vehicle::VerticalMode::kHeight, 3.0, seconds, [&] {
+      for (int i = 0; i < 4; ++i) sum += mav.rotor_thrust_n(i);
+      ++n;
+      return false;
+    });
+    return sum / n;
+  }
+
+  Eigen::Vector2d disk_xy{1.5, -0.5};
+  world::World world;
+  vehicle::Matrice100 mav;
+  world::Disks disks;
+  Gripper gripper;
+};
+
+TEST(Gripper, FlyingMavPicksADiskCarriesItsWeightAndDropsIt) {
+  FlyingPick f;
+  const auto mp = test::matrice100();
+  const GripperParams gp = gripper_params();
+  const double g = f.world.params().gravity_m_s2;
+  auto& fc = f.mav.flight_controller();
+  ASSERT_EQ(fc.take_off(), vehicle::CommandResult::kAccepted);
+  while (fc.status() != vehicle::FlightStatus::kInAir && f.world.time_s() < 20.0) f.world.step();
+  f.fly(vehicle::VerticalMode::kHeight, 1.5, 6.0);
+  const Eigen::Vector3d over = f.mav.state().p_world_m;
+  ASSERT_LT((over.head<2>() - f.disk_xy).norm(), 0.05);
+  f.gripper.set_magnet(true);
+  const bool touched = f.fly(vehicle::VerticalMode::kClimbRate, -0.2, 15.0, [&] {
+    return f.gripper.rod_switch_closed() || f.gripper.held_body().has_value();
+  });
+  ASSERT_TRUE(touched);
+  f.fly(vehicle::VerticalMode::kHeight, 3.0, 8.0);
+  ASSERT_TRUE(f.gripper.held_body());
+  EXPECT_EQ(*f.gripper.held_body(), f.disks.body(0));
+  // Dangling: the disk's top pressed on the face (held where it met it, so a few
+  // millimetres off centre), the rod extended by its weight.
+  const Eigen::Vector3d top = f.disks.top_centre_world_m(0);
+  const Eigen::Vector3d axis = f.gripper.rod_direction_world();
+  const Eigen::Vector3d from_face = top - f.gripper.magnet_face_world_m();
+  EXPECT_NEAR(from_face.dot(axis), 0.0, 1e-3);
+  EXPECT_LT((from_face - from_face.dot(axis) * axis).norm(), 0.5 * gp.magnet_face_m);
+  EXPECT_NEAR(f.gripper.rod_length_m(), gp.length_extended_m, 2e-3);
+  EXPECT_GT(-axis.z(), std::cos(0.05)) << "hanging within 3 degrees of the vertical";
+  EXPECT_GT(top.z(), 2.0);
+  const double with_disk = f.mean_thrust_n(2.0);
+  const double expected =
+      (mp.airframe.mass_kg + gp.mass_total_kg + f.disks.body_params().mass_kg) * g;
+  EXPECT_NEAR(with_disk, expected, 0.01 * expected);
+  // Released, it falls and lands where it was lifted.
+  f.gripper.set_magnet(false);
+  f.fly(vehicle::VerticalMode::kHeight, 3.0, 3.0);
+  EXPECT_FALSE(f.gripper.held_body());
+  EXPECT_NEAR(f.disks.top_centre_world_m(0).z(), f.disks.body_params().thickness_m, 2e-3);
+  EXPECT_LT((f.disks.top_centre_world_m(0).head<2>() - f.disk_xy).norm(), 0.3);
+  EXPECT_EQ(f.world.nan_resets(), 0);
 }
 
 }  // namespace
