@@ -82,6 +82,28 @@ TEST(Gripper, FileHasTheRodLengthsAndMassOfTheHardware) {
   EXPECT_NEAR(r.gripper.mass_kg(), 0.22, 1e-12);
 }
 
+TEST(Gripper, InconsistentFileIsRefusedWithFileLineAndKey) {
+  const auto error_of = [](const std::string& key, const std::string& value) -> std::string {
+    YAML::Node root = YAML::Clone(test::load_model("devices/gripper.yaml").yaml());
+    root["rod"][key]["value"] = value;
+    try {
+      GripperParams::load(
+          firmware_bridge::params::ParameterNode::load_text(YAML::Dump(root), "gripper.yaml"));
+    } catch (const firmware_bridge::params::ParameterError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // A tube reaching into the magnet at the shortest rod, a shortest rod longer than
+  // the extended one, a slide too stiff for gravity to extend.
+  const std::string tube = error_of("tube_length_m", "0.18");
+  EXPECT_NE(tube.find("gripper.yaml:"), std::string::npos) << tube;
+  EXPECT_NE(tube.find("tube_length_m"), std::string::npos) << tube;
+  EXPECT_NE(tube.find("length_shortest_m"), std::string::npos) << tube;
+  EXPECT_NE(error_of("length_shortest_m", "0.4").find("length_shortest_m"), std::string::npos);
+  EXPECT_NE(error_of("friction_n", "5.0").find("friction_n"), std::string::npos);
+}
+
 TEST(Gripper, RodHangsExtendedUnderGravityWhenFree) {
   const GripperParams p = gripper_params();
   Picking r(3.0, p, p.length_shortest_m);  // starts pushed in, far above the disk
