@@ -8,7 +8,8 @@
 // A step is split in stages (as MuJoCo's mj_step1/mj_step2):
 //   1. actors' before_step (controls, kinematic poses, magnets, faults)
 //   2. wind update and drag on every registered body
-//   3. collision detection -> contact joints (and the contact list)
+//   3. collision detection -> contact joints (and the contact list); bodies joined
+//      by a joint (gripper links, a held disk) do not collide with each other
 //   4. dWorldQuickStep
 //   5. actors' after_step (switches, sensors), then the truth frame
 
@@ -18,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,9 +48,12 @@ struct ContactPoint {
 
 //! Result of a ray cast.
 struct RayHit {
-  GeomId geom = -1;         //!< geom hit
-  double distance_m = 0.0;  //!< from the ray origin [m]
-  dBodyID body = nullptr;   //!< its body (nullptr for static geoms)
+  GeomId geom = -1;                                     //!< geom hit
+  double distance_m = 0.0;                              //!< from the ray origin [m]
+  dBodyID body = nullptr;                               //!< its body (nullptr for static geoms)
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();  //!< hit point [m]
+  //! Surface normal at the hit, unit, turned to face the ray (n . dir <= 0).
+  Eigen::Vector3d n_world = Eigen::Vector3d::UnitZ();
 };
 
 class World;
@@ -95,6 +100,10 @@ class World {
   GeomId add_geom(dGeomID geom, const std::string& name, MaterialId material, ActorId owner);
   const std::string& geom_name(GeomId id) const { return geoms_.at(static_cast<size_t>(id)).name; }
   ActorId geom_owner(GeomId id) const { return geoms_.at(static_cast<size_t>(id)).owner; }
+  //! The body a geom is attached to (nullptr for static geoms).
+  dBodyID geom_body(GeomId id) const {
+    return dGeomGetBody(geoms_.at(static_cast<size_t>(id)).geom);
+  }
   //! The ground plane's geom and material.
   GeomId ground_geom() const { return ground_geom_; }
   MaterialId ground_material() const { return ground_material_; }
@@ -108,6 +117,8 @@ class World {
                   const Eigen::Vector3d& drag_area_body_m2 = Eigen::Vector3d::Zero());
   dBodyID body(BodyId id) const { return bodies_.at(static_cast<size_t>(id)).body; }
   const std::string& body_name(BodyId id) const { return bodies_.at(static_cast<size_t>(id)).name; }
+  //! The id of a registered body (empty for a body the world does not know).
+  std::optional<BodyId> body_id(dBodyID body) const;
   //! Changes a body's drag areas [m^2, body frame].
   void set_body_drag(BodyId id, const Eigen::Vector3d& drag_area_body_m2);
 
@@ -121,6 +132,14 @@ class World {
 
   //! Contact points of the last step's collision pass.
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
+  //! Nearest registered geom along a ray from `origin_world_m` (unit `dir_world`, both
+  //! world frame) within `length_m`, skipping every geom attached to one of
+  //! `ignore_bodies` (a MAV's range finder must not see the MAV). ODE's ray geom
+  //! against the space (dSpaceCollide2), so any geom class ODE collides with a ray
+  //! counts. Empty when nothing lies within `length_m`.
+  std::optional<RayHit> cast_ray(const Eigen::Vector3d& origin_world_m,
+                                 const Eigen::Vector3d& dir_world, double length_m,
+                                 std::span<const dBodyID> ignore_bodies = {}) const;
   //! Nearest ferromagnetic geom along a ray from `origin_world_m` (unit `dir_world`).
   std::optional<RayHit> cast_ray_to_ferromagnetic(const Eigen::Vector3d& origin_world_m,
                                                   const Eigen::Vector3d& dir_world,
@@ -148,6 +167,9 @@ class World {
   };
 
   static void near_callback(void* data, dGeomID a, dGeomID b);
+  static void ray_callback(void* data, dGeomID ray, dGeomID geom);
+  void aim_ray(const Eigen::Vector3d& origin_world_m, const Eigen::Vector3d& dir_world,
+               double length_m) const;
   void collide_pair(dGeomID a, dGeomID b);
   void apply_drag();
   void guard_finite();
