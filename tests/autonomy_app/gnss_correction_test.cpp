@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <optional>
+#include <vector>
 
 namespace autonomy::app {
 namespace {
@@ -97,17 +99,46 @@ TEST(GnssCorrection, RefusesGarbageAnotherFieldAndOldMessages) {
   EXPECT_EQ(c.step(1.0), GnssCorrection::Change::none);
   c.on_datagram(bytes(datagram(101.0, {1, 0, 0})));
   c.on_datagram(bytes(datagram(100.5, {9, 0, 0})));  // older than the one held
-  c.step(1.02);
+  c.step(1.25);
   EXPECT_NEAR(c.offset_field_m().y(), 1.0, 1e-12);
   c.on_datagram(bytes(datagram(101.0, {9, 0, 0})));  // the same sample again
-  c.step(1.04);
+  c.step(1.5);
   EXPECT_NEAR(c.offset_field_m().y(), 1.0, 1e-12);
   EXPECT_EQ(c.counters().out_of_order, 2u);
-  // Two arriving between steps: the newest wins.
+  // Two arriving between adoptions: the newest wins.
   c.on_datagram(bytes(datagram(102.0, {2, 0, 0})));
   c.on_datagram(bytes(datagram(103.0, {3, 0, 0})));
-  c.step(1.06);
+  c.step(1.75);
   EXPECT_NEAR(c.offset_field_m().y(), 3.0, 1e-12);
+}
+
+// Lockstep determinism: a datagram read a few steps later (UDP trailing the pty
+// under load) is adopted at the same step, and a past position gets the offset
+// in effect at its own time.
+TEST(GnssCorrection, ADatagramReadLaterWithinTheCellIsAdoptedAtTheSameStep) {
+  const FieldFrame field = enu_field();
+  const auto params = GnssCorrectionParams::load(kOnboard);
+  ASSERT_DOUBLE_EQ(params.adopt_grid_s, 0.25);
+  std::vector<double> adopted_at;
+  for (const int late_steps : {0, 3, 7}) {
+    GnssCorrection c(params, field);
+    std::optional<double> first_active;
+    for (int k = 0; k < 40; ++k) {
+      const double t = 0.99 + 0.02 * k;
+      if (k == 2 + late_steps) c.on_datagram(bytes(datagram(100.0, {2.0, 0, 0})));
+      c.step(t);
+      if (c.active() && !first_active) first_active = t;
+    }
+    ASSERT_TRUE(first_active) << "late by " << late_steps << " steps";
+    adopted_at.push_back(*first_active);
+    EXPECT_NEAR(*first_active, 1.25, 0.011) << "the first step of the next quarter second";
+    EXPECT_EQ(c.offset_field_at(1.2), Eigen::Vector2d::Zero()) << "not yet in effect then";
+    EXPECT_NEAR(c.offset_field_at(1.3).y(), 2.0, 1e-12);
+    EXPECT_EQ(c.offset_field_at(1.3 + params.stale_timeout_s + 0.5), Eigen::Vector2d::Zero())
+        << "stale by then";
+  }
+  EXPECT_EQ(adopted_at[0], adopted_at[1]);
+  EXPECT_EQ(adopted_at[0], adopted_at[2]);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ GnssCorrectionParams GnssCorrectionParams::load(const std::filesystem::path& onb
   p.stale_timeout_s = node.number("stale_timeout_s");
   p.max_field_mismatch_m = node.number("max_field_mismatch_m");
   p.max_bearing_mismatch_deg = node.number("max_bearing_mismatch_deg");
+  p.adopt_grid_s = node.number("adopt_grid_s");
   return p;
 }
 
@@ -57,7 +58,10 @@ void GnssCorrection::on_datagram(std::span<const std::uint8_t> datagram) {
 
 GnssCorrection::Change GnssCorrection::step(double t_s) {
   const bool was_active = active_;
-  if (pending_) {
+  const long cell = std::lround(std::floor(t_s / params_.adopt_grid_s));
+  const bool first_of_cell = !last_grid_cell_ || cell > *last_grid_cell_;
+  last_grid_cell_ = cell;
+  if (pending_ && first_of_cell) {
     const auto& o = *pending_->offset_ned_m;
     const Eigen::Vector3d d = field_.field_from_ned({o[0], o[1], o[2]});
     offset_field_m_ = d.head<2>();
@@ -65,6 +69,9 @@ GnssCorrection::Change GnssCorrection::step(double t_s) {
     last_t_utc_s_ = pending_->t_utc_s;
     pending_.reset();
     ++counters_.adopted;
+    adoptions_.push_back({t_s, offset_field_m_});
+    while (adoptions_.size() > 2 && adoptions_.front().t_s < t_s - params_.stale_timeout_s - 5.0)
+      adoptions_.pop_front();
   }
   active_ = adopted_at_s_ && t_s - *adopted_at_s_ <= params_.stale_timeout_s;
   if (active_ == was_active) return Change::none;
@@ -78,6 +85,15 @@ GnssCorrection::Change GnssCorrection::step(double t_s) {
 
 Eigen::Vector2d GnssCorrection::offset_field_m() const {
   return active_ ? offset_field_m_ : Eigen::Vector2d::Zero();
+}
+
+Eigen::Vector2d GnssCorrection::offset_field_at(double t_s) const {
+  for (auto it = adoptions_.rbegin(); it != adoptions_.rend(); ++it) {
+    if (it->t_s > t_s) continue;
+    if (t_s - it->t_s > params_.stale_timeout_s) return Eigen::Vector2d::Zero();
+    return it->offset_field_m;
+  }
+  return Eigen::Vector2d::Zero();
 }
 
 void GnssCorrection::apply(planning::MavState& mav) const {

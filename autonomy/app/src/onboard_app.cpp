@@ -76,6 +76,10 @@ OnboardApp::OnboardApp(AutonomyConfig config)
         field_, config_.perception_synchronous);
     clock_port_.serve_while_waiting([this] { return tracker_->wait_fds(); },
                                     [this] { tracker_->read_cameras(); });
+    if (correction_) {
+      tracker_->set_position_correction(
+          [this](double t_s) { return correction_->offset_field_at(t_s); });
+    }
   }
   driver_.on_broadcast([this](const drivers::DjiBroadcast& b) { on_broadcast(b); });
   driver_.on_lost_authority([this] { log("flight controller took control authority away"); });
@@ -137,7 +141,7 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
     const auto& merged = *driver_.latest();  // position may come in another frame
     const auto& q = merged.data.q_ground_body;
     FcState s = fc_state_from_broadcast(merged, field_);
-    if (correction_) correction_->apply(s.mav);  // the offset adopted at the last step
+    // Uncorrected: the tracker subtracts the correction in effect at each frame's time.
     tracker_->add_navigation(
         {s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
          Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1], s.mav.p_world_m[2])});

@@ -211,8 +211,9 @@ void TargetTracker::fuse(const perception::PatternDetection& d) {
   Eigen::Matrix3d R_world_ground;  // ground = NED, world = the field frame
   for (int i = 0; i < 3; ++i)
     R_world_ground.col(i) = field_.field_from_ned(Eigen::Vector3d::Unit(i));
-  const Eigen::Vector3d p_world_body =
+  Eigen::Vector3d p_world_body =
       nav->p_world_m + Eigen::Vector3d(0, 0, params_.body_origin_above_ground_on_feet_m);
+  if (offset_field_at_) p_world_body.head<2>() -= offset_field_at_(d.stamp_s);
   const auto obs = estimation::observation_from_relative(
       d.stamp_s, d.camera_id, d.p_rel_ground_m, p_world_body, R_world_ground,
       d.horizontal_distance_m, estimation_.target);

@@ -4,13 +4,20 @@
 // while the last `correcting` message is younger than the stale timeout (in
 // flight-controller time) its offset, rotated into the field frame, is
 // subtracted from the GNSS-derived horizontal position. The height comes from
-// the barometer and is left alone. Adopting only at control steps keeps a
-// lockstep run deterministic: what a step sees does not depend on when, in
-// wall time, a datagram was read.
+// the barometer and is left alone.
+//
+// Determinism: what a step sees must not depend on when, in wall time, a
+// datagram was read (loopback UDP can trail the flight controller's pty under
+// load). So corrections are adopted only at the first control step of each
+// `adopt_grid_s` cell of flight-controller time, which hides a late delivery of
+// up to a cell; and positions of the past (a camera frame's exposure) take the
+// offset that was in effect at their own time (offset_field_at), not the one in
+// effect when their broadcast happened to be read.
 // Parameters: models/autonomy/onboard.yaml (gnss_correction).
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -26,6 +33,7 @@ struct GnssCorrectionParams {
   double stale_timeout_s = 3.0;           //!< drop the correction after this long without one [s]
   double max_field_mismatch_m = 1.0;      //!< refuse another field centre beyond this [m]
   double max_bearing_mismatch_deg = 1.0;  //!< refuse another field x bearing beyond this [deg]
+  double adopt_grid_s = 0.25;             //!< adopt at the first step of each such cell [s]
   //! Reads the gnss_correction map of models/autonomy/onboard.yaml.
   static GnssCorrectionParams load(const std::filesystem::path& onboard_yaml);
 };
@@ -58,6 +66,9 @@ class GnssCorrection {
   Eigen::Vector2d offset_field_m() const;
   //! Subtracts the offset from `mav`'s horizontal position.
   void apply(planning::MavState& mav) const;
+  //! The offset in effect at flight-controller time `t_s` (zero if none was, or it was
+  //! stale then); remembers the last few seconds of adoptions.
+  Eigen::Vector2d offset_field_at(double t_s) const;
   //! Why the last datagram was refused, for logs.
   const std::string& last_error() const { return last_error_; }
   const GnssCorrectionCounters& counters() const { return counters_; }
@@ -70,6 +81,12 @@ class GnssCorrection {
   std::optional<double> last_t_utc_s_;
   Eigen::Vector2d offset_field_m_ = Eigen::Vector2d::Zero();
   std::optional<double> adopted_at_s_;
+  std::optional<long> last_grid_cell_;
+  struct Adoption {
+    double t_s;
+    Eigen::Vector2d offset_field_m;
+  };
+  std::deque<Adoption> adoptions_;  // oldest first
   bool active_ = false;
   std::string last_error_;
   GnssCorrectionCounters counters_;

@@ -22,6 +22,7 @@
 // calibration scaled to their size; other sizes are counted and skipped.
 #include <Eigen/Geometry>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -88,7 +89,11 @@ class TargetTracker {
                 firmware_bridge::field_frame::FieldFrame field, bool synchronous);
   ~TargetTracker();
 
-  //! Remembers the attitude and position of a broadcast.
+  //! The GNSS correction in effect at a time (subtracted from positions); none: no correction.
+  void set_position_correction(std::function<Eigen::Vector2d(double t_s)> offset_field_at) {
+    offset_field_at_ = std::move(offset_field_at);
+  }
+  //! Remembers the attitude and the uncorrected position of a broadcast.
   void add_navigation(const NavigationSample& sample);
   //! Descriptors to wait on for camera data (disconnected sources are left out).
   std::vector<int> wait_fds() const;
@@ -124,6 +129,7 @@ class TargetTracker {
   std::deque<NavigationSample> history_;
   estimation::TargetFilter filter_;
   estimation::VisualHeightCorrection height_;
+  std::function<Eigen::Vector2d(double)> offset_field_at_;
   std::vector<FusedDetection> fused_;
   std::optional<double> last_seen_s_;
   TargetTrackerStats stats_;
