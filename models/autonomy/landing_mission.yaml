@@ -13,6 +13,7 @@ landing_mission:
   decision_distance_m: {value: 0.35, unit: m, min: 0.05, max: 2.0, description: landing decision needs the horizontal offset to the pattern below this (assumed)}
   decision_height_m: {value: 1.3, unit: m, min: 0.2, max: 5.0, description: landing decision needs the height above the pattern below this (assumed)}
   decision_relative_speed_m_s: {value: 0.6, unit: m/s, min: 0.05, max: 5.0, description: landing decision needs the speed relative to the pattern below this (assumed)}
+  decision_yaw_error_rad: {value: 0.35, unit: rad, min: 0.01, max: 3.15, description: "landing decision needs the heading within this of the vehicle's direction of travel (relative orientation, paper Sec. 6.1; 20 deg assumed)"}
   final_descent_depth_m: {value: 0.4, unit: m, min: 0.0, max: 2.0, description: the final descent aims this far below the pattern (paper 40 cm)}
   lost_timeout_s: {value: 1.0, unit: s, min: 0.05, max: 30.0, description: abort to the search point when the pattern was not seen for longer than this (assumed)}
   final_descent_blind_height_m: {value: 0.5, unit: m, min: 0.0, max: 3.0, description: "in the final descent, closer than this above the pattern (own height estimate) a lost pattern does not abort at once: the bottom camera is too close to see it (assumed)"}

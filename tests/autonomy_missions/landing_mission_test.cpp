@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 namespace autonomy::missions {
 namespace {
@@ -50,7 +51,8 @@ struct Outcome {
   std::string outcome;
   double t_first_detection = -1, t_touchdown = -1, offset_m = 99;
   std::string final_state;
-  int pressing_steps = 0;  // touchdown steps that commanded a descent
+  int pressing_steps = 0;                           // touchdown steps that commanded a descent
+  std::vector<double> decision_heading_errors_rad;  // heading off the target's travel, per decision
 };
 
 struct FlyOptions {
@@ -62,6 +64,8 @@ struct FlyOptions {
   double blind_above_pattern_m = 0.0;
   // The height the mission gets is this much below the truth (barometer error) [m].
   double height_reads_low_m = 0.0;
+  // The MAV cannot turn (a yaw-rate command does nothing).
+  bool yaw_frozen = false;
 };
 
 Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit_s,
@@ -102,6 +106,12 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
     if (on_platform || mav.p[2] <= 0.0) in.foot_switches->fill(true);
 
     const auto out = mission.step(in);
+    for (const auto& e : out.events) {
+      if (e != "landing_decision") continue;
+      const double travel = std::atan2(target_v[1], target_v[0]);
+      result.decision_heading_errors_rad.push_back(
+          std::abs(std::remainder(travel - mav.yaw, 2 * std::numbers::pi)));
+    }
     switch (out.request) {
       case FcRequest::obtain_control:
         mav.authority = true;
@@ -134,6 +144,7 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
       if (out.navigation) c = mpc.step(in.mav, *out.navigation, out.mode);
       if (!out.navigation && out.climb_rate_m_s) c.climb_rate_m_s = *out.climb_rate_m_s;
       if (out.yaw_rate_rad_s) c.yaw_rate_rad_s = *out.yaw_rate_rad_s;
+      if (options.yaw_frozen) c.yaw_rate_rad_s = 0;
       mav.step(c, dt, g);
       if (on_platform) {  // riding on the platform
         mav.p[2] = std::max(mav.p[2], pattern_h);
@@ -174,6 +185,22 @@ TEST(LandingMission, FinalDescentGoesOnWhenTheCameraIsTooCloseToSeeThePattern) {
       fly(15.0, 4.1667, 120.0, {.blind_above_pattern_m = 0.5, .height_reads_low_m = 0.45});
   ASSERT_TRUE(r.landed) << "ended in " << r.final_state << " outcome " << r.outcome;
   EXPECT_LT(r.offset_m, 0.75) << "touched down off the platform";
+}
+
+// The landing decision needs the relative orientation: heading along the vehicle's
+// travel. A MAV that cannot turn decides only while the circling vehicle happens
+// to drive its way.
+TEST(LandingMission, DecidesToLandOnlyWhenHeadingAlongTheVehiclesTravel) {
+  const auto params = LandingMissionParams::load_file(models() / "autonomy/landing_mission.yaml");
+  for (const bool frozen : {false, true}) {
+    const auto r = fly(15.0, 4.1667, 120.0, {.yaw_frozen = frozen});
+    if (!frozen) {
+      EXPECT_TRUE(r.landed) << "ended in " << r.final_state;
+    }
+    for (double e : r.decision_heading_errors_rad) {
+      EXPECT_LT(e, params.decision_yaw_error_rad) << (frozen ? "frozen yaw" : "free yaw");
+    }
+  }
 }
 
 TEST(LandingMission, KeepsSearchingWhenNothingIsSeen) {

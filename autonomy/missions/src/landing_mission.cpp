@@ -10,6 +10,9 @@ double horizontal_distance(const std::array<double, 3>& p, const std::array<doub
   return std::hypot(q[0] - p[0], q[1] - p[1]);
 }
 
+// Below this the target's velocity gives no direction of travel [m/s].
+constexpr double kMinSpeedForHeading_m_s = 0.5;
+
 bool airborne(FcStatus s) {
   return s == FcStatus::in_air;
 }
@@ -110,7 +113,8 @@ void LandingMission::approach_target(const MissionInputs& in, MissionOutputs& ou
   } else {
     // Close in: along the flight direction, i.e. the target's direction of travel.
     const double speed = std::hypot(t.v_world_m_s[0], t.v_world_m_s[1]);
-    nav.yaw_rad = speed > 0.5 ? std::atan2(t.v_world_m_s[1], t.v_world_m_s[0]) : in.mav.yaw_rad;
+    nav.yaw_rad = speed > kMinSpeedForHeading_m_s ? std::atan2(t.v_world_m_s[1], t.v_world_m_s[0])
+                                                  : in.mav.yaw_rad;
   }
   out.navigation = nav;
   out.mode = planning::OperationMode::kNormal;
@@ -122,8 +126,15 @@ bool LandingMission::landing_decision(const MissionInputs& in) const {
   const double above = in.mav.p_world_m[2] - t.pattern_height_m;
   const double rel_speed = std::hypot(in.mav.v_world_m_s[0] - t.v_world_m_s[0],
                                       in.mav.v_world_m_s[1] - t.v_world_m_s[1]);
+  // Relative orientation: heading along the vehicle's travel (the glide path turns the
+  // MAV that way), so the feet land across the platform's length as the paper's did.
+  const double target_speed = std::hypot(t.v_world_m_s[0], t.v_world_m_s[1]);
+  const bool aligned =
+      target_speed < kMinSpeedForHeading_m_s ||
+      std::abs(planning::wrap_angle(std::atan2(t.v_world_m_s[1], t.v_world_m_s[0]) -
+                                    in.mav.yaw_rad)) < p_.decision_yaw_error_rad;
   // Visibility: the decision needs the pattern in the current frames.
-  return target_fresh(in) && t.visible && distance < p_.decision_distance_m &&
+  return target_fresh(in) && t.visible && aligned && distance < p_.decision_distance_m &&
          above < p_.decision_height_m && rel_speed < p_.decision_relative_speed_m_s;
 }
 

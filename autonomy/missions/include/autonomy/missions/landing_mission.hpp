@@ -43,9 +43,10 @@ struct LandingMissionParams {
       1.047;  //!< no active descent outside this downward cone (60 deg) [rad]
   double decision_distance_m = 0.35;  //!< landing decision: horizontal offset below [m]
   double decision_height_m = 1.3;     //!< landing decision: height above the pattern below [m]
-  double decision_relative_speed_m_s = 0.6;   //!< landing decision: relative speed below [m/s]
-  double final_descent_depth_m = 0.4;         //!< final descent aims this far below the pattern [m]
-  double lost_timeout_s = 1.0;                //!< abort when unseen for longer [s]
+  double decision_relative_speed_m_s = 0.6;  //!< landing decision: relative speed below [m/s]
+  double decision_yaw_error_rad = 0.35;  //!< landing decision: heading off the travel below [rad]
+  double final_descent_depth_m = 0.4;    //!< final descent aims this far below the pattern [m]
+  double lost_timeout_s = 1.0;           //!< abort when unseen for longer [s]
   double final_descent_blind_height_m = 0.5;  //!< below this above the pattern, fly on blind [m]
   double final_descent_blind_s = 1.5;         //!< that long beyond lost_timeout_s [s]
   int touchdown_switches = 2;                 //!< foot switches closed that mean touchdown
