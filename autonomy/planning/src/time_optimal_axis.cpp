@@ -28,20 +28,42 @@ struct Best {
   double duration = std::numeric_limits<double>::infinity();
   bool found = false;
 
-  void offer(MainProfile& m, const AxisState& start, const AxisState& target,
+  // True when m is valid.
+  bool offer(MainProfile& m, const AxisState& start, const AxisState& target,
              const AxisLimits& lim) {
-    if (!check_profile(m, start, target, lim)) return;
+    if (!check_profile(m, start, target, lim)) return false;
     const double d = m.duration();
     if (d < duration) {
       duration = d;
       profile = m;
       found = true;
     }
+    return true;
   }
 };
 
-void cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+// True when a valid cruise at the velocity limit of direction `dir` (+1:
+// v_max, -1: v_min) is known to be time-optimal. In that direction's frame
+// every trajectory's velocity stays below the envelope min(fastest rise from
+// the start, v_lim, fastest descent to the target), and a cruise profile rides
+// it. The envelope's integral, the largest distance coverable in T, grows
+// with T when the descent to the target only rises backwards in time (final
+// acceleration not along dir) and the envelope is non-negative except for an
+// initial stretch of moving away (start velocity not along dir, or one
+// that the start acceleration never takes below zero); then no shorter profile
+// reaches the target.
+bool cruise_is_optimal(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                       double dir) {
+  const double v0 = dir * s0.v, a0 = dir * s0.a, vf = dir * sf.v, af = dir * sf.a;
+  if (vf < 0.0 || af > 0.0) return false;
+  const double v0_lowest = a0 < 0.0 ? v0 - a0 * a0 / (2.0 * lim.j_max) : v0;
+  return v0 <= 0.0 || v0_lowest >= 0.0;
+}
+
+// Cruise candidates; true when one is valid and known to be optimal.
+bool cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                        Best& best) {
+  bool optimal = false;
   for (double vc : {lim.v_max, lim.v_min}) {
     const VelocityChange up = velocity_change(s0.v, s0.a, vc, 0.0, lim);
     const VelocityChange down = velocity_change(vc, 0.0, sf.v, sf.a, lim);
@@ -52,8 +74,11 @@ void cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimit
     MainProfile m;
     m.t = {up.t1, up.t2, up.t3, t_cruise, down.t1, down.t2, down.t3};
     m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
-    best.offer(m, s0, sf, lim);
+    if (best.offer(m, s0, sf, lim) && cruise_is_optimal(s0, sf, lim, vc > 0.0 ? 1.0 : -1.0)) {
+      optimal = true;
+    }
   }
+  return optimal;
 }
 
 // Phases of the bang-bang shape as elements in x (and y); jerks J, 0, -J, 0, J.
@@ -186,7 +211,10 @@ void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLi
 bool solve_time_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                              MainProfile& out) {
   Best best;
-  cruise_candidates(s0, sf, lim, best);
+  if (cruise_candidates(s0, sf, lim, best)) {
+    out = best.profile;
+    return true;
+  }
   bang_bang_candidates(s0, sf, lim, 1.0, best);
   bang_bang_candidates(s0, sf, lim, -1.0, best);
   if (best.found) out = best.profile;
