@@ -4,6 +4,7 @@ hilrig_module(NAME autonomy_planning
     src/axis_solver.cpp
     src/brake.cpp
     src/check_profile.cpp
+    src/free_plateau_axis.cpp
     src/polynomial_roots.cpp
     src/synchronized_axis.cpp
     src/time_optimal_axis.cpp

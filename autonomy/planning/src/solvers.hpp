@@ -1,6 +1,8 @@
 #pragma once
 // Entry points of the profile solvers (internal); states must be inside the limits.
 
+#include <array>
+
 #include "autonomy/planning/axis.hpp"
 #include "profile_math.hpp"
 
@@ -15,6 +17,11 @@ bool solve_time_optimal_main(const AxisState& s0, const AxisState& sf, const Axi
 bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                          double duration, MainProfile& out);
 
+//! Profile of exactly `duration` that holds an acceleration below its limit
+//! (free_plateau_axis.cpp): the durations the lowered cruise cannot reach.
+bool solve_free_plateau_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                             double duration, MainProfile& out);
+
 //! Appends to `out` the phases that bring `s` back inside the limits (an
 //! acceleration beyond its limit, or a velocity beyond or bound to overshoot
 //! its limit) and returns the state after them.
@@ -24,8 +31,25 @@ AxisState brake(const AxisState& s, const AxisLimits& lim, AxisProfile& out);
 
 namespace autonomy::planning::detail {
 
-//! Shortest duration a profile with a (lowered) cruise can have: longer
-//! durations are then reachable by solve_duration_main. Infinity if none.
-double min_cruise_family_duration(const AxisState& s0, const AxisState& sf, const AxisLimits& lim);
+//! Valid candidate profiles collected for synchronisation (no heap).
+struct ProfileList {
+  static constexpr int kCapacity = 48;
+  std::array<MainProfile, kCapacity> items{};
+  int count = 0;
+  void push(const MainProfile& m) {
+    if (count < kCapacity) items[count++] = m;
+  }
+};
+
+//! Every valid profile of the time-optimal families (cruise at a velocity
+//! limit, bang-bang), not only the shortest: their durations are where the
+//! durations an axis can take begin and end (the ends of its blocked intervals).
+void time_optimal_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                             ProfileList& out);
+
+//! The valid profiles of the lowered-cruise family without cruise or with the
+//! cruise at a velocity limit: the ends of the durations that family covers.
+void cruise_family_ends(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                        ProfileList& out);
 
 }  // namespace autonomy::planning::detail

@@ -225,16 +225,15 @@ bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLim
     }
     return best;
   });
-  return found;
+  return found || solve_free_plateau_main(s0, sf, lim, duration, out);
 }
 
-double min_cruise_family_duration(const AxisState& s0, const AxisState& sf, const AxisLimits& lim) {
-  double best = std::numeric_limits<double>::infinity();
+void cruise_family_ends(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                        ProfileList& out) {
   cruise_family(s0, sf, lim, -1.0, 0.0, [&](MainProfile& m, double) {
-    if (check_profile(m, s0, sf, lim)) best = std::min(best, m.duration());
+    if (check_profile(m, s0, sf, lim)) out.push(m);
     return std::numeric_limits<double>::infinity();
   });
-  return best;
 }
 
 }  // namespace autonomy::planning::detail

@@ -27,11 +27,13 @@ struct Best {
   MainProfile profile;
   double duration = std::numeric_limits<double>::infinity();
   bool found = false;
+  ProfileList* all = nullptr;  // every valid candidate, when asked for
 
   // True when m is valid.
   bool offer(MainProfile& m, const AxisState& start, const AxisState& target,
              const AxisLimits& lim) {
     if (!check_profile(m, start, target, lim)) return false;
+    if (all != nullptr) all->push(m);
     const double d = m.duration();
     if (d < duration) {
       duration = d;
@@ -219,6 +221,15 @@ bool solve_time_optimal_main(const AxisState& s0, const AxisState& sf, const Axi
   bang_bang_candidates(s0, sf, lim, -1.0, best);
   if (best.found) out = best.profile;
   return best.found;
+}
+
+void time_optimal_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                             ProfileList& out) {
+  Best best;
+  best.all = &out;
+  cruise_candidates(s0, sf, lim, best);
+  bang_bang_candidates(s0, sf, lim, 1.0, best);
+  bang_bang_candidates(s0, sf, lim, -1.0, best);
 }
 
 }  // namespace autonomy::planning::detail

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <string>
 
 #include "autonomy/planning/axis_solver.hpp"
@@ -13,12 +15,48 @@ namespace {
 
 const char* const kAxisNames[kAxes] = {"x", "y", "z"};
 
-double main_min_cruise_duration(const AxisState& start, const AxisState& target,
-                                const AxisLimits& lim) {
-  AxisProfile braking;
-  const AxisState braked = detail::brake(start, lim, braking);
-  return braking.duration() + detail::min_cruise_family_duration(braked, target, lim);
-}
+// Where the durations one axis can take begin and end: each is the duration
+// of a profile that exists, so a common duration can be raised to one of them
+// when it falls into a duration this axis cannot take (a blocked interval, as
+// when a fast start must overshoot and come back to arrive later).
+class AxisDurationEnds {
+ public:
+  AxisDurationEnds(const AxisState& start, const AxisState& target, const AxisLimits& lim) {
+    braking_.start = start;
+    const AxisState braked = detail::brake(start, lim, braking_);
+    braking_.brake_count = braking_.count;
+    detail::time_optimal_candidates(braked, target, lim, ends_);
+    detail::cruise_family_ends(braked, target, lim, ends_);
+  }
+
+  //! The shortest end after `T` [s], infinity if none.
+  double next_after(double T) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < ends_.count; ++k) {
+      const double d = duration(k);
+      if (d > T && d < best) best = d;
+    }
+    return best;
+  }
+
+  //! The profile of exactly `T` if T is one of the ends.
+  bool profile_of(double T, AxisProfile& out) const {
+    for (int k = 0; k < ends_.count; ++k) {
+      if (duration(k) != T) continue;
+      out = braking_;
+      const detail::MainProfile& m = ends_.items[k];
+      for (std::size_t i = 0; i < m.t.size(); ++i) out.push(m.t[i], m.j[i]);
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  double duration(int k) const { return braking_.duration() + ends_.items[k].duration(); }
+
+  AxisProfile braking_;
+  detail::ProfileList ends_;
+};
 
 }  // namespace
 
@@ -46,7 +84,9 @@ Status plan_synchronized(const State3& start, const State3& target, const Limits
   const Trajectory optimal = out;
   double T = optimal.duration;
   Status last;
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  // Built only for an axis that cannot take some duration (rare).
+  std::array<std::optional<AxisDurationEnds>, kAxes> ends;
+  for (int attempt = 0; attempt < 16; ++attempt) {
     bool all = true;
     double T_next = T;
     for (std::size_t i = 0; i < kAxes; ++i) {
@@ -55,14 +95,14 @@ Status plan_synchronized(const State3& start, const State3& target, const Limits
         out.axes[i] = optimal.axes[i];
         continue;
       }
+      if (ends[i] && ends[i]->profile_of(T, out.axes[i])) continue;
       Status s = solve_with_duration(start.axis[i], target.axis[i], limits.axis[i], T, out.axes[i],
                                      kAxisNames[i]);
-      if (!s.ok()) {
-        all = false;
-        last = s;
-        T_next = std::max(T_next,
-                          main_min_cruise_duration(start.axis[i], target.axis[i], limits.axis[i]));
-      }
+      if (s.ok()) continue;
+      all = false;
+      last = s;
+      if (!ends[i]) ends[i].emplace(start.axis[i], target.axis[i], limits.axis[i]);
+      T_next = std::max(T_next, ends[i]->next_after(T));
     }
     if (all) {
       out.duration = T;
