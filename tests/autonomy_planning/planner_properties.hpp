@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "autonomy/planning/axis_solver.hpp"
+#include "autonomy/planning/trajectory.hpp"
 #include "lp_feasibility.hpp"
 #include "planner_checks.hpp"
 
@@ -167,6 +168,98 @@ inline void check_optimality(long cases, unsigned long seed) {
               unknown);
   EXPECT_LE(unknown, checked / 100);
   EXPECT_GE(sane, checked * 8 / 10);
+}
+
+// Synchronisation over seeded random instances: three axes, each with its own
+// random limits, start and (moving, accelerating) target, half of them with
+// the paper's limits and flight-like states (the MPC's case, where the
+// synchronisation used to give up: "no profile of duration ... with a lowered
+// cruise velocity"). plan_synchronized must synchronise every feasible case:
+// all axes end at the common duration, final state within 1e-8 (relative
+// beyond 100 m of travel), no limit exceeded by more than 1e-9. Then each axis
+// is stretched to a random longer duration; where the planner finds no
+// profile, the discretised search (reachable, 48 steps) must find none
+// either, or the duration is counted as missed.
+inline void run_synchronized_random(long cases, unsigned long seed) {
+  std::mt19937_64 rng(seed);
+  auto u = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  long failures = 0, synced = 0, infeasible = 0, stretched = 0, blocked = 0, missed = 0;
+  auto check_axis = [&](const AxisProfile& p, const AxisState& target, const AxisLimits& lim,
+                        double T) {
+    const double err = final_error(p, target) / std::max(1.0, travel(p) / 100.0);
+    return std::abs(p.duration() - T) <= 1e-9 * std::max(1.0, T) && err <= 1e-8 &&
+           limit_excess(p, lim) <= 1e-9;
+  };
+  for (long c = 0; c < cases; ++c) {
+    State3 start, target;
+    Limits3 lim;
+    const bool paper = c % 2 == 0;
+    for (std::size_t k = 0; k < kAxes; ++k) {
+      Instance in = random_instance(rng);
+      if (paper) {
+        in.lim =
+            k < 2 ? AxisLimits::symmetric(8.33, 4.73, 5.0) : AxisLimits::symmetric(1.0, 10.0, 50.0);
+        const double span = c % 4 == 0 ? 1.0 : (k < 2 ? 20.0 : 3.0);
+        in.start = {u(-span, span), 0.9 * u(in.lim.v_min, in.lim.v_max),
+                    0.9 * u(in.lim.a_min, in.lim.a_max)};
+        in.target = {u(-span, span), 0.0, 0.0};
+      }
+      start.axis[k] = in.start;
+      target.axis[k] = in.target;
+      lim.axis[k] = in.lim;
+    }
+    Trajectory tr;
+    const Status s = plan_synchronized(start, target, lim, tr);
+    if (s.result == Result::kTargetInfeasible && !s.message.empty()) {
+      ++infeasible;
+      continue;
+    }
+    if (!s.ok() || !tr.synchronized) {
+      if (++failures <= 10) {
+        std::ostringstream o;
+        o.precision(17);
+        for (std::size_t k = 0; k < kAxes; ++k) {
+          o << "\n  " << start.axis[k].p << " " << start.axis[k].v << " " << start.axis[k].a
+            << " -> " << target.axis[k].p << " " << target.axis[k].v << " " << target.axis[k].a
+            << " lim " << lim.axis[k].v_max << " " << lim.axis[k].v_min << " " << lim.axis[k].a_max
+            << " " << lim.axis[k].a_min << " " << lim.axis[k].j_max;
+        }
+        ADD_FAILURE() << "case " << c << ": " << s.message << o.str();
+      }
+      continue;
+    }
+    ++synced;
+    for (std::size_t k = 0; k < kAxes; ++k) {
+      if (!check_axis(tr.axes[k], target.axis[k], lim.axis[k], tr.duration)) {
+        if (++failures <= 10) ADD_FAILURE() << "case " << c << " axis " << k << " synchronised";
+      }
+      const double T = tr.duration * u(1.0, 2.0);
+      AxisProfile slow;
+      if (solve_with_duration(start.axis[k], target.axis[k], lim.axis[k], T, slow).ok()) {
+        ++stretched;
+        if (!check_axis(slow, target.axis[k], lim.axis[k], T) && ++failures <= 10) {
+          ADD_FAILURE() << "case " << c << " axis " << k << " stretched to " << T << ": duration "
+                        << slow.duration() << ", final error " << final_error(slow, target.axis[k])
+                        << ", limit excess " << limit_excess(slow, lim.axis[k]);
+        }
+      } else if (tr.axes[k].brake_count == 0 &&
+                 reachable(start.axis[k], target.axis[k], lim.axis[k], T, 48) == Lp::kFeasible) {
+        ++missed;
+      } else {
+        ++blocked;
+      }
+    }
+  }
+  std::printf(
+      "synchronised %ld, target infeasible %ld; stretched %ld, no profile %ld (blocked), "
+      "%ld missed (the search finds one)\n",
+      synced, infeasible, stretched, blocked, missed);
+  EXPECT_EQ(failures, 0) << "of " << cases;
+  // Known gap: a few stretched durations need a profile with five jerk ramps,
+  // which no family here has (docs/planning.md); they stay this rare.
+  EXPECT_LE(missed, 3 * cases / 1000 + 1);
 }
 
 }  // namespace autonomy::planning::testing

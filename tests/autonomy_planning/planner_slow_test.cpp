@@ -15,6 +15,11 @@ TEST(AxisSolverRandom, FullCount) {
                       true);
 }
 
+TEST(SynchronizedRandom, FullCount) {
+  testing::run_synchronized_random(env_or("HILRIG_PLANNER_SYNC_CASES", 20000),
+                                   env_or("HILRIG_PLANNER_SEED", 1));
+}
+
 TEST(TimeOptimality, FullCount) {
   testing::check_optimality(env_or("HILRIG_PLANNER_OPT_CASES", 1000),
                             env_or("HILRIG_PLANNER_SEED", 1));

@@ -14,5 +14,10 @@ TEST(TimeOptimality, UnitCount) {
                             env_or("HILRIG_PLANNER_SEED", 1));
 }
 
+TEST(SynchronizedRandom, UnitCount) {
+  testing::run_synchronized_random(env_or("HILRIG_PLANNER_SYNC_UNIT_CASES", 1000),
+                                   env_or("HILRIG_PLANNER_SEED", 1));
+}
+
 }  // namespace
 }  // namespace autonomy::planning

@@ -77,7 +77,8 @@ inline double root_branch(const Poly& q, double x, double sign) {
 //! Refines a root x of the position equation e(x, y(x)) = 0 by Newton steps on
 //! `residual(x)`, the final position error of the profile integrated phase by
 //! phase (squaring and expanding into coefficients cost digits that this
-//! recovers); the slope comes from e. Keeps a step only if it helps.
+//! recovers); the slope comes from e. Keeps a step only if it helps, and
+//! allows several: near a double root Newton only halves the error per step.
 template <class Residual>
 double polish_root(double x, const RootPoly& e, const Poly& q, bool use_y, double y_sign,
                    Residual&& residual) {
@@ -85,7 +86,7 @@ double polish_root(double x, const RootPoly& e, const Poly& q, bool use_y, doubl
   const Poly ds = e.s.derivative();
   const Poly dq = q.derivative();
   double f = residual(x);
-  for (int it = 0; it < 3 && f != 0.0; ++it) {
+  for (int it = 0; it < 12 && f != 0.0; ++it) {
     double slope = dr(x);
     if (use_y) {
       const double y = root_branch(q, x, y_sign);

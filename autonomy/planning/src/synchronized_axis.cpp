@@ -168,15 +168,18 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       double ys[2] = {0.0, 0.0};
       int ny = 1;
       if (use_y) {
+        // Both branches of y: the one -r/s points to first. Near a double
+        // root (two branches' roots merging, as for long durations with a
+        // cruise velocity near zero) the isolated x lies between them and
+        // -r/s may point to the wrong one; polishing on the other finds it.
         const double sx = e.s(x);
-        if (std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x)))) {
-          ys[0] = -e.r(x) / sx;
-        } else {
-          ys[0] = std::sqrt(std::max(0.0, q(x)));
-          ys[1] = -ys[0];
-          ny = 2;
-        }
+        const double y = std::sqrt(std::max(0.0, q(x)));
+        const bool negative = std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x))) && -e.r(x) / sx < 0.0;
+        ys[0] = negative ? -y : y;
+        ys[1] = -ys[0];
+        ny = 2;
       }
+      bool polished = false;
       for (int iy = 0; iy < ny; ++iy) {
         const double sign = ys[iy] >= 0.0 ? 1.0 : -1.0;
         auto make = [&](double xx, double yy) {
@@ -193,7 +196,9 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
           for (int i = 0; i < 7; ++i) s = integrate(s, m.t[i], m.j[i]);
           return s.p - sf.p;
         };
+        if (polished) break;  // the other branch only when this one is spurious
         if (!plausible(make(x, ys[iy]))) continue;  // spurious root: skip the polishing
+        polished = true;
         const double xp = polish_root(x, e, q, use_y, sign, residual);
         const double yp = use_y ? root_branch(q, xp, sign) : 0.0;
         MainProfile m = make(xp, yp);

@@ -104,16 +104,16 @@ void solve_family(const BangBang& f, double J, double x_lo, double x_hi, bool y_
     double ys[2] = {0.0, 0.0};
     int ny = 1;
     if (y_needed) {
+      // Both branches, the one -r/s points to first (see synchronized_axis.cpp:
+      // near a double root -r/s can point to the wrong one).
       const double sx = e.s(x);
-      const double qx = std::max(0.0, f.q(x));
-      if (std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x)))) {
-        ys[0] = -e.r(x) / sx;
-      } else {
-        ys[0] = std::sqrt(qx);
-        ys[1] = -ys[0];
-        ny = 2;
-      }
+      const double y = std::sqrt(std::max(0.0, f.q(x)));
+      const bool negative = std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x))) && -e.r(x) / sx < 0.0;
+      ys[0] = negative ? -y : y;
+      ys[1] = -ys[0];
+      ny = 2;
     }
+    bool polished = false;
     for (int k = 0; k < ny; ++k) {
       const double sign = ys[k] >= 0.0 ? 1.0 : -1.0;
       auto make = [&](double xx, double yy) {
@@ -130,7 +130,9 @@ void solve_family(const BangBang& f, double J, double x_lo, double x_hi, bool y_
         for (int p = 0; p < 7; ++p) s = integrate(s, m.t[p], m.j[p]);
         return s.p - sf.p;
       };
+      if (polished) break;                       // the other branch only when this one is spurious
       if (!plausible(make(x, ys[k]))) continue;  // spurious root: skip the polishing
+      polished = true;
       const double xp = polish_root(x, e, f.q, y_needed, sign, residual);
       MainProfile m = make(xp, y_needed ? root_branch(f.q, xp, sign) : 0.0);
       best.offer(m, s0, sf, lim);
