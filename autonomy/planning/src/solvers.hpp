@@ -12,10 +12,19 @@ namespace autonomy::planning::detail {
 bool solve_time_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                              MainProfile& out);
 
-//! Seven-phase profile of exactly `duration` whose cruise velocity is lowered
-//! (the paper's synchronisation); false if no such profile exists.
+//! The time-optimal profile if it is a cruise at a velocity limit known to be
+//! optimal without trying the other families (cheap); false otherwise.
+bool solve_cruise_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                               MainProfile& out);
+
+//! Seven-phase profile of exactly `duration`: the cruise velocity lowered (the
+//! paper's synchronisation), else a held acceleration; false if none exists.
 bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                          double duration, MainProfile& out);
+
+//! Profile of exactly `duration` of the lowered-cruise family alone.
+bool solve_lowered_cruise_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                               double duration, MainProfile& out);
 
 //! Profile of exactly `duration` that holds an acceleration below its limit
 //! (free_plateau_axis.cpp): the durations the lowered cruise cannot reach.

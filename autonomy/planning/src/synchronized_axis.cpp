@@ -212,6 +212,12 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
 
 bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                          double duration, MainProfile& out) {
+  return solve_lowered_cruise_main(s0, sf, lim, duration, out) ||
+         solve_free_plateau_main(s0, sf, lim, duration, out);
+}
+
+bool solve_lowered_cruise_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                               double duration, MainProfile& out) {
   bool found = false;
   double best = std::numeric_limits<double>::infinity();
   Tolerance tol;
@@ -230,7 +236,7 @@ bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLim
     }
     return best;
   });
-  return found || solve_free_plateau_main(s0, sf, lim, duration, out);
+  return found;
 }
 
 void cruise_family_ends(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,

@@ -212,6 +212,14 @@ void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLi
 
 }  // namespace
 
+bool solve_cruise_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                               MainProfile& out) {
+  Best best;
+  if (!cruise_candidates(s0, sf, lim, best)) return false;
+  out = best.profile;
+  return true;
+}
+
 bool solve_time_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                              MainProfile& out) {
   Best best;

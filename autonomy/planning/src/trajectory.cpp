@@ -78,11 +78,70 @@ Status plan_time_optimal(const State3& start, const State3& target, const Limits
   return {};
 }
 
+namespace {
+
+// The time-optimal profile of one axis when it is a cruise known to be
+// optimal (closed form, no bang-bang families); false otherwise.
+bool cruise_optimal(const AxisState& start, const AxisState& target, const AxisLimits& lim,
+                    AxisProfile& out) {
+  out = AxisProfile{};
+  out.start = start;
+  const AxisState braked = detail::brake(start, lim, out);
+  out.brake_count = out.count;
+  detail::MainProfile m;
+  if (!detail::solve_cruise_optimal_main(braked, target, lim, m)) return false;
+  for (std::size_t i = 0; i < m.t.size(); ++i) out.push(m.t[i], m.j[i]);
+  return true;
+}
+
+// An axis stretched to T by the lowered cruise alone, the family that
+// almost always has it: an axis that fails it is then solved time-optimally
+// first, since it is likely the slowest, before the costlier families.
+bool lowered_cruise(const AxisState& start, const AxisState& target, const AxisLimits& lim,
+                    double T, AxisProfile& out) {
+  out = AxisProfile{};
+  out.start = start;
+  const AxisState braked = detail::brake(start, lim, out);
+  out.brake_count = out.count;
+  detail::MainProfile m;
+  const double main_duration = T - out.brake_duration();
+  if (!(main_duration >= 0.0) ||
+      !detail::solve_lowered_cruise_main(braked, target, lim, main_duration, m)) {
+    return false;
+  }
+  for (std::size_t i = 0; i < m.t.size(); ++i) out.push(m.t[i], m.j[i]);
+  return true;
+}
+
+}  // namespace
+
+// The common duration T is the slowest axis's minimum. An axis's own minimum
+// is needed only if it might be the slowest: one that can be stretched to T
+// is not (a profile of T exists, so its minimum is at most T), so the
+// expensive time-optimal solve runs only for axes that are neither a cheap
+// cruise nor stretchable to T.
 Status plan_synchronized(const State3& start, const State3& target, const Limits3& limits,
                          Trajectory& out) {
-  if (Status s = plan_time_optimal(start, target, limits, out); !s.ok()) return s;
-  const Trajectory optimal = out;
-  double T = optimal.duration;
+  Trajectory optimal;
+  std::array<bool, kAxes> known{};  // optimal.axes[i] holds axis i's time-optimal profile
+  double T = 0.0;
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    const AxisLimits& lim = limits.axis[i];
+    if (Status s = validate_axis(start.axis[i], target.axis[i], lim, kAxisNames[i]); !s.ok()) {
+      return s;
+    }
+    known[i] = cruise_optimal(start.axis[i], target.axis[i], lim, optimal.axes[i]);
+    if (known[i]) T = std::max(T, optimal.axes[i].duration());
+  }
+  auto solve_own = [&](std::size_t i) {
+    known[i] = true;
+    return solve_time_optimal(start.axis[i], target.axis[i], limits.axis[i], optimal.axes[i],
+                              kAxisNames[i]);
+  };
+  if (T == 0.0) {  // no cheap axis: the first one sets the pace to start from
+    if (Status s = solve_own(0); !s.ok()) return s;
+    T = optimal.axes[0].duration();
+  }
   Status last;
   // Built only for an axis that cannot take some duration (rare).
   std::array<std::optional<AxisDurationEnds>, kAxes> ends;
@@ -90,12 +149,20 @@ Status plan_synchronized(const State3& start, const State3& target, const Limits
     bool all = true;
     double T_next = T;
     for (std::size_t i = 0; i < kAxes; ++i) {
-      const double own = optimal.axes[i].duration();
-      if (std::abs(own - T) <= 1e-12 * std::max(1.0, T)) {
+      if (known[i] && std::abs(optimal.axes[i].duration() - T) <= 1e-12 * std::max(1.0, T)) {
         out.axes[i] = optimal.axes[i];
         continue;
       }
       if (ends[i] && ends[i]->profile_of(T, out.axes[i])) continue;
+      if (lowered_cruise(start.axis[i], target.axis[i], limits.axis[i], T, out.axes[i])) continue;
+      if (!known[i]) {
+        if (Status own = solve_own(i); !own.ok()) return own;
+        if (optimal.axes[i].duration() > T) {  // the slowest axis after all
+          all = false;
+          T_next = std::max(T_next, optimal.axes[i].duration());
+          continue;
+        }
+      }
       Status s = solve_with_duration(start.axis[i], target.axis[i], limits.axis[i], T, out.axes[i],
                                      kAxisNames[i]);
       if (s.ok()) continue;
@@ -112,7 +179,8 @@ Status plan_synchronized(const State3& start, const State3& target, const Limits
     if (!(T_next > T) || !std::isfinite(T_next)) break;
     T = T_next;
   }
-  out = optimal;
+  // Unsynchronised: every axis time-optimal (still flyable).
+  if (Status s = plan_time_optimal(start, target, limits, out); !s.ok()) return s;
   return {Result::kSyncInfeasible, last.message};
 }
 
