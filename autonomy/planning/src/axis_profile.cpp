@@ -7,12 +7,6 @@
 
 namespace autonomy::planning {
 
-AxisState integrate(const AxisState& s, double duration, double jerk) {
-  const double t = duration;
-  return {s.p + t * (s.v + t * (0.5 * s.a + t * jerk / 6.0)), s.v + t * (s.a + 0.5 * t * jerk),
-          s.a + t * jerk};
-}
-
 double AxisProfile::duration() const {
   double d = 0.0;
   for (std::size_t i = 0; i < count; ++i) d += phases[i].duration;

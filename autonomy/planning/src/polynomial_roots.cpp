@@ -61,6 +61,24 @@ double bracketed_root(const Poly& p, const Poly& dp, double lo, double hi, doubl
   return x;
 }
 
+// Roots of c0 + c1 x + c2 x^2 in [lo, hi] in closed form (the cancellation-free
+// pair q / c2, c0 / q); a touching double root counts once.
+int quadratic_roots(const Poly& p, double lo, double hi, double* out) {
+  const double a = p.c[2], b = p.c[1], c = p.c[0];
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < -1e-14 * (b * b + std::abs(4.0 * a * c))) return 0;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(std::max(0.0, disc)), b));
+  double r[2] = {q / a, q != 0.0 ? c / q : q / a};
+  if (r[0] > r[1]) std::swap(r[0], r[1]);
+  int n = 0;
+  for (int i = 0; i < 2; ++i) {
+    if (!(r[i] >= lo && r[i] <= hi)) continue;
+    if (n > 0 && std::abs(out[n - 1] - r[i]) <= 1e-12 * std::max(1.0, std::abs(r[i]))) continue;
+    out[n++] = r[i];
+  }
+  return n;
+}
+
 }  // namespace
 
 namespace {
@@ -77,6 +95,7 @@ int roots_within(const Poly& p_in, double lo, double hi, double* out, double rel
     }
     return 0;
   }
+  if (p.deg == 2) return quadratic_roots(p, lo, hi, out);
   const Poly dp = p.derivative();
   std::array<double, kMaxRoots + 2> knots{};
   int n = 0;

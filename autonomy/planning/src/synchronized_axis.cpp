@@ -41,6 +41,34 @@ Piece classify(double vc, const AxisState& s0, const AxisState& sf, const AxisLi
   return p;
 }
 
+// Root of f in [lo, hi] where f(lo) = f_lo and f(hi) = f_hi differ in sign:
+// false position, halving the weight of an end that stays (Illinois), which
+// converges superlinearly; to full double precision.
+template <class F>
+double bracketed_root(double lo, double hi, double f_lo, double f_hi, F&& f) {
+  int side = 0;
+  for (int it = 0; it < 100; ++it) {
+    const double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    if (!(x > lo && x < hi) || hi - lo <= 1e-15 * std::max(1.0, std::abs(x))) {
+      return std::clamp(x, lo, hi);
+    }
+    const double fx = f(x);
+    if (fx == 0.0) return x;
+    if ((fx < 0.0) == (f_lo < 0.0)) {
+      lo = x;
+      f_lo = fx;
+      if (side == -1) f_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = x;
+      f_hi = fx;
+      if (side == 1) f_lo *= 0.5;
+      side = 1;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
 // Calls offer(profile, v_c) for candidates with cruise T - (changes), or with
 // no cruise at all when T < 0. Pieces are visited by their distance from
 // v_guess; offer returns the distance |v_c - v_guess| beyond which further
@@ -96,10 +124,34 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       std::swap(order[k - 1], order[k]);
     }
   }
-  for (int oi = 0; oi + 1 < n; ++oi) {
-    const int k = order[oi];
+  // Position error of the family at cruise velocity vc, and its profile.
+  auto family_profile = [&](double vc, MainProfile& m) {
+    const VelocityChange up = velocity_change(v0, a0, vc, 0.0, lim);
+    const VelocityChange down = velocity_change(vc, 0.0, vf, af, lim);
+    m.t = {up.t1, up.t2, up.t3, T - up.duration() - down.duration(), down.t1, down.t2, down.t3};
+    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
+    return velocity_change_distance(up, v0, a0) + velocity_change_distance(down, vc, 0.0) +
+           vc * m.t[3] - (sf.p - s0.p);
+  };
+  double error[10];
+  bool crosses[9] = {};
+  auto solve_piece = [&](int k) {
     const double lo = knots[k], hi = knots[k + 1];
-    if (!(hi > lo) || distance(k) > horizon) continue;
+    if (!(hi > lo) || distance(k) > horizon) return;
+    if (crosses[k]) {
+      // The error changes sign over the piece, where the profile's shape is
+      // fixed and the error smooth: its root (the one the piece's polynomial
+      // below would give) by false position with the Illinois step, on the
+      // closed-form error.
+      MainProfile m;
+      const double x = bracketed_root(lo, hi, error[k], error[k + 1],
+                                      [&](double vc) { return family_profile(vc, m); });
+      family_profile(x, m);
+      if (check_profile(m, s0, sf, lim)) {
+        horizon = std::min(horizon, offer(m, x));
+        return;
+      }
+    }
     const Piece pc = classify(0.5 * (lo + hi), s0, sf, lim);
     const double Ja = pc.s_a * j, Jb = pc.s_b * j;
     const double lim_a = pc.s_a > 0 ? lim.a_max : lim.a_min;
@@ -204,6 +256,23 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
         MainProfile m = make(xp, yp);
         horizon = std::min(horizon, offer(m, vc.r(xp) + yp * vc.s(xp)));
       }
+    }
+  };
+  // With T given, the position error at a knot is closed form; pieces whose
+  // ends differ in sign hold a root for sure and are solved first, the others
+  // (an even number of roots or none) only if those give no profile.
+  if (T >= 0.0) {
+    MainProfile m;
+    for (int k = 0; k < n; ++k) error[k] = family_profile(knots[k], m);
+    for (int k = 0; k + 1 < n; ++k) crosses[k] = (error[k] < 0.0) != (error[k + 1] < 0.0);
+  }
+  const int passes = T >= 0.0 ? 2 : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    if (pass == 1 && std::isfinite(horizon)) break;
+    for (int oi = 0; oi + 1 < n; ++oi) {
+      const int k = order[oi];
+      if (passes == 2 && crosses[k] != (pass == 0)) continue;
+      solve_piece(k);
     }
   }
 }

@@ -61,7 +61,12 @@ struct AxisProfile {
   void push(double duration, double jerk);
 };
 
-//! Integrates one phase of constant jerk exactly.
-AxisState integrate(const AxisState& s, double duration, double jerk);
+//! Integrates one phase of constant jerk exactly (inline: the solvers call it
+//! in their inner loops).
+inline AxisState integrate(const AxisState& s, double duration, double jerk) {
+  const double t = duration;
+  return {s.p + t * (s.v + t * (0.5 * s.a + t * jerk / 6.0)), s.v + t * (s.a + 0.5 * t * jerk),
+          s.a + t * jerk};
+}
 
 }  // namespace autonomy::planning
