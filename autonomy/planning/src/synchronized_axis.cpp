@@ -95,8 +95,31 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
   for (int i = 1; i < n; ++i) {  // insertion sort of at most eight knots
     for (int k = i; k > 0 && knots[k - 1] > knots[k]; --k) std::swap(knots[k - 1], knots[k]);
   }
-  // Cruise at a velocity limit itself (the pieces end there, but make it exact).
+  // Position error of the family at cruise velocity vc, and its profile.
+  auto family_profile = [&](double vc, MainProfile& m) {
+    const VelocityChange up = velocity_change(v0, a0, vc, 0.0, lim);
+    const VelocityChange down = velocity_change(vc, 0.0, vf, af, lim);
+    m.t = {up.t1, up.t2, up.t3, T - up.duration() - down.duration(), down.t1, down.t2, down.t3};
+    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
+    return velocity_change_distance(up, v0, a0) + velocity_change_distance(down, vc, 0.0) +
+           vc * m.t[3] - (sf.p - s0.p);
+  };
+  // Errors at the knots, computed when first needed (NaN: not yet).
+  double error[10];
+  for (double& e : error) e = std::numeric_limits<double>::quiet_NaN();
+  auto knot_error = [&](int k) {
+    if (std::isnan(error[k])) {
+      MainProfile m;
+      error[k] = family_profile(knots[k], m);
+    }
+    return error[k];
+  };
+  auto crosses = [&](int k) { return (knot_error(k) < 0.0) != (knot_error(k + 1) < 0.0); };
+  // Cruise at a velocity limit itself (the pieces end there, but make it
+  // exact); with T given only if the position comes out right there.
+  const double near_zero = 1e-6 * state_scale(s0, sf);
   for (double v_lim : {lim.v_max, lim.v_min}) {
+    if (T >= 0.0 && !(std::abs(knot_error(v_lim > 0.0 ? n - 1 : 0)) <= near_zero)) continue;
     const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
     const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
     MainProfile m;
@@ -124,27 +147,16 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       std::swap(order[k - 1], order[k]);
     }
   }
-  // Position error of the family at cruise velocity vc, and its profile.
-  auto family_profile = [&](double vc, MainProfile& m) {
-    const VelocityChange up = velocity_change(v0, a0, vc, 0.0, lim);
-    const VelocityChange down = velocity_change(vc, 0.0, vf, af, lim);
-    m.t = {up.t1, up.t2, up.t3, T - up.duration() - down.duration(), down.t1, down.t2, down.t3};
-    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
-    return velocity_change_distance(up, v0, a0) + velocity_change_distance(down, vc, 0.0) +
-           vc * m.t[3] - (sf.p - s0.p);
-  };
-  double error[10];
-  bool crosses[9] = {};
   auto solve_piece = [&](int k) {
     const double lo = knots[k], hi = knots[k + 1];
     if (!(hi > lo) || distance(k) > horizon) return;
-    if (crosses[k]) {
+    if (T >= 0.0 && crosses(k)) {
       // The error changes sign over the piece, where the profile's shape is
       // fixed and the error smooth: its root (the one the piece's polynomial
       // below would give) by false position with the Illinois step, on the
       // closed-form error.
       MainProfile m;
-      const double x = bracketed_root(lo, hi, error[k], error[k + 1],
+      const double x = bracketed_root(lo, hi, knot_error(k), knot_error(k + 1),
                                       [&](double vc) { return family_profile(vc, m); });
       family_profile(x, m);
       if (check_profile(m, s0, sf, lim)) {
@@ -261,17 +273,13 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
   // With T given, the position error at a knot is closed form; pieces whose
   // ends differ in sign hold a root for sure and are solved first, the others
   // (an even number of roots or none) only if those give no profile.
-  if (T >= 0.0) {
-    MainProfile m;
-    for (int k = 0; k < n; ++k) error[k] = family_profile(knots[k], m);
-    for (int k = 0; k + 1 < n; ++k) crosses[k] = (error[k] < 0.0) != (error[k + 1] < 0.0);
-  }
   const int passes = T >= 0.0 ? 2 : 1;
   for (int pass = 0; pass < passes; ++pass) {
     if (pass == 1 && std::isfinite(horizon)) break;
     for (int oi = 0; oi + 1 < n; ++oi) {
       const int k = order[oi];
-      if (passes == 2 && crosses[k] != (pass == 0)) continue;
+      if (passes == 2 && distance(k) > horizon) continue;
+      if (passes == 2 && crosses(k) != (pass == 0)) continue;
       solve_piece(k);
     }
   }
