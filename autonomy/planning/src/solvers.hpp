@@ -22,9 +22,11 @@ bool solve_cruise_optimal_main(const AxisState& s0, const AxisState& sf, const A
 bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                          double duration, MainProfile& out);
 
-//! Profile of exactly `duration` of the lowered-cruise family alone.
+//! Profile of exactly `duration` of the lowered-cruise family alone;
+//! bracketed_only: only the pieces whose ends bracket a root (cheap, and
+//! almost always enough).
 bool solve_lowered_cruise_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
-                               double duration, MainProfile& out);
+                               double duration, MainProfile& out, bool bracketed_only = false);
 
 //! Profile of exactly `duration` that holds an acceleration below its limit
 //! (free_plateau_axis.cpp): the durations the lowered cruise cannot reach.

@@ -75,7 +75,7 @@ double bracketed_root(double lo, double hi, double f_lo, double f_hi, F&& f) {
 // candidates are of no interest (infinity: all are).
 template <class Offer>
 void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& lim, double T,
-                   double v_guess, Offer&& offer) {
+                   double v_guess, bool bracketed_only, Offer&& offer) {
   const double j = lim.j_max;
   const double a0 = s0.a, v0 = s0.v, af = sf.a, vf = sf.v;
   double horizon = std::numeric_limits<double>::infinity();
@@ -164,6 +164,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
         return;
       }
     }
+    if (bracketed_only) return;
     const Piece pc = classify(0.5 * (lo + hi), s0, sf, lim);
     const double Ja = pc.s_a * j, Jb = pc.s_b * j;
     const double lim_a = pc.s_a > 0 ? lim.a_max : lim.a_min;
@@ -273,13 +274,13 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
   // With T given, the position error at a knot is closed form; pieces whose
   // ends differ in sign hold a root for sure and are solved first, the others
   // (an even number of roots or none) only if those give no profile.
-  const int passes = T >= 0.0 ? 2 : 1;
+  const int passes = T >= 0.0 && !bracketed_only ? 2 : 1;
   for (int pass = 0; pass < passes; ++pass) {
     if (pass == 1 && std::isfinite(horizon)) break;
     for (int oi = 0; oi + 1 < n; ++oi) {
       const int k = order[oi];
-      if (passes == 2 && distance(k) > horizon) continue;
-      if (passes == 2 && crosses(k) != (pass == 0)) continue;
+      if (T >= 0.0 && distance(k) > horizon) continue;
+      if (T >= 0.0 && crosses(k) != (pass == 0)) continue;
       solve_piece(k);
     }
   }
@@ -294,7 +295,7 @@ bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLim
 }
 
 bool solve_lowered_cruise_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
-                               double duration, MainProfile& out) {
+                               double duration, MainProfile& out, bool bracketed_only) {
   bool found = false;
   double best = std::numeric_limits<double>::infinity();
   Tolerance tol;
@@ -303,7 +304,7 @@ bool solve_lowered_cruise_main(const AxisState& s0, const AxisState& sf, const A
   // solution lies near it (others go back and forth).
   const double guess =
       duration > 0.0 ? std::clamp((sf.p - s0.p) / duration, lim.v_min, lim.v_max) : 0.0;
-  cruise_family(s0, sf, lim, duration, guess, [&](MainProfile& m, double vc) {
+  cruise_family(s0, sf, lim, duration, guess, bracketed_only, [&](MainProfile& m, double vc) {
     if (!check_profile(m, s0, sf, lim, tol)) return best;
     if (std::abs(m.duration() - duration) > t_tol) return best;
     if (std::abs(vc - guess) < best) {
@@ -318,7 +319,7 @@ bool solve_lowered_cruise_main(const AxisState& s0, const AxisState& sf, const A
 
 void cruise_family_ends(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                         ProfileList& out) {
-  cruise_family(s0, sf, lim, -1.0, 0.0, [&](MainProfile& m, double) {
+  cruise_family(s0, sf, lim, -1.0, 0.0, false, [&](MainProfile& m, double) {
     if (check_profile(m, s0, sf, lim)) out.push(m);
     return std::numeric_limits<double>::infinity();
   });

@@ -94,9 +94,10 @@ bool cruise_optimal(const AxisState& start, const AxisState& target, const AxisL
   return true;
 }
 
-// An axis stretched to T by the lowered cruise alone, the family that
-// almost always has it: an axis that fails it is then solved time-optimally
-// first, since it is likely the slowest, before the costlier families.
+// An axis stretched to T by the lowered cruise alone, on the pieces that
+// bracket a root: this almost always finds it, and an axis that fails is
+// then solved time-optimally first (likely the slowest) before the costlier
+// searches.
 bool lowered_cruise(const AxisState& start, const AxisState& target, const AxisLimits& lim,
                     double T, AxisProfile& out) {
   out = AxisProfile{};
@@ -106,11 +107,92 @@ bool lowered_cruise(const AxisState& start, const AxisState& target, const AxisL
   detail::MainProfile m;
   const double main_duration = T - out.brake_duration();
   if (!(main_duration >= 0.0) ||
-      !detail::solve_lowered_cruise_main(braked, target, lim, main_duration, m)) {
+      !detail::solve_lowered_cruise_main(braked, target, lim, main_duration, m, true)) {
     return false;
   }
   for (std::size_t i = 0; i < m.t.size(); ++i) out.push(m.t[i], m.j[i]);
   return true;
+}
+
+}  // namespace
+
+namespace {
+
+using DurationEnds = std::array<std::optional<AxisDurationEnds>, kAxes>;
+
+// State of one synchronisation: the per-axis time-optimal profiles found so
+// far and the common duration T tried.
+struct Synchronization {
+  const State3& start;
+  const State3& target;
+  const Limits3& limits;
+  Trajectory& out;
+  Trajectory optimal;
+  std::array<bool, kAxes> known{};  // optimal.axes[i] holds axis i's time-optimal profile
+  double T = 0.0;
+  Status last;
+
+  Status solve_own(std::size_t i) {
+    known[i] = true;
+    return solve_time_optimal(start.axis[i], target.axis[i], limits.axis[i], optimal.axes[i],
+                              kAxisNames[i]);
+  }
+
+  // Tries T and raises it until every axis takes it. Without `ends` (the
+  // common case, which then need not build them) it stops and sets
+  // need_ends when an axis's blocked intervals are needed.
+  Status run(DurationEnds* ends, bool& need_ends) {
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      bool all = true;
+      double T_next = T;
+      for (std::size_t i = 0; i < kAxes; ++i) {
+        if (known[i] && std::abs(optimal.axes[i].duration() - T) <= 1e-12 * std::max(1.0, T)) {
+          out.axes[i] = optimal.axes[i];
+          continue;
+        }
+        if (ends && (*ends)[i] && (*ends)[i]->profile_of(T, out.axes[i])) continue;
+        const AxisLimits& lim = limits.axis[i];
+        if (lowered_cruise(start.axis[i], target.axis[i], lim, T, out.axes[i])) continue;
+        if (!known[i]) {
+          if (Status own = solve_own(i); !own.ok()) return own;
+          if (optimal.axes[i].duration() > T) {  // the slowest axis after all
+            all = false;
+            T_next = std::max(T_next, optimal.axes[i].duration());
+            continue;
+          }
+        }
+        Status s =
+            solve_with_duration(start.axis[i], target.axis[i], lim, T, out.axes[i], kAxisNames[i]);
+        if (s.ok()) continue;
+        all = false;
+        last = s;
+        if (ends == nullptr) {
+          need_ends = true;
+          return {};
+        }
+        if (!(*ends)[i]) (*ends)[i].emplace(start.axis[i], target.axis[i], lim);
+        T_next = std::max(T_next, (*ends)[i]->next_after(T));
+      }
+      if (all) {
+        out.duration = T;
+        out.synchronized = true;
+        return {};
+      }
+      if (!(T_next > T) || !std::isfinite(T_next)) break;
+      T = T_next;
+    }
+    // Unsynchronised: every axis time-optimal (still flyable).
+    if (Status s = plan_time_optimal(start, target, limits, out); !s.ok()) return s;
+    return {Result::kSyncInfeasible, last.message};
+  }
+};
+
+// The rare case of a blocked interval, in its own frame: the ends of the
+// three axes are kilobytes that the common case should not even clear.
+[[gnu::noinline]] Status run_with_ends(Synchronization& sync) {
+  DurationEnds ends;
+  bool need_ends = false;
+  return sync.run(&ends, need_ends);
 }
 
 }  // namespace
@@ -122,66 +204,22 @@ bool lowered_cruise(const AxisState& start, const AxisState& target, const AxisL
 // cruise nor stretchable to T.
 Status plan_synchronized(const State3& start, const State3& target, const Limits3& limits,
                          Trajectory& out) {
-  Trajectory optimal;
-  std::array<bool, kAxes> known{};  // optimal.axes[i] holds axis i's time-optimal profile
-  double T = 0.0;
+  Synchronization sync{start, target, limits, out, {}, {}, 0.0, {}};
   for (std::size_t i = 0; i < kAxes; ++i) {
     const AxisLimits& lim = limits.axis[i];
     if (Status s = validate_axis(start.axis[i], target.axis[i], lim, kAxisNames[i]); !s.ok()) {
       return s;
     }
-    known[i] = cruise_optimal(start.axis[i], target.axis[i], lim, optimal.axes[i]);
-    if (known[i]) T = std::max(T, optimal.axes[i].duration());
+    sync.known[i] = cruise_optimal(start.axis[i], target.axis[i], lim, sync.optimal.axes[i]);
+    if (sync.known[i]) sync.T = std::max(sync.T, sync.optimal.axes[i].duration());
   }
-  auto solve_own = [&](std::size_t i) {
-    known[i] = true;
-    return solve_time_optimal(start.axis[i], target.axis[i], limits.axis[i], optimal.axes[i],
-                              kAxisNames[i]);
-  };
-  if (T == 0.0) {  // no cheap axis: the first one sets the pace to start from
-    if (Status s = solve_own(0); !s.ok()) return s;
-    T = optimal.axes[0].duration();
+  if (sync.T == 0.0) {  // no cheap axis: the first one sets the pace to start from
+    if (Status s = sync.solve_own(0); !s.ok()) return s;
+    sync.T = sync.optimal.axes[0].duration();
   }
-  Status last;
-  // Built only for an axis that cannot take some duration (rare).
-  std::array<std::optional<AxisDurationEnds>, kAxes> ends;
-  for (int attempt = 0; attempt < 16; ++attempt) {
-    bool all = true;
-    double T_next = T;
-    for (std::size_t i = 0; i < kAxes; ++i) {
-      if (known[i] && std::abs(optimal.axes[i].duration() - T) <= 1e-12 * std::max(1.0, T)) {
-        out.axes[i] = optimal.axes[i];
-        continue;
-      }
-      if (ends[i] && ends[i]->profile_of(T, out.axes[i])) continue;
-      if (lowered_cruise(start.axis[i], target.axis[i], limits.axis[i], T, out.axes[i])) continue;
-      if (!known[i]) {
-        if (Status own = solve_own(i); !own.ok()) return own;
-        if (optimal.axes[i].duration() > T) {  // the slowest axis after all
-          all = false;
-          T_next = std::max(T_next, optimal.axes[i].duration());
-          continue;
-        }
-      }
-      Status s = solve_with_duration(start.axis[i], target.axis[i], limits.axis[i], T, out.axes[i],
-                                     kAxisNames[i]);
-      if (s.ok()) continue;
-      all = false;
-      last = s;
-      if (!ends[i]) ends[i].emplace(start.axis[i], target.axis[i], limits.axis[i]);
-      T_next = std::max(T_next, ends[i]->next_after(T));
-    }
-    if (all) {
-      out.duration = T;
-      out.synchronized = true;
-      return {};
-    }
-    if (!(T_next > T) || !std::isfinite(T_next)) break;
-    T = T_next;
-  }
-  // Unsynchronised: every axis time-optimal (still flyable).
-  if (Status s = plan_time_optimal(start, target, limits, out); !s.ok()) return s;
-  return {Result::kSyncInfeasible, last.message};
+  bool need_ends = false;
+  Status s = sync.run(nullptr, need_ends);
+  return need_ends ? run_with_ends(sync) : s;
 }
 
 Status plan_intercept(const State3& start, const std::array<double, kAxes>& target_position,
