@@ -43,9 +43,9 @@ Piece classify(double vc, const AxisState& s0, const AxisState& sf, const AxisLi
 
 // Root of f in [lo, hi] where f(lo) = f_lo and f(hi) = f_hi differ in sign:
 // false position, halving the weight of an end that stays (Illinois), which
-// converges superlinearly; to full double precision.
+// converges superlinearly; until |f| <= f_tol.
 template <class F>
-double bracketed_root(double lo, double hi, double f_lo, double f_hi, F&& f) {
+double bracketed_root(double lo, double hi, double f_lo, double f_hi, double f_tol, F&& f) {
   int side = 0;
   for (int it = 0; it < 100; ++it) {
     const double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
@@ -53,7 +53,7 @@ double bracketed_root(double lo, double hi, double f_lo, double f_hi, F&& f) {
       return std::clamp(x, lo, hi);
     }
     const double fx = f(x);
-    if (fx == 0.0) return x;
+    if (std::abs(fx) <= f_tol) return x;
     if ((fx < 0.0) == (f_lo < 0.0)) {
       lo = x;
       f_lo = fx;
@@ -104,6 +104,9 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
     return velocity_change_distance(up, v0, a0) + velocity_change_distance(down, vc, 0.0) +
            vc * m.t[3] - (sf.p - s0.p);
   };
+  // The error is the final position error itself: this is far below what
+  // the profile checks accept.
+  const double position_tol = 1e-13 * state_scale(s0, sf);
   // Errors at the knots, computed when first needed (NaN: not yet).
   double error[10];
   for (double& e : error) e = std::numeric_limits<double>::quiet_NaN();
@@ -156,7 +159,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       // below would give) by false position with the Illinois step, on the
       // closed-form error.
       MainProfile m;
-      const double x = bracketed_root(lo, hi, knot_error(k), knot_error(k + 1),
+      const double x = bracketed_root(lo, hi, knot_error(k), knot_error(k + 1), position_tol,
                                       [&](double vc) { return family_profile(vc, m); });
       family_profile(x, m);
       if (check_profile(m, s0, sf, lim)) {
