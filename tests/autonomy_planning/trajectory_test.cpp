@@ -47,11 +47,8 @@ TEST(Trajectory, SynchronizedAxesArriveTogether) {
     Trajectory tr;
     const Status s = plan_synchronized(start, target, lim, tr);
     ++total;
-    if (s.result == Result::kSyncInfeasible) {
-      EXPECT_FALSE(s.message.empty());
-      continue;
-    }
-    ASSERT_TRUE(s.ok()) << s.message;
+    // A common duration past every axis's blocked intervals always exists.
+    ASSERT_TRUE(s.ok()) << "case " << c << ": " << s.message;
     ASSERT_TRUE(tr.synchronized);
     ++synced;
     Trajectory opt;
@@ -68,7 +65,7 @@ TEST(Trajectory, SynchronizedAxesArriveTogether) {
     for (std::size_t k = 0; k < kAxes; ++k) EXPECT_NEAR(end.axis[k].p, target.axis[k].p, 1e-8);
   }
   std::printf("synchronised %d of %d\n", synced, total);
-  EXPECT_GE(synced, total * 99 / 100);
+  EXPECT_EQ(synced, total);
 }
 
 // A straight move: slowing the short axis makes the path (nearly) a line.
