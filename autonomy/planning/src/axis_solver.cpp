@@ -130,7 +130,8 @@ Status solve_with_duration(const AxisState& start, const AxisState& target,
   if (!(main_duration >= 0.0) ||
       !detail::solve_duration_main(braked, target, limits, main_duration, m)) {
     return fail(Result::kSyncInfeasible, axis,
-                "no profile of duration " + num(duration) + " s with a lowered cruise velocity");
+                "no profile of duration " + num(duration) +
+                    " s (below this axis's minimum, or in one of its blocked intervals)");
   }
   copy_main(m, out);
   return {};

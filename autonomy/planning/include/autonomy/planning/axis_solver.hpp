@@ -20,7 +20,8 @@ Status solve_time_optimal(const AxisState& start, const AxisState& target, const
 
 //! Profile from `start` to `target` that takes exactly `duration` [s] (at
 //! least the time-optimal one), by lowering the cruise velocity as in the
-//! paper's Fig. 8; kSyncInfeasible when this axis cannot take that long.
+//! paper's Fig. 8, or else by holding an acceleration below its limit;
+//! kSyncInfeasible when this axis cannot take that long (a blocked interval).
 Status solve_with_duration(const AxisState& start, const AxisState& target,
                            const AxisLimits& limits, double duration, AxisProfile& out,
                            const std::string& axis = "x");

@@ -44,10 +44,12 @@ struct Trajectory {
 Status plan_time_optimal(const State3& start, const State3& target, const Limits3& limits,
                          Trajectory& out);
 
-//! All axes arrive together; the faster ones get a lowered cruise velocity.
-//! If some axis cannot stretch to the slowest one's duration, the common
-//! duration is raised to the shortest one all axes can take; if that fails
-//! too, kSyncInfeasible, with `out` holding the unsynchronised trajectory.
+//! All axes arrive together; the faster ones get a lowered cruise velocity
+//! (or hold an acceleration below its limit). If the slowest axis's duration
+//! falls into a blocked interval of another axis (durations it cannot take,
+//! e.g. too long to stop short and too short to overshoot and come back), the
+//! common duration is raised past it; kSyncInfeasible (with `out` holding the
+//! unsynchronised trajectory) only if no common duration is found.
 Status plan_synchronized(const State3& start, const State3& target, const Limits3& limits,
                          Trajectory& out);
 
