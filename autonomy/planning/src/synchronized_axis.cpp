@@ -162,10 +162,8 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       const double x = bracketed_root(lo, hi, knot_error(k), knot_error(k + 1), position_tol,
                                       [&](double vc) { return family_profile(vc, m); });
       family_profile(x, m);
-      if (check_profile(m, s0, sf, lim)) {
-        horizon = std::min(horizon, offer(m, x));
-        return;
-      }
+      horizon = std::min(horizon, offer(m, x));  // finite once a profile is valid
+      if (std::isfinite(horizon)) return;
     }
     if (bracketed_only) return;
     const Piece pc = classify(0.5 * (lo + hi), s0, sf, lim);

@@ -155,10 +155,10 @@ struct Synchronization {
         if (lowered_cruise(start.axis[i], target.axis[i], lim, T, out.axes[i])) continue;
         if (!known[i]) {
           if (Status own = solve_own(i); !own.ok()) return own;
-          if (optimal.axes[i].duration() > T) {  // the slowest axis after all
+          if (optimal.axes[i].duration() > T) {  // the slowest axis after all: a new pace
             all = false;
             T_next = std::max(T_next, optimal.axes[i].duration());
-            continue;
+            break;
           }
         }
         Status s =
