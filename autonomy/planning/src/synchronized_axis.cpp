@@ -41,32 +41,30 @@ Piece classify(double vc, const AxisState& s0, const AxisState& sf, const AxisLi
   return p;
 }
 
-// Root of f in [lo, hi] where f(lo) = f_lo and f(hi) = f_hi differ in sign:
-// false position, halving the weight of an end that stays (Illinois), which
-// converges superlinearly; until |f| <= f_tol.
+// Root of f between a and b where f(a) = fa and f(b) = fb differ in sign:
+// false position, scaling the value at an end that stays by the
+// Anderson-Bjoerck factor, which converges superlinearly; until |f| <= f_tol.
 template <class F>
-double bracketed_root(double lo, double hi, double f_lo, double f_hi, double f_tol, F&& f) {
-  int side = 0;
+double bracketed_root(double a, double b, double fa, double fb, double f_tol, F&& f) {
   for (int it = 0; it < 100; ++it) {
-    const double x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-    if (!(x > lo && x < hi) || hi - lo <= 1e-15 * std::max(1.0, std::abs(x))) {
-      return std::clamp(x, lo, hi);
+    const double c = (a * fb - b * fa) / (fb - fa);
+    if (!(c > std::min(a, b) && c < std::max(a, b)) ||
+        std::abs(b - a) <= 1e-15 * std::max(1.0, std::abs(c))) {
+      return std::clamp(c, std::min(a, b), std::max(a, b));
     }
-    const double fx = f(x);
-    if (std::abs(fx) <= f_tol) return x;
-    if ((fx < 0.0) == (f_lo < 0.0)) {
-      lo = x;
-      f_lo = fx;
-      if (side == -1) f_hi *= 0.5;
-      side = -1;
-    } else {
-      hi = x;
-      f_hi = fx;
-      if (side == 1) f_lo *= 0.5;
-      side = 1;
+    const double fc = f(c);
+    if (std::abs(fc) <= f_tol) return c;
+    if ((fc < 0.0) == (fb < 0.0)) {  // a stays: scale its value down
+      const double m = 1.0 - fc / fb;
+      fa *= m > 0.0 ? m : 0.5;
+    } else {  // the root lies between b and c
+      a = b;
+      fa = fb;
     }
+    b = c;
+    fb = fc;
   }
-  return 0.5 * (lo + hi);
+  return 0.5 * (a + b);
 }
 
 // Calls offer(profile, v_c) for candidates with cruise T - (changes), or with
@@ -119,24 +117,28 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
   };
   auto crosses = [&](int k) { return (knot_error(k) < 0.0) != (knot_error(k + 1) < 0.0); };
   // Cruise at a velocity limit itself (the pieces end there, but make it
-  // exact); with T given only if the position comes out right there.
-  const double near_zero = 1e-6 * state_scale(s0, sf);
-  for (double v_lim : {lim.v_max, lim.v_min}) {
-    if (T >= 0.0 && !(std::abs(knot_error(v_lim > 0.0 ? n - 1 : 0)) <= near_zero)) continue;
-    const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
-    const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
-    MainProfile m;
-    m.t = {up.t1, up.t2, up.t3, 0.0, down.t1, down.t2, down.t3};
-    m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
-    if (T >= 0.0) {
-      m.t[3] = T - up.duration() - down.duration();
-    } else {  // the cruise that makes the position right
-      m.t[3] = (sf.p - s0.p - velocity_change_distance(up, v0, a0) -
-                velocity_change_distance(down, v_lim, 0.0)) /
-               v_lim;
+  // exact); with T given a fallback, tried only where the position comes out
+  // right (an axis that needs it is the slowest and keeps its own profile).
+  auto offer_limit_cruises = [&] {
+    const double near_zero = 1e-6 * state_scale(s0, sf);
+    for (double v_lim : {lim.v_max, lim.v_min}) {
+      if (T >= 0.0 && !(std::abs(knot_error(v_lim > 0.0 ? n - 1 : 0)) <= near_zero)) continue;
+      const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
+      const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
+      MainProfile m;
+      m.t = {up.t1, up.t2, up.t3, 0.0, down.t1, down.t2, down.t3};
+      m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
+      if (T >= 0.0) {
+        m.t[3] = T - up.duration() - down.duration();
+      } else {  // the cruise that makes the position right
+        m.t[3] = (sf.p - s0.p - velocity_change_distance(up, v0, a0) -
+                  velocity_change_distance(down, v_lim, 0.0)) /
+                 v_lim;
+      }
+      horizon = std::min(horizon, offer(m, v_lim));
     }
-    horizon = std::min(horizon, offer(m, v_lim));
-  }
+  };
+  if (T < 0.0) offer_limit_cruises();
   // Pieces by their distance from the guess: a piece farther away than the
   // best candidate so far cannot hold a closer one.
   int order[9];
@@ -278,6 +280,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
   const int passes = T >= 0.0 && !bracketed_only ? 2 : 1;
   for (int pass = 0; pass < passes; ++pass) {
     if (pass == 1 && std::isfinite(horizon)) break;
+    if (pass == 1) offer_limit_cruises();
     for (int oi = 0; oi + 1 < n; ++oi) {
       const int k = order[oi];
       if (T >= 0.0 && distance(k) > horizon) continue;
