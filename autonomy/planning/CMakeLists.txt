@@ -9,6 +9,5 @@ hilrig_module(NAME autonomy_planning
     src/synchronized_axis.cpp
     src/time_optimal_axis.cpp
     src/trajectory.cpp
-    src/velocity_change.cpp
     src/mpc.cpp
   DEPENDS firmware_bridge_params)
