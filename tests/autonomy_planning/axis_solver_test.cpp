@@ -106,6 +106,42 @@ TEST(AxisSolver, StartOutsideLimitsIsBrakedFirst) {
   EXPECT_LE(limit_excess(prof, lim), 1e-9);
 }
 
+// Stretched profile of exactly T: arrives, within the limits.
+void expect_stretched(const AxisState& start, const AxisState& target, const AxisLimits& lim,
+                      double T) {
+  AxisProfile prof;
+  const Status s = solve_with_duration(start, target, lim, T, prof);
+  ASSERT_TRUE(s.ok()) << "T = " << T << ": " << s.message;
+  EXPECT_NEAR(prof.duration(), T, 1e-9 * T);
+  EXPECT_LE(final_error(prof, target), 1e-8);
+  EXPECT_LE(limit_excess(prof, lim), 1e-9);
+}
+
+// The time-optimal profile ramps the acceleration from -4.81 up to a peak of
+// -0.41 and down to the lower limit: both peaks negative, no point of zero
+// acceleration, so the lowered cruise cannot stretch it, and durations just
+// above the minimum were reported impossible. They need a held acceleration.
+TEST(AxisSolver, StretchesAProfileWhosePeaksHaveTheSameSign) {
+  const AxisLimits lim{7.40, -7.40, 2.42, -8.61, 7.34};
+  const AxisState start{-9.077, 6.011, -4.810}, target{-9.005, -6.635, 0.0};
+  AxisProfile opt;
+  ASSERT_TRUE(solve_time_optimal(start, target, lim, opt).ok());
+  for (double f : {1.005, 1.02, 1.05, 1.5})
+    expect_stretched(start, target, lim, f * opt.duration());
+}
+
+// Stretched far beyond its 0.32 s minimum the cruise velocity is about
+// -2e-4 m/s, where two roots of the eliminated polynomial merge into a
+// near-double root; the root finder returns one point between them, which
+// only the other square-root branch polishes into a profile.
+TEST(AxisSolver, StretchesFarWithACruiseNearZero) {
+  const AxisLimits lim{1.304265596353251, -7.8473636976287855, 1.0156048165062224,
+                       -8.7868711116938982, 47.26001015606063};
+  const AxisState start{7.4628946274002246, 0.54577978876808952, -0.20253678647407547};
+  const AxisState target{7.5112294914862723, 0.0, 0.073116601996476405};
+  for (double T : {5.0, 20.0, 48.0}) expect_stretched(start, target, lim, T);
+}
+
 TEST(AxisSolverRandom, UnitCount) {
   testing::run_random(env_or("HILRIG_PLANNER_UNIT_CASES", 3000), env_or("HILRIG_PLANNER_SEED", 1),
                       true);

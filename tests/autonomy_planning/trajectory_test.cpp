@@ -68,6 +68,38 @@ TEST(Trajectory, SynchronizedAxesArriveTogether) {
   EXPECT_EQ(synced, total);
 }
 
+// Axis x (falling at 1.8 m/s towards a target passing at 8.6 m/s, 31.7 m
+// below) arrives in 5.81 s at best; it can also take up to about 7.96 s, or
+// from about 11.37 s on (overshooting and coming back), but nothing in
+// between. With y needing 8-9.5 s the pace falls into that blocked interval:
+// the synchronisation must raise it past it, not give up.
+TEST(Trajectory, SynchronizationRaisesThePacePastABlockedInterval) {
+  Limits3 lim;
+  lim.axis[0] = {2.81, -9.93, 0.65, -1.27, 13.12};
+  lim.axis[1] = AxisLimits::symmetric(1.0, 1.0, 1.0);
+  lim.axis[2] = lim.axis[1];
+  State3 start, target;
+  start.axis[0] = {20.032, -1.804, -0.462};
+  target.axis[0] = {-11.661, -8.620, 0.0};
+  AxisProfile x;
+  EXPECT_EQ(solve_with_duration(start.axis[0], target.axis[0], lim.axis[0], 9.0, x).result,
+            Result::kSyncInfeasible);
+  for (double y : {6.0, 7.46}) {
+    target.axis[1].p = y;  // y's minimum: y + 2 s
+    Trajectory tr;
+    const Status s = plan_synchronized(start, target, lim, tr);
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_TRUE(tr.synchronized);
+    EXPECT_GT(tr.duration, 11.0);
+    EXPECT_LT(tr.duration, 11.5);
+    for (std::size_t k = 0; k < kAxes; ++k) {
+      EXPECT_NEAR(tr.axes[k].duration(), tr.duration, 1e-9 * tr.duration);
+      EXPECT_LE(final_error(tr.axes[k], target.axis[k]), 1e-8) << "axis " << k;
+      EXPECT_LE(limit_excess(tr.axes[k], lim.axis[k]), 1e-9) << "axis " << k;
+    }
+  }
+}
+
 // A straight move: slowing the short axis makes the path (nearly) a line.
 TEST(Trajectory, SynchronizedRestToRestFliesStraight) {
   const Limits3 lim = paper_limits();
