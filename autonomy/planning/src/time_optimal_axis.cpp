@@ -66,7 +66,11 @@ bool cruise_is_optimal(const AxisState& s0, const AxisState& sf, const AxisLimit
 bool cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                        Best& best) {
   bool optimal = false;
-  for (double vc : {lim.v_max, lim.v_min}) {
+  // The direction of the target first: an optimal cruise there ends the
+  // search (unless every candidate is collected).
+  const bool forward = sf.p >= s0.p;
+  for (double vc : {forward ? lim.v_max : lim.v_min, forward ? lim.v_min : lim.v_max}) {
+    if (optimal && best.all == nullptr) break;
     const VelocityChange up = velocity_change(s0.v, s0.a, vc, 0.0, lim);
     const VelocityChange down = velocity_change(vc, 0.0, sf.v, sf.a, lim);
     const double dp = sf.p - s0.p - velocity_change_distance(up, s0.v, s0.a) -
