@@ -158,7 +158,7 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
     if (T >= 0.0 && crosses(k)) {
       // The error changes sign over the piece, where the profile's shape is
       // fixed and the error smooth: its root (the one the piece's polynomial
-      // below would give) by false position with the Illinois step, on the
+      // below would give) by false position (Anderson-Bjoerck), on the
       // closed-form error.
       MainProfile m;
       const double x = bracketed_root(lo, hi, knot_error(k), knot_error(k + 1), position_tol,
