@@ -41,13 +41,39 @@ Piece classify(double vc, const AxisState& s0, const AxisState& sf, const AxisLi
   return p;
 }
 
+// Root of f between a and b where f(a) = fa and f(b) = fb differ in sign:
+// false position, scaling the value at an end that stays by the
+// Anderson-Bjoerck factor, which converges superlinearly; until |f| <= f_tol.
+template <class F>
+double bracketed_root(double a, double b, double fa, double fb, double f_tol, F&& f) {
+  for (int it = 0; it < 100; ++it) {
+    const double c = (a * fb - b * fa) / (fb - fa);
+    if (!(c > std::min(a, b) && c < std::max(a, b)) ||
+        std::abs(b - a) <= 1e-15 * std::max(1.0, std::abs(c))) {
+      return std::clamp(c, std::min(a, b), std::max(a, b));
+    }
+    const double fc = f(c);
+    if (std::abs(fc) <= f_tol) return c;
+    if ((fc < 0.0) == (fb < 0.0)) {  // a stays: scale its value down
+      const double m = 1.0 - fc / fb;
+      fa *= m > 0.0 ? m : 0.5;
+    } else {  // the root lies between b and c
+      a = b;
+      fa = fb;
+    }
+    b = c;
+    fb = fc;
+  }
+  return 0.5 * (a + b);
+}
+
 // Calls offer(profile, v_c) for candidates with cruise T - (changes), or with
 // no cruise at all when T < 0. Pieces are visited by their distance from
 // v_guess; offer returns the distance |v_c - v_guess| beyond which further
 // candidates are of no interest (infinity: all are).
 template <class Offer>
 void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& lim, double T,
-                   double v_guess, Offer&& offer) {
+                   double v_guess, bool bracketed_only, Offer&& offer) {
   const double j = lim.j_max;
   const double a0 = s0.a, v0 = s0.v, af = sf.a, vf = sf.v;
   double horizon = std::numeric_limits<double>::infinity();
@@ -67,22 +93,52 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
   for (int i = 1; i < n; ++i) {  // insertion sort of at most eight knots
     for (int k = i; k > 0 && knots[k - 1] > knots[k]; --k) std::swap(knots[k - 1], knots[k]);
   }
-  // Cruise at a velocity limit itself (the pieces end there, but make it exact).
-  for (double v_lim : {lim.v_max, lim.v_min}) {
-    const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
-    const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
-    MainProfile m;
-    m.t = {up.t1, up.t2, up.t3, 0.0, down.t1, down.t2, down.t3};
+  // Position error of the family at cruise velocity vc, and its profile.
+  auto family_profile = [&](double vc, MainProfile& m) {
+    const VelocityChange up = velocity_change(v0, a0, vc, 0.0, lim);
+    const VelocityChange down = velocity_change(vc, 0.0, vf, af, lim);
+    m.t = {up.t1, up.t2, up.t3, T - up.duration() - down.duration(), down.t1, down.t2, down.t3};
     m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
-    if (T >= 0.0) {
-      m.t[3] = T - up.duration() - down.duration();
-    } else {  // the cruise that makes the position right
-      m.t[3] = (sf.p - s0.p - velocity_change_distance(up, v0, a0) -
-                velocity_change_distance(down, v_lim, 0.0)) /
-               v_lim;
+    return velocity_change_distance(up, v0, a0) + velocity_change_distance(down, vc, 0.0) +
+           vc * m.t[3] - (sf.p - s0.p);
+  };
+  // The error is the final position error itself: this is far below what
+  // the profile checks accept.
+  const double position_tol = 1e-13 * state_scale(s0, sf);
+  // Errors at the knots, computed when first needed (NaN: not yet).
+  double error[10];
+  for (double& e : error) e = std::numeric_limits<double>::quiet_NaN();
+  auto knot_error = [&](int k) {
+    if (std::isnan(error[k])) {
+      MainProfile m;
+      error[k] = family_profile(knots[k], m);
     }
-    horizon = std::min(horizon, offer(m, v_lim));
-  }
+    return error[k];
+  };
+  auto crosses = [&](int k) { return (knot_error(k) < 0.0) != (knot_error(k + 1) < 0.0); };
+  // Cruise at a velocity limit itself (the pieces end there, but make it
+  // exact); with T given a fallback, tried only where the position comes out
+  // right (an axis that needs it is the slowest and keeps its own profile).
+  auto offer_limit_cruises = [&] {
+    const double near_zero = 1e-6 * state_scale(s0, sf);
+    for (double v_lim : {lim.v_max, lim.v_min}) {
+      if (T >= 0.0 && !(std::abs(knot_error(v_lim > 0.0 ? n - 1 : 0)) <= near_zero)) continue;
+      const VelocityChange up = velocity_change(v0, a0, v_lim, 0.0, lim);
+      const VelocityChange down = velocity_change(v_lim, 0.0, vf, af, lim);
+      MainProfile m;
+      m.t = {up.t1, up.t2, up.t3, 0.0, down.t1, down.t2, down.t3};
+      m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
+      if (T >= 0.0) {
+        m.t[3] = T - up.duration() - down.duration();
+      } else {  // the cruise that makes the position right
+        m.t[3] = (sf.p - s0.p - velocity_change_distance(up, v0, a0) -
+                  velocity_change_distance(down, v_lim, 0.0)) /
+                 v_lim;
+      }
+      horizon = std::min(horizon, offer(m, v_lim));
+    }
+  };
+  if (T < 0.0) offer_limit_cruises();
   // Pieces by their distance from the guess: a piece farther away than the
   // best candidate so far cannot hold a closer one.
   int order[9];
@@ -96,10 +152,22 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       std::swap(order[k - 1], order[k]);
     }
   }
-  for (int oi = 0; oi + 1 < n; ++oi) {
-    const int k = order[oi];
+  auto solve_piece = [&](int k) {
     const double lo = knots[k], hi = knots[k + 1];
-    if (!(hi > lo) || distance(k) > horizon) continue;
+    if (!(hi > lo) || distance(k) > horizon) return;
+    if (T >= 0.0 && crosses(k)) {
+      // The error changes sign over the piece, where the profile's shape is
+      // fixed and the error smooth: its root (the one the piece's polynomial
+      // below would give) by false position (Anderson-Bjoerck), on the
+      // closed-form error.
+      MainProfile m;
+      const double x = bracketed_root(lo, hi, knot_error(k), knot_error(k + 1), position_tol,
+                                      [&](double vc) { return family_profile(vc, m); });
+      family_profile(x, m);
+      horizon = std::min(horizon, offer(m, x));  // finite once a profile is valid
+      if (std::isfinite(horizon)) return;
+    }
+    if (bracketed_only) return;
     const Piece pc = classify(0.5 * (lo + hi), s0, sf, lim);
     const double Ja = pc.s_a * j, Jb = pc.s_b * j;
     const double lim_a = pc.s_a > 0 ? lim.a_max : lim.a_min;
@@ -168,15 +236,18 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
       double ys[2] = {0.0, 0.0};
       int ny = 1;
       if (use_y) {
+        // Both branches of y: the one -r/s points to first. Near a double
+        // root (two branches' roots merging, as for long durations with a
+        // cruise velocity near zero) the isolated x lies between them and
+        // -r/s may point to the wrong one; polishing on the other finds it.
         const double sx = e.s(x);
-        if (std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x)))) {
-          ys[0] = -e.r(x) / sx;
-        } else {
-          ys[0] = std::sqrt(std::max(0.0, q(x)));
-          ys[1] = -ys[0];
-          ny = 2;
-        }
+        const double y = std::sqrt(std::max(0.0, q(x)));
+        const bool negative = std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x))) && -e.r(x) / sx < 0.0;
+        ys[0] = negative ? -y : y;
+        ys[1] = -ys[0];
+        ny = 2;
       }
+      bool polished = false;
       for (int iy = 0; iy < ny; ++iy) {
         const double sign = ys[iy] >= 0.0 ? 1.0 : -1.0;
         auto make = [&](double xx, double yy) {
@@ -193,12 +264,28 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
           for (int i = 0; i < 7; ++i) s = integrate(s, m.t[i], m.j[i]);
           return s.p - sf.p;
         };
+        if (polished) break;  // the other branch only when this one is spurious
         if (!plausible(make(x, ys[iy]))) continue;  // spurious root: skip the polishing
+        polished = true;
         const double xp = polish_root(x, e, q, use_y, sign, residual);
         const double yp = use_y ? root_branch(q, xp, sign) : 0.0;
         MainProfile m = make(xp, yp);
         horizon = std::min(horizon, offer(m, vc.r(xp) + yp * vc.s(xp)));
       }
+    }
+  };
+  // With T given, the position error at a knot is closed form; pieces whose
+  // ends differ in sign hold a root for sure and are solved first, the others
+  // (an even number of roots or none) only if those give no profile.
+  const int passes = T >= 0.0 && !bracketed_only ? 2 : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    if (pass == 1 && std::isfinite(horizon)) break;
+    if (pass == 1) offer_limit_cruises();
+    for (int oi = 0; oi + 1 < n; ++oi) {
+      const int k = order[oi];
+      if (T >= 0.0 && distance(k) > horizon) continue;
+      if (T >= 0.0 && crosses(k) != (pass == 0)) continue;
+      solve_piece(k);
     }
   }
 }
@@ -207,6 +294,12 @@ void cruise_family(const AxisState& s0, const AxisState& sf, const AxisLimits& l
 
 bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                          double duration, MainProfile& out) {
+  return solve_lowered_cruise_main(s0, sf, lim, duration, out) ||
+         solve_free_plateau_main(s0, sf, lim, duration, out);
+}
+
+bool solve_lowered_cruise_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                               double duration, MainProfile& out, bool bracketed_only) {
   bool found = false;
   double best = std::numeric_limits<double>::infinity();
   Tolerance tol;
@@ -215,7 +308,7 @@ bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLim
   // solution lies near it (others go back and forth).
   const double guess =
       duration > 0.0 ? std::clamp((sf.p - s0.p) / duration, lim.v_min, lim.v_max) : 0.0;
-  cruise_family(s0, sf, lim, duration, guess, [&](MainProfile& m, double vc) {
+  cruise_family(s0, sf, lim, duration, guess, bracketed_only, [&](MainProfile& m, double vc) {
     if (!check_profile(m, s0, sf, lim, tol)) return best;
     if (std::abs(m.duration() - duration) > t_tol) return best;
     if (std::abs(vc - guess) < best) {
@@ -228,13 +321,12 @@ bool solve_duration_main(const AxisState& s0, const AxisState& sf, const AxisLim
   return found;
 }
 
-double min_cruise_family_duration(const AxisState& s0, const AxisState& sf, const AxisLimits& lim) {
-  double best = std::numeric_limits<double>::infinity();
-  cruise_family(s0, sf, lim, -1.0, 0.0, [&](MainProfile& m, double) {
-    if (check_profile(m, s0, sf, lim)) best = std::min(best, m.duration());
+void cruise_family_ends(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                        ProfileList& out) {
+  cruise_family(s0, sf, lim, -1.0, 0.0, false, [&](MainProfile& m, double) {
+    if (check_profile(m, s0, sf, lim)) out.push(m);
     return std::numeric_limits<double>::infinity();
   });
-  return best;
 }
 
 }  // namespace autonomy::planning::detail

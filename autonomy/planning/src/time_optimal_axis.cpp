@@ -27,22 +27,50 @@ struct Best {
   MainProfile profile;
   double duration = std::numeric_limits<double>::infinity();
   bool found = false;
+  ProfileList* all = nullptr;  // every valid candidate, when asked for
 
-  void offer(MainProfile& m, const AxisState& start, const AxisState& target,
+  // True when m is valid.
+  bool offer(MainProfile& m, const AxisState& start, const AxisState& target,
              const AxisLimits& lim) {
-    if (!check_profile(m, start, target, lim)) return;
+    if (!check_profile(m, start, target, lim)) return false;
+    if (all != nullptr) all->push(m);
     const double d = m.duration();
     if (d < duration) {
       duration = d;
       profile = m;
       found = true;
     }
+    return true;
   }
 };
 
-void cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+// True when a valid cruise at the velocity limit of direction `dir` (+1:
+// v_max, -1: v_min) is known to be time-optimal. In that direction's frame
+// every trajectory's velocity stays below the envelope min(fastest rise from
+// the start, v_lim, fastest descent to the target), and a cruise profile rides
+// it. The envelope's integral, the largest distance coverable in T, grows
+// with T when the descent to the target only rises backwards in time (final
+// acceleration not along dir) and the envelope is non-negative except for an
+// initial stretch of moving away (start velocity not along dir, or one
+// that the start acceleration never takes below zero); then no shorter profile
+// reaches the target.
+bool cruise_is_optimal(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                       double dir) {
+  const double v0 = dir * s0.v, a0 = dir * s0.a, vf = dir * sf.v, af = dir * sf.a;
+  if (vf < 0.0 || af > 0.0) return false;
+  const double v0_lowest = a0 < 0.0 ? v0 - a0 * a0 / (2.0 * lim.j_max) : v0;
+  return v0 <= 0.0 || v0_lowest >= 0.0;
+}
+
+// Cruise candidates; true when one is valid and known to be optimal.
+bool cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                        Best& best) {
-  for (double vc : {lim.v_max, lim.v_min}) {
+  bool optimal = false;
+  // The direction of the target first: an optimal cruise there ends the
+  // search (unless every candidate is collected).
+  const bool forward = sf.p >= s0.p;
+  for (double vc : {forward ? lim.v_max : lim.v_min, forward ? lim.v_min : lim.v_max}) {
+    if (optimal && best.all == nullptr) break;
     const VelocityChange up = velocity_change(s0.v, s0.a, vc, 0.0, lim);
     const VelocityChange down = velocity_change(vc, 0.0, sf.v, sf.a, lim);
     const double dp = sf.p - s0.p - velocity_change_distance(up, s0.v, s0.a) -
@@ -52,8 +80,11 @@ void cruise_candidates(const AxisState& s0, const AxisState& sf, const AxisLimit
     MainProfile m;
     m.t = {up.t1, up.t2, up.t3, t_cruise, down.t1, down.t2, down.t3};
     m.j = {up.jerk, 0.0, -up.jerk, 0.0, down.jerk, 0.0, -down.jerk};
-    best.offer(m, s0, sf, lim);
+    if (best.offer(m, s0, sf, lim) && cruise_is_optimal(s0, sf, lim, vc > 0.0 ? 1.0 : -1.0)) {
+      optimal = true;
+    }
   }
+  return optimal;
 }
 
 // Phases of the bang-bang shape as elements in x (and y); jerks J, 0, -J, 0, J.
@@ -77,16 +108,16 @@ void solve_family(const BangBang& f, double J, double x_lo, double x_hi, bool y_
     double ys[2] = {0.0, 0.0};
     int ny = 1;
     if (y_needed) {
+      // Both branches, the one -r/s points to first (see synchronized_axis.cpp:
+      // near a double root -r/s can point to the wrong one).
       const double sx = e.s(x);
-      const double qx = std::max(0.0, f.q(x));
-      if (std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x)))) {
-        ys[0] = -e.r(x) / sx;
-      } else {
-        ys[0] = std::sqrt(qx);
-        ys[1] = -ys[0];
-        ny = 2;
-      }
+      const double y = std::sqrt(std::max(0.0, f.q(x)));
+      const bool negative = std::abs(sx) > 1e-9 * (1.0 + std::abs(e.r(x))) && -e.r(x) / sx < 0.0;
+      ys[0] = negative ? -y : y;
+      ys[1] = -ys[0];
+      ny = 2;
     }
+    bool polished = false;
     for (int k = 0; k < ny; ++k) {
       const double sign = ys[k] >= 0.0 ? 1.0 : -1.0;
       auto make = [&](double xx, double yy) {
@@ -103,7 +134,9 @@ void solve_family(const BangBang& f, double J, double x_lo, double x_hi, bool y_
         for (int p = 0; p < 7; ++p) s = integrate(s, m.t[p], m.j[p]);
         return s.p - sf.p;
       };
+      if (polished) break;                       // the other branch only when this one is spurious
       if (!plausible(make(x, ys[k]))) continue;  // spurious root: skip the polishing
+      polished = true;
       const double xp = polish_root(x, e, f.q, y_needed, sign, residual);
       MainProfile m = make(xp, y_needed ? root_branch(f.q, xp, sign) : 0.0);
       best.offer(m, s0, sf, lim);
@@ -183,14 +216,34 @@ void bang_bang_candidates(const AxisState& s0, const AxisState& sf, const AxisLi
 
 }  // namespace
 
+bool solve_cruise_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                               MainProfile& out) {
+  Best best;
+  if (!cruise_candidates(s0, sf, lim, best)) return false;
+  out = best.profile;
+  return true;
+}
+
 bool solve_time_optimal_main(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
                              MainProfile& out) {
   Best best;
-  cruise_candidates(s0, sf, lim, best);
+  if (cruise_candidates(s0, sf, lim, best)) {
+    out = best.profile;
+    return true;
+  }
   bang_bang_candidates(s0, sf, lim, 1.0, best);
   bang_bang_candidates(s0, sf, lim, -1.0, best);
   if (best.found) out = best.profile;
   return best.found;
+}
+
+void time_optimal_candidates(const AxisState& s0, const AxisState& sf, const AxisLimits& lim,
+                             ProfileList& out) {
+  Best best;
+  best.all = &out;
+  cruise_candidates(s0, sf, lim, best);
+  bang_bang_candidates(s0, sf, lim, 1.0, best);
+  bang_bang_candidates(s0, sf, lim, -1.0, best);
 }
 
 }  // namespace autonomy::planning::detail
