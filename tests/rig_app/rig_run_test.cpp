@@ -84,7 +84,9 @@ TEST_P(LandingSeeds, LandsOnTheMovingVehicleInLockstep) {
   // Touchdown on the platform (1.5 m square), after the first detection, upright.
   EXPECT_LT(result["touchdown_offset_m"].get<double>(), 0.75);
   ASSERT_TRUE(result["t_first_detection_s"].is_number());
-  EXPECT_LT(result["t_first_detection_s"].get<double>(), result["t_landed_s"].get<double>());
+  ASSERT_TRUE(result["t_touchdown_s"].is_number()) << "feet on the platform before rotors off";
+  EXPECT_LT(result["t_first_detection_s"].get<double>(), result["t_touchdown_s"].get<double>());
+  EXPECT_LE(result["t_touchdown_s"].get<double>(), result["t_landed_s"].get<double>());
   EXPECT_LT(result["max_tilt_deg"].get<double>(), 36.0);  // the N1's tilt limit (35 deg) held
   // Every frame the cameras exposed reached the autonomy.
   for (const char* cam : {"bottom", "front"}) {

@@ -117,8 +117,9 @@ int main(int argc, char** argv) {
                 result.outcome.c_str(), result.detail.c_str());
     if (result.t_first_detection_s)
       std::printf("  first detection at %.2f s\n", *result.t_first_detection_s);
+    if (result.t_touchdown_s) std::printf("  touchdown at %.2f s\n", *result.t_touchdown_s);
     if (result.t_landed_s)
-      std::printf("  touchdown at %.2f s, %.2f m from the platform centre\n", *result.t_landed_s,
+      std::printf("  rotors off at %.2f s, %.2f m from the platform centre\n", *result.t_landed_s,
                   result.touchdown_offset_m.value_or(NAN));
     std::printf(
         "  simulated %.1f s in %.1f s of wall time; max tilt %.1f deg; missed deadlines %lld\n",

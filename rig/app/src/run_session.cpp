@@ -144,6 +144,7 @@ struct RunSession::Impl {
   void read_downlink();
   void record_series(double t_s);
   std::optional<RunResult> judge(double t_s);
+  bool on_platform(const MavSlot& m, double t_s) const;
   void write_result(const RunResult& r) const;
   void progress(double t_s, double wall_s) const;
   void write_device_map() const;
@@ -555,6 +556,15 @@ void RunSession::Impl::record_series(double t_s) {
   }
 }
 
+// The MAV's body is above the platform's top, within its corner radius.
+bool RunSession::Impl::on_platform(const MavSlot& m, double t_s) const {
+  if (!landing_vehicle) return false;
+  const Eigen::Vector3d p = m.body->state().p_world_m;
+  const Eigen::Vector3d top = landing_vehicle->platform_top_world_m(t_s);
+  return p.z() > top.z() - 0.1 && std::hypot(p.x() - top.x(), p.y() - top.y()) <
+                                      arena.landing_vehicle.platform_box_m.x() / 2 * std::sqrt(2.0);
+}
+
 std::optional<RunResult> RunSession::Impl::judge(double t_s) {
   RunResult r;
   if (const auto exit = radio->basestation_exit(); exit && !exit->ok()) {
@@ -576,14 +586,16 @@ std::optional<RunResult> RunSession::Impl::judge(double t_s) {
     const auto& fc = m->body->flight_controller();
     const auto& switches = m->body->foot_switches();
     const int closed = static_cast<int>(std::count(switches.begin(), switches.end(), true));
+    if (m->ever_airborne && !m->t_touchdown_s && closed >= 2 && on_platform(*m, t_s))
+      m->t_touchdown_s = t_s;
     if (m->ever_airborne && !fc.motors_are_on() && closed >= 4) {
       const Eigen::Vector3d p = m->body->state().p_world_m;
       r.t_landed_s = t_s;
+      r.t_touchdown_s = m->t_touchdown_s;
       if (landing_vehicle) {
         const Eigen::Vector3d top = landing_vehicle->platform_top_world_m(t_s);
         r.touchdown_offset_m = std::hypot(p.x() - top.x(), p.y() - top.y());
-        if (p.z() > top.z() - 0.1 &&
-            *r.touchdown_offset_m < arena.landing_vehicle.platform_box_m.x() / 2 * std::sqrt(2.0)) {
+        if (on_platform(*m, t_s)) {
           r.outcome = "landed";
           r.detail = m->setup.id + " landed on the moving platform";
           return r;
@@ -666,6 +678,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
                       {"outcome", r.outcome},
                       {"detail", r.detail},
                       {"t_landed_s", opt(r.t_landed_s)},
+                      {"t_touchdown_s", opt(r.t_touchdown_s)},
                       {"t_first_detection_s", opt(r.t_first_detection_s)},
                       {"touchdown_offset_m", opt(r.touchdown_offset_m)},
                       {"max_tilt_deg", r.max_tilt_deg},

@@ -21,20 +21,21 @@
 namespace rig::app {
 
 struct RunOptions {
-  std::filesystem::path models_dir{};       //!< models/
-  std::filesystem::path out_dir{};          //!< the run folder
-  std::filesystem::path autonomy_binary{};  //!< the autonomy program
+  std::filesystem::path models_dir{};          //!< models/
+  std::filesystem::path out_dir{};             //!< the run folder
+  std::filesystem::path autonomy_binary{};     //!< the autonomy program
   std::filesystem::path basestation_binary{};  //!< the basestation program (`basestation: true`)
-  std::filesystem::path plot_script{};      //!< scripts/plot_run.py (empty: no pictures)
-  bool serve = false;                       //!< `rig serve`: no autonomy, run until SIGINT
-  bool progress = true;                     //!< progress lines on stderr
-  double camera_scale = 1.0;                //!< camera resolution factor (1 = the camera files')
+  std::filesystem::path plot_script{};         //!< scripts/plot_run.py (empty: no pictures)
+  bool serve = false;                          //!< `rig serve`: no autonomy, run until SIGINT
+  bool progress = true;                        //!< progress lines on stderr
+  double camera_scale = 1.0;                   //!< camera resolution factor (1 = the camera files')
 };
 
 //! What result.json holds.
 struct RunResult {
-  std::string outcome = "timeout";  //!< landed, timeout, crashed, aborted
-  std::optional<double> t_landed_s{};
+  std::string outcome = "timeout";        //!< landed, timeout, crashed, aborted
+  std::optional<double> t_landed_s{};     //!< landed: on the platform, rotors stopped [s]
+  std::optional<double> t_touchdown_s{};  //!< first contact of the feet with the platform [s]
   std::optional<double> t_first_detection_s{};
   std::optional<double> touchdown_offset_m{};
   double max_tilt_deg = 0;
