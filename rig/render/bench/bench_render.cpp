@@ -3,7 +3,8 @@
 // Each camera renders a landing approach scene (vehicle with pattern, disks, a
 // drop box, another MAV) from a moving, tilted MAV: the ray table is rotated per
 // frame, nothing is precomputed for a pose. "render" is ray casting only,
-// "frame" adds the sensor (exposure, vignetting, noise, quantisation).
+// "frame" adds the sensor (exposure, vignetting, noise, quantisation), fused into
+// the ray casting pass as CameraDevice runs it.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -57,10 +58,13 @@ void run(benchmark::State& state, const char* camera_name, bool with_sensor) {
   FrameTruth truth;
   int frame = 0;
   for (auto _ : state) {
-    renderer.render(fixture.scene, pose_at(frame++ % 400), radiance);
-    if (with_sensor) {
+    if (with_sensor) {  // as CameraDevice does it: the sensor fused into the ray casting pass
       sensor.advance(0.025);
-      sensor.expose(radiance, image, truth);
+      const FrameExposure exposure = sensor.begin_frame(renderer.width(), renderer.height(),
+                                                        renderer.channels(), image, truth);
+      renderer.render(fixture.scene, pose_at(frame++ % 400), exposure, image);
+    } else {
+      renderer.render(fixture.scene, pose_at(frame++ % 400), radiance);
     }
     benchmark::DoNotOptimize(radiance.data.data());
     benchmark::DoNotOptimize(image.data.data());

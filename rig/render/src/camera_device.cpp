@@ -28,8 +28,9 @@ CaptureResult CameraDevice::capture(const Scene& scene, const Pose& vehicle_pose
   sensor_.advance(have_captured_ ? 1.0 / camera_.rate_hz : 0.0);
   have_captured_ = true;
   result.sequence = sequence_++;
-  result.render = renderer_.render(scene, vehicle_pose, radiance_);
-  sensor_.expose(radiance_, image_, result.truth);
+  const FrameExposure exposure = sensor_.begin_frame(renderer_.width(), renderer_.height(),
+                                                     renderer_.channels(), image_, result.truth);
+  result.render = renderer_.render(scene, vehicle_pose, exposure, image_);
   result.truth.glint_pixels = result.render.glint_pixels;
   const Image* out = faults_.process(image_, faults, result.truth);
   if (!out) {

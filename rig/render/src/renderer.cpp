@@ -1,11 +1,16 @@
 #include "rig/render/renderer.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+
+#include "rig/render/sensor_effects.hpp"
 
 namespace rig::render {
 
@@ -122,10 +127,159 @@ int shade_glint(const Eigen::Vector3f& normal, const Eigen::Vector3f& sun, float
   }
   return brighter ? 1 : 0;
 }
+
+// What the ground looks like this frame, for the per-pixel shading.
+struct GroundShading {
+  const std::uint8_t* sand_mono;          // SandTexture::mono_flat
+  const std::uint32_t* sand_rgb;          // SandTexture::rgb_flat
+  std::uint32_t sand_scale;               // sand texel byte -> radiance, in 1/256 steps
+  const std::uint8_t* const* mark_tiles;  // marking grid tiles (null: no paint)
+  const std::int32_t* mark_painted;       // 1 where mark_tiles is not null
+  unsigned mark_tiles_x, mark_tiles_y;
+  const std::uint16_t (*palette)[3];  // radiance per paint index
+  std::uint16_t sky[3];               // radiance of the sky
+  const Eigen::Vector3f* facet_normals;
+  Eigen::Vector3f sun;
+  float cos_glint, glint_radiance;
+};
+
+// Paint index (0: none) of lane k's marking texel.
+std::uint8_t paint_at(const GroundShading& s, const GroundPassRow& g, int k) {
+  constexpr int kShift = MarkingMap::kTileShift, kMask = (1 << kShift) - 1;
+  const unsigned mtx = static_cast<unsigned>(g.mark_x[k]) >> kShift;
+  const unsigned mty = static_cast<unsigned>(g.mark_y[k]) >> kShift;
+  if (mtx >= s.mark_tiles_x || mty >= s.mark_tiles_y) return 0;  // unsigned: negatives fail too
+  const std::uint8_t* t = s.mark_tiles[mty * s.mark_tiles_x + mtx];
+  return t ? t[((g.mark_y[k] & kMask) << kShift) + (g.mark_x[k] & kMask)] : 0;
+}
+
+// Shades lane k's ground hit: paint where the marking grid has it, else sand (and its
+// glint). Adds the glint to `glints`.
+template <int kChannels>
+Label shade_ground(const GroundShading& s, const GroundPassRow& g, int k, std::uint16_t* px,
+                   int& glints) {
+  if (const std::uint8_t paint = paint_at(s, g, k)) {
+    for (int c = 0; c < kChannels; ++c) px[c] = s.palette[paint][c];
+    return Label::marking;
+  }
+  unsigned facet;
+  if constexpr (kChannels == 3) {
+    const std::uint32_t texel = s.sand_rgb[g.sand[k]];
+    for (int c = 0; c < 3; ++c) {
+      px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * s.sand_scale) >> 8);
+    }
+    facet = texel >> 24;
+  } else {
+    const std::uint8_t texel = s.sand_mono[g.sand[k]];
+    px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
+    facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k])) : 0u;
+  }
+  if (facet) {
+    glints += shade_glint<kChannels>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k],
+                                     s.cos_glint, s.glint_radiance, px);
+  }
+  return Label::ground;
+}
+
+// Shades lane k of a row no primitive can reach: outside the lens, sky or ground.
+template <int kChannels>
+Label shade_unobstructed(const GroundShading& s, const GroundPassRow& g, const std::uint8_t* valid,
+                         int k, std::uint16_t* px, int& glints) {
+  if (!valid[k]) {
+    for (int c = 0; c < kChannels; ++c) px[c] = 0;
+    return Label::outside_lens;
+  }
+  if (!(g.t[k] < std::numeric_limits<float>::infinity())) {
+    for (int c = 0; c < kChannels; ++c) px[c] = s.sky[c];
+    return Label::sky;
+  }
+  return shade_ground<kChannels>(s, g, k, px, glints);
+}
+
+// A mono row no primitive can reach, eight lanes at a time with AVX2 gathers for the sand
+// texels and the marking grid. Groups of eight where a lane has paint in its marking tile
+// or a glint facet go through shade_unobstructed, as does a row's tail: the bytes are
+// those of the portable path. Sand texels are gathered as the aligned 32-bit word holding
+// them (mono_flat's size is a multiple of four), so no gather reads past the texture.
+// Returns the glint count.
+__attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, const GroundShading& s,
+                                                                     const GroundPassRow& g,
+                                                                     const std::uint8_t* valid,
+                                                                     std::uint16_t* dst,
+                                                                     Label* labels) {
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+  const __m256i tiles_x = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_x));
+  const __m256i tiles_y = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_y));
+  const __m256i sand_scale = _mm256_set1_epi32(static_cast<int>(s.sand_scale));
+  const __m256i sky = _mm256_set1_epi32(s.sky[0]);
+  const auto* sand_words = reinterpret_cast<const int*>(s.sand_mono);
+  int glints = 0;
+  int k = 0;
+  for (; k + 8 <= m; k += 8) {
+    std::uint64_t valid_bytes;
+    std::memcpy(&valid_bytes, valid + k, sizeof valid_bytes);
+    const __m256i lane_valid = _mm256_cmpgt_epi32(
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(valid_bytes))), zero);
+    const __m256i hit_ground = _mm256_and_si256(
+        lane_valid, _mm256_castps_si256(_mm256_cmp_ps(_mm256_loadu_ps(g.t + k), inf, _CMP_LT_OQ)));
+    // Marking tile of each ground lane; any painted tile sends the group to the scalar path.
+    const __m256i mtx = _mm256_srli_epi32(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k)), MarkingMap::kTileShift);
+    const __m256i mty = _mm256_srli_epi32(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k)), MarkingMap::kTileShift);
+    const __m256i in_grid = _mm256_and_si256(
+        hit_ground,
+        _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
+    const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
+    const __m256i painted = _mm256_mask_i32gather_epi32(zero, s.mark_painted, tile, in_grid, 4);
+    // Sand texel: the byte at index i within the aligned word at i & ~3.
+    const __m256i index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.sand + k));
+    const __m256i word =
+        _mm256_mask_i32gather_epi32(zero, sand_words, _mm256_srli_epi32(index, 2), hit_ground, 4);
+    const __m256i texel = _mm256_and_si256(
+        _mm256_srlv_epi32(word,
+                          _mm256_slli_epi32(_mm256_and_si256(index, _mm256_set1_epi32(3)), 3)),
+        _mm256_set1_epi32(0xff));
+    const __m256i facet =
+        _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground);
+    if (!_mm256_testz_si256(_mm256_or_si256(painted, facet), _mm256_or_si256(painted, facet))) {
+      for (int j = k; j < k + 8; ++j) {
+        const Label label = shade_unobstructed<1>(s, g, valid, j, dst + j, glints);
+        if (labels) labels[j] = label;
+      }
+      continue;
+    }
+    // Truncated to 16 bits as the scalar cast does, then packed without saturating.
+    const __m256i sand = _mm256_and_si256(
+        _mm256_srli_epi32(
+            _mm256_mullo_epi32(_mm256_and_si256(texel, _mm256_set1_epi32(0xfe)), sand_scale), 8),
+        _mm256_set1_epi32(0xffff));
+    const __m256i value = _mm256_and_si256(lane_valid, _mm256_blendv_epi8(sky, sand, hit_ground));
+    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(value, value), 0x08);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + k), _mm256_castsi256_si128(packed));
+    if (labels) {
+      const int valid_bits = _mm256_movemask_ps(_mm256_castsi256_ps(lane_valid));
+      const int ground_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hit_ground));
+      for (int j = 0; j < 8; ++j) {
+        labels[k + j] = !(valid_bits >> j & 1)   ? Label::outside_lens
+                        : (ground_bits >> j & 1) ? Label::ground
+                                                 : Label::sky;
+      }
+    }
+  }
+  for (; k < m; ++k) {
+    const Label label = shade_unobstructed<1>(s, g, valid, k, dst + k, glints);
+    if (labels) labels[k] = label;
+  }
+  return glints;
+}
 }  // namespace
 
-Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground)
-    : camera_(camera), ground_(ground) {
+Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground, Kernels kernels)
+    : camera_(camera),
+      ground_(ground),
+      use_avx2_(kernels == Kernels::best && __builtin_cpu_supports("avx2")) {
   build_ray_table();
   build_tiles();
 }
@@ -218,19 +372,32 @@ Pose Renderer::camera_pose(const Pose& vehicle) const {
 
 RenderStats Renderer::render(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
                              std::vector<Label>* labels) {
-  return channels() == 3 ? render_impl<3>(scene, vehicle_pose, out, labels)
-                         : render_impl<1>(scene, vehicle_pose, out, labels);
+  out.width = width();
+  out.height = height();
+  out.channels = channels();
+  out.data.resize(static_cast<std::size_t>(width()) * height() * channels());
+  const Output to{&out, nullptr, nullptr};
+  return channels() == 3 ? render_impl<3>(scene, vehicle_pose, to, labels)
+                         : render_impl<1>(scene, vehicle_pose, to, labels);
+}
+
+RenderStats Renderer::render(const Scene& scene, const Pose& vehicle_pose,
+                             const FrameExposure& exposure, Image& out,
+                             std::vector<Label>* labels) {
+  if (out.width != width() || out.height != height() || exposure.channels() != channels() ||
+      out.data.size() != static_cast<std::size_t>(width()) * height() * channels()) {
+    throw std::invalid_argument("Renderer::render: the frame was begun for another camera size");
+  }
+  const Output to{nullptr, &exposure, &out};
+  return channels() == 3 ? render_impl<3>(scene, vehicle_pose, to, labels)
+                         : render_impl<1>(scene, vehicle_pose, to, labels);
 }
 
 template <int kChannels>
-RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
+RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, const Output& out,
                                   std::vector<Label>* labels) {
   const int w = width(), h = height();
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  out.width = w;
-  out.height = h;
-  out.channels = kChannels;
-  out.data.resize(n * kChannels);
   if (labels) labels->resize(n);
 
   const Pose cam = camera_pose(vehicle_pose);
@@ -351,14 +518,29 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const float cos_glint =
       static_cast<float>(std::cos(ground_.sand_model.glint_cone_deg * std::numbers::pi / 180.0));
   const float glint_rad = static_cast<float>(ground_.sand_model.glint_radiance);
-  const int tile_shift = MarkingMap::kTileShift;
-  const int tile_mask = (1 << tile_shift) - 1;
-  // Raw tile pointers of the marking grid for the inner loop.
+  // Raw tile pointers of the marking grid for the inner loop, and which tiles have paint.
   mark_tiles_.resize(marks.tiles.size());
-  for (std::size_t i = 0; i < marks.tiles.size(); ++i) mark_tiles_[i] = marks.tiles[i].get();
-  const std::uint8_t* const* mark_tiles = mark_tiles_.data();
-  const unsigned mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
-  const unsigned mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
+  mark_painted_.resize(marks.tiles.size());
+  for (std::size_t i = 0; i < marks.tiles.size(); ++i) {
+    mark_tiles_[i] = marks.tiles[i].get();
+    mark_painted_[i] = mark_tiles_[i] != nullptr;
+  }
+  GroundShading shading{};
+  shading.sand_mono = sand.mono_flat.data();
+  shading.sand_rgb = sand.rgb_flat.data();
+  shading.sand_scale = sand_scale;
+  shading.mark_tiles = mark_tiles_.data();
+  shading.mark_painted = mark_painted_.data();
+  shading.mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
+  shading.mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
+  shading.palette = palette_radiance;
+  std::copy(sky_radiance, sky_radiance + 3, shading.sky);
+  shading.facet_normals = sand.facet_normals.data();
+  shading.sun = sun;
+  shading.cos_glint = cos_glint;
+  shading.glint_radiance = glint_rad;
+  // The AVX2 row gathers sand texels as aligned words (see shade_unobstructed_row_mono_avx2).
+  const bool vector_rows = kChannels == 1 && use_avx2_ && sand.mono_flat.size() % 4 == 0;
 
   GroundPassInput in{};
   for (int r = 0; r < 3; ++r) {
@@ -377,12 +559,13 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   in.sand_texels = sand.size * sand.size;
   in.top_level = sand.levels - 1;
 
-  const std::uint8_t* const sand_mono = sand.mono_flat.data();
-  const std::uint32_t* const sand_rgb = sand.rgb_flat.data();
   const std::uint8_t* const valid = valid_.data();
 
   RenderStats stats;
   GroundPassRow g;
+  // With the sensor fused in, a band of tile rows is shaded into a buffer that stays in
+  // the L2 cache and exposed row by row once the band is complete.
+  if (out.exposure) band_.resize(static_cast<std::size_t>(w) * kTileHeight * kChannels);
   for (int ty = 0; ty < tiles_y_; ++ty) {
     for (int tx = 0; tx < tiles_x_; ++tx) {
       const std::size_t tile = static_cast<std::size_t>(ty) * tiles_x_ + tx;
@@ -395,16 +578,23 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
-        std::uint16_t* dst = &out.data[(row + x0) * kChannels];
+        const int m = x1 - x0;
+        std::uint16_t* dst = out.radiance
+                                 ? &out.radiance->data[(row + x0) * kChannels]
+                                 : &band_[(static_cast<std::size_t>(y - y0) * w + x0) * kChannels];
         if (cone.empty) {
-          std::fill(dst, dst + (x1 - x0) * kChannels, std::uint16_t{0});
+          std::fill(dst, dst + m * kChannels, std::uint16_t{0});
           if (labels)
             std::fill(labels->begin() + row + x0, labels->begin() + row + x1, Label::outside_lens);
           continue;
         }
-        const int m = x1 - x0;
         const std::size_t rays = tile * kTilePixels + static_cast<std::size_t>(y - y0) * kTileWidth;
         ground_pass(m, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, g);
+        if (vector_rows && count == 0) {
+          stats.glint_pixels += shade_unobstructed_row_mono_avx2(
+              m, shading, g, valid + rays, dst, labels ? labels->data() + row + x0 : nullptr);
+          continue;
+        }
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
@@ -460,48 +650,28 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             if (labels) (*labels)[i] = Label::sky;
             continue;
           }
-          // Ground: paint where the marking grid has it, else sand.
-          const unsigned mtx = static_cast<unsigned>(g.mark_x[k]) >> tile_shift;
-          const unsigned mty = static_cast<unsigned>(g.mark_y[k]) >> tile_shift;
-          std::uint8_t paint = 0;
-          if (mtx < mark_tiles_x && mty < mark_tiles_y) {  // unsigned: negative indices fail too
-            const std::uint8_t* t = mark_tiles[mty * mark_tiles_x + mtx];
-            if (t) paint = t[((g.mark_y[k] & tile_mask) << tile_shift) + (g.mark_x[k] & tile_mask)];
-          }
-          if (paint) {
-            for (int c = 0; c < kChannels; ++c) px[c] = palette_radiance[paint][c];
-            if (labels) (*labels)[i] = Label::marking;
-            continue;
-          }
-          unsigned facet;
-          if constexpr (kChannels == 3) {
-            const std::uint32_t texel = sand_rgb[g.sand[k]];
-            for (int c = 0; c < 3; ++c) {
-              px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * sand_scale) >> 8);
-            }
-            facet = texel >> 24;
-          } else {
-            const std::uint8_t texel = sand_mono[g.sand[k]];
-            px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * sand_scale) >> 8);
-            facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k]))
-                                 : 0u;
-          }
-          if (labels) (*labels)[i] = Label::ground;
-          if (facet) {
-            stats.glint_pixels +=
-                shade_glint<kChannels>(sand.facet_normals[facet], sun, g.dx[k], g.dy[k], g.dz[k],
-                                       cos_glint, glint_rad, px);
-          }
+          const Label label = shade_ground<kChannels>(shading, g, k, px, stats.glint_pixels);
+          if (labels) (*labels)[i] = label;
         }
       }
     }
+    if (out.exposure) expose_band(ty, *out.exposure, *out.image);
   }
   return stats;
 }
 
-template RenderStats Renderer::render_impl<1>(const Scene&, const Pose&, RadianceImage&,
+void Renderer::expose_band(int ty, const FrameExposure& exposure, Image& image) const {
+  const std::size_t row_elements = static_cast<std::size_t>(width()) * channels();
+  const int y0 = ty * kTileHeight, y1 = std::min(height(), y0 + kTileHeight);
+  for (int y = y0; y < y1; ++y) {
+    exposure.expose_span(&band_[(y - y0) * row_elements], 0, y, width(),
+                         &image.data[y * row_elements]);
+  }
+}
+
+template RenderStats Renderer::render_impl<1>(const Scene&, const Pose&, const Output&,
                                               std::vector<Label>*);
-template RenderStats Renderer::render_impl<3>(const Scene&, const Pose&, RadianceImage&,
+template RenderStats Renderer::render_impl<3>(const Scene&, const Pose&, const Output&,
                                               std::vector<Label>*);
 
 }  // namespace rig::render

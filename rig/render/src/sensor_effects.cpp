@@ -10,20 +10,22 @@ constexpr float kNoiseScale =
     32.f;  // noise table entries are N(0,1) * 32 in int8 (clipped at 4 sigma)
 constexpr double kWhiteLevelDn = 220.0;  // white paper in full sun at the nominal exposure [DN]
 
-// Per-row constants of the sensor stage.
+// Constants of one row span of the sensor stage.
 struct RowSensor {
   float scale[3];  // DN per radiance unit, per channel
   float black, read_var, shot;
   float k1, k2, cx, dy2, inv_half_diag2;
+  int x0;  // image column of the span's first pixel
 };
 
-// One row: vignetting (computed), exposure and gain, shot and read noise,
+// One row span: vignetting (computed), exposure and gain, shot and read noise,
 // clamping. Branch-free and cloned for AVX2 so it runs eight lanes at a time.
 __attribute__((target_clones("avx2", "default"))) void expose_row_mono(
     const std::uint16_t* __restrict src, std::uint8_t* __restrict dst,
     const std::int8_t* __restrict noise, int w, const RowSensor& p) {
   for (int u = 0; u < w; ++u) {
-    const float r2 = ((u - p.cx) * (u - p.cx) + p.dy2) * p.inv_half_diag2;
+    const float x = static_cast<float>(p.x0 + u);
+    const float r2 = ((x - p.cx) * (x - p.cx) + p.dy2) * p.inv_half_diag2;
     float g = 1.f + r2 * (p.k1 + p.k2 * r2);
     g = g > 0.f ? g : 0.f;
     float v = src[u] * g * p.scale[0] + p.black;
@@ -38,7 +40,8 @@ __attribute__((target_clones("avx2", "default"))) void expose_row_rgb(
     const std::uint16_t* __restrict src, std::uint8_t* __restrict dst,
     const std::int8_t* __restrict noise, int w, const RowSensor& p) {
   for (int u = 0; u < w; ++u) {
-    const float r2 = ((u - p.cx) * (u - p.cx) + p.dy2) * p.inv_half_diag2;
+    const float x = static_cast<float>(p.x0 + u);
+    const float r2 = ((x - p.cx) * (x - p.cx) + p.dy2) * p.inv_half_diag2;
     float g = 1.f + r2 * (p.k1 + p.k2 * r2);
     g = g > 0.f ? g : 0.f;
     for (int c = 0; c < 3; ++c) {
@@ -85,64 +88,78 @@ void SensorSimulator::set_state(double exposure_s, const std::array<double, 3>& 
 }
 
 void SensorSimulator::expose(const RadianceImage& radiance, Image& out, FrameTruth& truth) {
-  noise_offset_ = rng_() & ((std::uint64_t{1} << kNoiseTableBits) - 1);
-  if (radiance.channels == 3) {
-    expose_impl<3>(radiance, out);
-  } else {
-    expose_impl<1>(radiance, out);
+  const FrameExposure exposure =
+      begin_frame(radiance.width, radiance.height, radiance.channels, out, truth);
+  const std::size_t row_elements = static_cast<std::size_t>(radiance.width) * radiance.channels;
+  for (int y = 0; y < radiance.height; ++y) {
+    exposure.expose_span(radiance.data.data() + y * row_elements, 0, y, radiance.width,
+                         out.data.data() + y * row_elements);
   }
+}
+
+FrameExposure SensorSimulator::begin_frame(int width, int height, int channels, Image& out,
+                                           FrameTruth& truth) {
+  noise_offset_ = rng_() & ((std::uint64_t{1} << kNoiseTableBits) - 1);
+  const bool colour = channels == 3;
+  out.width = width;
+  out.height = height;
+  out.format = colour ? PixelFormat::rgb8 : PixelFormat::mono8;
+  out.stride = width * channels;
+  out.data.resize(static_cast<std::size_t>(out.stride) * height);
+
   const auto& s = camera_.sensor;
+  FrameExposure e;
+  for (int c = 0; c < 3; ++c) {
+    const double wb = colour ? white_balance_[c] : 1.0;
+    e.scale_[c] = static_cast<float>(kWhiteLevelDn / RadianceImage::kRadianceOne *
+                                     (exposure_s_ / s.exposure_nominal_s) * s.gain * wb);
+  }
+  e.black_ = static_cast<float>(s.black_level_dn);
+  e.read_var_ = static_cast<float>(s.read_noise_dn * s.read_noise_dn);
+  e.shot_ = static_cast<float>(s.shot_noise_dn_per_dn);
+  e.k1_ = static_cast<float>(s.vignetting_k1);
+  e.k2_ = static_cast<float>(s.vignetting_k2);
+  e.cx_ = static_cast<float>(camera_.lens.cx_px);
+  e.cy_ = static_cast<float>(camera_.lens.cy_px);
+  e.inv_half_diag2_ = static_cast<float>(4.0 / (double(width) * width + double(height) * height));
+  e.channels_ = channels;
+  e.row_elements_ = static_cast<std::size_t>(width) * channels;
+  e.noise_span_ = noise_.size() - e.row_elements_ + 1;
+  e.noise_offset_ = noise_offset_;
+  e.noise_ = noise_.data();
+
   truth.exposure_s = exposure_s_;
   truth.gain = s.gain;
-  truth.white_balance = radiance.channels == 3 ? white_balance_ : std::array<double, 3>{1, 1, 1};
+  truth.white_balance = colour ? white_balance_ : std::array<double, 3>{1, 1, 1};
   truth.read_noise_dn = s.read_noise_dn;
   truth.shot_noise_dn_per_dn = s.shot_noise_dn_per_dn;
   truth.vignetting_k1 = s.vignetting_k1;
   truth.vignetting_k2 = s.vignetting_k2;
   truth.black_level_dn = s.black_level_dn;
   truth.noise_offset = noise_offset_;
+  return e;
 }
 
-template <int kChannels>
-void SensorSimulator::expose_impl(const RadianceImage& radiance, Image& out) {
-  const int w = radiance.width, h = radiance.height;
-  out.width = w;
-  out.height = h;
-  out.format = kChannels == 3 ? PixelFormat::rgb8 : PixelFormat::mono8;
-  out.stride = w * kChannels;
-  out.data.resize(static_cast<std::size_t>(out.stride) * h);
-  const auto& s = camera_.sensor;
-  float scale[3];
-  for (int c = 0; c < kChannels; ++c) {
-    const double wb = kChannels == 3 ? white_balance_[c] : 1.0;
-    scale[c] = static_cast<float>(kWhiteLevelDn / RadianceImage::kRadianceOne *
-                                  (exposure_s_ / s.exposure_nominal_s) * s.gain * wb);
-  }
-  const float black = static_cast<float>(s.black_level_dn);
-  const std::size_t table = std::size_t{1} << kNoiseTableBits;
-  const std::size_t row_elements = static_cast<std::size_t>(w) * kChannels;
+void FrameExposure::expose_span(const std::uint16_t* radiance, int x0, int y, int n,
+                                std::uint8_t* dst) const {
   RowSensor p{};
-  for (int c = 0; c < 3; ++c) p.scale[c] = scale[c < kChannels ? c : 0];
-  p.black = black;
-  p.read_var = static_cast<float>(s.read_noise_dn * s.read_noise_dn);
-  p.shot = static_cast<float>(s.shot_noise_dn_per_dn);
-  p.k1 = static_cast<float>(s.vignetting_k1);
-  p.k2 = static_cast<float>(s.vignetting_k2);
-  p.cx = static_cast<float>(camera_.lens.cx_px);
-  p.inv_half_diag2 = static_cast<float>(4.0 / (double(w) * w + double(h) * h));
-  const float cy = static_cast<float>(camera_.lens.cy_px);
-  for (int y = 0; y < h; ++y) {
-    const std::uint16_t* src = radiance.data.data() + y * row_elements;
-    std::uint8_t* dst = out.data.data() + y * row_elements;
-    // Each row reads a contiguous stretch of the noise table that does not wrap.
-    const std::int8_t* row_noise =
-        noise_.data() + (noise_offset_ + y * row_elements) % (table - row_elements + 1);
-    p.dy2 = (y - cy) * (y - cy);
-    if constexpr (kChannels == 3) {
-      expose_row_rgb(src, dst, row_noise, w, p);
-    } else {
-      expose_row_mono(src, dst, row_noise, w, p);
-    }
+  for (int c = 0; c < 3; ++c) p.scale[c] = scale_[c];
+  p.black = black_;
+  p.read_var = read_var_;
+  p.shot = shot_;
+  p.k1 = k1_;
+  p.k2 = k2_;
+  p.cx = cx_;
+  p.dy2 = (y - cy_) * (y - cy_);
+  p.inv_half_diag2 = inv_half_diag2_;
+  p.x0 = x0;
+  // Each row reads a contiguous stretch of the noise table that does not wrap.
+  const std::int8_t* noise = noise_ + (noise_offset_ + y * row_elements_) % noise_span_ +
+                             static_cast<std::size_t>(x0) * channels_;
+  if (channels_ == 3) {
+    expose_row_rgb(radiance, dst, noise, n, p);
+  } else {
+    expose_row_mono(radiance, dst, noise, n, p);
   }
 }
 

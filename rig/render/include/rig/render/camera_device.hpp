@@ -50,7 +50,6 @@ class CameraDevice {
   SensorSimulator sensor_;
   CameraFaultFilter faults_;
   firmware_bridge::camera::FrameServer server_;
-  RadianceImage radiance_;
   Image image_;
   std::uint32_t sequence_ = 0;
   bool have_captured_ = false;

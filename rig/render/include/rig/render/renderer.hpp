@@ -18,6 +18,9 @@
 
 namespace rig::render {
 
+class FrameExposure;
+struct Image;
+
 //! Scene radiance the lens forms on the sensor, per pixel and channel, as
 //! fixed point: kRadianceOne is white paper lit by the full sun and sky.
 struct RadianceImage {
@@ -38,13 +41,24 @@ class Renderer {
   static constexpr int kTileHeight = 16;
   static constexpr int kTilePixels = kTileWidth * kTileHeight;
 
+  //! Which inner loops to run: `best` takes the AVX2 ones where the CPU has AVX2;
+  //! `portable` runs the plain C++ ones everywhere (tests compare the two byte for byte).
+  enum class Kernels { best, portable };
+
   //! Builds the ray table and the tile cones for `camera`; `ground` must outlive the renderer.
-  Renderer(const CameraConfig& camera, const GroundAppearance& ground);
+  Renderer(const CameraConfig& camera, const GroundAppearance& ground,
+           Kernels kernels = Kernels::best);
 
   //! Renders the scene seen by the camera mounted on a vehicle at `vehicle_pose`.
   //! `labels` (optional) receives a Label per pixel. No allocation once `out` has its size.
   RenderStats render(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
                      std::vector<Label>* labels = nullptr);
+  //! Renders and exposes in one pass: each band of tile rows goes through the sensor
+  //! while its radiance is in the L2 cache, giving the bytes render() then
+  //! SensorSimulator::expose() give. `exposure` and `out` come from SensorSimulator::begin_frame
+  //! for this camera's size.
+  RenderStats render(const Scene& scene, const Pose& vehicle_pose, const FrameExposure& exposure,
+                     Image& out, std::vector<Label>* labels = nullptr);
 
   //! Pose of the camera's optical frame in the field for a vehicle pose.
   Pose camera_pose(const Pose& vehicle_pose) const;
@@ -76,9 +90,17 @@ class Renderer {
     float bound_x = 0, bound_y = 0, bound_z = 0, bound_radius = 0;  //!< bounding sphere
   };
 
+  //! Where the shaded pixels go: a radiance image, or the sensor and an 8-bit image.
+  struct Output {
+    RadianceImage* radiance = nullptr;
+    const FrameExposure* exposure = nullptr;
+    Image* image = nullptr;
+  };
   template <int kChannels>
-  RenderStats render_impl(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
+  RenderStats render_impl(const Scene& scene, const Pose& vehicle_pose, const Output& out,
                           std::vector<Label>* labels);
+  //! Exposes the band of tile row `ty` from band_ into `image`.
+  void expose_band(int ty, const FrameExposure& exposure, Image& image) const;
   //! Where pixel (x, y) sits in the tile-major ray table.
   std::size_t ray_index(int x, int y) const;
   void build_ray_table();
@@ -86,6 +108,7 @@ class Renderer {
 
   CameraConfig camera_;
   const GroundAppearance& ground_;
+  bool use_avx2_ = false;
   int tiles_x_ = 0, tiles_y_ = 0;
   std::vector<float> ray_x_, ray_y_, ray_z_;  //!< unit rays in the optical frame, tile-major
   std::vector<std::uint8_t> valid_;           //!< 1 where a ray reaches the pixel, tile-major
@@ -93,8 +116,10 @@ class Renderer {
   // Per-frame scratch, kept to avoid allocation.
   std::vector<Primitive> primitives_;
   std::vector<const std::uint8_t*> mark_tiles_;
+  std::vector<std::int32_t> mark_painted_;  //!< 1 where mark_tiles_ has a tile
   std::vector<std::uint16_t> tile_lists_;
   std::vector<std::uint8_t> tile_counts_;
+  std::vector<std::uint16_t> band_;  //!< one band of tile rows' radiance (fused sensor)
 };
 
 }  // namespace rig::render

@@ -39,6 +39,29 @@ struct FrameTruth {
   bool frozen = false;             //!< the frame repeats an earlier image (fault)
 };
 
+//! One frame's sensor constants (exposure, gain, white balance, vignetting, noise and
+//! where this frame's noise starts), fixed when the frame begins. Exposing the image
+//! span by span gives the same bytes as exposing it whole, so the renderer can expose
+//! each band of rows while its radiance is still in the L2 cache.
+class FrameExposure {
+ public:
+  //! Exposes `n` pixels of row `y` from column `x0`: `radiance` holds their channels
+  //! interleaved, `dst` points at pixel (x0, y) of the image.
+  void expose_span(const std::uint16_t* radiance, int x0, int y, int n, std::uint8_t* dst) const;
+  int channels() const { return channels_; }
+
+ private:
+  friend class SensorSimulator;
+  float scale_[3] = {0, 0, 0};  // DN per radiance unit, per channel
+  float black_ = 0, read_var_ = 0, shot_ = 0;
+  float k1_ = 0, k2_ = 0, cx_ = 0, cy_ = 0, inv_half_diag2_ = 0;
+  int channels_ = 1;
+  std::size_t row_elements_ = 0;  // channels per image row
+  std::size_t noise_span_ = 1;    // row starts wrap here so a row's noise never wraps
+  std::uint64_t noise_offset_ = 0;
+  const std::int8_t* noise_ = nullptr;
+};
+
 class SensorSimulator {
  public:
   static constexpr int kNoiseTableBits = 22;
@@ -52,14 +75,16 @@ class SensorSimulator {
   void set_state(double exposure_s, const std::array<double, 3>& white_balance);
   //! Turns the radiance into the delivered bytes and fills `truth`'s sensor fields.
   void expose(const RadianceImage& radiance, Image& out, FrameTruth& truth);
+  //! Starts a frame of `width` x `height` pixels with `channels` (1 or 3) for exposing span
+  //! by span (Renderer::render with a FrameExposure): draws the frame's noise offset as
+  //! expose() does, sizes `out` and fills `truth`'s sensor fields. The result refers to
+  //! this simulator's noise table.
+  FrameExposure begin_frame(int width, int height, int channels, Image& out, FrameTruth& truth);
 
   double exposure_s() const { return exposure_s_; }
   const std::array<double, 3>& white_balance() const { return white_balance_; }
 
  private:
-  template <int kChannels>
-  void expose_impl(const RadianceImage& radiance, Image& out);
-
   CameraConfig camera_;
   std::mt19937_64 rng_;
   double exposure_s_;
