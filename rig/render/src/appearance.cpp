@@ -1,6 +1,7 @@
 #include "rig/render/appearance.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -64,6 +65,24 @@ std::vector<std::uint8_t> downsample_mono(const std::vector<std::uint8_t>& src, 
       out[static_cast<std::size_t>(y) * half + x] =
           static_cast<std::uint8_t>((((sum + 2) / 4) & 0xFE) | (at(2 * x, 2 * y) & 1));
     }
+  }
+  return out;
+}
+// The mono levels in 8 x 8 texel blocks, level after level (SandTexture::mono_blocked).
+std::vector<std::uint8_t> block_levels(const std::vector<std::vector<std::uint8_t>>& levels,
+                                       int size) {
+  std::vector<std::uint8_t> out;
+  for (const auto& level : levels) {
+    const std::size_t start = out.size();
+    out.resize(start + level.size());
+    const int side_bits = std::countr_zero(static_cast<unsigned>(size));
+    for (int y = 0; y < size; ++y) {
+      for (int x = 0; x < size; ++x) {
+        out[start + SandTexture::blocked_offset(x, y, side_bits)] =
+            level[static_cast<std::size_t>(y) * size + x];
+      }
+    }
+    size /= 2;
   }
   return out;
 }
@@ -261,6 +280,7 @@ SandTexture SandTexture::generate(const SandModel& model) {
     tex.mono_flat.insert(tex.mono_flat.end(), tex.mono[level].begin(), tex.mono[level].end());
     tex.rgb_flat.insert(tex.rgb_flat.end(), tex.rgb[level].begin(), tex.rgb[level].end());
   }
+  tex.mono_blocked = block_levels(tex.mono, n);
   return tex;
 }
 

@@ -40,8 +40,9 @@ struct GroundPassInput {
 // Per-row outputs of the ground pass.
 struct GroundPassRow {
   float dx[Renderer::kTileWidth], dy[Renderer::kTileWidth], dz[Renderer::kTileWidth];
-  float t[Renderer::kTileWidth];   // ground hit distance; infinity for none
-  int sand[Renderer::kTileWidth];  // texel index within the chosen mip level
+  float t[Renderer::kTileWidth];         // ground hit distance; infinity for none
+  int sand[Renderer::kTileWidth];        // texel index in SandTexture's flat mip chains
+  int sand_block[Renderer::kTileWidth];  // the same texel's index in mono_blocked
   int mark_x[Renderer::kTileWidth],
       mark_y[Renderer::kTileWidth];  // marking texel from the grid's corner
 };
@@ -96,9 +97,16 @@ __attribute__((target_clones("avx2", "default"))) void ground_pass(
     // Index into the flat mip chain: level L starts at 4 (N^2 - (N >> L)^2) / 3.
     const Int8 side = (in.sand_mask + 1) >> level;
     const Int8 level_start = (in.sand_texels - side * side) / 3 * 4;
-    const Int8 sand =
-        level_start + (((sy >> level) & lmask) << (in.sand_bits - level)) + ((sx >> level) & lmask);
+    const Int8 tx = (sx >> level) & lmask, ty = (sy >> level) & lmask;
+    const Int8 side_bits = in.sand_bits - level;
+    const Int8 sand = level_start + (ty << side_bits) + tx;
     std::memcpy(out.sand + k, &sand, sizeof sand);
+    // SandTexture::blocked_offset, lane by lane.
+    constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
+    const Int8 block = ((ty >> kB) << (side_bits - kB)) + (tx >> kB);
+    const Int8 sand_block =
+        level_start + (block << (2 * kB)) + ((ty & kBMask) << kB) + (tx & kBMask);
+    std::memcpy(out.sand_block + k, &sand_block, sizeof sand_block);
     const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
     Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
     mx += mxf < __builtin_convertvector(mx, Float8);
@@ -130,7 +138,7 @@ int shade_glint(const Eigen::Vector3f& normal, const Eigen::Vector3f& sun, float
 
 // What the ground looks like this frame, for the per-pixel shading.
 struct GroundShading {
-  const std::uint8_t* sand_mono;          // SandTexture::mono_flat
+  const std::uint8_t* sand_mono;          // SandTexture::mono_blocked
   const std::uint32_t* sand_rgb;          // SandTexture::rgb_flat
   std::uint32_t sand_scale;               // sand texel byte -> radiance, in 1/256 steps
   const std::uint8_t* const* mark_tiles;  // marking grid tiles (null: no paint)
@@ -170,7 +178,7 @@ Label shade_ground(const GroundShading& s, const GroundPassRow& g, int k, std::u
     }
     facet = texel >> 24;
   } else {
-    const std::uint8_t texel = s.sand_mono[g.sand[k]];
+    const std::uint8_t texel = s.sand_mono[g.sand_block[k]];
     px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
     facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k])) : 0u;
   }
@@ -200,7 +208,7 @@ Label shade_unobstructed(const GroundShading& s, const GroundPassRow& g, const s
 // texels and the marking grid. Groups of eight where a lane has paint in its marking tile
 // or a glint facet go through shade_unobstructed, as does a row's tail: the bytes are
 // those of the portable path. Sand texels are gathered as the aligned 32-bit word holding
-// them (mono_flat's size is a multiple of four), so no gather reads past the texture.
+// them (mono_blocked's size is a multiple of four), so no gather reads past the texture.
 // Returns the glint count.
 __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, const GroundShading& s,
                                                                      const GroundPassRow& g,
@@ -234,7 +242,7 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
     const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
     const __m256i painted = _mm256_mask_i32gather_epi32(zero, s.mark_painted, tile, in_grid, 4);
     // Sand texel: the byte at index i within the aligned word at i & ~3.
-    const __m256i index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.sand + k));
+    const __m256i index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.sand_block + k));
     const __m256i word =
         _mm256_mask_i32gather_epi32(zero, sand_words, _mm256_srli_epi32(index, 2), hit_ground, 4);
     const __m256i texel = _mm256_and_si256(
@@ -526,7 +534,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
     mark_painted_[i] = mark_tiles_[i] != nullptr;
   }
   GroundShading shading{};
-  shading.sand_mono = sand.mono_flat.data();
+  shading.sand_mono = sand.mono_blocked.data();
   shading.sand_rgb = sand.rgb_flat.data();
   shading.sand_scale = sand_scale;
   shading.mark_tiles = mark_tiles_.data();
@@ -540,7 +548,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   shading.cos_glint = cos_glint;
   shading.glint_radiance = glint_rad;
   // The AVX2 row gathers sand texels as aligned words (see shade_unobstructed_row_mono_avx2).
-  const bool vector_rows = kChannels == 1 && use_avx2_ && sand.mono_flat.size() % 4 == 0;
+  const bool vector_rows = kChannels == 1 && use_avx2_ && sand.mono_blocked.size() % 4 == 0;
 
   GroundPassInput in{};
   for (int r = 0; r < 3; ++r) {

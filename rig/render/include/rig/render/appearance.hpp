@@ -119,10 +119,22 @@ struct SandTexture {
   //! so the renderer reaches any texel with one computed index and one load.
   std::vector<std::uint8_t> mono_flat;
   std::vector<std::uint32_t> rgb_flat;
+  //! mono_flat with each level stored in 8 x 8 texel blocks of one 64-byte cache line
+  //! (levels start where they do in mono_flat): the ground seen by a tile of pixels then
+  //! touches a few cache lines instead of one per texel row. Index with blocked_offset.
+  std::vector<std::uint8_t> mono_blocked;
+  static constexpr int kBlockBits = 3;  //!< 8 x 8 texels per block; no level is smaller
   //! Unit normal of each facet id (index 0 unused).
   std::vector<Eigen::Vector3f> facet_normals;
 
   static SandTexture generate(const SandModel& model);
+  //! Offset of texel (x, y) in mono_blocked from its level's start, for a level of
+  //! 2^side_bits texels per side.
+  static int blocked_offset(int x, int y, int side_bits) {
+    return ((((y >> kBlockBits) << (side_bits - kBlockBits)) + (x >> kBlockBits))
+            << (2 * kBlockBits)) +
+           ((y & ((1 << kBlockBits) - 1)) << kBlockBits) + (x & ((1 << kBlockBits) - 1));
+  }
   //! Facet id (1..kFacetNormals) of a mono facet texel, hashed from its flat index.
   static unsigned mono_facet_id(std::uint32_t flat_index) {
     return 1u + ((flat_index * 2654435761u) >> 8) % kFacetNormals;
