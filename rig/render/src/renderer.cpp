@@ -204,11 +204,9 @@ Label shade_unobstructed(const GroundShading& s, const GroundPassRow& g, const s
   return shade_ground<kChannels>(s, g, k, px, glints);
 }
 
-// A mono row no primitive can reach, eight lanes at a time with AVX2 gathers for the sand
-// texels and the marking grid. Groups of eight where a lane has paint in its marking tile
-// or a glint facet go through shade_unobstructed, as does a row's tail: the bytes are
-// those of the portable path. Sand texels are gathered as the aligned 32-bit word holding
-// them (mono_blocked's size is a multiple of four), so no gather reads past the texture.
+// A mono row no primitive can reach, eight lanes at a time with AVX2. Groups of eight
+// where a lane has paint in its marking tile or a glint facet go through
+// shade_unobstructed, as does a row's tail: the bytes are those of the portable path.
 // Returns the glint count.
 __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, const GroundShading& s,
                                                                      const GroundPassRow& g,
@@ -221,7 +219,6 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
   const __m256i tiles_y = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_y));
   const __m256i sand_scale = _mm256_set1_epi32(static_cast<int>(s.sand_scale));
   const __m256i sky = _mm256_set1_epi32(s.sky[0]);
-  const auto* sand_words = reinterpret_cast<const int*>(s.sand_mono);
   int glints = 0;
   int k = 0;
   for (; k + 8 <= m; k += 8) {
@@ -240,18 +237,30 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
         hit_ground,
         _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
     const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
-    const __m256i painted = _mm256_mask_i32gather_epi32(zero, s.mark_painted, tile, in_grid, 4);
-    // Sand texel: the byte at index i within the aligned word at i & ~3.
-    const __m256i index = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.sand_block + k));
-    const __m256i word =
-        _mm256_mask_i32gather_epi32(zero, sand_words, _mm256_srli_epi32(index, 2), hit_ground, 4);
-    const __m256i texel = _mm256_and_si256(
-        _mm256_srlv_epi32(word,
-                          _mm256_slli_epi32(_mm256_and_si256(index, _mm256_set1_epi32(3)), 3)),
-        _mm256_set1_epi32(0xff));
+    // Usually all eight lanes are in one marking tile (1.28 m): then one flag says it all.
+    const int in_bits = _mm256_movemask_ps(_mm256_castsi256_ps(in_grid));
+    const int same_tile_bits = _mm256_movemask_ps(
+        _mm256_castsi256_ps(_mm256_cmpeq_epi32(tile, _mm256_permutevar8x32_epi32(tile, zero))));
+    bool painted;
+    if (in_bits == 0) {
+      painted = false;
+    } else if (in_bits == 0xff && same_tile_bits == 0xff) {
+      painted = s.mark_painted[_mm256_cvtsi256_si32(tile)] != 0;
+    } else {
+      const __m256i flags = _mm256_mask_i32gather_epi32(zero, s.mark_painted, tile, in_grid, 4);
+      painted = !_mm256_testz_si256(flags, flags);
+    }
+    // Sand texels by scalar loads: Zen 3 runs these faster than a gather. Every lane's index
+    // is within the texture (the ground pass masks and clamps it), so none is skipped.
+    std::uint64_t texel_bytes = 0;
+    for (int j = 0; j < 8; ++j) {
+      texel_bytes |= std::uint64_t{s.sand_mono[g.sand_block[k + j]]} << (8 * j);
+    }
+    const __m256i texel =
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(texel_bytes)));
     const __m256i facet =
         _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground);
-    if (!_mm256_testz_si256(_mm256_or_si256(painted, facet), _mm256_or_si256(painted, facet))) {
+    if (painted || !_mm256_testz_si256(facet, facet)) {
       for (int j = k; j < k + 8; ++j) {
         const Label label = shade_unobstructed<1>(s, g, valid, j, dst + j, glints);
         if (labels) labels[j] = label;
@@ -547,8 +556,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   shading.sun = sun;
   shading.cos_glint = cos_glint;
   shading.glint_radiance = glint_rad;
-  // The AVX2 row gathers sand texels as aligned words (see shade_unobstructed_row_mono_avx2).
-  const bool vector_rows = kChannels == 1 && use_avx2_ && sand.mono_blocked.size() % 4 == 0;
+  const bool vector_rows = kChannels == 1 && use_avx2_;
 
   GroundPassInput in{};
   for (int r = 0; r < 3; ++r) {
