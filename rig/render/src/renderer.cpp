@@ -142,7 +142,8 @@ struct GroundShading {
   const std::uint32_t* sand_rgb;          // SandTexture::rgb_flat
   std::uint32_t sand_scale;               // sand texel byte -> radiance, in 1/256 steps
   const std::uint8_t* const* mark_tiles;  // marking grid tiles (null: no paint)
-  const std::int32_t* mark_painted;       // 1 where mark_tiles is not null
+  const std::int32_t* mark_slot;          // per grid tile: its slot in mark_texels, 0 for none
+  const std::uint8_t* mark_texels;        // painted tiles one after another; slot 0 is bare
   unsigned mark_tiles_x, mark_tiles_y;
   const std::uint16_t (*palette)[3];  // radiance per paint index
   std::uint16_t sky[3];               // radiance of the sky
@@ -204,8 +205,36 @@ Label shade_unobstructed(const GroundShading& s, const GroundPassRow& g, const s
   return shade_ground<kChannels>(s, g, k, px, glints);
 }
 
-// A mono row no primitive can reach, eight lanes at a time with AVX2. Groups of eight
-// where a lane has paint in its marking tile or a glint facet go through
+// Paint indices (one byte per lane) of group k from the lanes' marking slots; lanes off
+// the grid or on bare tiles have slot 0, whose texels are all 0.
+__attribute__((target("avx2"))) std::uint64_t paint_bytes_avx2(const GroundShading& s,
+                                                               const GroundPassRow& g, int k,
+                                                               __m256i slot) {
+  constexpr int kShift = MarkingMap::kTileShift;
+  const __m256i mask = _mm256_set1_epi32((1 << kShift) - 1);
+  const __m256i mx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k));
+  const __m256i my = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k));
+  const __m256i texel =
+      _mm256_add_epi32(_mm256_slli_epi32(slot, 2 * kShift),
+                       _mm256_or_si256(_mm256_slli_epi32(_mm256_and_si256(my, mask), kShift),
+                                       _mm256_and_si256(mx, mask)));
+  alignas(32) std::int32_t index[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(index), texel);
+  std::uint64_t bytes = 0;
+  for (int j = 0; j < 8; ++j) bytes |= std::uint64_t{s.mark_texels[index[j]]} << (8 * j);
+  return bytes;
+}
+
+// Mono radiance of each lane's paint index (one byte per lane).
+__attribute__((target("avx2"))) __m256i palette_avx2(const GroundShading& s,
+                                                     std::uint64_t paint_bytes) {
+  alignas(32) std::int32_t radiance[8];
+  for (int j = 0; j < 8; ++j) radiance[j] = s.palette[(paint_bytes >> (8 * j)) & 0xffu][0];
+  return _mm256_load_si256(reinterpret_cast<const __m256i*>(radiance));
+}
+
+// A mono row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
+// sky, paint and sand. Groups of eight where a lane shows a glint facet go through
 // shade_unobstructed, as does a row's tail: the bytes are those of the portable path.
 // Returns the glint count.
 __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, const GroundShading& s,
@@ -237,19 +266,21 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
         hit_ground,
         _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
     const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
-    // Usually all eight lanes are in one marking tile (1.28 m): then one flag says it all.
+    // Usually all eight lanes are in one marking tile (1.28 m): then one slot says it all.
     const int in_bits = _mm256_movemask_ps(_mm256_castsi256_ps(in_grid));
     const int same_tile_bits = _mm256_movemask_ps(
         _mm256_castsi256_ps(_mm256_cmpeq_epi32(tile, _mm256_permutevar8x32_epi32(tile, zero))));
-    bool painted;
-    if (in_bits == 0) {
-      painted = false;
-    } else if (in_bits == 0xff && same_tile_bits == 0xff) {
-      painted = s.mark_painted[_mm256_cvtsi256_si32(tile)] != 0;
-    } else {
-      const __m256i flags = _mm256_mask_i32gather_epi32(zero, s.mark_painted, tile, in_grid, 4);
-      painted = !_mm256_testz_si256(flags, flags);
+    __m256i slot = zero;
+    if (in_bits == 0xff && same_tile_bits == 0xff) {
+      slot = _mm256_set1_epi32(s.mark_slot[_mm256_cvtsi256_si32(tile)]);
+    } else if (in_bits != 0) {
+      slot = _mm256_mask_i32gather_epi32(zero, s.mark_slot, tile, in_grid, 4);
     }
+    const std::uint64_t paint_bytes =
+        _mm256_testz_si256(slot, slot) ? 0 : paint_bytes_avx2(s, g, k, slot);
+    const __m256i paint =
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(paint_bytes)));
+    const __m256i has_paint = _mm256_cmpgt_epi32(paint, zero);
     // Sand texels by scalar loads: Zen 3 runs these faster than a gather. Every lane's index
     // is within the texture (the ground pass masks and clamps it), so none is skipped.
     std::uint64_t texel_bytes = 0;
@@ -258,9 +289,10 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
     }
     const __m256i texel =
         _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(texel_bytes)));
-    const __m256i facet =
-        _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground);
-    if (painted || !_mm256_testz_si256(facet, facet)) {
+    // Paint covers a facet, as in shade_ground.
+    const __m256i facet = _mm256_andnot_si256(
+        has_paint, _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground));
+    if (!_mm256_testz_si256(facet, facet)) {
       for (int j = k; j < k + 8; ++j) {
         const Label label = shade_unobstructed<1>(s, g, valid, j, dst + j, glints);
         if (labels) labels[j] = label;
@@ -272,14 +304,18 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
         _mm256_srli_epi32(
             _mm256_mullo_epi32(_mm256_and_si256(texel, _mm256_set1_epi32(0xfe)), sand_scale), 8),
         _mm256_set1_epi32(0xffff));
-    const __m256i value = _mm256_and_si256(lane_valid, _mm256_blendv_epi8(sky, sand, hit_ground));
+    const __m256i ground =
+        paint_bytes ? _mm256_blendv_epi8(sand, palette_avx2(s, paint_bytes), has_paint) : sand;
+    const __m256i value = _mm256_and_si256(lane_valid, _mm256_blendv_epi8(sky, ground, hit_ground));
     const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(value, value), 0x08);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + k), _mm256_castsi256_si128(packed));
     if (labels) {
       const int valid_bits = _mm256_movemask_ps(_mm256_castsi256_ps(lane_valid));
       const int ground_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hit_ground));
+      const int paint_bits = _mm256_movemask_ps(_mm256_castsi256_ps(has_paint));
       for (int j = 0; j < 8; ++j) {
         labels[k + j] = !(valid_bits >> j & 1)   ? Label::outside_lens
+                        : (paint_bits >> j & 1)  ? Label::marking
                         : (ground_bits >> j & 1) ? Label::ground
                                                  : Label::sky;
       }
@@ -535,19 +571,14 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const float cos_glint =
       static_cast<float>(std::cos(ground_.sand_model.glint_cone_deg * std::numbers::pi / 180.0));
   const float glint_rad = static_cast<float>(ground_.sand_model.glint_radiance);
-  // Raw tile pointers of the marking grid for the inner loop, and which tiles have paint.
-  mark_tiles_.resize(marks.tiles.size());
-  mark_painted_.resize(marks.tiles.size());
-  for (std::size_t i = 0; i < marks.tiles.size(); ++i) {
-    mark_tiles_[i] = marks.tiles[i].get();
-    mark_painted_[i] = mark_tiles_[i] != nullptr;
-  }
+  refresh_marking_slots(marks);
   GroundShading shading{};
   shading.sand_mono = sand.mono_blocked.data();
   shading.sand_rgb = sand.rgb_flat.data();
   shading.sand_scale = sand_scale;
   shading.mark_tiles = mark_tiles_.data();
-  shading.mark_painted = mark_painted_.data();
+  shading.mark_slot = mark_slot_.data();
+  shading.mark_texels = mark_texels_.data();
   shading.mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
   shading.mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
   shading.palette = palette_radiance;
@@ -674,6 +705,23 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
     if (out.exposure) expose_band(ty, *out.exposure, *out.image);
   }
   return stats;
+}
+
+void Renderer::refresh_marking_slots(const MarkingMap& marks) {
+  const bool same = mark_tiles_.size() == marks.tiles.size() &&
+                    std::equal(mark_tiles_.begin(), mark_tiles_.end(), marks.tiles.begin(),
+                               [](const std::uint8_t* a, const auto& b) { return a == b.get(); });
+  if (same) return;  // painted tiles are immutable: the same pointers hold the same paint
+  constexpr std::size_t kTileTexels = std::size_t{1} << (2 * MarkingMap::kTileShift);
+  mark_tiles_.resize(marks.tiles.size());
+  mark_slot_.assign(marks.tiles.size(), 0);
+  mark_texels_.assign(kTileTexels, 0);  // slot 0: bare ground
+  for (std::size_t i = 0; i < marks.tiles.size(); ++i) {
+    mark_tiles_[i] = marks.tiles[i].get();
+    if (!mark_tiles_[i]) continue;
+    mark_slot_[i] = static_cast<std::int32_t>(mark_texels_.size() / kTileTexels);
+    mark_texels_.insert(mark_texels_.end(), mark_tiles_[i], mark_tiles_[i] + kTileTexels);
+  }
 }
 
 void Renderer::expose_band(int ty, const FrameExposure& exposure, Image& image) const {

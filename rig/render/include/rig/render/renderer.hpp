@@ -99,6 +99,8 @@ class Renderer {
   template <int kChannels>
   RenderStats render_impl(const Scene& scene, const Pose& vehicle_pose, const Output& out,
                           std::vector<Label>* labels);
+  //! Copies the marking grid's painted tiles into mark_texels_ if they changed.
+  void refresh_marking_slots(const MarkingMap& marks);
   //! Exposes the band of tile row `ty` from band_ into `image`.
   void expose_band(int ty, const FrameExposure& exposure, Image& image) const;
   //! Where pixel (x, y) sits in the tile-major ray table.
@@ -115,8 +117,10 @@ class Renderer {
   std::vector<TileCone> tiles_;
   // Per-frame scratch, kept to avoid allocation.
   std::vector<Primitive> primitives_;
-  std::vector<const std::uint8_t*> mark_tiles_;
-  std::vector<std::int32_t> mark_painted_;  //!< 1 where mark_tiles_ has a tile
+  // The marking grid as the inner loops read it, rebuilt when its tiles change.
+  std::vector<const std::uint8_t*> mark_tiles_;  //!< the grid's tiles (null: no paint)
+  std::vector<std::int32_t> mark_slot_;          //!< per tile: its slot in mark_texels_, 0: none
+  std::vector<std::uint8_t> mark_texels_;        //!< painted tiles in slots; slot 0 is bare
   std::vector<std::uint16_t> tile_lists_;
   std::vector<std::uint8_t> tile_counts_;
   std::vector<std::uint16_t> band_;  //!< one band of tile rows' radiance (fused sensor)
