@@ -327,6 +327,134 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
   }
   return glints;
 }
+
+// The primitives a tile's rays may hit, and the camera position, for the hit tests.
+struct PrimitiveList {
+  const detail::RenderPrimitive* primitives;
+  const std::uint16_t* list;  // indices into primitives, unless all
+  bool all;                   // test every primitive (the tile's list overflowed)
+  int count;
+  float ox, oy, oz;
+  const LandingPattern* pattern;
+  int index(int j) const { return all ? j : list[j]; }
+};
+
+// Nearest primitive hit by lane k's ray before the ground (-1: none) and whether the ray
+// sees its back (wall) or black paint (pattern).
+int nearest_hit(const PrimitiveList& p, const GroundPassRow& g, int k, bool& back) {
+  float best = g.t[k];
+  int hit = -1;
+  back = false;
+  for (int j = 0; j < p.count; ++j) {
+    const int idx = p.index(j);
+    const detail::RenderPrimitive& q = p.primitives[idx];
+    if (!q.wall) {
+      const float t = (q.z - p.oz) / g.dz[k];
+      if (!(t > 0.f && t < best)) continue;
+      const float px_m = p.ox + t * g.dx[k] - q.cx;
+      const float py_m = p.oy + t * g.dy[k] - q.cy;
+      const float u = q.c * px_m + q.s * py_m;
+      const float v = -q.s * px_m + q.c * py_m;
+      const bool inside = q.disk ? px_m * px_m + py_m * py_m <= q.half_y
+                                 : std::abs(u) <= q.half_x && std::abs(v) <= q.half_y;
+      if (inside) {
+        best = t;
+        hit = idx;
+        back = q.pattern && p.pattern->is_black(u, v);
+      }
+    } else {
+      const float denom = q.nx * g.dx[k] + q.ny * g.dy[k];
+      if (std::abs(denom) < 1e-9f) continue;
+      const float t = (q.nx * (q.cx - p.ox) + q.ny * (q.cy - p.oy)) / denom;
+      if (!(t > 0.f && t < best)) continue;
+      const float along = q.c * (p.ox + t * g.dx[k] - q.cx) + q.s * (p.oy + t * g.dy[k] - q.cy);
+      const float z = p.oz + t * g.dz[k];
+      if (along >= 0.f && along <= q.half_x && z >= q.z && z <= q.z_top) {
+        best = t;
+        hit = idx;
+        back = denom > 0.f;  // the ray runs along the normal: it sees the back side
+      }
+    }
+  }
+  return hit;
+}
+
+// nearest_hit for lanes [k, k + 8) at once, with the same float operations in the same
+// order, so each lane's answer is the scalar one. Patterns are looked up for the winner.
+__attribute__((target("avx2"))) void nearest_hits_avx2(const PrimitiveList& p,
+                                                       const GroundPassRow& g, int k, int* hit,
+                                                       bool* back) {
+  const __m256 dx = _mm256_loadu_ps(g.dx + k), dy = _mm256_loadu_ps(g.dy + k);
+  const __m256 dz = _mm256_loadu_ps(g.dz + k);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 sign = _mm256_set1_ps(-0.f);
+  const __m256 ox = _mm256_set1_ps(p.ox), oy = _mm256_set1_ps(p.oy), oz = _mm256_set1_ps(p.oz);
+  __m256 best = _mm256_loadu_ps(g.t + k);
+  __m256i best_hit = _mm256_set1_epi32(-1);
+  __m256 best_u = zero, best_v = zero;
+  __m256 wall_back = zero;  // lanes whose current hit is a wall seen from behind
+  for (int j = 0; j < p.count; ++j) {
+    const int idx = p.index(j);
+    const detail::RenderPrimitive& q = p.primitives[idx];
+    __m256 hit_now, t;
+    __m256 u = zero, v = zero, back_now = zero;
+    if (!q.wall) {
+      t = _mm256_div_ps(_mm256_set1_ps(q.z - p.oz), dz);
+      const __m256 px_m =
+          _mm256_sub_ps(_mm256_add_ps(ox, _mm256_mul_ps(t, dx)), _mm256_set1_ps(q.cx));
+      const __m256 py_m =
+          _mm256_sub_ps(_mm256_add_ps(oy, _mm256_mul_ps(t, dy)), _mm256_set1_ps(q.cy));
+      u = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(q.c), px_m),
+                        _mm256_mul_ps(_mm256_set1_ps(q.s), py_m));
+      v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(-q.s), px_m),
+                        _mm256_mul_ps(_mm256_set1_ps(q.c), py_m));
+      if (q.disk) {
+        hit_now = _mm256_cmp_ps(_mm256_add_ps(_mm256_mul_ps(px_m, px_m), _mm256_mul_ps(py_m, py_m)),
+                                _mm256_set1_ps(q.half_y), _CMP_LE_OQ);
+      } else {
+        hit_now = _mm256_and_ps(
+            _mm256_cmp_ps(_mm256_andnot_ps(sign, u), _mm256_set1_ps(q.half_x), _CMP_LE_OQ),
+            _mm256_cmp_ps(_mm256_andnot_ps(sign, v), _mm256_set1_ps(q.half_y), _CMP_LE_OQ));
+      }
+    } else {
+      const __m256 denom = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(q.nx), dx),
+                                         _mm256_mul_ps(_mm256_set1_ps(q.ny), dy));
+      t = _mm256_div_ps(_mm256_set1_ps(q.nx * (q.cx - p.ox) + q.ny * (q.cy - p.oy)), denom);
+      const __m256 along = _mm256_add_ps(
+          _mm256_mul_ps(_mm256_set1_ps(q.c), _mm256_sub_ps(_mm256_add_ps(ox, _mm256_mul_ps(t, dx)),
+                                                           _mm256_set1_ps(q.cx))),
+          _mm256_mul_ps(_mm256_set1_ps(q.s), _mm256_sub_ps(_mm256_add_ps(oy, _mm256_mul_ps(t, dy)),
+                                                           _mm256_set1_ps(q.cy))));
+      const __m256 z = _mm256_add_ps(oz, _mm256_mul_ps(t, dz));
+      hit_now = _mm256_and_ps(
+          _mm256_and_ps(
+              _mm256_cmp_ps(_mm256_andnot_ps(sign, denom), _mm256_set1_ps(1e-9f), _CMP_NLT_UQ),
+              _mm256_and_ps(_mm256_cmp_ps(along, zero, _CMP_GE_OQ),
+                            _mm256_cmp_ps(along, _mm256_set1_ps(q.half_x), _CMP_LE_OQ))),
+          _mm256_and_ps(_mm256_cmp_ps(z, _mm256_set1_ps(q.z), _CMP_GE_OQ),
+                        _mm256_cmp_ps(z, _mm256_set1_ps(q.z_top), _CMP_LE_OQ)));
+      back_now = _mm256_cmp_ps(denom, zero, _CMP_GT_OQ);
+    }
+    hit_now = _mm256_and_ps(hit_now, _mm256_and_ps(_mm256_cmp_ps(t, zero, _CMP_GT_OQ),
+                                                   _mm256_cmp_ps(t, best, _CMP_LT_OQ)));
+    best = _mm256_blendv_ps(best, t, hit_now);
+    best_hit = _mm256_castps_si256(_mm256_blendv_ps(
+        _mm256_castsi256_ps(best_hit), _mm256_castsi256_ps(_mm256_set1_epi32(idx)), hit_now));
+    best_u = _mm256_blendv_ps(best_u, u, hit_now);
+    best_v = _mm256_blendv_ps(best_v, v, hit_now);
+    wall_back = _mm256_blendv_ps(wall_back, back_now, hit_now);
+  }
+  alignas(32) float us[8], vs[8];
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit + k), best_hit);
+  _mm256_store_ps(us, best_u);
+  _mm256_store_ps(vs, best_v);
+  const int wall_back_bits = _mm256_movemask_ps(wall_back);
+  for (int j = 0; j < 8; ++j) {
+    const int h = hit[k + j];
+    const bool pattern = h >= 0 && p.primitives[h].pattern;
+    back[k + j] = pattern ? p.pattern->is_black(us[j], vs[j]) : (wall_back_bits >> j & 1) != 0;
+  }
+}
 }  // namespace
 
 Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground, Kernels kernels)
@@ -622,6 +750,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       const bool all = tile_counts_[tile] == kAllPrimitives;
       const int count = all ? static_cast<int>(prim_count) : tile_counts_[tile];
       const std::uint16_t* list = &tile_lists_[tile * kMaxPrimitivesPerTile];
+      const PrimitiveList prims{primitives_.data(), list, all, count, ox, oy, oz, scene.pattern};
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
@@ -642,6 +771,11 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
               m, shading, g, valid + rays, dst, labels ? labels->data() + row + x0 : nullptr);
           continue;
         }
+        int hits[kTileWidth];
+        bool backs[kTileWidth];
+        const int vector_lanes = use_avx2_ ? m / 8 * 8 : 0;
+        for (int k = 0; k < vector_lanes; k += 8) nearest_hits_avx2(prims, g, k, hits, backs);
+        for (int k = vector_lanes; k < m; ++k) hits[k] = nearest_hit(prims, g, k, backs[k]);
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
@@ -650,41 +784,10 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             if (labels) (*labels)[i] = Label::outside_lens;
             continue;
           }
-          float best = g.t[k];
-          int hit = -1;
-          bool back = false;
-          for (int j = 0; j < count; ++j) {
-            const int idx = all ? j : list[j];
-            const Primitive& q = primitives_[idx];
-            ++stats.primitive_tests;
-            if (!q.wall) {
-              const float t = (q.z - oz) / g.dz[k];
-              if (!(t > 0.f && t < best)) continue;
-              const float px_m = ox + t * g.dx[k] - q.cx;
-              const float py_m = oy + t * g.dy[k] - q.cy;
-              const float u = q.c * px_m + q.s * py_m;
-              const float v = -q.s * px_m + q.c * py_m;
-              const bool inside = q.disk ? px_m * px_m + py_m * py_m <= q.half_y
-                                         : std::abs(u) <= q.half_x && std::abs(v) <= q.half_y;
-              if (inside) {
-                best = t;
-                hit = idx;
-                back = q.pattern && scene.pattern->is_black(u, v);
-              }
-            } else {
-              const float denom = q.nx * g.dx[k] + q.ny * g.dy[k];
-              if (std::abs(denom) < 1e-9f) continue;
-              const float t = (q.nx * (q.cx - ox) + q.ny * (q.cy - oy)) / denom;
-              if (!(t > 0.f && t < best)) continue;
-              const float along = q.c * (ox + t * g.dx[k] - q.cx) + q.s * (oy + t * g.dy[k] - q.cy);
-              const float z = oz + t * g.dz[k];
-              if (along >= 0.f && along <= q.half_x && z >= q.z && z <= q.z_top) {
-                best = t;
-                hit = idx;
-                back = denom > 0.f;  // the ray runs along the normal: it sees the back side
-              }
-            }
-          }
+          stats.primitive_tests += count;
+          const int hit = hits[k];
+          const bool back = backs[k];
+          const float best = g.t[k];
           if (hit >= 0) {
             const Primitive& q = primitives_[hit];
             const std::uint16_t* r = back ? q.radiance_back : q.radiance;

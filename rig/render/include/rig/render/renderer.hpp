@@ -21,6 +21,24 @@ namespace rig::render {
 class FrameExposure;
 struct Image;
 
+namespace detail {
+//! A scene primitive flattened for the renderer's inner loop, in the field frame (floats).
+struct RenderPrimitive {
+  bool wall = false;
+  bool disk = false;
+  bool pattern = false;
+  float cx = 0, cy = 0, z = 0;   //!< patch centre and height; wall start point
+  float c = 1, s = 0;            //!< patch yaw cosine/sine; wall direction
+  float half_x = 0, half_y = 0;  //!< patch half sizes (disk: radius, radius^2); wall length
+  float z_top = 0;               //!< wall top
+  float nx = 0, ny = 0;          //!< wall normal
+  std::uint16_t radiance[3] = {0, 0, 0};  //!< lit radiance (walls: per side below)
+  std::uint16_t radiance_back[3] = {0, 0, 0};
+  Label label = Label::marker;
+  float bound_x = 0, bound_y = 0, bound_z = 0, bound_radius = 0;  //!< bounding sphere
+};
+}  // namespace detail
+
 //! Scene radiance the lens forms on the sensor, per pixel and channel, as
 //! fixed point: kRadianceOne is white paper lit by the full sun and sky.
 struct RadianceImage {
@@ -74,21 +92,7 @@ class Renderer {
     float pixel_angle_rad = 0;  //!< angle between neighbouring pixels' rays
     bool empty = true;          //!< no pixel of the tile sees through the lens
   };
-  //! A scene primitive flattened for the inner loop, in the field frame (floats).
-  struct Primitive {
-    bool wall = false;
-    bool disk = false;
-    bool pattern = false;
-    float cx = 0, cy = 0, z = 0;   //!< patch centre and height; wall start point
-    float c = 1, s = 0;            //!< patch yaw cosine/sine; wall direction
-    float half_x = 0, half_y = 0;  //!< patch half sizes (disk: radius, radius^2); wall length
-    float z_top = 0;               //!< wall top
-    float nx = 0, ny = 0;          //!< wall normal
-    std::uint16_t radiance[3] = {0, 0, 0};  //!< lit radiance (walls: per side below)
-    std::uint16_t radiance_back[3] = {0, 0, 0};
-    Label label = Label::marker;
-    float bound_x = 0, bound_y = 0, bound_z = 0, bound_radius = 0;  //!< bounding sphere
-  };
+  using Primitive = detail::RenderPrimitive;
 
   //! Where the shaded pixels go: a radiance image, or the sensor and an 8-bit image.
   struct Output {
