@@ -37,26 +37,38 @@ struct GroundPassInput {
   int sand_mask, sand_bits, sand_texels, top_level;
 };
 
-// Per-row outputs of the ground pass.
+// One row of the ground pass's outputs, as the shading reads them.
 struct GroundPassRow {
-  float dx[Renderer::kTileWidth], dy[Renderer::kTileWidth], dz[Renderer::kTileWidth];
-  float t[Renderer::kTileWidth];         // ground hit distance; infinity for none
-  int sand[Renderer::kTileWidth];        // texel index in SandTexture's flat mip chains
-  int sand_block[Renderer::kTileWidth];  // the same texel's index in mono_blocked
-  int mark_x[Renderer::kTileWidth],
-      mark_y[Renderer::kTileWidth];  // marking texel from the grid's corner
+  const float *dx, *dy, *dz;
+  const float* t;              // ground hit distance; infinity for none
+  const int* sand;             // texel index in SandTexture's flat mip chains
+  const int* sand_block;       // the same texel's index in mono_blocked
+  const int *mark_x, *mark_y;  // marking texel from the grid's corner
+};
+
+// Outputs of the ground pass for a whole tile of rays (rows of kTileWidth): one call per
+// tile rather than per row saves setting up its constants sixteen times.
+struct GroundPassTile {
+  float dx[Renderer::kTilePixels], dy[Renderer::kTilePixels], dz[Renderer::kTilePixels];
+  float t[Renderer::kTilePixels];
+  int sand[Renderer::kTilePixels], sand_block[Renderer::kTilePixels];
+  int mark_x[Renderer::kTilePixels], mark_y[Renderer::kTilePixels];
+  GroundPassRow row(int y) const {
+    const int o = y * Renderer::kTileWidth;
+    return {dx + o, dy + o, dz + o, t + o, sand + o, sand_block + o, mark_x + o, mark_y + o};
+  }
 };
 
 // Rotates the rays and intersects them with the ground, choosing each pixel's
 // sand texel and mip level, eight lanes at a time with GCC's vector extensions
 // (auto-vectorisation gives up on this loop); cloned for AVX2 where the CPU has
-// it, SSE2 pairs otherwise. The row arrays are padded to a multiple of eight.
+// it, SSE2 pairs otherwise. The tile arrays are padded to a multiple of eight.
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = std::int32_t __attribute__((vector_size(32)));
 
 __attribute__((target_clones("avx2", "default"))) void ground_pass(
     int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
-    const GroundPassInput& in, GroundPassRow& __restrict out) {
+    const GroundPassInput& in, GroundPassTile& __restrict out) {
   const float inf = std::numeric_limits<float>::infinity();
   const Float8 zero8 = {};
   const bool above = in.oz > 0.f;
@@ -737,7 +749,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const std::uint8_t* const valid = valid_.data();
 
   RenderStats stats;
-  GroundPassRow g;
+  GroundPassTile ground;
   // With the sensor fused in, a band of tile rows is shaded into a buffer that stays in
   // the L2 cache and exposed row by row once the band is complete.
   if (out.exposure) band_.resize(static_cast<std::size_t>(w) * kTileHeight * kChannels);
@@ -752,6 +764,11 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       const std::uint16_t* list = &tile_lists_[tile * kMaxPrimitivesPerTile];
       const PrimitiveList prims{primitives_.data(), list, all, count, ox, oy, oz, scene.pattern};
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
+      const std::size_t rays = tile * kTilePixels;
+      if (!cone.empty) {
+        ground_pass((y1 - y0) * kTileWidth, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in,
+                    ground);
+      }
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
         const int m = x1 - x0;
@@ -764,11 +781,12 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             std::fill(labels->begin() + row + x0, labels->begin() + row + x1, Label::outside_lens);
           continue;
         }
-        const std::size_t rays = tile * kTilePixels + static_cast<std::size_t>(y - y0) * kTileWidth;
-        ground_pass(m, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, g);
+        const GroundPassRow g = ground.row(y - y0);
+        const std::uint8_t* row_valid =
+            valid + rays + static_cast<std::size_t>(y - y0) * kTileWidth;
         if (vector_rows && count == 0) {
           stats.glint_pixels += shade_unobstructed_row_mono_avx2(
-              m, shading, g, valid + rays, dst, labels ? labels->data() + row + x0 : nullptr);
+              m, shading, g, row_valid, dst, labels ? labels->data() + row + x0 : nullptr);
           continue;
         }
         int hits[kTileWidth];
@@ -779,7 +797,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
-          if (!valid[rays + k]) {
+          if (!row_valid[k]) {
             for (int c = 0; c < kChannels; ++c) px[c] = 0;
             if (labels) (*labels)[i] = Label::outside_lens;
             continue;
