@@ -1,5 +1,6 @@
 // Frames per second of the renderer at full resolution on one core:
 //   build/bench/bench_render --benchmark_counters_tabular=true
+// On a busy machine: --benchmark_repetitions=10 --benchmark_min_time=0.5 (adds "_min").
 // Each camera renders a landing approach scene (vehicle with pattern, disks, a
 // drop box, another MAV) from a moving, tilted MAV: the ray table is rotated per
 // frame, nothing is precomputed for a pose. "render" is ray casting only,
@@ -8,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -74,6 +76,12 @@ void run(benchmark::State& state, const char* camera_name, bool with_sensor) {
   state.counters["Mpx"] = camera.lens.width_px * camera.lens.height_px / 1e6;
 }
 
+// With --benchmark_repetitions the fastest repetition is reported too: on a shared
+// machine it is the figure least disturbed by other processes.
+double min_of(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+}
+
 void BM_render_landing_bottom_mono(benchmark::State& s) {
   run(s, "landing_bottom", false);
 }
@@ -93,11 +101,29 @@ void BM_frame_picking_colour_rgb(benchmark::State& s) {
   run(s, "picking_colour", true);
 }
 
-BENCHMARK(BM_render_landing_bottom_mono)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_render_landing_front_mono)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_render_picking_colour_rgb)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_frame_landing_bottom_mono)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_frame_landing_front_mono)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_frame_picking_colour_rgb)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_render_landing_bottom_mono)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_render_landing_front_mono)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_render_picking_colour_rgb)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_frame_landing_bottom_mono)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_frame_landing_front_mono)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_frame_picking_colour_rgb)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
 
 }  // namespace

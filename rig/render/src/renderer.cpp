@@ -791,9 +791,14 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
         }
         int hits[kTileWidth];
         bool backs[kTileWidth];
-        const int vector_lanes = use_avx2_ ? m / 8 * 8 : 0;
-        for (int k = 0; k < vector_lanes; k += 8) nearest_hits_avx2(prims, g, k, hits, backs);
-        for (int k = vector_lanes; k < m; ++k) hits[k] = nearest_hit(prims, g, k, backs[k]);
+        if (count == 0) {  // colour rows and the portable path: nothing to test
+          std::fill(hits, hits + m, -1);
+          std::fill(backs, backs + m, false);
+        } else {
+          const int vector_lanes = use_avx2_ ? m / 8 * 8 : 0;
+          for (int k = 0; k < vector_lanes; k += 8) nearest_hits_avx2(prims, g, k, hits, backs);
+          for (int k = vector_lanes; k < m; ++k) hits[k] = nearest_hit(prims, g, k, backs[k]);
+        }
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
