@@ -853,9 +853,24 @@ void Renderer::refresh_marking_slots(const MarkingMap& marks) {
 void Renderer::expose_band(int ty, const FrameExposure& exposure, Image& image) const {
   const std::size_t row_elements = static_cast<std::size_t>(width()) * channels();
   const int y0 = ty * kTileHeight, y1 = std::min(height(), y0 + kTileHeight);
+  const TileCone* band_tiles = &tiles_[static_cast<std::size_t>(ty) * tiles_x_];
   for (int y = y0; y < y1; ++y) {
-    exposure.expose_span(&band_[(y - y0) * row_elements], 0, y, width(),
-                         &image.data[y * row_elements]);
+    const std::uint16_t* radiance = &band_[(y - y0) * row_elements];
+    std::uint8_t* dst = &image.data[y * row_elements];
+    // Runs of tiles outside the lens (zero radiance) take the sensor's table.
+    for (int tx = 0; tx < tiles_x_;) {
+      const bool dark = band_tiles[tx].empty;
+      int end = tx + 1;
+      while (end < tiles_x_ && band_tiles[end].empty == dark) ++end;
+      const int x0 = tx * kTileWidth, x1 = std::min(width(), end * kTileWidth);
+      const std::size_t e0 = static_cast<std::size_t>(x0) * channels();
+      if (dark) {
+        exposure.expose_dark_span(x0, y, x1 - x0, dst + e0);
+      } else {
+        exposure.expose_span(radiance + e0, x0, y, x1 - x0, dst + e0);
+      }
+      tx = end;
+    }
   }
 }
 

@@ -127,6 +127,18 @@ FrameExposure SensorSimulator::begin_frame(int width, int height, int channels, 
   e.noise_span_ = noise_.size() - e.row_elements_ + 1;
   e.noise_offset_ = noise_offset_;
   e.noise_ = noise_.data();
+  // Zero radiance: vignetting scales nothing, so the value is the black level plus noise,
+  // computed with expose_row_mono's operations (one 256-pixel row of every noise value).
+  std::array<std::uint16_t, 256> zero{};
+  std::array<std::int8_t, 256> every_noise{};
+  for (int i = 0; i < 256; ++i) every_noise[i] = static_cast<std::int8_t>(i - 128);
+  RowSensor dark{};
+  dark.scale[0] = e.scale_[0];
+  dark.black = e.black_;
+  dark.read_var = e.read_var_;
+  dark.shot = e.shot_;
+  dark.inv_half_diag2 = 0.f;  // gain 1: any finite gain times zero radiance is zero
+  expose_row_mono(zero.data(), e.dark_.data(), every_noise.data(), 256, dark);
 
   truth.exposure_s = exposure_s_;
   truth.gain = s.gain;
@@ -138,6 +150,12 @@ FrameExposure SensorSimulator::begin_frame(int width, int height, int channels, 
   truth.black_level_dn = s.black_level_dn;
   truth.noise_offset = noise_offset_;
   return e;
+}
+
+void FrameExposure::expose_dark_span(int x0, int y, int n, std::uint8_t* dst) const {
+  const std::int8_t* noise = noise_ + (noise_offset_ + y * row_elements_) % noise_span_ +
+                             static_cast<std::size_t>(x0) * channels_;
+  for (int e = 0; e < n * channels_; ++e) dst[e] = dark_[noise[e] + 128];
 }
 
 void FrameExposure::expose_span(const std::uint16_t* radiance, int x0, int y, int n,

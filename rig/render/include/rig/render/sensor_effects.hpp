@@ -48,6 +48,9 @@ class FrameExposure {
   //! Exposes `n` pixels of row `y` from column `x0`: `radiance` holds their channels
   //! interleaved, `dst` points at pixel (x0, y) of the image.
   void expose_span(const std::uint16_t* radiance, int x0, int y, int n, std::uint8_t* dst) const;
+  //! expose_span for `n` pixels of zero radiance (outside a fisheye's image circle): the
+  //! same bytes by a table of the 256 noise values, looked up per pixel.
+  void expose_dark_span(int x0, int y, int n, std::uint8_t* dst) const;
   int channels() const { return channels_; }
 
  private:
@@ -60,6 +63,7 @@ class FrameExposure {
   std::size_t noise_span_ = 1;    // row starts wrap here so a row's noise never wraps
   std::uint64_t noise_offset_ = 0;
   const std::int8_t* noise_ = nullptr;
+  std::array<std::uint8_t, 256> dark_{};  // bytes of zero radiance per noise value + 128
 };
 
 class SensorSimulator {
