@@ -799,6 +799,24 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           for (int k = 0; k < vector_lanes; k += 8) nearest_hits_avx2(prims, g, k, hits, backs);
           for (int k = vector_lanes; k < m; ++k) hits[k] = nearest_hit(prims, g, k, backs[k]);
         }
+        if (vector_rows) {
+          // The lanes no primitive covers are shaded as an unobstructed row (covered lanes
+          // count as outside the lens there), then the primitives are painted over.
+          std::uint8_t open[kTileWidth];
+          for (int k = 0; k < m; ++k) open[k] = row_valid[k] && hits[k] < 0;
+          Label* row_labels = labels ? labels->data() + row + x0 : nullptr;
+          stats.glint_pixels +=
+              shade_unobstructed_row_mono_avx2(m, shading, g, open, dst, row_labels);
+          for (int k = 0; k < m; ++k) {
+            if (!row_valid[k]) continue;
+            stats.primitive_tests += count;
+            if (hits[k] < 0) continue;
+            const Primitive& q = primitives_[hits[k]];
+            dst[k] = backs[k] ? q.radiance_back[0] : q.radiance[0];
+            if (row_labels) row_labels[k] = q.label;
+          }
+          continue;
+        }
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
