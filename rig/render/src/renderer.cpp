@@ -1,11 +1,16 @@
 #include "rig/render/renderer.hpp"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+
+#include "rig/render/sensor_effects.hpp"
 
 namespace rig::render {
 
@@ -32,25 +37,38 @@ struct GroundPassInput {
   int sand_mask, sand_bits, sand_texels, top_level;
 };
 
-// Per-row outputs of the ground pass.
+// One row of the ground pass's outputs, as the shading reads them.
 struct GroundPassRow {
-  float dx[Renderer::kTileWidth], dy[Renderer::kTileWidth], dz[Renderer::kTileWidth];
-  float t[Renderer::kTileWidth];   // ground hit distance; infinity for none
-  int sand[Renderer::kTileWidth];  // texel index within the chosen mip level
-  int mark_x[Renderer::kTileWidth],
-      mark_y[Renderer::kTileWidth];  // marking texel from the grid's corner
+  const float *dx, *dy, *dz;
+  const float* t;              // ground hit distance; infinity for none
+  const int* sand;             // texel index in SandTexture's flat mip chains
+  const int* sand_block;       // the same texel's index in mono_blocked
+  const int *mark_x, *mark_y;  // marking texel from the grid's corner
+};
+
+// Outputs of the ground pass for a whole tile of rays (rows of kTileWidth): one call per
+// tile rather than per row saves setting up its constants sixteen times.
+struct GroundPassTile {
+  float dx[Renderer::kTilePixels], dy[Renderer::kTilePixels], dz[Renderer::kTilePixels];
+  float t[Renderer::kTilePixels];
+  int sand[Renderer::kTilePixels], sand_block[Renderer::kTilePixels];
+  int mark_x[Renderer::kTilePixels], mark_y[Renderer::kTilePixels];
+  GroundPassRow row(int y) const {
+    const int o = y * Renderer::kTileWidth;
+    return {dx + o, dy + o, dz + o, t + o, sand + o, sand_block + o, mark_x + o, mark_y + o};
+  }
 };
 
 // Rotates the rays and intersects them with the ground, choosing each pixel's
 // sand texel and mip level, eight lanes at a time with GCC's vector extensions
 // (auto-vectorisation gives up on this loop); cloned for AVX2 where the CPU has
-// it, SSE2 pairs otherwise. The row arrays are padded to a multiple of eight.
+// it, SSE2 pairs otherwise. The tile arrays are padded to a multiple of eight.
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = std::int32_t __attribute__((vector_size(32)));
 
 __attribute__((target_clones("avx2", "default"))) void ground_pass(
     int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
-    const GroundPassInput& in, GroundPassRow& __restrict out) {
+    const GroundPassInput& in, GroundPassTile& __restrict out) {
   const float inf = std::numeric_limits<float>::infinity();
   const Float8 zero8 = {};
   const bool above = in.oz > 0.f;
@@ -91,9 +109,16 @@ __attribute__((target_clones("avx2", "default"))) void ground_pass(
     // Index into the flat mip chain: level L starts at 4 (N^2 - (N >> L)^2) / 3.
     const Int8 side = (in.sand_mask + 1) >> level;
     const Int8 level_start = (in.sand_texels - side * side) / 3 * 4;
-    const Int8 sand =
-        level_start + (((sy >> level) & lmask) << (in.sand_bits - level)) + ((sx >> level) & lmask);
+    const Int8 tx = (sx >> level) & lmask, ty = (sy >> level) & lmask;
+    const Int8 side_bits = in.sand_bits - level;
+    const Int8 sand = level_start + (ty << side_bits) + tx;
     std::memcpy(out.sand + k, &sand, sizeof sand);
+    // SandTexture::blocked_offset, lane by lane.
+    constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
+    const Int8 block = ((ty >> kB) << (side_bits - kB)) + (tx >> kB);
+    const Int8 sand_block =
+        level_start + (block << (2 * kB)) + ((ty & kBMask) << kB) + (tx & kBMask);
+    std::memcpy(out.sand_block + k, &sand_block, sizeof sand_block);
     const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
     Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
     mx += mxf < __builtin_convertvector(mx, Float8);
@@ -122,10 +147,332 @@ int shade_glint(const Eigen::Vector3f& normal, const Eigen::Vector3f& sun, float
   }
   return brighter ? 1 : 0;
 }
+
+// What the ground looks like this frame, for the per-pixel shading.
+struct GroundShading {
+  const std::uint8_t* sand_mono;          // SandTexture::mono_blocked
+  const std::uint32_t* sand_rgb;          // SandTexture::rgb_flat
+  std::uint32_t sand_scale;               // sand texel byte -> radiance, in 1/256 steps
+  const std::uint8_t* const* mark_tiles;  // marking grid tiles (null: no paint)
+  const std::int32_t* mark_slot;          // per grid tile: its slot in mark_texels, 0 for none
+  const std::uint8_t* mark_texels;        // painted tiles one after another; slot 0 is bare
+  unsigned mark_tiles_x, mark_tiles_y;
+  const std::uint16_t (*palette)[3];  // radiance per paint index
+  std::uint16_t sky[3];               // radiance of the sky
+  const Eigen::Vector3f* facet_normals;
+  Eigen::Vector3f sun;
+  float cos_glint, glint_radiance;
+};
+
+// Paint index (0: none) of lane k's marking texel.
+std::uint8_t paint_at(const GroundShading& s, const GroundPassRow& g, int k) {
+  constexpr int kShift = MarkingMap::kTileShift, kMask = (1 << kShift) - 1;
+  const unsigned mtx = static_cast<unsigned>(g.mark_x[k]) >> kShift;
+  const unsigned mty = static_cast<unsigned>(g.mark_y[k]) >> kShift;
+  if (mtx >= s.mark_tiles_x || mty >= s.mark_tiles_y) return 0;  // unsigned: negatives fail too
+  const std::uint8_t* t = s.mark_tiles[mty * s.mark_tiles_x + mtx];
+  return t ? t[((g.mark_y[k] & kMask) << kShift) + (g.mark_x[k] & kMask)] : 0;
+}
+
+// Shades lane k's ground hit: paint where the marking grid has it, else sand (and its
+// glint). Adds the glint to `glints`.
+template <int kChannels>
+Label shade_ground(const GroundShading& s, const GroundPassRow& g, int k, std::uint16_t* px,
+                   int& glints) {
+  if (const std::uint8_t paint = paint_at(s, g, k)) {
+    for (int c = 0; c < kChannels; ++c) px[c] = s.palette[paint][c];
+    return Label::marking;
+  }
+  unsigned facet;
+  if constexpr (kChannels == 3) {
+    const std::uint32_t texel = s.sand_rgb[g.sand[k]];
+    for (int c = 0; c < 3; ++c) {
+      px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * s.sand_scale) >> 8);
+    }
+    facet = texel >> 24;
+  } else {
+    const std::uint8_t texel = s.sand_mono[g.sand_block[k]];
+    px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
+    facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k])) : 0u;
+  }
+  if (facet) {
+    glints += shade_glint<kChannels>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k],
+                                     s.cos_glint, s.glint_radiance, px);
+  }
+  return Label::ground;
+}
+
+// Shades lane k of a row no primitive can reach: outside the lens, sky or ground.
+template <int kChannels>
+Label shade_unobstructed(const GroundShading& s, const GroundPassRow& g, const std::uint8_t* valid,
+                         int k, std::uint16_t* px, int& glints) {
+  if (!valid[k]) {
+    for (int c = 0; c < kChannels; ++c) px[c] = 0;
+    return Label::outside_lens;
+  }
+  if (!(g.t[k] < std::numeric_limits<float>::infinity())) {
+    for (int c = 0; c < kChannels; ++c) px[c] = s.sky[c];
+    return Label::sky;
+  }
+  return shade_ground<kChannels>(s, g, k, px, glints);
+}
+
+// Paint indices (one byte per lane) of group k from the lanes' marking slots; lanes off
+// the grid or on bare tiles have slot 0, whose texels are all 0.
+__attribute__((target("avx2"))) std::uint64_t paint_bytes_avx2(const GroundShading& s,
+                                                               const GroundPassRow& g, int k,
+                                                               __m256i slot) {
+  constexpr int kShift = MarkingMap::kTileShift;
+  const __m256i mask = _mm256_set1_epi32((1 << kShift) - 1);
+  const __m256i mx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k));
+  const __m256i my = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k));
+  const __m256i texel =
+      _mm256_add_epi32(_mm256_slli_epi32(slot, 2 * kShift),
+                       _mm256_or_si256(_mm256_slli_epi32(_mm256_and_si256(my, mask), kShift),
+                                       _mm256_and_si256(mx, mask)));
+  alignas(32) std::int32_t index[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(index), texel);
+  std::uint64_t bytes = 0;
+  for (int j = 0; j < 8; ++j) bytes |= std::uint64_t{s.mark_texels[index[j]]} << (8 * j);
+  return bytes;
+}
+
+// Mono radiance of each lane's paint index (one byte per lane).
+__attribute__((target("avx2"))) __m256i palette_avx2(const GroundShading& s,
+                                                     std::uint64_t paint_bytes) {
+  alignas(32) std::int32_t radiance[8];
+  for (int j = 0; j < 8; ++j) radiance[j] = s.palette[(paint_bytes >> (8 * j)) & 0xffu][0];
+  return _mm256_load_si256(reinterpret_cast<const __m256i*>(radiance));
+}
+
+// A mono row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
+// sky, paint and sand. Groups of eight where a lane shows a glint facet go through
+// shade_unobstructed, as does a row's tail: the bytes are those of the portable path.
+// Returns the glint count.
+__attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, const GroundShading& s,
+                                                                     const GroundPassRow& g,
+                                                                     const std::uint8_t* valid,
+                                                                     std::uint16_t* dst,
+                                                                     Label* labels) {
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+  const __m256i tiles_x = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_x));
+  const __m256i tiles_y = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_y));
+  const __m256i sand_scale = _mm256_set1_epi32(static_cast<int>(s.sand_scale));
+  const __m256i sky = _mm256_set1_epi32(s.sky[0]);
+  int glints = 0;
+  int k = 0;
+  for (; k + 8 <= m; k += 8) {
+    std::uint64_t valid_bytes;
+    std::memcpy(&valid_bytes, valid + k, sizeof valid_bytes);
+    const __m256i lane_valid = _mm256_cmpgt_epi32(
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(valid_bytes))), zero);
+    const __m256i hit_ground = _mm256_and_si256(
+        lane_valid, _mm256_castps_si256(_mm256_cmp_ps(_mm256_loadu_ps(g.t + k), inf, _CMP_LT_OQ)));
+    // Marking tile of each ground lane; any painted tile sends the group to the scalar path.
+    const __m256i mtx = _mm256_srli_epi32(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k)), MarkingMap::kTileShift);
+    const __m256i mty = _mm256_srli_epi32(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k)), MarkingMap::kTileShift);
+    const __m256i in_grid = _mm256_and_si256(
+        hit_ground,
+        _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
+    const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
+    // Usually all eight lanes are in one marking tile (1.28 m): then one slot says it all.
+    const int in_bits = _mm256_movemask_ps(_mm256_castsi256_ps(in_grid));
+    const int same_tile_bits = _mm256_movemask_ps(
+        _mm256_castsi256_ps(_mm256_cmpeq_epi32(tile, _mm256_permutevar8x32_epi32(tile, zero))));
+    __m256i slot = zero;
+    if (in_bits == 0xff && same_tile_bits == 0xff) {
+      slot = _mm256_set1_epi32(s.mark_slot[_mm256_cvtsi256_si32(tile)]);
+    } else if (in_bits != 0) {
+      slot = _mm256_mask_i32gather_epi32(zero, s.mark_slot, tile, in_grid, 4);
+    }
+    const std::uint64_t paint_bytes =
+        _mm256_testz_si256(slot, slot) ? 0 : paint_bytes_avx2(s, g, k, slot);
+    const __m256i paint =
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(paint_bytes)));
+    const __m256i has_paint = _mm256_cmpgt_epi32(paint, zero);
+    // Sand texels by scalar loads: Zen 3 runs these faster than a gather. Every lane's index
+    // is within the texture (the ground pass masks and clamps it), so none is skipped.
+    std::uint64_t texel_bytes = 0;
+    for (int j = 0; j < 8; ++j) {
+      texel_bytes |= std::uint64_t{s.sand_mono[g.sand_block[k + j]]} << (8 * j);
+    }
+    const __m256i texel =
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(texel_bytes)));
+    // Paint covers a facet, as in shade_ground.
+    const __m256i facet = _mm256_andnot_si256(
+        has_paint, _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground));
+    if (!_mm256_testz_si256(facet, facet)) {
+      for (int j = k; j < k + 8; ++j) {
+        const Label label = shade_unobstructed<1>(s, g, valid, j, dst + j, glints);
+        if (labels) labels[j] = label;
+      }
+      continue;
+    }
+    // Truncated to 16 bits as the scalar cast does, then packed without saturating.
+    const __m256i sand = _mm256_and_si256(
+        _mm256_srli_epi32(
+            _mm256_mullo_epi32(_mm256_and_si256(texel, _mm256_set1_epi32(0xfe)), sand_scale), 8),
+        _mm256_set1_epi32(0xffff));
+    const __m256i ground =
+        paint_bytes ? _mm256_blendv_epi8(sand, palette_avx2(s, paint_bytes), has_paint) : sand;
+    const __m256i value = _mm256_and_si256(lane_valid, _mm256_blendv_epi8(sky, ground, hit_ground));
+    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(value, value), 0x08);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + k), _mm256_castsi256_si128(packed));
+    if (labels) {
+      const int valid_bits = _mm256_movemask_ps(_mm256_castsi256_ps(lane_valid));
+      const int ground_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hit_ground));
+      const int paint_bits = _mm256_movemask_ps(_mm256_castsi256_ps(has_paint));
+      for (int j = 0; j < 8; ++j) {
+        labels[k + j] = !(valid_bits >> j & 1)   ? Label::outside_lens
+                        : (paint_bits >> j & 1)  ? Label::marking
+                        : (ground_bits >> j & 1) ? Label::ground
+                                                 : Label::sky;
+      }
+    }
+  }
+  for (; k < m; ++k) {
+    const Label label = shade_unobstructed<1>(s, g, valid, k, dst + k, glints);
+    if (labels) labels[k] = label;
+  }
+  return glints;
+}
+
+// The primitives a tile's rays may hit, and the camera position, for the hit tests.
+struct PrimitiveList {
+  const detail::RenderPrimitive* primitives;
+  const std::uint16_t* list;  // indices into primitives, unless all
+  bool all;                   // test every primitive (the tile's list overflowed)
+  int count;
+  float ox, oy, oz;
+  const LandingPattern* pattern;
+  int index(int j) const { return all ? j : list[j]; }
+};
+
+// Nearest primitive hit by lane k's ray before the ground (-1: none) and whether the ray
+// sees its back (wall) or black paint (pattern).
+int nearest_hit(const PrimitiveList& p, const GroundPassRow& g, int k, bool& back) {
+  float best = g.t[k];
+  int hit = -1;
+  back = false;
+  for (int j = 0; j < p.count; ++j) {
+    const int idx = p.index(j);
+    const detail::RenderPrimitive& q = p.primitives[idx];
+    if (!q.wall) {
+      const float t = (q.z - p.oz) / g.dz[k];
+      if (!(t > 0.f && t < best)) continue;
+      const float px_m = p.ox + t * g.dx[k] - q.cx;
+      const float py_m = p.oy + t * g.dy[k] - q.cy;
+      const float u = q.c * px_m + q.s * py_m;
+      const float v = -q.s * px_m + q.c * py_m;
+      const bool inside = q.disk ? px_m * px_m + py_m * py_m <= q.half_y
+                                 : std::abs(u) <= q.half_x && std::abs(v) <= q.half_y;
+      if (inside) {
+        best = t;
+        hit = idx;
+        back = q.pattern && p.pattern->is_black(u, v);
+      }
+    } else {
+      const float denom = q.nx * g.dx[k] + q.ny * g.dy[k];
+      if (std::abs(denom) < 1e-9f) continue;
+      const float t = (q.nx * (q.cx - p.ox) + q.ny * (q.cy - p.oy)) / denom;
+      if (!(t > 0.f && t < best)) continue;
+      const float along = q.c * (p.ox + t * g.dx[k] - q.cx) + q.s * (p.oy + t * g.dy[k] - q.cy);
+      const float z = p.oz + t * g.dz[k];
+      if (along >= 0.f && along <= q.half_x && z >= q.z && z <= q.z_top) {
+        best = t;
+        hit = idx;
+        back = denom > 0.f;  // the ray runs along the normal: it sees the back side
+      }
+    }
+  }
+  return hit;
+}
+
+// nearest_hit for lanes [k, k + 8) at once, with the same float operations in the same
+// order, so each lane's answer is the scalar one. Patterns are looked up for the winner.
+__attribute__((target("avx2"))) void nearest_hits_avx2(const PrimitiveList& p,
+                                                       const GroundPassRow& g, int k, int* hit,
+                                                       bool* back) {
+  const __m256 dx = _mm256_loadu_ps(g.dx + k), dy = _mm256_loadu_ps(g.dy + k);
+  const __m256 dz = _mm256_loadu_ps(g.dz + k);
+  const __m256 zero = _mm256_setzero_ps();
+  const __m256 sign = _mm256_set1_ps(-0.f);
+  const __m256 ox = _mm256_set1_ps(p.ox), oy = _mm256_set1_ps(p.oy), oz = _mm256_set1_ps(p.oz);
+  __m256 best = _mm256_loadu_ps(g.t + k);
+  __m256i best_hit = _mm256_set1_epi32(-1);
+  __m256 best_u = zero, best_v = zero;
+  __m256 wall_back = zero;  // lanes whose current hit is a wall seen from behind
+  for (int j = 0; j < p.count; ++j) {
+    const int idx = p.index(j);
+    const detail::RenderPrimitive& q = p.primitives[idx];
+    __m256 hit_now, t;
+    __m256 u = zero, v = zero, back_now = zero;
+    if (!q.wall) {
+      t = _mm256_div_ps(_mm256_set1_ps(q.z - p.oz), dz);
+      const __m256 px_m =
+          _mm256_sub_ps(_mm256_add_ps(ox, _mm256_mul_ps(t, dx)), _mm256_set1_ps(q.cx));
+      const __m256 py_m =
+          _mm256_sub_ps(_mm256_add_ps(oy, _mm256_mul_ps(t, dy)), _mm256_set1_ps(q.cy));
+      u = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(q.c), px_m),
+                        _mm256_mul_ps(_mm256_set1_ps(q.s), py_m));
+      v = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(-q.s), px_m),
+                        _mm256_mul_ps(_mm256_set1_ps(q.c), py_m));
+      if (q.disk) {
+        hit_now = _mm256_cmp_ps(_mm256_add_ps(_mm256_mul_ps(px_m, px_m), _mm256_mul_ps(py_m, py_m)),
+                                _mm256_set1_ps(q.half_y), _CMP_LE_OQ);
+      } else {
+        hit_now = _mm256_and_ps(
+            _mm256_cmp_ps(_mm256_andnot_ps(sign, u), _mm256_set1_ps(q.half_x), _CMP_LE_OQ),
+            _mm256_cmp_ps(_mm256_andnot_ps(sign, v), _mm256_set1_ps(q.half_y), _CMP_LE_OQ));
+      }
+    } else {
+      const __m256 denom = _mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(q.nx), dx),
+                                         _mm256_mul_ps(_mm256_set1_ps(q.ny), dy));
+      t = _mm256_div_ps(_mm256_set1_ps(q.nx * (q.cx - p.ox) + q.ny * (q.cy - p.oy)), denom);
+      const __m256 along = _mm256_add_ps(
+          _mm256_mul_ps(_mm256_set1_ps(q.c), _mm256_sub_ps(_mm256_add_ps(ox, _mm256_mul_ps(t, dx)),
+                                                           _mm256_set1_ps(q.cx))),
+          _mm256_mul_ps(_mm256_set1_ps(q.s), _mm256_sub_ps(_mm256_add_ps(oy, _mm256_mul_ps(t, dy)),
+                                                           _mm256_set1_ps(q.cy))));
+      const __m256 z = _mm256_add_ps(oz, _mm256_mul_ps(t, dz));
+      hit_now = _mm256_and_ps(
+          _mm256_and_ps(
+              _mm256_cmp_ps(_mm256_andnot_ps(sign, denom), _mm256_set1_ps(1e-9f), _CMP_NLT_UQ),
+              _mm256_and_ps(_mm256_cmp_ps(along, zero, _CMP_GE_OQ),
+                            _mm256_cmp_ps(along, _mm256_set1_ps(q.half_x), _CMP_LE_OQ))),
+          _mm256_and_ps(_mm256_cmp_ps(z, _mm256_set1_ps(q.z), _CMP_GE_OQ),
+                        _mm256_cmp_ps(z, _mm256_set1_ps(q.z_top), _CMP_LE_OQ)));
+      back_now = _mm256_cmp_ps(denom, zero, _CMP_GT_OQ);
+    }
+    hit_now = _mm256_and_ps(hit_now, _mm256_and_ps(_mm256_cmp_ps(t, zero, _CMP_GT_OQ),
+                                                   _mm256_cmp_ps(t, best, _CMP_LT_OQ)));
+    best = _mm256_blendv_ps(best, t, hit_now);
+    best_hit = _mm256_castps_si256(_mm256_blendv_ps(
+        _mm256_castsi256_ps(best_hit), _mm256_castsi256_ps(_mm256_set1_epi32(idx)), hit_now));
+    best_u = _mm256_blendv_ps(best_u, u, hit_now);
+    best_v = _mm256_blendv_ps(best_v, v, hit_now);
+    wall_back = _mm256_blendv_ps(wall_back, back_now, hit_now);
+  }
+  alignas(32) float us[8], vs[8];
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit + k), best_hit);
+  _mm256_store_ps(us, best_u);
+  _mm256_store_ps(vs, best_v);
+  const int wall_back_bits = _mm256_movemask_ps(wall_back);
+  for (int j = 0; j < 8; ++j) {
+    const int h = hit[k + j];
+    const bool pattern = h >= 0 && p.primitives[h].pattern;
+    back[k + j] = pattern ? p.pattern->is_black(us[j], vs[j]) : (wall_back_bits >> j & 1) != 0;
+  }
+}
 }  // namespace
 
-Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground)
-    : camera_(camera), ground_(ground) {
+Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground, Kernels kernels)
+    : camera_(camera),
+      ground_(ground),
+      use_avx2_(kernels == Kernels::best && __builtin_cpu_supports("avx2")) {
   build_ray_table();
   build_tiles();
 }
@@ -218,19 +565,32 @@ Pose Renderer::camera_pose(const Pose& vehicle) const {
 
 RenderStats Renderer::render(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
                              std::vector<Label>* labels) {
-  return channels() == 3 ? render_impl<3>(scene, vehicle_pose, out, labels)
-                         : render_impl<1>(scene, vehicle_pose, out, labels);
+  out.width = width();
+  out.height = height();
+  out.channels = channels();
+  out.data.resize(static_cast<std::size_t>(width()) * height() * channels());
+  const Output to{&out, nullptr, nullptr};
+  return channels() == 3 ? render_impl<3>(scene, vehicle_pose, to, labels)
+                         : render_impl<1>(scene, vehicle_pose, to, labels);
+}
+
+RenderStats Renderer::render(const Scene& scene, const Pose& vehicle_pose,
+                             const FrameExposure& exposure, Image& out,
+                             std::vector<Label>* labels) {
+  if (out.width != width() || out.height != height() || exposure.channels() != channels() ||
+      out.data.size() != static_cast<std::size_t>(width()) * height() * channels()) {
+    throw std::invalid_argument("Renderer::render: the frame was begun for another camera size");
+  }
+  const Output to{nullptr, &exposure, &out};
+  return channels() == 3 ? render_impl<3>(scene, vehicle_pose, to, labels)
+                         : render_impl<1>(scene, vehicle_pose, to, labels);
 }
 
 template <int kChannels>
-RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, RadianceImage& out,
+RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, const Output& out,
                                   std::vector<Label>* labels) {
   const int w = width(), h = height();
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  out.width = w;
-  out.height = h;
-  out.channels = kChannels;
-  out.data.resize(n * kChannels);
   if (labels) labels->resize(n);
 
   const Pose cam = camera_pose(vehicle_pose);
@@ -351,14 +711,23 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const float cos_glint =
       static_cast<float>(std::cos(ground_.sand_model.glint_cone_deg * std::numbers::pi / 180.0));
   const float glint_rad = static_cast<float>(ground_.sand_model.glint_radiance);
-  const int tile_shift = MarkingMap::kTileShift;
-  const int tile_mask = (1 << tile_shift) - 1;
-  // Raw tile pointers of the marking grid for the inner loop.
-  mark_tiles_.resize(marks.tiles.size());
-  for (std::size_t i = 0; i < marks.tiles.size(); ++i) mark_tiles_[i] = marks.tiles[i].get();
-  const std::uint8_t* const* mark_tiles = mark_tiles_.data();
-  const unsigned mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
-  const unsigned mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
+  refresh_marking_slots(marks);
+  GroundShading shading{};
+  shading.sand_mono = sand.mono_blocked.data();
+  shading.sand_rgb = sand.rgb_flat.data();
+  shading.sand_scale = sand_scale;
+  shading.mark_tiles = mark_tiles_.data();
+  shading.mark_slot = mark_slot_.data();
+  shading.mark_texels = mark_texels_.data();
+  shading.mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
+  shading.mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
+  shading.palette = palette_radiance;
+  std::copy(sky_radiance, sky_radiance + 3, shading.sky);
+  shading.facet_normals = sand.facet_normals.data();
+  shading.sun = sun;
+  shading.cos_glint = cos_glint;
+  shading.glint_radiance = glint_rad;
+  const bool vector_rows = kChannels == 1 && use_avx2_;
 
   GroundPassInput in{};
   for (int r = 0; r < 3; ++r) {
@@ -377,12 +746,13 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   in.sand_texels = sand.size * sand.size;
   in.top_level = sand.levels - 1;
 
-  const std::uint8_t* const sand_mono = sand.mono_flat.data();
-  const std::uint32_t* const sand_rgb = sand.rgb_flat.data();
   const std::uint8_t* const valid = valid_.data();
 
   RenderStats stats;
-  GroundPassRow g;
+  GroundPassTile ground;
+  // With the sensor fused in, a band of tile rows is shaded into a buffer that stays in
+  // the L2 cache and exposed row by row once the band is complete.
+  if (out.exposure) band_.resize(static_cast<std::size_t>(w) * kTileHeight * kChannels);
   for (int ty = 0; ty < tiles_y_; ++ty) {
     for (int tx = 0; tx < tiles_x_; ++tx) {
       const std::size_t tile = static_cast<std::size_t>(ty) * tiles_x_ + tx;
@@ -392,62 +762,73 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       const bool all = tile_counts_[tile] == kAllPrimitives;
       const int count = all ? static_cast<int>(prim_count) : tile_counts_[tile];
       const std::uint16_t* list = &tile_lists_[tile * kMaxPrimitivesPerTile];
+      const PrimitiveList prims{primitives_.data(), list, all, count, ox, oy, oz, scene.pattern};
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
+      const std::size_t rays = tile * kTilePixels;
+      if (!cone.empty) {
+        ground_pass((y1 - y0) * kTileWidth, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in,
+                    ground);
+      }
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
-        std::uint16_t* dst = &out.data[(row + x0) * kChannels];
+        const int m = x1 - x0;
+        std::uint16_t* dst = out.radiance
+                                 ? &out.radiance->data[(row + x0) * kChannels]
+                                 : &band_[(static_cast<std::size_t>(y - y0) * w + x0) * kChannels];
         if (cone.empty) {
-          std::fill(dst, dst + (x1 - x0) * kChannels, std::uint16_t{0});
+          std::fill(dst, dst + m * kChannels, std::uint16_t{0});
           if (labels)
             std::fill(labels->begin() + row + x0, labels->begin() + row + x1, Label::outside_lens);
           continue;
         }
-        const int m = x1 - x0;
-        const std::size_t rays = tile * kTilePixels + static_cast<std::size_t>(y - y0) * kTileWidth;
-        ground_pass(m, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, g);
+        const GroundPassRow g = ground.row(y - y0);
+        const std::uint8_t* row_valid =
+            valid + rays + static_cast<std::size_t>(y - y0) * kTileWidth;
+        if (vector_rows && count == 0) {
+          stats.glint_pixels += shade_unobstructed_row_mono_avx2(
+              m, shading, g, row_valid, dst, labels ? labels->data() + row + x0 : nullptr);
+          continue;
+        }
+        int hits[kTileWidth];
+        bool backs[kTileWidth];
+        if (count == 0) {  // colour rows and the portable path: nothing to test
+          std::fill(hits, hits + m, -1);
+          std::fill(backs, backs + m, false);
+        } else {
+          const int vector_lanes = use_avx2_ ? m / 8 * 8 : 0;
+          for (int k = 0; k < vector_lanes; k += 8) nearest_hits_avx2(prims, g, k, hits, backs);
+          for (int k = vector_lanes; k < m; ++k) hits[k] = nearest_hit(prims, g, k, backs[k]);
+        }
+        if (vector_rows) {
+          // The lanes no primitive covers are shaded as an unobstructed row (covered lanes
+          // count as outside the lens there), then the primitives are painted over.
+          std::uint8_t open[kTileWidth];
+          for (int k = 0; k < m; ++k) open[k] = row_valid[k] && hits[k] < 0;
+          Label* row_labels = labels ? labels->data() + row + x0 : nullptr;
+          stats.glint_pixels +=
+              shade_unobstructed_row_mono_avx2(m, shading, g, open, dst, row_labels);
+          for (int k = 0; k < m; ++k) {
+            if (!row_valid[k]) continue;
+            stats.primitive_tests += count;
+            if (hits[k] < 0) continue;
+            const Primitive& q = primitives_[hits[k]];
+            dst[k] = backs[k] ? q.radiance_back[0] : q.radiance[0];
+            if (row_labels) row_labels[k] = q.label;
+          }
+          continue;
+        }
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
           const std::size_t i = row + x0 + k;
-          if (!valid[rays + k]) {
+          if (!row_valid[k]) {
             for (int c = 0; c < kChannels; ++c) px[c] = 0;
             if (labels) (*labels)[i] = Label::outside_lens;
             continue;
           }
-          float best = g.t[k];
-          int hit = -1;
-          bool back = false;
-          for (int j = 0; j < count; ++j) {
-            const int idx = all ? j : list[j];
-            const Primitive& q = primitives_[idx];
-            ++stats.primitive_tests;
-            if (!q.wall) {
-              const float t = (q.z - oz) / g.dz[k];
-              if (!(t > 0.f && t < best)) continue;
-              const float px_m = ox + t * g.dx[k] - q.cx;
-              const float py_m = oy + t * g.dy[k] - q.cy;
-              const float u = q.c * px_m + q.s * py_m;
-              const float v = -q.s * px_m + q.c * py_m;
-              const bool inside = q.disk ? px_m * px_m + py_m * py_m <= q.half_y
-                                         : std::abs(u) <= q.half_x && std::abs(v) <= q.half_y;
-              if (inside) {
-                best = t;
-                hit = idx;
-                back = q.pattern && scene.pattern->is_black(u, v);
-              }
-            } else {
-              const float denom = q.nx * g.dx[k] + q.ny * g.dy[k];
-              if (std::abs(denom) < 1e-9f) continue;
-              const float t = (q.nx * (q.cx - ox) + q.ny * (q.cy - oy)) / denom;
-              if (!(t > 0.f && t < best)) continue;
-              const float along = q.c * (ox + t * g.dx[k] - q.cx) + q.s * (oy + t * g.dy[k] - q.cy);
-              const float z = oz + t * g.dz[k];
-              if (along >= 0.f && along <= q.half_x && z >= q.z && z <= q.z_top) {
-                best = t;
-                hit = idx;
-                back = denom > 0.f;  // the ray runs along the normal: it sees the back side
-              }
-            }
-          }
+          stats.primitive_tests += count;
+          const int hit = hits[k];
+          const bool back = backs[k];
+          const float best = g.t[k];
           if (hit >= 0) {
             const Primitive& q = primitives_[hit];
             const std::uint16_t* r = back ? q.radiance_back : q.radiance;
@@ -460,48 +841,60 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             if (labels) (*labels)[i] = Label::sky;
             continue;
           }
-          // Ground: paint where the marking grid has it, else sand.
-          const unsigned mtx = static_cast<unsigned>(g.mark_x[k]) >> tile_shift;
-          const unsigned mty = static_cast<unsigned>(g.mark_y[k]) >> tile_shift;
-          std::uint8_t paint = 0;
-          if (mtx < mark_tiles_x && mty < mark_tiles_y) {  // unsigned: negative indices fail too
-            const std::uint8_t* t = mark_tiles[mty * mark_tiles_x + mtx];
-            if (t) paint = t[((g.mark_y[k] & tile_mask) << tile_shift) + (g.mark_x[k] & tile_mask)];
-          }
-          if (paint) {
-            for (int c = 0; c < kChannels; ++c) px[c] = palette_radiance[paint][c];
-            if (labels) (*labels)[i] = Label::marking;
-            continue;
-          }
-          unsigned facet;
-          if constexpr (kChannels == 3) {
-            const std::uint32_t texel = sand_rgb[g.sand[k]];
-            for (int c = 0; c < 3; ++c) {
-              px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * sand_scale) >> 8);
-            }
-            facet = texel >> 24;
-          } else {
-            const std::uint8_t texel = sand_mono[g.sand[k]];
-            px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * sand_scale) >> 8);
-            facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k]))
-                                 : 0u;
-          }
-          if (labels) (*labels)[i] = Label::ground;
-          if (facet) {
-            stats.glint_pixels +=
-                shade_glint<kChannels>(sand.facet_normals[facet], sun, g.dx[k], g.dy[k], g.dz[k],
-                                       cos_glint, glint_rad, px);
-          }
+          const Label label = shade_ground<kChannels>(shading, g, k, px, stats.glint_pixels);
+          if (labels) (*labels)[i] = label;
         }
       }
     }
+    if (out.exposure) expose_band(ty, *out.exposure, *out.image);
   }
   return stats;
 }
 
-template RenderStats Renderer::render_impl<1>(const Scene&, const Pose&, RadianceImage&,
+void Renderer::refresh_marking_slots(const MarkingMap& marks) {
+  const bool same = mark_tiles_.size() == marks.tiles.size() &&
+                    std::equal(mark_tiles_.begin(), mark_tiles_.end(), marks.tiles.begin(),
+                               [](const std::uint8_t* a, const auto& b) { return a == b.get(); });
+  if (same) return;  // painted tiles are immutable: the same pointers hold the same paint
+  constexpr std::size_t kTileTexels = std::size_t{1} << (2 * MarkingMap::kTileShift);
+  mark_tiles_.resize(marks.tiles.size());
+  mark_slot_.assign(marks.tiles.size(), 0);
+  mark_texels_.assign(kTileTexels, 0);  // slot 0: bare ground
+  for (std::size_t i = 0; i < marks.tiles.size(); ++i) {
+    mark_tiles_[i] = marks.tiles[i].get();
+    if (!mark_tiles_[i]) continue;
+    mark_slot_[i] = static_cast<std::int32_t>(mark_texels_.size() / kTileTexels);
+    mark_texels_.insert(mark_texels_.end(), mark_tiles_[i], mark_tiles_[i] + kTileTexels);
+  }
+}
+
+void Renderer::expose_band(int ty, const FrameExposure& exposure, Image& image) const {
+  const std::size_t row_elements = static_cast<std::size_t>(width()) * channels();
+  const int y0 = ty * kTileHeight, y1 = std::min(height(), y0 + kTileHeight);
+  const TileCone* band_tiles = &tiles_[static_cast<std::size_t>(ty) * tiles_x_];
+  for (int y = y0; y < y1; ++y) {
+    const std::uint16_t* radiance = &band_[(y - y0) * row_elements];
+    std::uint8_t* dst = &image.data[y * row_elements];
+    // Runs of tiles outside the lens (zero radiance) take the sensor's table.
+    for (int tx = 0; tx < tiles_x_;) {
+      const bool dark = band_tiles[tx].empty;
+      int end = tx + 1;
+      while (end < tiles_x_ && band_tiles[end].empty == dark) ++end;
+      const int x0 = tx * kTileWidth, x1 = std::min(width(), end * kTileWidth);
+      const std::size_t e0 = static_cast<std::size_t>(x0) * channels();
+      if (dark) {
+        exposure.expose_dark_span(x0, y, x1 - x0, dst + e0);
+      } else {
+        exposure.expose_span(radiance + e0, x0, y, x1 - x0, dst + e0);
+      }
+      tx = end;
+    }
+  }
+}
+
+template RenderStats Renderer::render_impl<1>(const Scene&, const Pose&, const Output&,
                                               std::vector<Label>*);
-template RenderStats Renderer::render_impl<3>(const Scene&, const Pose&, RadianceImage&,
+template RenderStats Renderer::render_impl<3>(const Scene&, const Pose&, const Output&,
                                               std::vector<Label>*);
 
 }  // namespace rig::render
