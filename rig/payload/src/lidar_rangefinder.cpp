@@ -3,21 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "firmware_bridge/params/eigen_values.hpp"
+
 namespace rig::payload {
 
 using firmware_bridge::params::ParameterNode;
-
-namespace {
-Eigen::Vector3d vec3(const ParameterNode& node, const std::string& key) {
-  const auto v = node.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
-}  // namespace
+using firmware_bridge::params::vector3;
 
 LidarMount LidarMount::load(const ParameterNode& node) {
   LidarMount m;
-  m.p_body_m = vec3(node, "p_body_m");
-  const Eigen::Vector3d dir = vec3(node, "direction_body");
+  m.p_body_m = vector3(node, "p_body_m");
+  const Eigen::Vector3d dir = vector3(node, "direction_body");
   if (!(dir.norm() > 1e-6)) node.fail("direction_body", "a non-zero direction");
   m.dir_body = dir.normalized();
   m.sample_rate_hz = node.number("sample_rate_hz", 0.1, 10000.0);

@@ -2,16 +2,14 @@
 
 #include <filesystem>
 
+#include "firmware_bridge/params/eigen_values.hpp"
+
 namespace rig::vehicle {
 
 using firmware_bridge::params::ParameterNode;
+using firmware_bridge::params::vector3;
 
 namespace {
-
-Eigen::Vector3d vec3(const ParameterNode& n, const std::string& key) {
-  const auto v = n.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
 
 std::array<double, 4> four(const ParameterNode& n, const std::string& key) {
   const auto v = n.numbers(key, 4);
@@ -23,9 +21,9 @@ AirframeParams load_airframe(const ParameterNode& n) {
   a.mass_kg = n.number("mass_kg");
   a.max_takeoff_mass_kg = n.number("max_takeoff_mass_kg");
   a.wheelbase_m = n.number("wheelbase_m");
-  a.inertia_kg_m2 = vec3(n, "inertia_kg_m2");
-  a.body_box_m = vec3(n, "body_box_m");
-  a.drag_area_m2 = vec3(n, "body_drag_area_m2");
+  a.inertia_kg_m2 = vector3(n, "inertia_kg_m2");
+  a.body_box_m = vector3(n, "body_box_m");
+  a.drag_area_m2 = vector3(n, "body_drag_area_m2");
   a.frame_friction_mu = n.number("frame_friction_mu");
   for (int i = 0; i < 3; ++i) {
     if (!(a.inertia_kg_m2[i] > 0.0)) n.fail("inertia_kg_m2", "three positive moments");
@@ -67,7 +65,7 @@ FeetParams load_feet(const ParameterNode& feet, const ParameterNode& magnets) {
   const auto p = feet.numbers("positions_body_m", 12);
   for (std::size_t i = 0; i < 4; ++i)
     f.positions_body_m[i] = {p[3 * i], p[3 * i + 1], p[3 * i + 2]};
-  f.pad_box_m = vec3(feet, "pad_box_m");
+  f.pad_box_m = vector3(feet, "pad_box_m");
   f.friction_mu = feet.number("friction_mu");
   const auto s = feet.numbers("switch_offsets_foot_m", 4);
   f.switch_offsets_m = {Eigen::Vector2d(s[0], s[1]), Eigen::Vector2d(s[2], s[3])};

@@ -4,16 +4,14 @@
 #include <filesystem>
 #include <set>
 
+#include "firmware_bridge/params/eigen_values.hpp"
+
 namespace rig::world {
 
 using firmware_bridge::params::ParameterNode;
+using firmware_bridge::params::vector3;
 
 namespace {
-
-Eigen::Vector3d vec3(const ParameterNode& node, const std::string& key) {
-  const auto v = node.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
 
 DiskBodyParams load_body(const ParameterNode& n) {
   DiskBodyParams b;
@@ -22,7 +20,7 @@ DiskBodyParams load_body(const ParameterNode& n) {
   b.thickness_m = n.number("thickness_m", 0.001, 1.0);
   b.friction_mu = n.number("friction_mu", 0.0, 5.0);
   b.ferromagnetic = n.boolean("ferromagnetic");
-  b.drag_area_m2 = vec3(n, "drag_area_m2");
+  b.drag_area_m2 = vector3(n, "drag_area_m2");
   return b;
 }
 
@@ -30,9 +28,9 @@ DiskPlacement load_placement(const ParameterNode& n) {
   DiskPlacement d;
   d.name = n.text("name");
   d.colour = n.choice("colour", {"red", "green", "blue", "yellow", "orange"});
-  d.rgb = vec3(n, "rgb");
+  d.rgb = vector3(n, "rgb");
   if (d.rgb.minCoeff() < 0.0 || d.rgb.maxCoeff() > 1.0) n.fail("rgb", "three values in [0, 1]");
-  d.p_world_m = vec3(n, "p_world_m");
+  d.p_world_m = vector3(n, "p_world_m");
   d.yaw_rad = n.number_or("yaw_rad", 0.0);
   return d;
 }

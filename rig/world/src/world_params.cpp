@@ -2,20 +2,16 @@
 
 #include <filesystem>
 
+#include "firmware_bridge/params/eigen_values.hpp"
+
 namespace rig::world {
 
 using firmware_bridge::params::ParameterNode;
-
-namespace {
-Eigen::Vector3d vec3(const ParameterNode& node, const std::string& key) {
-  const auto v = node.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
-}  // namespace
+using firmware_bridge::params::vector3;
 
 WindParams WindParams::load(const ParameterNode& node) {
   WindParams p;
-  p.steady_world_m_s = vec3(node, "steady_world_m_s");
+  p.steady_world_m_s = vector3(node, "steady_world_m_s");
   p.gust_std_horizontal_m_s = node.number("gust_std_horizontal_m_s");
   p.gust_std_vertical_m_s = node.number("gust_std_vertical_m_s");
   p.gust_correlation_time_s = node.number("gust_correlation_time_s");
