@@ -31,6 +31,15 @@ limits:
   max_height_m: {value: 120.0, unit: m, min: 5.0, max: 500.0, description: height command limit above take-off}
   max_position_offset_m: {value: 50.0, unit: m, min: 1.0, max: 1000.0, description: position-offset command limit per axis}
 
+# The compass failsafe (the paper's Challenge 1 trial 2: extra shielding disturbed
+# the magnetometer and the N1 refused autonomous mode). The N1 judges its compass
+# from the magnetometer (models/sensors/magnetometer.yaml, disturbance_threshold);
+# the debounce and recovery times are assumptions (DJI does not publish them).
+compass:
+  failsafe_debounce_s: {value: 0.5, unit: s, min: 0.0, max: 30.0, description: an inconsistent field for this long engages the compass failsafe (ATTI; authority revoked and refused); shorter spikes (noise) are ignored}
+  recovery_s: {value: 1.0, unit: s, min: 0.0, max: 60.0, description: a consistent field for this long ends the failsafe (back to GPS mode; authority may be obtained again)}
+  magnetometer_counts_per_gauss: {value: 1000.0, unit: counts/G, min: 1.0, max: 30000.0, description: scale of the raw int16 magnetometer broadcast item 6 (assumption 1 count = 1 mG; the OSDK calls it raw)}
+
 # Broadcast rates before any frequency command; each must be 0, 1, 10, 50 or 100.
 broadcast_default_rates:
   time_hz: {value: 100, unit: Hz, min: 0, max: 100, description: item 0 timestamp}

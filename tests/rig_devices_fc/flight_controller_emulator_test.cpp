@@ -110,6 +110,68 @@ TEST(FcEmulator, LeavingFRevokesAuthorityWithThePush) {
   EXPECT_FALSE(h.fc.has_authority());
 }
 
+// The compass failsafe follows the magnetometer's disturbance flag, debounced both
+// ways by the times in models/devices/flight_controller.yaml.
+TEST(FcEmulator, CompassFailsafeEngagesAfterTheDebounceAndEndsAfterTheRecovery) {
+  FcHarness h;
+  h.activate_and_obtain();
+  const double debounce_s = h.params.compass_failsafe_debounce_s;
+  const double recovery_s = h.params.compass_recovery_s;
+  ASSERT_GT(debounce_s, 0.1);
+  // Spikes shorter than the debounce (noise) change nothing.
+  for (int i = 0; i < 3; ++i) {
+    h.vehicle.s.magnetometer_disturbed = true;
+    h.run(debounce_s - 0.05);
+    h.vehicle.s.magnetometer_disturbed = false;
+    h.run(0.01);
+  }
+  EXPECT_TRUE(h.fc.has_authority());
+  EXPECT_FALSE(h.fc.compass_failsafe());
+  // A lasting disturbance: the push comes one debounce after its start.
+  h.vehicle.s.magnetometer_disturbed = true;
+  const std::int64_t disturbed_at = h.t_ns;
+  h.run(debounce_s + 0.05);
+  EXPECT_TRUE(h.fc.compass_failsafe());
+  EXPECT_FALSE(h.fc.has_authority());
+  const auto lost = h.pushes<dji::LostAuthority>();
+  ASSERT_EQ(lost.size(), 1U);
+  EXPECT_NEAR((lost[0].second - disturbed_at) * 1e-9, debounce_s, 0.0015);
+  EXPECT_EQ(h.code(h.send(dji::ControlAuthorityRequest{true})), 0x0006);
+  // Consistent again: refused until the recovery time has passed, then granted.
+  h.vehicle.s.magnetometer_disturbed = false;
+  h.run(recovery_s - 0.1);
+  EXPECT_TRUE(h.fc.compass_failsafe());
+  EXPECT_EQ(h.code(h.send(dji::ControlAuthorityRequest{true})), 0x0006);
+  h.run(0.1);
+  EXPECT_FALSE(h.fc.compass_failsafe());
+  EXPECT_FALSE(h.fc.has_authority()) << "authority is not given back by itself";
+  EXPECT_EQ(h.code(h.send(dji::ControlAuthorityRequest{true})), 0x0002);
+  EXPECT_EQ(h.fc.counters().compass_failsafes, 1U);
+  EXPECT_EQ(h.fc.counters().refused_in_failsafe, 2U);
+}
+
+// Item 6 carries the magnetometer's field in the configured raw scale.
+TEST(FcEmulator, MagnetometerItemCarriesTheVehiclesFieldInRawCounts) {
+  FcHarness h;
+  h.activate_and_obtain();
+  dji::BroadcastFrequency f;
+  f.codes.fill(static_cast<std::uint8_t>(dji::FrequencyCode::keep));
+  f.codes[6] = static_cast<std::uint8_t>(dji::FrequencyCode::hz50);
+  ASSERT_EQ(h.code(h.send(f)), 0);
+  h.vehicle.s.magnetometer_body_gauss = Eigen::Vector3d(0.251, -0.0304, 1.0e9);
+  h.run(0.1);
+  const double scale = h.params.magnetometer_counts_per_gauss;
+  int seen = 0;
+  for (const auto& [fd, t_ns] : h.pushes<dji::FlightData>()) {
+    if (!fd.has(dji::BroadcastItem::magnetometer) || t_ns < h.t_ns - 50'000'000) continue;
+    ++seen;
+    EXPECT_EQ(fd.magnetometer.x, std::lround(0.251 * scale));
+    EXPECT_EQ(fd.magnetometer.y, std::lround(-0.0304 * scale));
+    EXPECT_EQ(fd.magnetometer.z, 32767) << "beyond the int16 range: saturated, not wrapped";
+  }
+  EXPECT_GE(seen, 2);
+}
+
 TEST(FcEmulator, ArmCodes) {
   FcHarness h;
   ASSERT_EQ(h.code(h.send(dji::ActivateRequest{kAppId, 2, 0x03010A00, {}})), 0);

@@ -257,34 +257,220 @@ TEST(FaultOnTheWire, BaroDriftRampMovesTheBroadcastHeightByRateTimesDuration) {
 
 // ---- the N1: compass failsafe ------------------------------------------------------
 
-TEST(FaultOnTheWire, CompassFailsafeRevokesAuthorityAndRefusesItUntilItClears) {
-  devices::testing::FcHarness h;
-  h.activate_and_obtain();
-  FaultInjector injector(
-      schedule_of("  - {device: mav1/fc, kind: compass_failsafe, at_s: 1.0, duration_s: 2.0}\n"));
-  injector.add_flight_controller("mav1/fc", h.fc);
-  auto run = [&](double seconds) {
-    for (int i = 0; i < static_cast<int>(seconds * 100); ++i) {
-      injector.step(h.t_ns * 1e-9, no_heights());
-      h.run(0.01);
-    }
+// The physical chain: an ODE Matrice 100 hovering at 5 m under its emulated N1,
+// whose magnetometer (FcVehicleAdapter) the compass_failsafe fault disturbs. The
+// test plays the onboard computer on the wire: activation, control authority,
+// 50 Hz movement control, and reads the ACKs, pushes and broadcasts.
+struct N1OnOde {
+  vehicle::test::Flight flight;
+  firmware_bridge::field_frame::FieldFrame field{{24.4, 54.6, 10.0}, 0.3};
+  sensors::MagnetometerParams mag =
+      sensors::MagnetometerParams::load(load_model("sensors/magnetometer.yaml"));
+  devices::FlightControllerParams params = devices::testing::model_params();
+  std::unique_ptr<aircraft::FcVehicleAdapter> adapter;
+  std::unique_ptr<devices::FlightControllerEmulator> fc;
+  std::unique_ptr<FaultInjector> injector;
+  dji::FrameParser parser;
+  struct Frame {
+    dji::FrameHeader header;
+    std::optional<dji::Message> message;
+    std::vector<std::uint8_t> data;
+    double t_s;
+    Eigen::Vector3d expected_field_gauss;  //!< truth: Earth + hard iron + disturbance, body
   };
-  run(1.0 - h.t_ns * 1e-9);
-  EXPECT_TRUE(h.fc.has_authority());
-  EXPECT_TRUE(h.pushes<dji::LostAuthority>().empty());
-  run(0.1);
-  // The 02:01 push on the wire, authority gone, obtain refused with "needs F mode".
-  ASSERT_EQ(h.pushes<dji::LostAuthority>().size(), 1u);
-  EXPECT_NEAR(h.pushes<dji::LostAuthority>()[0].second * 1e-9, 1.0, 0.011);
-  EXPECT_FALSE(h.fc.has_authority());
-  EXPECT_EQ(h.code(h.send(dji::ControlAuthorityRequest{true})), 0x0006);
-  run(1.0);
-  EXPECT_EQ(h.code(h.send(dji::ControlAuthorityRequest{true})), 0x0006);
-  run(1.0);  // cleared at 3 s: authority is not given back by itself, but granted again
-  EXPECT_FALSE(h.fc.has_authority());
-  EXPECT_EQ(h.code(h.send(dji::ControlAuthorityRequest{true})), 0x0002);
-  EXPECT_EQ(h.fc.counters().compass_failsafes, 1u);
-  EXPECT_EQ(h.fc.counters().refused_in_failsafe, 2u);
+  std::vector<Frame> rx;
+  std::uint16_t seq = 0;
+  double disturbance_gauss = 0;  // what the test scheduled, for the truth
+  dji::MovementControl command{*dji::MovementMode::from_byte(0x58), 0, 0, 5.0f, 0};  // hold 5 m
+
+  // Hovers at 5 m first (the vehicle's own N1 loop), then the emulator takes over.
+  N1OnOde() {
+    flight.hover_at(5.0);
+    const double standing_m = vehicle::test::standing_height_m(flight.params);
+    EXPECT_NEAR(flight.mav->state().p_world_m.z() - standing_m, 5.0, 0.3) << "hovering";
+    adapter = std::make_unique<aircraft::FcVehicleAdapter>(*flight.mav, field, t_s());
+    adapter->use_magnetometer(mag, 21);
+    fc = std::make_unique<devices::FlightControllerEmulator>(
+        params, devices::testing::FcHarness::default_scenario(), *adapter, t_ns());
+  }
+  double t_s() const { return flight.world->time_s(); }
+  std::int64_t t_ns() const { return std::llround(t_s() * 1e9); }
+  //! Schedules `faults` (text with absolute times) on the magnetometer.
+  void schedule(const std::string& faults, double field_gauss) {
+    injector = std::make_unique<FaultInjector>(schedule_of(faults));
+    injector->add_mav({.id = "mav1", .magnetometer = adapter->magnetometer()});
+    disturbance_gauss = field_gauss;
+  }
+  template <typename M>
+  std::uint16_t send(const M& m) {
+    const auto f = dji::make_message(dji::FrameHeader{2, false, dji::Encryption::none, seq}, m);
+    fc->receive(f.view(), t_ns());
+    return seq++;
+  }
+  Eigen::Vector3d expected_field_gauss(bool disturbed) const {
+    const Eigen::Quaterniond q = field.q_ned_frd(flight.mav->state().q_world_body);
+    return q.conjugate() * mag.field_ned_gauss + adapter->magnetometer()->hard_iron_gauss() +
+           Eigen::Vector3d(0, 0, disturbed ? disturbance_gauss : 0.0);
+  }
+  //! Runs `seconds`, sending `command` every 20 ms.
+  void run(double seconds) {
+    const double end = t_s() + seconds;
+    while (t_s() < end - 1e-9) {
+      if (flight.world->steps() % 20 == 0) send(command);
+      flight.world->step();
+      if (injector) injector->step(t_s(), no_heights());
+      adapter->update(t_s());
+      fc->step(t_ns());
+      std::vector<devices::TimedBytes> out;
+      fc->pop_due(t_ns(), out);
+      const bool disturbed =
+          injector && !injector->schedule().faults().empty() && injector->schedule().active(0);
+      for (const auto& o : out) {
+        parser.feed(o.bytes, [&](const dji::FrameView& v) {
+          rx.push_back({v.header,
+                        dji::decode_message(v),
+                        {v.data.begin(), v.data.end()},
+                        o.t_ns * 1e-9,
+                        expected_field_gauss(disturbed)});
+        });
+      }
+    }
+  }
+  int code(std::uint16_t request_seq) {
+    run(0.005);
+    for (const auto& r : rx) {
+      if (r.header.is_ack && r.header.seq == request_seq) {
+        const auto c = dji::AckCode::decode(r.data);
+        return c ? c->code : -2;
+      }
+    }
+    return -1;
+  }
+  template <typename M>
+  std::vector<std::pair<M, Frame>> pushes() const {
+    std::vector<std::pair<M, Frame>> out;
+    for (const auto& r : rx) {
+      if (!r.header.is_ack && r.message && std::holds_alternative<M>(*r.message))
+        out.emplace_back(std::get<M>(*r.message), r);
+    }
+    return out;
+  }
+  void activate_obtain_and_broadcast_magnetometer() {
+    send(dji::VersionQuery{});
+    ASSERT_EQ(code(send(dji::ActivateRequest{devices::testing::kAppId, 2, 0x03010A00, {}})), 0);
+    ASSERT_EQ(code(send(dji::ControlAuthorityRequest{true})), 0x0002);
+    dji::BroadcastFrequency f;
+    f.codes.fill(static_cast<std::uint8_t>(dji::FrequencyCode::keep));
+    f.codes[6] = static_cast<std::uint8_t>(dji::FrequencyCode::hz50);
+    f.codes[11] = static_cast<std::uint8_t>(dji::FrequencyCode::hz10);  // control device
+    ASSERT_EQ(code(send(f)), 0);
+  }
+  //! |B| / |B_earth| - 1 of a field.
+  double relative_departure(const Eigen::Vector3d& b) const {
+    return b.norm() / mag.field_ned_gauss.norm() - 1.0;
+  }
+  //! The disturbance along body down that makes the level field's magnitude
+  //! depart by `k` (geometry: |B + d e_z| = (1 + k) |B|).
+  double disturbance_for(double k) const {
+    const Eigen::Vector3d b = expected_field_gauss(false);
+    const double bz = b.z(), b2 = b.squaredNorm();
+    const double target2 = std::pow((1.0 + k) * mag.field_ned_gauss.norm(), 2);
+    return -bz + std::sqrt(bz * bz + target2 - b2);
+  }
+};
+
+TEST(FaultOnTheWire, CompassDisturbanceBelowTheThresholdKeepsAuthorityAndItem6CarriesTheField) {
+  N1OnOde n1;
+  n1.activate_obtain_and_broadcast_magnetometer();
+  const double t0 = n1.t_s() + 0.5;
+  const double d = n1.disturbance_for(0.5 * n1.mag.disturbance_threshold);
+  n1.schedule("  - {device: mav1/fc, kind: compass_failsafe, at_s: " + std::to_string(t0) +
+                  ", duration_s: 3, field_gauss: " + std::to_string(d) + "}\n",
+              d);
+  n1.run(4.0);
+  EXPECT_FALSE(n1.fc->compass_failsafe());
+  EXPECT_TRUE(n1.fc->has_authority());
+  EXPECT_TRUE(n1.pushes<dji::LostAuthority>().empty());
+  EXPECT_EQ(n1.fc->counters().compass_failsafes, 0U);
+  // Item 6 against the truth: Earth field at the true attitude + hard iron + disturbance.
+  const double sigma_gauss = n1.mag.noise_density_gauss_sqrt_hz / std::sqrt(1e-3);
+  const double scale = n1.params.magnetometer_counts_per_gauss;
+  Eigen::Vector3d sum_error = Eigen::Vector3d::Zero();
+  int samples = 0, disturbed_samples = 0;
+  for (const auto& [fd, frame] : n1.pushes<dji::FlightData>()) {
+    if (!fd.has(dji::BroadcastItem::magnetometer)) continue;
+    const Eigen::Vector3d measured(fd.magnetometer.x / scale, fd.magnetometer.y / scale,
+                                   fd.magnetometer.z / scale);
+    const Eigen::Vector3d error = measured - frame.expected_field_gauss;
+    EXPECT_LT(error.cwiseAbs().maxCoeff(), 6 * sigma_gauss + 1.0 / scale) << frame.t_s;
+    EXPECT_LT(n1.relative_departure(frame.expected_field_gauss),
+              n1.mag.disturbance_threshold * 0.6);
+    sum_error += error;
+    ++samples;
+    if (frame.t_s > t0 + 0.01 && frame.t_s < t0 + 2.99) ++disturbed_samples;
+  }
+  EXPECT_GE(samples, 190);  // 50 Hz for 4 s
+  EXPECT_GE(disturbed_samples, 140);
+  EXPECT_LT((sum_error / samples).cwiseAbs().maxCoeff(),
+            4 * sigma_gauss / std::sqrt(samples) + 1e-3);
+  RecordProperty("below_threshold_field_gauss", std::to_string(d));
+}
+
+TEST(FaultOnTheWire, CompassDisturbanceTripsTheFailsafeAfterTheDebounceAndItClearsAfter) {
+  N1OnOde n1;
+  n1.activate_obtain_and_broadcast_magnetometer();
+  const double t0 = n1.t_s() + 0.5, duration_s = 4.0;
+  const double d = FaultParameters::kDefaultCompassDisturbanceGauss;  // no field_gauss: default
+  n1.schedule("  - {device: mav1/fc, kind: compass_failsafe, at_s: " + std::to_string(t0) +
+                  ", duration_s: " + std::to_string(duration_s) + "}\n",
+              d);
+  EXPECT_GT(n1.relative_departure(n1.expected_field_gauss(true)), n1.mag.disturbance_threshold);
+  const double debounce_s = n1.params.compass_failsafe_debounce_s;
+  n1.run(t0 + debounce_s - 0.01 - n1.t_s());
+  EXPECT_TRUE(n1.fc->has_authority()) << "not before the debounce";
+  n1.run(0.02);
+  // The 02:01 push on the wire one debounce after the disturbance started.
+  const auto lost = n1.pushes<dji::LostAuthority>();
+  ASSERT_EQ(lost.size(), 1U);
+  EXPECT_NEAR(lost[0].second.t_s, t0 + debounce_s, 0.003);
+  EXPECT_FALSE(n1.fc->has_authority());
+  EXPECT_EQ(n1.code(n1.send(dji::ControlAuthorityRequest{true})), 0x0006);
+  // ATTI: the computer's 2 m/s north is ignored; the MAV stays level at its height.
+  const Eigen::Vector3d p_before = n1.flight.mav->state().p_world_m;
+  const auto ignored_before = n1.fc->counters().movement_ignored;
+  n1.command = dji::MovementControl{*dji::MovementMode::from_byte(0x48), 2.0f, 0, 0, 0};
+  double max_speed_m_s = 0;
+  for (int i = 0; i < 100; ++i) {
+    n1.run(0.02);
+    max_speed_m_s = std::max(max_speed_m_s, n1.flight.mav->state().v_world_m_s.head<2>().norm());
+  }
+  EXPECT_GE(n1.fc->counters().movement_ignored - ignored_before, 99U);
+  EXPECT_LT(max_speed_m_s, 0.3);
+  EXPECT_NEAR(n1.flight.mav->state().p_world_m.z(), p_before.z(), 0.5);
+  // Broadcast: the RC is the control device.
+  int control_device_items = 0;
+  for (const auto& [fd, frame] : n1.pushes<dji::FlightData>()) {
+    if (!fd.has(dji::BroadcastItem::control_device) || frame.t_s < lost[0].second.t_s) continue;
+    ++control_device_items;
+    EXPECT_FALSE(fd.control_device.onboard_authority) << frame.t_s;
+  }
+  EXPECT_GE(control_device_items, 15);
+  // The field is consistent again from t0 + duration: refused until the recovery time.
+  n1.command = dji::MovementControl{*dji::MovementMode::from_byte(0x58), 0, 0, 5.0f, 0};
+  const double recovery_s = n1.params.compass_recovery_s;
+  n1.run(t0 + duration_s + recovery_s - 0.1 - n1.t_s());
+  EXPECT_TRUE(n1.fc->compass_failsafe());
+  EXPECT_EQ(n1.code(n1.send(dji::ControlAuthorityRequest{true})), 0x0006);
+  n1.run(0.15);
+  EXPECT_FALSE(n1.fc->compass_failsafe());
+  EXPECT_FALSE(n1.fc->has_authority()) << "authority is not given back by itself";
+  EXPECT_EQ(n1.code(n1.send(dji::ControlAuthorityRequest{true})), 0x0002);
+  EXPECT_EQ(n1.fc->counters().compass_failsafes, 1U);
+  EXPECT_EQ(n1.fc->counters().refused_in_failsafe, 2U);
+  RecordProperty("push_after_disturbance_s", std::to_string(lost[0].second.t_s - t0));
+  RecordProperty("max_speed_in_atti_m_s", std::to_string(max_speed_m_s));
+  RecordProperty("height_change_in_atti_m",
+                 std::to_string(n1.flight.mav->state().p_world_m.z() - p_before.z()));
 }
 
 // ---- foot switches: the bridge's frames --------------------------------------------

@@ -104,6 +104,8 @@ TEST(FaultSchedule, EveryKindLoadsWithItsParameters) {
   EXPECT_EQ(f[9].parameters.direction, SerialDirection::both);
   EXPECT_EQ(f[10].parameters.direction, SerialDirection::to_driver);
   EXPECT_DOUBLE_EQ(f[11].parameters.latency_s, 0.05);
+  EXPECT_EQ(f[14].kind, FaultKind::compass_failsafe);
+  EXPECT_DOUBLE_EQ(f[14].parameters.field_gauss, FaultParameters::kDefaultCompassDisturbanceGauss);
   EXPECT_EQ(f[15].parameters.rotor, 2);
   EXPECT_EQ(f[16].parameters.gust_world_m_s, Eigen::Vector3d(6, 0, 0));
   EXPECT_THAT(f[2].where, HasSubstr(".yaml:16"));  // the third entry's line
@@ -140,6 +142,17 @@ TEST(FaultSchedule, BadParametersAreRejectedWithFileAndLine) {
   EXPECT_THAT(error_of("  - {device: world/wind, kind: wind_gust, at_s: 1, gust_world_m_s: [1, 2], "
                        "rise_time_s: 1}\n"),
               HasSubstr("a list of 3 numbers"));
+  EXPECT_THAT(error_of("  - device: mav1/fc\n"
+                       "    kind: compass_failsafe\n"
+                       "    at_s: 1\n"
+                       "    field_gauss: 12\n"),
+              HasSubstr(".yaml:17: faults[0].field_gauss: expected"));
+  EXPECT_THAT(
+      error_of("  - {device: mav1/fc, kind: compass_failsafe, at_s: 1, field_gauss: strong}\n"),
+      HasSubstr("faults[0].field_gauss"));
+  EXPECT_THAT(
+      error_of("  - {device: mav1/fc, kind: compass_failsafe, at_s: 1, field_gauss: -0.2}\n"),
+      HasSubstr("faults[0].field_gauss"));
 }
 
 TEST(FaultSchedule, DevicesAndStartsAreChecked) {

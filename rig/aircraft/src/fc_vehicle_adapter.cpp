@@ -30,6 +30,11 @@ void FcVehicleAdapter::use_realistic_sensors(const sensors::NavigationSensorPara
   step_navigation(t_s_);
 }
 
+void FcVehicleAdapter::use_magnetometer(const sensors::MagnetometerParams& params,
+                                        std::uint64_t seed) {
+  magnetometer_ = std::make_unique<sensors::MagnetometerModel>(params, seed);
+}
+
 void FcVehicleAdapter::step_navigation(double t_s) {
   const vehicle::VehicleState s = mav_.state();
   sensors::NavigationSensorTruth truth;
@@ -51,6 +56,10 @@ void FcVehicleAdapter::update(double t_s) {
   const double dt = t_s - t_s_;
   if (dt <= 0) return;
   if (navigation_) step_navigation(t_s);
+  if (magnetometer_) {
+    // The magnetometer measures at the true attitude (NED -> FRD).
+    magnetometer_sample_ = magnetometer_->step(dt, field_.q_ned_frd(mav_.state().q_world_body));
+  }
   const Eigen::Vector3d v = mav_.state().v_world_m_s;
   const Eigen::Vector3d a = (v - v_prev_world_m_s_) / dt;
   const double k = dt / (kAccelerationFilterTau_s + dt);
@@ -89,6 +98,8 @@ devices::FcVehicleState FcVehicleAdapter::state() const {
   out.on_ground = std::any_of(switches.begin(), switches.end(), [](bool b) { return b; });
   out.motors_on = mav_.flight_controller().motors_are_on();
   out.rc.mode = rc_mode_;
+  out.magnetometer_body_gauss = magnetometer_sample_.field_body_gauss;
+  out.magnetometer_disturbed = magnetometer_sample_.disturbance_detected;
   return out;
 }
 

@@ -215,6 +215,14 @@ void RunSession::Impl::build_world() {
     atmosphere = std::make_unique<sensors::GnssAtmosphericError>(nav_params->atmosphere,
                                                                  world->derive_seed(0x61746d6fULL));
   }
+  // The N1's magnetometer runs in both sensor modes: its disturbance flag drives the
+  // compass failsafe. Ideal sensors: no noise and no residual hard iron.
+  auto mag_params = sensors::MagnetometerParams::load(
+      ParameterNode::load_file(options.models_dir / "sensors/magnetometer.yaml"));
+  if (scenario.sensors == scenario::SensorMode::ideal) {
+    mag_params.noise_density_gauss_sqrt_hz = 0.0;
+    mag_params.hard_iron_sigma_gauss = 0.0;
+  }
   fs::create_directories(options.out_dir / "logs");
   const RadioNetworkSetup radio_setup{.models_dir = options.models_dir,
                                       .out_dir = options.out_dir,
@@ -245,6 +253,8 @@ void RunSession::Impl::build_world() {
           *nav_params, *atmosphere,
           world->derive_seed(std::hash<std::string>{}(setup.id + "/nav")));
     }
+    m->adapter->use_magnetometer(mag_params,
+                                 world->derive_seed(std::hash<std::string>{}(setup.id + "/mag")));
     m->participant = barrier.add_participant(setup.id);
     radio->add_mav(setup.id);
     start_devices(*m);
@@ -284,7 +294,7 @@ void RunSession::Impl::start_faults() {
     auto* nav = m->adapter->navigation();
     fault_injector->add_mav({.id = m->setup.id,
                              .body = m->body.get(),
-                             .fc = m->fc.get(),
+                             .magnetometer = m->adapter->magnetometer(),
                              .fc_link = m->fc_link.get(),
                              .feet_link = m->feet_link.get(),
                              .foot_switches = m->foot_switches.get(),
@@ -682,6 +692,8 @@ void RunSession::Impl::write_result(const RunResult& r) const {
         {"fc_movement_accepted", c.movement_accepted},
         {"fc_movement_ignored", c.movement_ignored},
         {"fc_broadcasts", c.broadcasts_sent},
+        {"fc_compass_failsafes", c.compass_failsafes},
+        {"fc_refused_in_failsafe", c.refused_in_failsafe},
         {"fc_parser_frames", m->fc->parser_counters().frames},
         {"fc_parser_rejected_frames", m->fc->parser_counters().rejected_frames()}};
     if (m->cameras) {

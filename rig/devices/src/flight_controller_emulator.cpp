@@ -351,10 +351,27 @@ std::optional<std::int64_t> FlightControllerEmulator::next_output_ns() const {
 void FlightControllerEmulator::step(std::int64_t t_ns) {
   now_ns_ = std::max(now_ns_, t_ns);
   const FcVehicleState s = vehicle_.state();
+  update_compass(s, now_ns_);
   update_authority(s, now_ns_);
   update_status(s, now_ns_);
   update_movement_timeout(now_ns_);
   run_broadcasts(s, now_ns_);
+}
+
+// Debounced both ways: single noisy samples neither engage nor end the failsafe.
+void FlightControllerEmulator::update_compass(const FcVehicleState& s, std::int64_t t_ns) {
+  if (s.magnetometer_disturbed != compass_disturbed_) {
+    compass_disturbed_ = s.magnetometer_disturbed;
+    compass_state_since_ns_ = t_ns;
+  }
+  const std::int64_t held_ns = t_ns - compass_state_since_ns_;
+  if (compass_disturbed_ && !compass_failsafe_ &&
+      held_ns >= to_ns(params_.compass_failsafe_debounce_s)) {
+    set_compass_failsafe(true);
+  } else if (!compass_disturbed_ && compass_failsafe_ &&
+             held_ns >= to_ns(params_.compass_recovery_s)) {
+    set_compass_failsafe(false);
+  }
 }
 
 void FlightControllerEmulator::set_compass_failsafe(bool on) {
@@ -491,6 +508,13 @@ dji::FlightData FlightControllerEmulator::make_broadcast(const FcVehicleState& s
            rc_channel(s.rc.throttle),
            mode,
            s.rc.gear_up ? kGearUp : kGearDown};
+  auto counts = [&](double gauss) {
+    const double c = std::round(gauss * params_.magnetometer_counts_per_gauss);
+    if (!std::isfinite(c)) return std::int16_t{0};
+    return static_cast<std::int16_t>(std::clamp(c, -32768.0, 32767.0));
+  };
+  fd.magnetometer = {counts(s.magnetometer_body_gauss.x()), counts(s.magnetometer_body_gauss.y()),
+                     counts(s.magnetometer_body_gauss.z())};
   fd.flight_status = static_cast<std::uint8_t>(status_);
   fd.battery_pct = static_cast<std::uint8_t>(std::lround(std::clamp(s.battery_pct, 0.0, 100.0)));
   fd.control_device.control_mode = authority_ ? last_mode_byte_ : 0;

@@ -53,6 +53,11 @@ FlightControllerParams FlightControllerParams::load(
   p.max_height_m = l.number("max_height_m");
   p.max_position_offset_m = l.number("max_position_offset_m");
 
+  const auto compass = root.child("compass");
+  p.compass_failsafe_debounce_s = compass.number("failsafe_debounce_s");
+  p.compass_recovery_s = compass.number("recovery_s");
+  p.magnetometer_counts_per_gauss = compass.number("magnetometer_counts_per_gauss");
+
   const auto r = root.child("broadcast_default_rates");
   for (std::size_t i = 0; i < kRateKeys.size(); ++i) {
     const auto hz = r.integer(kRateKeys[i], 0, 100);

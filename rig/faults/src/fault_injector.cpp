@@ -19,7 +19,7 @@ FaultInjector::FaultInjector(FaultSchedule schedule) : schedule_(std::move(sched
 
 void FaultInjector::add_mav(const MavFaultTargets& t) {
   if (t.body) add_vehicle(t.id, *t.body);
-  if (t.fc) add_flight_controller(t.id + "/fc", *t.fc);
+  if (t.magnetometer) add_magnetometer(t.id + "/fc", *t.magnetometer);
   if (t.fc_link) add_serial(t.id + "/fc", *t.fc_link);
   if (t.feet_link) add_serial(t.id + "/feet", *t.feet_link);
   if (t.foot_switches)
@@ -31,9 +31,9 @@ void FaultInjector::add_mav(const MavFaultTargets& t) {
 void FaultInjector::add_serial(const std::string& device, transport::VirtualSerialDevice& link) {
   serial_[device] = &link;
 }
-void FaultInjector::add_flight_controller(const std::string& device,
-                                          devices::FlightControllerEmulator& fc) {
-  fc_[device] = &fc;
+void FaultInjector::add_magnetometer(const std::string& device,
+                                     sensors::MagnetometerModel& magnetometer) {
+  magnetometers_[device] = &magnetometer;
 }
 void FaultInjector::add_gnss_receiver(const std::string& device,
                                       sensors::GnssReceiverModel& receiver) {
@@ -96,7 +96,7 @@ bool FaultInjector::bound(const Fault& f) const {
     case FaultKind::can_bus_off:
       return payload_.contains(d);
     case FaultKind::compass_failsafe:
-      return fc_.contains(d);
+      return magnetometers_.contains(d);
     case FaultKind::motor_failure:
       return vehicles_.contains(f.vehicle);
     case FaultKind::wind_gust:
@@ -171,9 +171,15 @@ void FaultInjector::apply(const std::string& device, double t_s) {
     if (hang_up && link.connected()) link.disconnect();
     if (!hang_up && !link.connected()) link.reconnect();
   }
-  if (const auto it = fc_.find(device); it != fc_.end()) {
-    const bool on = any(FaultKind::compass_failsafe);
-    if (on != it->second->compass_failsafe()) it->second->set_compass_failsafe(on);
+  if (const auto it = magnetometers_.find(device); it != magnetometers_.end()) {
+    // Shielding or a magnet near the N1: an extra field along the body's down axis
+    // (overlapping faults add); the N1 judges the field and may engage its failsafe.
+    double down_gauss = 0.0;
+    for (auto i : active) {
+      if (faults[i].kind == FaultKind::compass_failsafe)
+        down_gauss += faults[i].parameters.field_gauss;
+    }
+    it->second->set_disturbance_body_gauss(Eigen::Vector3d(0.0, 0.0, down_gauss));
   }
   if (const auto it = gnss_.find(device); it != gnss_.end()) {
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();

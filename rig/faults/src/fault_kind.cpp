@@ -36,7 +36,7 @@ const std::array<FaultKindInfo, 20>& table() {
        false},
       {FaultKind::serial_disconnect, "serial_disconnect", {"fc", "feet"}, {}, false},
       {FaultKind::can_bus_off, "can_bus_off", {"payload"}, {}, false},
-      {FaultKind::compass_failsafe, "compass_failsafe", {"fc"}, {}, false},
+      {FaultKind::compass_failsafe, "compass_failsafe", {"fc"}, {"field_gauss"}, false},
       {FaultKind::motor_failure, "motor_failure", {"motors"}, {"rotor", "thrust_scale"}, false},
       {FaultKind::wind_gust, "wind_gust", {"world/wind"}, {"gust_world_m_s", "rise_time_s"}, false},
       // The radio relay: a MAV's links both ways, every link, or the base station's.

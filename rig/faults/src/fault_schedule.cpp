@@ -105,12 +105,14 @@ FaultParameters load_parameters(FaultKind kind, const ParameterNode& n) {
       p.gust_world_m_s = vector3(n, "gust_world_m_s", 30.0);
       p.rise_time_s = n.number("rise_time_s", 0.0, 600.0);
       break;
+    case FaultKind::compass_failsafe:
+      if (n.has("field_gauss")) p.field_gauss = n.number("field_gauss", 0.0, 10.0);
+      break;
     case FaultKind::gnss_outage:
     case FaultKind::lidar_sunlight:
     case FaultKind::lidar_no_return:
     case FaultKind::serial_disconnect:
     case FaultKind::can_bus_off:
-    case FaultKind::compass_failsafe:
     case FaultKind::radio_partition:
       break;  // no parameters
   }

@@ -12,11 +12,16 @@
 // truth + GNSS error, height above take-off = barometric with its drift and
 // ground effect, velocity and attitude with small correlated errors, GPS health
 // from the satellites. Angular rate and acceleration stay truth-derived.
+//
+// The N1's magnetometer (use_magnetometer) runs in either mode: its field goes
+// into the broadcast's item 6 and its disturbance flag is what the emulator's
+// compass failsafe debounces (a disturbance field is the compass_failsafe fault).
 
 #include <memory>
 
 #include "firmware_bridge/field_frame/field_frame.hpp"
 #include "rig/devices/flight_controller_vehicle.hpp"
+#include "rig/sensors/magnetometer.hpp"
 #include "rig/sensors/navigation_sensors.hpp"
 #include "rig/vehicle/matrice100.hpp"
 
@@ -38,6 +43,12 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
                              sensors::GnssAtmosphericError& atmosphere, std::uint64_t seed);
   //! The sensors behind the estimate (their fault hooks); null with ideal sensors.
   sensors::NavigationSensors* navigation() { return navigation_.get(); }
+  //! Models the N1's magnetometer from now on (stepped with update()).
+  void use_magnetometer(const sensors::MagnetometerParams& params, std::uint64_t seed);
+  //! The magnetometer (its disturbance hook); null if not modelled.
+  sensors::MagnetometerModel* magnetometer() { return magnetometer_.get(); }
+  //! Its last sample (zero field, no disturbance if not modelled).
+  const sensors::MagnetometerSample& magnetometer_sample() const { return magnetometer_sample_; }
 
   devices::FcVehicleState state() const override;
   void set_motors(bool on) override;
@@ -61,6 +72,8 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
   Eigen::Vector3d a_world_m_s2_ = Eigen::Vector3d::Zero();
   devices::RcMode rc_mode_ = devices::RcMode::f;
   std::unique_ptr<sensors::NavigationSensors> navigation_;
+  std::unique_ptr<sensors::MagnetometerModel> magnetometer_;
+  sensors::MagnetometerSample magnetometer_sample_{};
   bool motors_were_on_ = false;
 };
 

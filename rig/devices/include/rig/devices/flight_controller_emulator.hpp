@@ -92,13 +92,14 @@ class FlightControllerEmulator {
   bool activated() const { return activated_; }
   //! True while the onboard computer holds control authority.
   bool has_authority() const { return authority_; }
-  //! Fault hook (compass failsafe): the N1 finds its compass inconsistent and
-  //! leaves GPS mode for ATTI. At the next step it revokes the computer's
-  //! authority (02:01 push, as when the RC switch leaves F), holds level attitude
-  //! and height in the air (drifting with the wind), and answers obtain-control
-  //! with 0x0006 (needs F / GPS mode) until the fault clears; authority is not
-  //! given back by itself.
-  void set_compass_failsafe(bool on);
+  //! The compass failsafe: when the vehicle's magnetometer reports an
+  //! inconsistent field (FcVehicleState::magnetometer_disturbed) for longer than
+  //! compass.failsafe_debounce_s, the N1 leaves GPS mode for ATTI. At that step
+  //! it revokes the computer's authority (02:01 push, as when the RC switch
+  //! leaves F), holds level attitude and height in the air (drifting with the
+  //! wind), and answers obtain-control with 0x0006 (needs F / GPS mode) until
+  //! the field has been consistent for compass.recovery_s; authority is not given
+  //! back by itself.
   bool compass_failsafe() const { return compass_failsafe_; }
   //! The flight status the N1 reports.
   firmware_bridge::dji::FlightStatus flight_status() const { return status_; }
@@ -135,6 +136,8 @@ class FlightControllerEmulator {
   std::uint16_t on_arm(const firmware_bridge::dji::ArmRequest& r);
   void on_movement(const firmware_bridge::dji::MovementControl& m, std::int64_t t_ns);
 
+  void update_compass(const FcVehicleState& s, std::int64_t t_ns);
+  void set_compass_failsafe(bool on);
   void update_authority(const FcVehicleState& s, std::int64_t t_ns);
   void revoke_authority(std::int64_t t_ns);
   void update_status(const FcVehicleState& s, std::int64_t t_ns);
@@ -163,6 +166,8 @@ class FlightControllerEmulator {
   std::uint8_t last_mode_byte_ = 0;
   bool compass_failsafe_ = false;
   bool failsafe_handled_ = true;
+  std::int64_t compass_state_since_ns_ = 0;  // when the disturbed flag last changed
+  bool compass_disturbed_ = false;           // the last sample's flag
 
   std::array<unsigned, firmware_bridge::dji::kBroadcastItems> rates_hz_{};
   std::int64_t t0_ns_ = 0;

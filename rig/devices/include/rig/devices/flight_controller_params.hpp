@@ -34,6 +34,12 @@ struct FlightControllerParams {
   double max_horizontal_velocity_m_s = 10;  //!< per axis [m/s]
   double max_height_m = 120;                //!< height command limit [m]
   double max_position_offset_m = 50;        //!< per axis [m]
+  //! A compass disturbance lasting this long engages the compass failsafe [s].
+  double compass_failsafe_debounce_s = 0.5;
+  //! A consistent field for this long ends it [s].
+  double compass_recovery_s = 1.0;
+  //! Scale of the broadcast's raw magnetometer item (6) [counts/G].
+  double magnetometer_counts_per_gauss = 1000;
   //! Default broadcast rate of each item [Hz] (0, 1, 10, 50 or 100).
   std::array<unsigned, firmware_bridge::dji::kBroadcastItems> default_rates_hz{};
 

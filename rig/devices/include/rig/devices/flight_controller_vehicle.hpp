@@ -39,6 +39,11 @@ struct FcVehicleState {
   bool on_ground = true;              //!< landing gear in contact
   bool motors_on = false;             //!< motors spinning
   RcState rc;                         //!< the pilot's RC
+  //! The N1's magnetometer: measured field, body FRD [G] (zero if not modelled).
+  Eigen::Vector3d magnetometer_body_gauss = Eigen::Vector3d::Zero();
+  //! The measured field's magnitude departs from the Earth's beyond the
+  //! magnetometer's threshold in this sample (the compass looks inconsistent).
+  bool magnetometer_disturbed = false;
 };
 
 //! Tasks the N1 runs on its own.

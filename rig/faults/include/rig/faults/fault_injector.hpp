@@ -9,7 +9,7 @@
 //
 //   FaultInjector injector(FaultSchedule::load(scenario));
 //   injector.add_serial("mav1/fc", fc_link);
-//   injector.add_flight_controller("mav1/fc", fc);
+//   injector.add_magnetometer("mav1/fc", magnetometer);
 //   ...
 //   for each step: injector.step(t_s, heights);
 
@@ -27,6 +27,7 @@
 #include "rig/sensors/contact_switch.hpp"
 #include "rig/sensors/gnss_error.hpp"
 #include "rig/sensors/lidar_lite.hpp"
+#include "rig/sensors/magnetometer.hpp"
 #include "rig/vehicle/matrice100.hpp"
 #include "rig/world/wind.hpp"
 
@@ -38,9 +39,9 @@ Eigen::Vector3d gust_profile_m_s(const Eigen::Vector3d& peak, double rise_time_s
 
 //! The fault hooks of one MAV in `rig run`; null members are not emulated.
 struct MavFaultTargets {
-  std::string id{};                                                      //!< vehicle id
-  vehicle::Matrice100* body = nullptr;                                   //!< motors, foot magnets
-  devices::FlightControllerEmulator* fc = nullptr;                       //!< compass failsafe
+  std::string id{};                                    //!< vehicle id
+  vehicle::Matrice100* body = nullptr;                 //!< motors, foot magnets
+  sensors::MagnetometerModel* magnetometer = nullptr;  //!< the N1's (compass failsafe)
   firmware_bridge::transport::VirtualSerialDevice* fc_link = nullptr;    //!< id/fc serial
   firmware_bridge::transport::VirtualSerialDevice* feet_link = nullptr;  //!< id/feet serial
   sensors::ContactSwitchBank* foot_switches = nullptr;                   //!< eight foot switches
@@ -56,7 +57,8 @@ class FaultInjector {
 
   // Targets; each must outlive the injector. `device` is the schedule's name.
   void add_serial(const std::string& device, firmware_bridge::transport::VirtualSerialDevice& link);
-  void add_flight_controller(const std::string& device, devices::FlightControllerEmulator& fc);
+  //! The N1's magnetometer ("mav1/fc"): compass_failsafe is a disturbance field on it.
+  void add_magnetometer(const std::string& device, sensors::MagnetometerModel& magnetometer);
   void add_gnss_receiver(const std::string& device, sensors::GnssReceiverModel& receiver);
   void add_gnss_atmosphere(sensors::GnssAtmosphericError& atmosphere);
   void add_barometer(const std::string& device, sensors::BarometerModel& barometer);
@@ -87,7 +89,7 @@ class FaultInjector {
 
   FaultSchedule schedule_;
   std::map<std::string, firmware_bridge::transport::VirtualSerialDevice*> serial_;
-  std::map<std::string, devices::FlightControllerEmulator*> fc_;
+  std::map<std::string, sensors::MagnetometerModel*> magnetometers_;
   std::map<std::string, sensors::GnssReceiverModel*> gnss_;
   sensors::GnssAtmosphericError* atmosphere_ = nullptr;
   std::map<std::string, sensors::BarometerModel*> baro_;

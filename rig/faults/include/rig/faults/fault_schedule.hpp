@@ -37,11 +37,15 @@ struct FaultParameters {
   double force_scale = 1.0;                                //!< weak_magnet [1]
   double probability = 0.0;  //!< serial_byte_loss/corruption, radio_loss [1]
   double latency_s = 0.0;    //!< serial_latency, radio_latency [s]
-  SerialDirection direction = SerialDirection::both;       //!< serial_* faults
-  int rotor = 0;                                           //!< motor_failure: rotor index 0..3
-  double thrust_scale = 0.0;                               //!< motor_failure [1]
+  SerialDirection direction = SerialDirection::both;         //!< serial_* faults
+  int rotor = 0;                                             //!< motor_failure: rotor index 0..3
+  double thrust_scale = 0.0;                                 //!< motor_failure [1]
   Eigen::Vector3d gust_world_m_s = Eigen::Vector3d::Zero();  //!< wind_gust [m/s, world]
   double rise_time_s = 0.0;                                  //!< wind_gust 1-cos rise [s]
+  //! compass_failsafe: disturbance field along the body's down axis [G]; the
+  //! default is well beyond the magnetometer's threshold (0.15 x 0.43 G).
+  double field_gauss = kDefaultCompassDisturbanceGauss;
+  static constexpr double kDefaultCompassDisturbanceGauss = 0.5;
 };
 
 //! When a fault starts: at a time, or the first step a condition holds.
