@@ -1,7 +1,7 @@
 hilrig_module(NAME rig_app
   SOURCES src/run_session.cpp src/autonomy_config_writer.cpp src/mav_cameras.cpp
-          src/radio_network.cpp
-  DEPENDS rig_aircraft rig_clock rig_devices rig_faults rig_record rig_render rig_scenario rig_supervisor rig_vehicle rig_world
+          src/radio_network.cpp src/mav_payload.cpp
+  DEPENDS rig_aircraft rig_clock rig_devices rig_faults rig_payload rig_record rig_render rig_scenario rig_supervisor rig_vehicle rig_world
           firmware_bridge_field_frame firmware_bridge_telemetry firmware_bridge_transport nlohmann_json::nlohmann_json)
 
 hilrig_program(NAME rig SOURCES src/main.cpp DEPENDS rig_app CLI11::CLI11)

@@ -4,5 +4,5 @@
 # hooks of the transports, sensors, devices, vehicle and world on and off.
 hilrig_module(NAME rig_faults
   SOURCES src/fault_kind.cpp src/fault_schedule.cpp src/fault_injector.cpp
-  DEPENDS rig_scenario rig_sensors rig_devices rig_vehicle rig_world firmware_bridge_params
+  DEPENDS rig_scenario rig_sensors rig_devices rig_payload rig_vehicle rig_world firmware_bridge_params
           firmware_bridge_transport Eigen3::Eigen)

@@ -15,3 +15,13 @@ hilrig_test(NAME rig_recording_test
   TIMEOUT 400)
 target_include_directories(rig_recording_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../rig_record)
 add_dependencies(rig_recording_test rig autonomy)
+
+# `rig serve` with a picking MAV, from outside over CAN-over-UDP: payload-node
+# status at 100 Hz, LIDAR against the geometry, magnet command, LIDAR and rod faults.
+hilrig_test(NAME rig_payload_bench_test
+  SOURCES rig_payload_bench_test.cpp
+  DEPENDS rig_supervisor firmware_bridge_params firmware_bridge_payload firmware_bridge_transport
+          nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 120)
+add_dependencies(rig_payload_bench_test rig)

@@ -111,5 +111,25 @@ TEST(Scenario, DuplicateVehicleIdsAreRejected) {
   EXPECT_THAT(error_of(text), HasSubstr("an id not used by another vehicle"));
 }
 
+TEST(Scenario, DisksAndThePayloadBusAreOptionalAndChecked) {
+  const auto plain = Scenario::load(write(good_text()));
+  EXPECT_TRUE(plain.disks.empty());
+  EXPECT_TRUE(plain.vehicles[0].payload_bus.empty());
+  const auto picking =
+      replace(replace(good_text(), "seed: 7\n", "seed: 7\ndisks: treasure_hunt_disks\n"),
+              "role: landing\n", "role: picking\n    payload_bus: socketcan:vcan0\n");
+  const auto s = Scenario::load(write(picking));
+  EXPECT_EQ(s.disks, "treasure_hunt_disks");
+  EXPECT_EQ(s.vehicles[0].payload_bus, "socketcan:vcan0");
+  EXPECT_THAT(error_of(replace(good_text(), "seed: 7\n", "seed: 7\ndisks: ../etc\n")),
+              HasSubstr(":4: disks: expected the name of a disk file"));
+  EXPECT_THAT(error_of(replace(good_text(), "role: landing\n",
+                               "role: landing\n    payload_bus: socketcan:vcan0\n")),
+              HasSubstr("payload_bus: expected no payload_bus: only a picking MAV has one"));
+  EXPECT_THAT(
+      error_of(replace(good_text(), "role: landing\n", "role: picking\n    payload_bus: can0\n")),
+      HasSubstr("udp-hub:HOST:PORT or socketcan:IFNAME"));
+}
+
 }  // namespace
 }  // namespace rig::scenario

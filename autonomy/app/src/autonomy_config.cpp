@@ -32,6 +32,7 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
   c.mission = root.choice("mission", {"landing", "hover_test"});
   if (root.has("downlink")) c.downlink = root.text("downlink");
   if (root.has("corrections")) c.corrections = root.text("corrections");
+  if (root.has("payload_node")) c.payload_bus = root.child("payload_node").text("bus");
   if (root.has("cameras")) {
     const auto cams = root.child("cameras");
     if (!cams.is_sequence()) root.fail("cameras", "a list of {name, uri}");
@@ -63,6 +64,20 @@ void AutonomyConfig::validate() const {
     const auto uri = firmware_bridge::transport::parse_device_uri(*downlink);  // throws UriError
     if (uri.scheme != firmware_bridge::transport::UriScheme::udp) {
       throw std::invalid_argument("downlink: expected udp:HOST:PORT, got '" + *downlink + "'");
+    }
+  }
+  if (payload_bus) {
+    firmware_bridge::transport::DeviceUri uri;
+    try {
+      uri = firmware_bridge::transport::parse_device_uri(*payload_bus);
+    } catch (const firmware_bridge::transport::UriError& e) {
+      throw std::invalid_argument(std::string("payload_node.bus: ") + e.what());
+    }
+    if (uri.scheme != firmware_bridge::transport::UriScheme::udp &&
+        uri.scheme != firmware_bridge::transport::UriScheme::socketcan) {
+      throw std::invalid_argument(
+          "payload_node.bus: expected udp:HOST:PORT or socketcan:IFNAME, got '" + *payload_bus +
+          "'");
     }
   }
   if (corrections) {

@@ -56,6 +56,17 @@ OnboardApp::OnboardApp(AutonomyConfig config)
         [](const firmware_bridge::footswitch::SwitchReport&) {});
     feet_->attach(loop_);
   }
+  if (config_.payload_bus) {
+    // No picking mission yet: read the node's status and keep the magnet commanded off
+    // (the node's own timeout would switch it off too if we went silent).
+    payload_ = std::make_unique<drivers::PayloadNodeDriver>(
+        drivers::PayloadNodeDriverConfig::load(
+            ParameterNode::load_file(config_.models_dir / "devices/payload_node.yaml"),
+            *config_.payload_bus),
+        [](const firmware_bridge::payload::Status&) {});
+    payload_->set_magnet(false);
+    payload_->attach(loop_);
+  }
   if (config_.downlink) {
     const auto uri = transport::parse_device_uri(*config_.downlink);
     downlink_.emplace();
@@ -83,6 +94,7 @@ OnboardApp::OnboardApp(AutonomyConfig config)
 
 OnboardApp::~OnboardApp() {
   if (feet_) feet_->detach();
+  if (payload_) payload_->detach();
   if (corrections_socket_) loop_.remove_fd(corrections_socket_->fd());
 }
 
@@ -95,6 +107,30 @@ void OnboardApp::read_corrections() {
     if (c.malformed + c.wrong_field > before && c.malformed + c.wrong_field <= 3)
       log("GNSS correction refused: " + correction_->last_error());  // the first few only
   }
+}
+
+// The payload node's status counters and last status, for the log.
+std::string OnboardApp::payload_summary() const {
+  const auto& c = payload_->counters();
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "payload node: status %llu, heartbeats %llu, lost status %llu, bad frames %llu, "
+                "unknown ids %llu",
+                static_cast<unsigned long long>(c.status),
+                static_cast<unsigned long long>(c.heartbeats),
+                static_cast<unsigned long long>(c.lost_status),
+                static_cast<unsigned long long>(c.bad_dlc + c.bad_value),
+                static_cast<unsigned long long>(c.unknown_id));
+  std::string out = line;
+  if (const auto& s = payload_->last_status()) {
+    std::snprintf(line, sizeof line, "; rod switch %s, magnet %s, lidar %u cm (status %d)",
+                  s->rod_switch_closed ? "closed" : "open", s->magnet_on ? "on" : "off",
+                  static_cast<unsigned>(s->lidar_distance_cm), static_cast<int>(s->lidar_status));
+    out += line;
+  } else {
+    out += "; no status yet";
+  }
+  return out;
 }
 
 void OnboardApp::log(const std::string& line) const {
@@ -245,7 +281,8 @@ void OnboardApp::control_step(const FcState& raw) {
     return;
   }
   const auto out = mission_.step(in);
-  if (config_.verbose && steps_ % 50 == 0) {  // once a second
+  if (payload_ && steps_ % 250 == 0) log(payload_summary());  // every 5 s
+  if (config_.verbose && steps_ % 50 == 0) {                  // once a second
     char line[160];
     std::snprintf(line, sizeof line, "%s: flight status %d, p = (%.2f, %.2f, %.2f) m",
                   out.state.c_str(), static_cast<int>(s.status), s.mav.p_world_m[0],
@@ -316,6 +353,7 @@ void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs&
 
 void OnboardApp::shutdown() {
   if (tracker_) log("perception: " + tracker_->summary());
+  if (payload_) log(payload_summary());
   if (driver_.has_authority()) {
     driver_.send_movement(movement_from_attitude({}));  // hover first
     const auto r = driver_.release_control();

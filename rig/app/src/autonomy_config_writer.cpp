@@ -23,6 +23,7 @@ std::string autonomy_config_yaml(const scenario::VehicleSetup& v,
     << "downlink: udp:127.0.0.1:" << devices.downlink_port << "\n";
   if (devices.corrections_port)
     y << "corrections: udp:127.0.0.1:" << *devices.corrections_port << "\n";
+  if (devices.payload_bus) y << "payload_node: {bus: \"" << *devices.payload_bus << "\"}\n";
   if (!devices.cameras.empty()) {
     y << "cameras:\n";
     for (const auto& [name, uri] : devices.cameras)

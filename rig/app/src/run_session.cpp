@@ -19,6 +19,7 @@
 #include "rig/aircraft/fc_vehicle_adapter.hpp"
 #include "rig/app/autonomy_config_writer.hpp"
 #include "rig/app/mav_cameras.hpp"
+#include "rig/app/mav_payload.hpp"
 #include "rig/app/radio_network.hpp"
 #include "rig/clock/lockstep_barrier.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
@@ -29,6 +30,7 @@
 #include "rig/render/scene.hpp"
 #include "rig/supervisor/child_process.hpp"
 #include "rig/vehicle/matrice100.hpp"
+#include "rig/world/disks.hpp"
 #include "rig/world/landing_vehicle.hpp"
 #include "rig/world/world.hpp"
 
@@ -65,6 +67,11 @@ double tilt_deg(const Eigen::Quaterniond& q) {
   return std::acos(std::clamp(up.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
+// A loopback port nobody uses now, for the payload node's CAN-over-UDP hub.
+std::uint16_t free_loopback_udp_port() {
+  return transport::UdpEndpoint(transport::UdpAddress{"127.0.0.1", 0}).local_address().port;
+}
+
 FieldOrigin field_origin(const ParameterNode& arena) {
   const auto g = arena.child("geodetic");
   return {g.number("origin_latitude_deg"), g.number("origin_longitude_deg"),
@@ -84,6 +91,7 @@ struct MavSlot {
   std::unique_ptr<devices::FootSwitchEmulator> feet;
   std::unique_ptr<transport::VirtualSerialDevice> feet_link;
   std::unique_ptr<MavCameras> cameras;  // none for a role without cameras
+  std::unique_ptr<MavPayload> payload;  // role picking: gripper, LIDAR, payload node on CAN
   std::unique_ptr<supervisor::ChildProcess> autonomy;
   int participant = -1;
   std::deque<std::uint8_t> fc_inbox;  // read from the FC line, not yet given to the emulator
@@ -107,6 +115,7 @@ struct RunSession::Impl {
   world::ArenaParams arena;
   std::unique_ptr<world::World> world;
   std::unique_ptr<world::LandingVehicle> landing_vehicle;
+  std::unique_ptr<world::Disks> disks;  // the scenario's disk field, if it names one
   std::vector<std::unique_ptr<MavSlot>> mavs;
   std::unique_ptr<RadioNetwork> radio;  // relay, ground station, base station
   clock::LockstepBarrier barrier;
@@ -208,6 +217,10 @@ void RunSession::Impl::build_world() {
     landing_vehicle = std::make_unique<world::LandingVehicle>(*world, arena.landing_vehicle,
                                                               scenario.landing_vehicle.start_s_m);
   }
+  if (!scenario.disks.empty()) {
+    disks = std::make_unique<world::Disks>(
+        *world, world::DiskFieldParams::load_named(options.models_dir.string(), scenario.disks));
+  }
   const auto mav_params = vehicle::Matrice100Params::load_default(options.models_dir.string());
   std::optional<sensors::NavigationSensorParams> nav_params;
   if (scenario.sensors == scenario::SensorMode::realistic) {
@@ -255,6 +268,20 @@ void RunSession::Impl::build_world() {
     }
     m->adapter->use_magnetometer(mag_params,
                                  world->derive_seed(std::hash<std::string>{}(setup.id + "/mag")));
+    if (setup.role == "picking") {
+      const std::string bus = setup.payload_bus.empty()
+                                  ? "udp-hub:127.0.0.1:" + std::to_string(free_loopback_udp_port())
+                                  : setup.payload_bus;
+      m->payload = std::make_unique<MavPayload>(
+          *world, m->body->ode_body(),
+          MavPayloadSetup{
+              .models_dir = options.models_dir,
+              .id = setup.id,
+              .bus_address = bus,
+              .body_height_m = feet_depth_m,
+              .switch_bounce = scenario.sensors == scenario::SensorMode::realistic,
+              .seed = world->derive_seed(std::hash<std::string>{}(setup.id + "/payload"))});
+    }
     m->participant = barrier.add_participant(setup.id);
     radio->add_mav(setup.id);
     start_devices(*m);
@@ -300,6 +327,13 @@ void RunSession::Impl::start_faults() {
                              .foot_switches = m->foot_switches.get(),
                              .gnss = nav ? &nav->receiver() : nullptr,
                              .baro = nav ? &nav->barometer() : nullptr});
+    if (m->payload) {
+      MavPayload& p = *m->payload;
+      fault_injector->add_lidar(m->setup.id + "/lidar", p.lidar().model());
+      fault_injector->add_switches(m->setup.id + "/gripper", p.rod_switch(), 1);
+      fault_injector->add_gripper(m->setup.id + "/gripper", p.gripper());
+      fault_injector->add_payload_node(m->setup.id + "/payload", p.node());
+    }
     heights.push_back({m->setup.id, 0.0});
   }
   for (const auto* f : fault_injector->unbound()) {
@@ -396,7 +430,10 @@ void RunSession::Impl::start_autonomy(MavSlot& m) {
       .synchronous_perception = scenario.clock.kind == clock::ClockKind::kLockstep,
       .downlink_port = radio->downlink_port(m.setup.id)};
   devices.corrections_port = radio->corrections_port(m.setup.id);
-  if (m.cameras) devices.cameras = m.cameras->streams();
+  // A picking MAV's colour camera has no model in the autonomy's perception (no picking
+  // mission yet): its stream stays in the device map but is not handed to the autonomy.
+  if (m.cameras && m.setup.role != "picking") devices.cameras = m.cameras->streams();
+  if (m.payload) devices.payload_bus = m.payload->host_address();
   std::ofstream(config) << autonomy_config_yaml(m.setup, fs::absolute(options.models_dir), devices,
                                                 origin);
   m.autonomy = std::make_unique<supervisor::ChildProcess>(supervisor::ChildSpec{
@@ -423,6 +460,7 @@ void RunSession::Impl::step_physics() {
     for (std::size_t i = 0; i < switches.size(); ++i)
       bits |= static_cast<std::uint8_t>(switches[i] ? 1u << i : 0u);
     bits = m->foot_switches->step(step_ns * 1e-9, bits);
+    if (m->payload) m->payload->step(t_s, step_ns * 1e-9);
     const auto feet_bytes = m->feet->update(t_s, bits);
     if (!feet_bytes.empty()) m->feet_link->send(feet_bytes, sim_time_point(t_ns));
     const double tilt = tilt_deg(m->body->state().q_world_body);
@@ -643,18 +681,42 @@ nlohmann::json camera_map(const MavSlot& m) {
   }
   return cams;
 }
+// The payload node's counters, its bus and the gripper's truth, for result.json.
+nlohmann::json payload_summary(const MavPayload& p) {
+  const auto& c = p.node().counters();
+  const auto& bus = p.bus().stats();
+  const auto held = p.gripper().held_body();
+  return {{"bus", p.host_address()},
+          {"status_sent", c.status_sent},
+          {"heartbeats_sent", c.heartbeats_sent},
+          {"magnet_commands", c.commands},
+          {"rejected", c.rejected},
+          {"command_timeouts", c.command_timeouts},
+          {"dropped_bus_off", c.dropped_bus_off},
+          {"bus_frames_sent", bus.frames_sent},
+          {"bus_frames_received", bus.frames_received},
+          {"bus_send_failures", bus.send_failures},
+          {"bus_malformed", bus.malformed},
+          {"foreign_frames", p.foreign_frames()},
+          {"lidar_samples", p.lidar().samples()},
+          {"magnet_on_s", p.magnet_on_s()},
+          {"magnet_on_at_end", p.gripper().magnet_on()},
+          {"holding_at_end", held.has_value()}};
+}
 }  // namespace
 
 void RunSession::Impl::write_device_map() const {
   nlohmann::json map = {{"scenario", scenario.name}, {"vehicles", nlohmann::json::array()}};
   for (const auto& m : mavs) {
-    map["vehicles"].push_back(
-        {{"id", m->setup.id},
-         {"flight_controller", fs::absolute(m->fc_link->link_path()).string()},
-         {"foot_switches", fs::absolute(m->feet_link->link_path()).string()},
-         {"baud", 230400},
-         {"app_id", m->setup.flight_controller.app_id},
-         {"cameras", camera_map(*m)}});
+    nlohmann::json v = {{"id", m->setup.id},
+                        {"flight_controller", fs::absolute(m->fc_link->link_path()).string()},
+                        {"foot_switches", fs::absolute(m->feet_link->link_path()).string()},
+                        {"baud", 230400},
+                        {"app_id", m->setup.flight_controller.app_id},
+                        {"cameras", camera_map(*m)}};
+    // The payload node's bus, as a host (the bench driver) opens it.
+    if (m->payload) v["payload_bus"] = m->payload->host_address();
+    map["vehicles"].push_back(v);
   }
   map["downlink"] = "udp:127.0.0.1:" + std::to_string(radio->downlink_port(mavs.front()->setup.id));
   if (const auto gnss = radio->basestation_gnss_link())
@@ -696,6 +758,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
         {"fc_refused_in_failsafe", c.refused_in_failsafe},
         {"fc_parser_frames", m->fc->parser_counters().frames},
         {"fc_parser_rejected_frames", m->fc->parser_counters().rejected_frames()}};
+    if (m->payload) children[m->setup.id]["payload"] = payload_summary(*m->payload);
     if (m->cameras) {
       for (const auto& cam : m->cameras->counters()) {
         children[m->setup.id]["cameras"][cam.name] = {
@@ -781,6 +844,9 @@ RunResult RunSession::run() {
       for (auto& m : s.mavs) {
         if (m->autonomy && !m->exit) m->exit = m->autonomy->poll();
       }
+    }
+    for (auto& m : s.mavs) {
+      if (m->payload) m->payload->receive(t_s);  // the host's magnet commands
     }
     s.radio->receive(t_ns);
     s.read_downlink();

@@ -56,6 +56,9 @@ void FaultInjector::add_payload_node(const std::string& device,
                                      devices::PayloadNodeEmulator& node) {
   payload_[device] = &node;
 }
+void FaultInjector::add_gripper(const std::string& device, payload::Gripper& gripper) {
+  grippers_[device] = &gripper;
+}
 void FaultInjector::add_vehicle(const std::string& id, vehicle::Matrice100& mav) {
   vehicles_[id] = &mav;
 }
@@ -87,6 +90,7 @@ bool FaultInjector::bound(const Fault& f) const {
     case FaultKind::rod_switch_stuck:
       return switches_.contains(d);
     case FaultKind::weak_magnet:
+      if (f.device_name == "gripper") return grippers_.contains(d);
       return f.device_name == "feet" && vehicles_.contains(f.vehicle);
     case FaultKind::serial_byte_loss:
     case FaultKind::serial_corruption:
@@ -217,6 +221,13 @@ void FaultInjector::apply(const std::string& device, double t_s) {
   if (const auto it = lidar_.find(device); it != lidar_.end()) {
     it->second->set_sunlight(any(FaultKind::lidar_sunlight));
     it->second->set_forced_no_return(any(FaultKind::lidar_no_return));
+  }
+  if (const auto it = grippers_.find(device); it != grippers_.end()) {
+    double scale = 1.0;
+    for (auto i : active) {
+      if (faults[i].kind == FaultKind::weak_magnet) scale *= faults[i].parameters.force_scale;
+    }
+    it->second->set_magnet_force_scale(scale);
   }
   if (const auto it = payload_.find(device); it != payload_.end()) {
     it->second->set_bus_off(any(FaultKind::can_bus_off));

@@ -49,6 +49,12 @@ VehicleSetup load_vehicle(const ParameterNode& node) {
   v.flight_controller = load_flight_controller(node.child("flight_controller"));
   v.mission = node.text("mission");
   if (node.has("start_autonomy")) v.start_autonomy = node.boolean("start_autonomy");
+  if (node.has("payload_bus")) {
+    v.payload_bus = node.text("payload_bus");
+    if (v.role != "picking") node.fail("payload_bus", "no payload_bus: only a picking MAV has one");
+    if (v.payload_bus.rfind("udp-hub:", 0) != 0 && v.payload_bus.rfind("socketcan:", 0) != 0)
+      node.fail("payload_bus", "udp-hub:HOST:PORT or socketcan:IFNAME (the rig's end of the bus)");
+  }
   return v;
 }
 
@@ -72,6 +78,12 @@ Scenario Scenario::load(const std::filesystem::path& file) {
       root.has("control_period_s") ? root.number("control_period_s", 0.001, 1.0) : 0.02;
   s.reply_timeout_s =
       root.has("reply_timeout_s") ? root.number("reply_timeout_s", 0.001, 60.0) : 0.5;
+  if (root.has("disks")) {
+    s.disks = root.text("disks");
+    if (s.disks.empty() ||
+        s.disks.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
+      root.fail("disks", "the name of a disk file in models/arenas (e.g. treasure_hunt_disks)");
+  }
   if (root.has("basestation")) s.basestation = root.boolean("basestation");
   if (root.has("radio")) {
     s.radio = root.child("radio");

@@ -14,6 +14,8 @@
 //   downlink: udp:127.0.0.1:14550                   # optional, 5 Hz telemetry
 //   corrections: udp:127.0.0.1:14561                # optional: listen here for the base
 //                                                   # station's GNSS corrections (1 Hz)
+//   payload_node: {bus: udp:127.0.0.1:29536}        # optional (picking MAV): the payload
+//                                                   # node's CAN bus (socketcan:can0 on board)
 //   cameras:                                        # optional; names from
 //   models/autonomy/perception.yaml
 //     - {name: bottom, uri: "stream://unix:/run/rig/mav1/bottom.sock"}
@@ -47,6 +49,7 @@ struct AutonomyConfig {
   std::string mission = "landing";
   std::optional<std::string> downlink{};      //!< udp:HOST:PORT
   std::optional<std::string> corrections{};   //!< udp:HOST:PORT to listen on for GNSS corrections
+  std::optional<std::string> payload_bus{};   //!< the payload node's CAN bus (udp: or socketcan:)
   std::vector<CameraStreamConfig> cameras{};  //!< the landing pattern's cameras
   bool perception_synchronous = false;        //!< see TargetTracker
   double max_flight_time_s = 600;

@@ -20,6 +20,7 @@
 #include "autonomy/drivers/dji_driver.hpp"
 #include "autonomy/drivers/dji_serial_port.hpp"
 #include "autonomy/drivers/foot_switch_driver.hpp"
+#include "autonomy/drivers/payload_node_driver.hpp"
 #include "autonomy/missions/landing_mission.hpp"
 #include "autonomy/planning/mpc.hpp"
 #include "firmware_bridge/field_frame/field_frame.hpp"
@@ -49,6 +50,7 @@ class OnboardApp {
   void carry_out(missions::FcRequest r);
   void send_downlink(const FcState& s, const missions::MissionOutputs& out);
   void log(const std::string& line) const;
+  std::string payload_summary() const;
   void shutdown();
 
   AutonomyConfig config_;
@@ -60,7 +62,8 @@ class OnboardApp {
   missions::LandingMission mission_;
   firmware_bridge::transport::EventLoop loop_;
   std::unique_ptr<drivers::FootSwitchDriver> feet_;
-  std::unique_ptr<TargetTracker> tracker_;  // none without cameras
+  std::unique_ptr<drivers::PayloadNodeDriver> payload_;  // none without `payload_node:`
+  std::unique_ptr<TargetTracker> tracker_;               // none without cameras
   std::optional<missions::TargetEstimate> last_target_;
   std::optional<firmware_bridge::transport::UdpEndpoint> downlink_;
   std::optional<firmware_bridge::transport::UdpAddress> downlink_to_;

@@ -27,6 +27,8 @@ struct AutonomyDevices {
   bool synchronous_perception = false;  //!< lockstep: every frame before its control step
   std::uint16_t downlink_port = 0;      //!< the MAV's port at the rig's radio relay
   std::optional<std::uint16_t> corrections_port{};  //!< where it listens for GNSS corrections
+  std::optional<std::string>
+      payload_bus{};  //!< picking MAV: the payload node's bus, as a host opens it
 };
 
 //! The YAML text.

@@ -23,6 +23,7 @@
 #include "rig/devices/payload_node_emulator.hpp"
 #include "rig/devices/radio_relay.hpp"
 #include "rig/faults/fault_schedule.hpp"
+#include "rig/payload/gripper.hpp"
 #include "rig/sensors/barometer.hpp"
 #include "rig/sensors/contact_switch.hpp"
 #include "rig/sensors/gnss_error.hpp"
@@ -66,6 +67,8 @@ class FaultInjector {
   void add_switches(const std::string& device, sensors::ContactSwitchBank& bank, int count);
   void add_lidar(const std::string& device, sensors::LidarLiteModel& lidar);
   void add_payload_node(const std::string& device, devices::PayloadNodeEmulator& node);
+  //! The gripper's electromagnet ("mav1/gripper"): weak_magnet scales its pull and hold.
+  void add_gripper(const std::string& device, payload::Gripper& gripper);
   //! The vehicle `id`: "id/motors" (motor failure) and "id/feet" (weak foot magnets).
   void add_vehicle(const std::string& id, vehicle::Matrice100& mav);
   void add_wind(world::WindModel& wind);
@@ -96,6 +99,7 @@ class FaultInjector {
   std::map<std::string, std::pair<sensors::ContactSwitchBank*, int>> switches_;
   std::map<std::string, sensors::LidarLiteModel*> lidar_;
   std::map<std::string, devices::PayloadNodeEmulator*> payload_;
+  std::map<std::string, payload::Gripper*> grippers_;
   std::map<std::string, vehicle::Matrice100*> vehicles_;  // by vehicle id
   world::WindModel* wind_ = nullptr;
   devices::RadioRelay* radio_ = nullptr;

@@ -35,6 +35,9 @@ struct VehicleSetup {
   FlightControllerSetup flight_controller{};
   std::string mission{};       //!< the autonomy's mission for this vehicle
   bool start_autonomy = true;  //!< false: the devices wait for an external onboard PC
+  //! Picking role: the rig's end of the payload node's CAN bus, "udp-hub:HOST:PORT" or
+  //! "socketcan:IFNAME"; empty: a CAN-over-UDP hub on a free loopback port.
+  std::string payload_bus{};
 };
 
 struct LandingVehicleSetup {
@@ -74,6 +77,9 @@ struct Scenario {
   SensorMode sensors = SensorMode::ideal;  //!< `sensors:` key; ideal when absent
   std::vector<VehicleSetup> vehicles{};
   std::vector<FaultEntry> faults{};
+  //! `disks:` key: models/arenas/<disks>.yaml placed in the world (e.g. treasure_hunt_disks);
+  //! empty: none.
+  std::string disks{};
   bool basestation = false;  //!< `basestation:` key: run the base station (corrections)
   //! `radio:` map overriding models/devices/radio.yaml (latency_s, loss_probability, queue_limit);
   //! validated where the relay is made.
