@@ -20,6 +20,7 @@
 #include "rig/aircraft/fc_vehicle_adapter.hpp"
 #include "rig/devices/foot_switch_emulator.hpp"
 #include "rig/devices/gnss_receiver_emulator.hpp"
+#include "rig/payload/gripper.hpp"
 
 namespace rig::faults {
 namespace {
@@ -691,6 +692,36 @@ TEST(FaultOnTheWire, WeakMagnetScalesTheFootMagnetPull) {
   EXPECT_NEAR(total(), nominal, 0.01 * nominal);
   f.fly({}, 0.3, false, [&] { injector.step(f.world->time_s(), no_heights()); });
   EXPECT_NEAR(total(), 0.25 * nominal, 0.01 * nominal);
+}
+
+// The gripper's electromagnet (the pull by gap under a scale is checked against
+// its formula in tests/rig_payload): the fault binds to <id>/gripper and sets the
+// scale while it lasts, overlapping faults multiplying.
+TEST(FaultOnTheWire, WeakMagnetOnTheGripperScalesItsForceWhileItLasts) {
+  vehicle::test::Flight f;
+  const auto layout = load_model("vehicles/picking_payload.yaml");
+  const auto pivot = layout.child("gripper").numbers("pivot_p_body_m", 3);
+  payload::Gripper gripper(*f.world, f.mav->ode_body(), {pivot[0], pivot[1], pivot[2]},
+                           payload::GripperParams::load(load_model("devices/gripper.yaml")), "mav1",
+                           vehicle::test::standing_height_m(f.params) + pivot[2]);
+  FaultInjector injector(schedule_of(
+      "  - {device: mav1/gripper, kind: weak_magnet, at_s: 0.5, duration_s: 1.0, force_scale: "
+      "0.4}\n"
+      "  - {device: mav1/gripper, kind: weak_magnet, at_s: 1.0, duration_s: 0.2, force_scale: "
+      "0.5}\n"));
+  injector.add_gripper("mav1/gripper", gripper);
+  EXPECT_TRUE(injector.unbound().empty());
+  for (int k = 1; k <= 2000; ++k) {
+    f.world->step();
+    const double t = f.world->time_s();
+    injector.step(t, no_heights());
+    bool near_an_edge = false;  // a step either way of a start or an end
+    for (double edge : {0.5, 1.0, 1.2, 1.5})
+      near_an_edge = near_an_edge || std::abs(t - edge) < 1.5e-3;
+    if (near_an_edge) continue;
+    const double expect = t >= 1.0 && t < 1.2 ? 0.2 : t >= 0.5 && t < 1.5 ? 0.4 : 1.0;
+    ASSERT_NEAR(gripper.magnet_force_scale(), expect, 1e-12) << t;
+  }
 }
 
 TEST(FaultOnTheWire, WindGustRisesAsOneMinusCosineAndEnds) {
