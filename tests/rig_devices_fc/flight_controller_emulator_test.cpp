@@ -213,6 +213,20 @@ TEST(FcEmulator, TakeOffAndLandingStatusSequence) {
   EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4, 5, 1}));
 }
 
+TEST(FcEmulator, TakeOffEndsWhenItsTaskIsDoneEvenIfTheFusedHeightReadsLow) {
+  // The barometer's ground effect can hold the fused height below the in-air
+  // threshold while the aircraft hovers at its take-off height.
+  FcHarness h;
+  h.vehicle.takeoff_height_m = 0.6 * h.params.takeoff_complete_height_m;
+  h.vehicle.task_climb_rate_m_s = 0.3;  // little overshoot past the task's height
+  h.activate_and_obtain();
+  ASSERT_EQ(h.code(h.send(dji::TaskRequest{2, dji::TaskCommand::take_off})), 2);
+  h.run(6.0);
+  ASSERT_TRUE(h.vehicle.s.takeoff_task_done);
+  ASSERT_LT(h.vehicle.s.height_above_takeoff_m, h.params.takeoff_complete_height_m);
+  EXPECT_EQ(h.fc.flight_status(), dji::FlightStatus::in_air);
+}
+
 TEST(FcEmulator, OffTheGroundWithMotorsOffIsNotFlight) {
   // The airframe settling onto its feet at start-up (or carried by hand) lifts the gear
   // off the ground without any thrust: the N1 stays in standby.

@@ -54,7 +54,10 @@ class KinematicVehicle : public FlightControllerVehicle {
     double yaw_rate = 0;
     if (task == FcTask::take_off) {
       v_cmd.z() = s.height_above_takeoff_m < takeoff_height_m ? -task_climb_rate_m_s : 0.0;
-      if (s.height_above_takeoff_m >= takeoff_height_m) task.reset();
+      if (s.height_above_takeoff_m >= takeoff_height_m) {
+        task.reset();
+        s.takeoff_task_done = true;
+      }
     } else if (task == FcTask::land || task == FcTask::go_home) {
       v_cmd.z() = task_sink_rate_m_s;
     } else if (last_setpoint && s.motors_on) {

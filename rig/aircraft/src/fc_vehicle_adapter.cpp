@@ -97,6 +97,7 @@ devices::FcVehicleState FcVehicleAdapter::state() const {
   const auto& switches = mav_.foot_switches();
   out.on_ground = std::any_of(switches.begin(), switches.end(), [](bool b) { return b; });
   out.motors_on = mav_.flight_controller().motors_are_on();
+  out.takeoff_task_done = mav_.flight_controller().status() == vehicle::FlightStatus::kInAir;
   out.rc.mode = rc_mode_;
   out.magnetometer_body_gauss = magnetometer_sample_.field_body_gauss;
   out.magnetometer_disturbed = magnetometer_sample_.disturbance_detected;

@@ -423,7 +423,8 @@ void FlightControllerEmulator::update_status(const FcVehicleState& s, std::int64
       if (!s.on_ground && s.motors_on) status_ = F::in_air;
       break;
     case F::taking_off:
-      if (!s.on_ground && s.height_above_takeoff_m >= params_.takeoff_complete_height_m) {
+      if (!s.on_ground &&
+          (s.height_above_takeoff_m >= params_.takeoff_complete_height_m || s.takeoff_task_done)) {
         status_ = F::in_air;
       } else if (s.on_ground && t_ns - status_since_ns_ >= to_ns(params_.takeoff_timeout_s)) {
         status_ = F::standby;

@@ -38,7 +38,11 @@ struct FcVehicleState {
   double battery_pct = 100;           //!< remaining [%]
   bool on_ground = true;              //!< landing gear in contact
   bool motors_on = false;             //!< motors spinning
-  RcState rc;                         //!< the pilot's RC
+  //! The take-off task reached its height by the attitude controller's own measure. The
+  //! status follows the fused height; when that reads low (barometer ground effect) this
+  //! still ends the task, as the N1's one estimate would.
+  bool takeoff_task_done = false;
+  RcState rc;  //!< the pilot's RC
   //! The N1's magnetometer: measured field, body FRD [G] (zero if not modelled).
   Eigen::Vector3d magnetometer_body_gauss = Eigen::Vector3d::Zero();
   //! The measured field's magnitude departs from the Earth's beyond the
