@@ -7,6 +7,7 @@ landing_mission:
   search_timeout_s: {value: 0.0, unit: s, min: 0.0, max: 3600.0, description: fly home and land after searching this long without a detection (0 never)}
   rotate_yaw_tolerance_rad: {value: 0.349, unit: rad, min: 0.01, max: 3.14, description: approach begins once the front camera points within this of the pattern (20 deg)}
   yaw_along_flight_distance_m: {value: 5.0, unit: m, min: 0.0, max: 50.0, description: closer than this the MAV yaws along the flight direction}
+  min_speed_for_heading_m_s: {value: 0.5, unit: m/s, min: 0.0, max: 5.0, description: "below this the target filter's velocity gives no direction of travel: the MAV keeps its yaw close in and the landing decision skips the heading check (assumed)"}
   glide_slope: {value: 0.5, unit: m/m, min: 0.05, max: 5.0, description: desired height above the pattern per metre of horizontal distance (glide path; assumed)}
   approach_min_height_m: {value: 1.0, unit: m, min: 0.2, max: 5.0, description: the glide path does not go lower than this above the pattern before the landing decision (assumed)}
   descent_cone_half_angle_rad: {value: 1.047, unit: rad, min: 0.1, max: 1.5, description: no active descent while the pattern is outside this downward cone (60 deg)}

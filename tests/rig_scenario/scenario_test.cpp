@@ -95,6 +95,14 @@ TEST(Scenario, ErrorsNameFileLineAndKey) {
   EXPECT_THAT(msg, HasSubstr("seed: missing"));
 }
 
+TEST(Scenario, LateThresholdDefaultsToAboutOneFrameAndIsChecked) {
+  EXPECT_DOUBLE_EQ(Scenario::load(write(good_text())).late_threshold_s, 0.025);
+  const auto with = replace(good_text(), "seed: 7\n", "seed: 7\nlate_threshold_s: 0.1\n");
+  EXPECT_DOUBLE_EQ(Scenario::load(write(with)).late_threshold_s, 0.1);
+  const auto bad = replace(good_text(), "seed: 7\n", "seed: 7\nlate_threshold_s: -0.1\n");
+  EXPECT_THAT(error_of(bad), HasSubstr(":4: late_threshold_s: expected a number in [0, 10]"));
+}
+
 TEST(Scenario, SensorsAreIdealUnlessTheScenarioAsksForRealisticOnes) {
   EXPECT_EQ(Scenario::load(write(good_text())).sensors, SensorMode::ideal);
   const auto realistic = replace(good_text(), "seed: 7\n", "seed: 7\nsensors: realistic\n");

@@ -10,9 +10,6 @@ double horizontal_distance(const std::array<double, 3>& p, const std::array<doub
   return std::hypot(q[0] - p[0], q[1] - p[1]);
 }
 
-// Below this the target's velocity gives no direction of travel [m/s].
-constexpr double kMinSpeedForHeading_m_s = 0.5;
-
 bool airborne(FcStatus s) {
   return s == FcStatus::in_air;
 }
@@ -113,8 +110,9 @@ void LandingMission::approach_target(const MissionInputs& in, MissionOutputs& ou
   } else {
     // Close in: along the flight direction, i.e. the target's direction of travel.
     const double speed = std::hypot(t.v_world_m_s[0], t.v_world_m_s[1]);
-    nav.yaw_rad = speed > kMinSpeedForHeading_m_s ? std::atan2(t.v_world_m_s[1], t.v_world_m_s[0])
-                                                  : in.mav.yaw_rad;
+    nav.yaw_rad = speed > p_.min_speed_for_heading_m_s
+                      ? std::atan2(t.v_world_m_s[1], t.v_world_m_s[0])
+                      : in.mav.yaw_rad;
   }
   out.navigation = nav;
   out.mode = planning::OperationMode::kNormal;
@@ -130,7 +128,7 @@ bool LandingMission::landing_decision(const MissionInputs& in) const {
   // MAV that way), so the feet land across the platform's length as the paper's did.
   const double target_speed = std::hypot(t.v_world_m_s[0], t.v_world_m_s[1]);
   const bool aligned =
-      target_speed < kMinSpeedForHeading_m_s ||
+      target_speed < p_.min_speed_for_heading_m_s ||
       std::abs(planning::wrap_angle(std::atan2(t.v_world_m_s[1], t.v_world_m_s[0]) -
                                     in.mav.yaw_rad)) < p_.decision_yaw_error_rad;
   // Visibility: the decision needs the pattern in the current frames.

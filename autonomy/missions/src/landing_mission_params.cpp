@@ -14,6 +14,7 @@ LandingMissionParams LandingMissionParams::load(
   p.search_timeout_s = m.number("search_timeout_s");
   p.rotate_yaw_tolerance_rad = m.number("rotate_yaw_tolerance_rad");
   p.yaw_along_flight_distance_m = m.number("yaw_along_flight_distance_m");
+  p.min_speed_for_heading_m_s = m.number("min_speed_for_heading_m_s");
   p.glide_slope = m.number("glide_slope");
   p.approach_min_height_m = m.number("approach_min_height_m");
   p.descent_cone_half_angle_rad = m.number("descent_cone_half_angle_rad");

@@ -853,7 +853,8 @@ RunResult RunSession::run() {
       }
       // A rig behind the wall clock drops exposures rather than slow the world
       // down: a real camera does not stop time while it is read out.
-      s.late = Clock::now() - due > 25ms;
+      s.late = Clock::now() - due >
+               std::chrono::nanoseconds(std::llround(s.scenario.late_threshold_s * 1e9));
       for (auto& m : s.mavs) {
         if (m->autonomy && !m->exit) m->exit = m->autonomy->poll();
       }

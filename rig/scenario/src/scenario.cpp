@@ -78,6 +78,8 @@ Scenario Scenario::load(const std::filesystem::path& file) {
       root.has("control_period_s") ? root.number("control_period_s", 0.001, 1.0) : 0.02;
   s.reply_timeout_s =
       root.has("reply_timeout_s") ? root.number("reply_timeout_s", 0.001, 60.0) : 0.5;
+  s.late_threshold_s =
+      root.has("late_threshold_s") ? root.number("late_threshold_s", 0.0, 10.0) : 0.025;
   if (root.has("disks")) {
     s.disks = root.text("disks");
     if (s.disks.empty() ||

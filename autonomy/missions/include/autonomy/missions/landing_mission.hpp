@@ -36,7 +36,8 @@ struct LandingMissionParams {
   double search_timeout_s = 0.0;  //!< fly home after this long without detection (0: never) [s]
   double rotate_yaw_tolerance_rad = 0.349;  //!< approach starts below this yaw error (20 deg) [rad]
   double yaw_along_flight_distance_m =
-      5.0;                             //!< closer than this, yaw along the flight direction [m]
+      5.0;                                 //!< closer than this, yaw along the flight direction [m]
+  double min_speed_for_heading_m_s = 0.5;  //!< slower targets give no direction of travel [m/s]
   double glide_slope = 0.5;            //!< desired height above the pattern per metre of distance
   double approach_min_height_m = 1.0;  //!< glide path floor above the pattern [m]
   double descent_cone_half_angle_rad =

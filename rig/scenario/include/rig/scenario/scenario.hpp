@@ -72,6 +72,8 @@ struct Scenario {
   double time_limit_s = 0.0;
   double control_period_s = 0.02;  //!< lockstep period (the autonomy's 50 Hz step)
   double reply_timeout_s = 0.5;    //!< lockstep bounded wait for each reply (wall clock)
+  //! Paced clocks: further behind the wall clock than this, cameras skip exposures [s].
+  double late_threshold_s = 0.025;
   LandingVehicleSetup landing_vehicle{};
   WindSetup wind{};
   SensorMode sensors = SensorMode::ideal;  //!< `sensors:` key; ideal when absent
