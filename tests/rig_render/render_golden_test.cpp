@@ -13,17 +13,10 @@
 #include "rig/render/renderer.hpp"
 #include "rig/render/sensor_effects.hpp"
 #include "test_support.hpp"
+#include "test_support/byte_hash.hpp"
 
 namespace rig::render {
 namespace {
-
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ULL;
-  void add(const void* data, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
-  }
-};
 
 using test::kPoses;
 using test::pose_of;
@@ -45,7 +38,7 @@ std::uint64_t render_hash(const char* camera, double scale, int poses) {
   const CameraConfig cam = load_camera_config(test::camera_file(camera), scale);
   Renderer renderer(cam, ground);
   SensorSimulator sensor(cam, 7);
-  Fnv hash;
+  test_support::ByteHash hash;
   for (int i = 0; i < poses; ++i) {
     const Pose pose = pose_of(kPoses[i]);
     RadianceImage radiance;
@@ -65,7 +58,7 @@ std::uint64_t render_hash(const char* camera, double scale, int poses) {
     renderer.render(scene, pose, exposure, image);
     hash.add(image.data.data(), image.data.size());
   }
-  return hash.h;
+  return hash.value;
 }
 
 struct Golden {

@@ -6,18 +6,10 @@
 
 #include "flight_fixture.hpp"
 #include "rig/world/landing_vehicle.hpp"
+#include "test_support/byte_hash.hpp"
 
 namespace rig::vehicle {
 namespace {
-
-struct Hash {
-  std::uint64_t h = 1469598103934665603ULL;
-  void add(const void* data, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
-  }
-  void add(double v) { add(&v, sizeof v); }
-};
 
 std::uint64_t trace(std::uint64_t seed) {
   const std::string models = test::models_dir();
@@ -28,7 +20,7 @@ std::uint64_t trace(std::uint64_t seed) {
   test::Flight f(seed, wp);
   world::LandingVehicle vehicle(
       *f.world, world::ArenaParams::load_named(models, "mbzirc2017").landing_vehicle);
-  Hash hash;
+  test_support::ByteHash hash;
   f.world->set_truth_callback([&](const world::TruthFrame& t) {
     hash.add(t.t_s);
     for (const auto& b : t.bodies) {
@@ -47,7 +39,7 @@ std::uint64_t trace(std::uint64_t seed) {
   sp.horizontal = HorizontalMode::kVelocity;
   sp.x = 2.0;
   f.fly(sp, 3.0);
-  return hash.h;
+  return hash.value;
 }
 
 TEST(Determinism, SameSeedSameTraceOtherSeedOtherTrace) {

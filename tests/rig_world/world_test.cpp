@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "test_support.hpp"
+#include "test_support/byte_hash.hpp"
 
 namespace rig::world {
 namespace {
@@ -89,21 +90,17 @@ std::uint64_t run_hash(std::uint64_t seed) {
         make_box(w, 1.0, {0.3, 0.2, 0.1}, {0.05 * i, 0.31 * i, 0.2 + 0.25 * i}, {0.05, 0.05, 0.05});
     dBodySetAngularVel(b, 1.0 * i, 0.5, -0.3 * i);
   }
-  std::uint64_t h = 1469598103934665603ULL;
-  auto mixin = [&](const void* data, std::size_t n) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ bytes[i]) * 1099511628211ULL;
-  };
+  test_support::ByteHash hash;
   w.set_truth_callback([&](const TruthFrame& f) {
     for (const BodyTruth& b : f.bodies) {
-      mixin(b.p_world_m.data(), sizeof(double) * 3);
-      mixin(b.q_world_body.coeffs().data(), sizeof(double) * 4);
-      mixin(b.v_world_m_s.data(), sizeof(double) * 3);
+      hash.add(b.p_world_m.data(), sizeof(double) * 3);
+      hash.add(b.q_world_body.coeffs().data(), sizeof(double) * 4);
+      hash.add(b.v_world_m_s.data(), sizeof(double) * 3);
     }
-    for (const ContactTruth& c : f.contacts) mixin(&c.max_depth_m, sizeof(double));
+    for (const ContactTruth& c : f.contacts) hash.add(&c.max_depth_m, sizeof(double));
   });
   w.step_until(3.0);
-  return h;
+  return hash.value;
 }
 
 TEST(World, SameSeedGivesBitwiseIdenticalTruthAndOtherSeedsDiffer) {
