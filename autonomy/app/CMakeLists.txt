@@ -6,4 +6,4 @@ hilrig_module(NAME autonomy_app
           autonomy_camera_source autonomy_planning firmware_bridge_field_frame
           firmware_bridge_telemetry firmware_bridge_transport firmware_bridge_params CLI11::CLI11)
 
-hilrig_program(NAME autonomy SOURCES src/main.cpp DEPENDS autonomy_app)
+hilrig_program(NAME autonomy SOURCES src/main.cpp DEPENDS autonomy_app firmware_bridge_program)

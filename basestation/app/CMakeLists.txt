@@ -3,4 +3,4 @@ hilrig_module(NAME basestation_app
   DEPENDS firmware_bridge_gnss firmware_bridge_gnss_driver firmware_bridge_telemetry
           firmware_bridge_transport firmware_bridge_params Eigen3::Eigen)
 
-hilrig_program(NAME basestation SOURCES src/main.cpp DEPENDS basestation_app CLI11::CLI11)
+hilrig_program(NAME basestation SOURCES src/main.cpp DEPENDS basestation_app firmware_bridge_program CLI11::CLI11)

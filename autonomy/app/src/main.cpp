@@ -6,10 +6,10 @@
 // Exit codes: 0 mission finished or stopped by SIGINT/SIGTERM, 1 runtime
 // failure, 2 bad configuration.
 #include <CLI/CLI.hpp>
-#include <csignal>
 #include <cstdio>
 
 #include "autonomy/app/onboard_app.hpp"
+#include "firmware_bridge/program/program.hpp"
 
 namespace {
 void on_signal(int) {
@@ -47,23 +47,12 @@ int main(int argc, char** argv) {
     config.validate();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "autonomy: bad configuration: %s\n", e.what());
-    return 2;
+    return firmware_bridge::program::kExitBadConfiguration;
   }
 
-  struct sigaction action {};
-  action.sa_handler = on_signal;  // no SA_RESTART: a blocking poll returns at once
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  std::signal(SIGPIPE, SIG_IGN);
-
-  try {
+  firmware_bridge::program::install_stop_signals(on_signal);
+  return firmware_bridge::program::run_reporting_errors("autonomy", [&] {
     autonomy::app::OnboardApp app(config);
     return app.run();
-  } catch (const firmware_bridge::params::ParameterError& e) {
-    std::fprintf(stderr, "autonomy: bad parameter file: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "autonomy: %s\n", e.what());
-    return 1;
-  }
+  });
 }

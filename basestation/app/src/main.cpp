@@ -7,10 +7,10 @@
 // 1 Hz over UDP (docs/protocols/gnss-correction.md). Exit codes: 0 stopped by
 // SIGINT/SIGTERM, 1 runtime failure, 2 bad configuration (file, line, key).
 #include <CLI/CLI.hpp>
-#include <csignal>
 #include <cstdio>
 
 #include "basestation/app/station_app.hpp"
+#include "firmware_bridge/program/program.hpp"
 
 namespace {
 void on_signal(int) {
@@ -44,23 +44,12 @@ int main(int argc, char** argv) {
     config.validate();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "basestation: bad configuration: %s\n", e.what());
-    return 2;
+    return firmware_bridge::program::kExitBadConfiguration;
   }
 
-  struct sigaction action {};
-  action.sa_handler = on_signal;  // no SA_RESTART: a blocking poll returns at once
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  std::signal(SIGPIPE, SIG_IGN);
-
-  try {
+  firmware_bridge::program::install_stop_signals(on_signal);
+  return firmware_bridge::program::run_reporting_errors("basestation", [&] {
     basestation::app::StationApp app(config);
     return app.run();
-  } catch (const firmware_bridge::params::ParameterError& e) {
-    std::fprintf(stderr, "basestation: bad parameter file: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "basestation: %s\n", e.what());
-    return 1;
-  }
+  });
 }

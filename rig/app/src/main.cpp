@@ -8,11 +8,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
-#include "firmware_bridge/params/parameter_file.hpp"
+#include "firmware_bridge/program/program.hpp"
 #include "rig/app/run_session.hpp"
 #include "rig/faults/fault_schedule.hpp"
 
@@ -86,7 +85,7 @@ int main(int argc, char** argv) {
     if (serving) scenario.clock = rig::clock::ClockMode::parse("realtime");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rig: %s\n", e.what());
-    return 2;
+    return firmware_bridge::program::kExitBadConfiguration;
   }
   if (out_dir.empty()) {
     out_dir = "runs/" + scenario.name + "-" +
@@ -101,13 +100,8 @@ int main(int argc, char** argv) {
   options.serve = serving;
   options.camera_scale = camera_scale;
 
-  struct sigaction action {};
-  action.sa_handler = on_signal;
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  std::signal(SIGPIPE, SIG_IGN);
-
-  try {
+  firmware_bridge::program::install_stop_signals(on_signal);
+  return firmware_bridge::program::run_reporting_errors("rig", [&] {
     fs::create_directories(out_dir);
     rig::app::RunSession session(scenario, options);
     const auto result = session.run();
@@ -130,11 +124,5 @@ int main(int argc, char** argv) {
         "%s/logs/\n",
         out_dir.c_str(), out_dir.c_str(), out_dir.c_str(), out_dir.c_str());
     return result.outcome == "landed" ? 0 : 1;
-  } catch (const firmware_bridge::params::ParameterError& e) {
-    std::fprintf(stderr, "rig: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rig: %s\n", e.what());
-    return 1;
-  }
+  });
 }
