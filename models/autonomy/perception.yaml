@@ -67,7 +67,7 @@ detector:
   max_circle_candidates: {value: 6, unit: "1", min: 1, max: 64, description: circle hypotheses checked per frame}
   line_angle_bin_deg: {value: 5.0, unit: deg, min: 0.25, max: 10, description: angle bin of the line Hough transform}
   line_max_offset_px: {value: 4.0, unit: px, min: 0.5, max: 20, description: largest distance of a cross line from the circle hypothesis centre}
-  line_min_support: {value: 0.20, unit: "1", min: 0.01, max: 2.0, description: line Hough peak needed relative to the votes of a complete cross arm pair}
+  line_min_support: {value: 0.14, unit: "1", min: 0.01, max: 2.0, description: line Hough peak needed relative to the votes of a complete cross arm pair}
   perpendicular_tolerance_deg: {value: 8.0, unit: deg, min: 0.5, max: 45, description: allowed deviation of the two cross lines from perpendicular}
   ring_min_support: {value: 0.35, unit: "1", min: 0.0, max: 2.0, description: ring votes relative to a complete ring needed to measure the height from the ring}
   min_confidence: {value: 0.70, unit: "1", min: 0.0, max: 1.0, description: overlay agreement (balanced accuracy) needed for a detection}

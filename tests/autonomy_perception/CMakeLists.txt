@@ -14,6 +14,7 @@ hilrig_test(NAME autonomy_perception_test
     pattern_detector_test.cpp
     perception_runner_test.cpp
     perception_to_filter_test.cpp
+    overlay_test.cpp
   DEPENDS perception_synthetic firmware_bridge_params autonomy_estimation
   LABELS unit
   TIMEOUT 300)

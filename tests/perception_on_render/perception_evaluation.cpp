@@ -278,7 +278,8 @@ class Evaluation {
         out += buf;
       }
       for (const auto& sc : g.scores) {
-        std::snprintf(buf, sizeof buf, " conf %.2f", sc.confidence);
+        std::snprintf(buf, sizeof buf, " conf %.2f (%d px, dark %.2f, white %.2f)", sc.confidence,
+                      sc.pixels, sc.dark_hits, sc.white_hits);
         out += buf;
       }
       if (const char* dir = std::getenv("HILRIG_EVAL_DUMP")) {

@@ -36,7 +36,11 @@ OverlayScore overlay_confidence(const BirdsEyeView& view, const Eigen::Vector2d&
   const double margin_m = std::min(0.5 * pattern.platform_side_m - pattern.outer_radius_m(),
                                    pattern.outer_radius_m() / 3);
   const double extent_m = pattern.outer_radius_m() + std::max(0.0, margin_m);
-  const double band_m = 0.9 / scale_px_per_m;
+  // Pixels within the band of an edge are mixed and not compared. For lines narrower than
+  // about three pixels (far patterns, or a pattern that the ring shows smaller than the
+  // height input expected) the band shrinks to a third of the line so that its middle third
+  // still counts as dark: a fixed 0.9 px band left no dark pixel below 1.8 px.
+  const double band_m = std::min(0.9 / scale_px_per_m, pattern.line_width_m / 3);
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
   const int r_px = static_cast<int>(std::ceil(extent_m * scale_px_per_m));
   std::vector<unsigned char> values;
