@@ -340,6 +340,57 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
   return glints;
 }
 
+// The planes through the camera and the four edges of a primitive's outline (a patch's
+// rectangle, the square around a disk, a wall's rectangle), in the optical frame with unit
+// normals pointing inwards: the rays that can hit the primitive lie inside all four. Much
+// tighter than the bounding sphere for walls and for patches seen at a grazing angle.
+struct OutlinePlanes {
+  Eigen::Vector3f normal[4];
+  bool valid = false;  // false: the camera is (nearly) in the outline's plane; use the sphere
+};
+
+OutlinePlanes outline_planes(const detail::RenderPrimitive& q, const Eigen::Matrix3d& Rt,
+                             const Eigen::Vector3d& camera) {
+  constexpr double kMinPlaneDistance = 1e-3;  // [m]; nearer, the outline's cone is flat
+  Eigen::Vector3d middle, e1, e2;             // the outline's centre and half edges, field frame
+  double camera_distance;                     // from the outline's plane [m]
+  if (q.wall) {
+    const double half_length = 0.5 * q.half_x, half_height = 0.5 * (double{q.z_top} - q.z);
+    e1 = Eigen::Vector3d(q.c * half_length, q.s * half_length, 0.0);
+    e2 = Eigen::Vector3d(0.0, 0.0, half_height);
+    middle = Eigen::Vector3d(q.cx, q.cy, q.z) + e1 + e2;
+    camera_distance = q.nx * (camera.x() - q.cx) + q.ny * (camera.y() - q.cy);
+  } else {
+    const double hx = q.half_x, hy = q.disk ? hx : double{q.half_y};  // a disk's half_y is r^2
+    e1 = q.disk ? Eigen::Vector3d(hx, 0.0, 0.0) : Eigen::Vector3d(q.c * hx, q.s * hx, 0.0);
+    e2 = q.disk ? Eigen::Vector3d(0.0, hy, 0.0) : Eigen::Vector3d(-q.s * hy, q.c * hy, 0.0);
+    middle = Eigen::Vector3d(q.cx, q.cy, q.z);
+    camera_distance = camera.z() - q.z;
+  }
+  OutlinePlanes out;
+  if (std::abs(camera_distance) < kMinPlaneDistance) return out;
+  Eigen::Vector3d corner[4];
+  const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+  for (int i = 0; i < 4; ++i) corner[i] = Rt * (middle + sx[i] * e1 + sy[i] * e2 - camera);
+  // Going round the corners, the inside is on the same side of every edge plane.
+  const double orientation = corner[0].cross(corner[1]).dot(corner[2]) > 0.0 ? 1.0 : -1.0;
+  for (int i = 0; i < 4; ++i) {
+    out.normal[i] = (orientation * corner[i].cross(corner[(i + 1) % 4]).normalized()).cast<float>();
+  }
+  out.valid = true;
+  return out;
+}
+
+// Whether a cone of rays (unit axis, half angle below 90 degrees) lies wholly outside one of
+// the outline's planes, so that none of its rays can hit the primitive.
+bool outside_outline(const OutlinePlanes& outline, const Eigen::Vector3f& axis, float sin_half) {
+  if (!outline.valid) return false;
+  for (const Eigen::Vector3f& n : outline.normal) {
+    if (n.dot(axis) < -sin_half) return true;
+  }
+  return false;
+}
+
 // The primitives a tile's rays may hit, and the camera position, for the hit tests.
 struct PrimitiveList {
   const detail::RenderPrimitive* primitives;
@@ -672,6 +723,8 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const std::size_t prim_count = std::min<std::size_t>(primitives_.size(), 65535);
   std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
   const Eigen::Matrix3f Rt = R.transpose();
+  const Eigen::Matrix3d Rt_d = Rt.cast<double>();
+  const Eigen::Vector3d camera(ox, oy, oz);
   for (std::size_t k = 0; k < prim_count; ++k) {
     const Primitive& q = primitives_[k];
     const Eigen::Vector3f v = Rt * Eigen::Vector3f(q.bound_x - ox, q.bound_y - oy, q.bound_z - oz);
@@ -681,6 +734,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
     const float cos_b = std::sqrt(std::max(0.f, 1.f - sin_b * sin_b));
     const float half_b = std::asin(std::min(1.f, sin_b));
     const Eigen::Vector3f dir = everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
+    const OutlinePlanes outline = outline_planes(q, Rt_d, camera);
     for (std::size_t t = 0; t < tiles_.size(); ++t) {
       const TileCone& cone = tiles_[t];
       if (cone.empty || tile_counts_[t] == kAllPrimitives) continue;
@@ -691,7 +745,9 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
         const bool wraps = cone.half_angle_rad + half_b >= std::numbers::pi_v<float>;
         hit = wraps || cone.ax * dir.x() + cone.ay * dir.y() + cone.az * dir.z() >= cos_sum;
       }
-      if (!hit) continue;
+      const bool narrow = cone.half_angle_rad < std::numbers::pi_v<float> / 2;
+      if (!hit || (narrow && outside_outline(outline, {cone.ax, cone.ay, cone.az}, cone.sin_half)))
+        continue;
       if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
         tile_counts_[t] = kAllPrimitives;
       } else {
