@@ -245,6 +245,23 @@ __attribute__((target("avx2"))) __m256i palette_avx2(const GroundShading& s,
   return _mm256_load_si256(reinterpret_cast<const __m256i*>(radiance));
 }
 
+// The sand texels of eight lanes, one per 32-bit lane. Scalar loads: Zen 3 runs these faster
+// than a gather. Each goes straight into its byte (no shift and or per byte), in two chains
+// of four that overlap. Every index is within the texture (the ground pass masks and clamps
+// it), so no lane is skipped.
+__attribute__((target("avx2"))) __m256i sand_texels_avx2(const std::uint8_t* sand,
+                                                         const int* index) {
+  __m128i lo = _mm_cvtsi32_si128(sand[index[0]]);
+  __m128i hi = _mm_cvtsi32_si128(sand[index[4]]);
+  lo = _mm_insert_epi8(lo, sand[index[1]], 1);
+  hi = _mm_insert_epi8(hi, sand[index[5]], 1);
+  lo = _mm_insert_epi8(lo, sand[index[2]], 2);
+  hi = _mm_insert_epi8(hi, sand[index[6]], 2);
+  lo = _mm_insert_epi8(lo, sand[index[3]], 3);
+  hi = _mm_insert_epi8(hi, sand[index[7]], 3);
+  return _mm256_cvtepu8_epi32(_mm_unpacklo_epi32(lo, hi));
+}
+
 // A mono row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
 // sky, paint and sand. Groups of eight where a lane shows a glint facet go through
 // shade_unobstructed, as does a row's tail: the bytes are those of the portable path.
@@ -293,14 +310,7 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
     const __m256i paint =
         _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(paint_bytes)));
     const __m256i has_paint = _mm256_cmpgt_epi32(paint, zero);
-    // Sand texels by scalar loads: Zen 3 runs these faster than a gather. Every lane's index
-    // is within the texture (the ground pass masks and clamps it), so none is skipped.
-    std::uint64_t texel_bytes = 0;
-    for (int j = 0; j < 8; ++j) {
-      texel_bytes |= std::uint64_t{s.sand_mono[g.sand_block[k + j]]} << (8 * j);
-    }
-    const __m256i texel =
-        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(texel_bytes)));
+    const __m256i texel = sand_texels_avx2(s.sand_mono, g.sand_block + k);
     // Paint covers a facet, as in shade_ground.
     const __m256i facet = _mm256_andnot_si256(
         has_paint, _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground));
