@@ -20,10 +20,18 @@ constexpr std::uint8_t kAllPrimitives = 255;
 constexpr float kConeMarginRad = 1e-3f;    // numerical slack on the tile cones
 constexpr float kMinDownRay = 1e-6f;       // rays this close to horizontal never reach the ground
 constexpr float kVerticalSkyShare = 0.5f;  // a wall sees half the sky a horizontal surface sees
+constexpr int kMaxSandLevels = 16;         // two vectors of level starts (a level is 8 x 8 or more)
 
 std::uint16_t to_radiance(float relative) {
   const float v = relative * RadianceImage::kRadianceOne;
   return static_cast<std::uint16_t>(std::clamp(v + 0.5f, 0.0f, 65535.0f));
+}
+
+// Where mip level L of a size x size texture starts in SandTexture's flat mip chains (and
+// in mono_blocked): 4 (size^2 - (size >> L)^2) / 3.
+int sand_level_start(int size, int level) {
+  const int side = size >> level;
+  return (size * size - side * side) / 3 * 4;
 }
 
 // Constants of the per-row ground pass.
@@ -34,15 +42,15 @@ struct GroundPassInput {
   float footprint_scale;  // pixel angle over the sand texel size [1/m]
   float sand_inv_texel, mark_inv_texel;
   int mark_origin_x, mark_origin_y;
-  int sand_mask, sand_bits, sand_texels, top_level;
+  int sand_mask, sand_bits, top_level;
+  int level_start[kMaxSandLevels];  // where each mip level starts in the flat chains
 };
 
 // One row of the ground pass's outputs, as the shading reads them.
 struct GroundPassRow {
   const float *dx, *dy, *dz;
   const float* t;              // ground hit distance; infinity for none
-  const int* sand;             // texel index in SandTexture's flat mip chains
-  const int* sand_block;       // the same texel's index in mono_blocked
+  const int* sand;             // texel index in mono_blocked (mono) or in rgb_flat (colour)
   const int *mark_x, *mark_y;  // marking texel from the grid's corner
 };
 
@@ -51,26 +59,33 @@ struct GroundPassRow {
 struct GroundPassTile {
   float dx[Renderer::kTilePixels], dy[Renderer::kTilePixels], dz[Renderer::kTilePixels];
   float t[Renderer::kTilePixels];
-  int sand[Renderer::kTilePixels], sand_block[Renderer::kTilePixels];
+  int sand[Renderer::kTilePixels];
   int mark_x[Renderer::kTilePixels], mark_y[Renderer::kTilePixels];
   GroundPassRow row(int y) const {
     const int o = y * Renderer::kTileWidth;
-    return {dx + o, dy + o, dz + o, t + o, sand + o, sand_block + o, mark_x + o, mark_y + o};
+    return {dx + o, dy + o, dz + o, t + o, sand + o, mark_x + o, mark_y + o};
   }
 };
 
 // Rotates the rays and intersects them with the ground, choosing each pixel's
 // sand texel and mip level, eight lanes at a time with GCC's vector extensions
-// (auto-vectorisation gives up on this loop); cloned for AVX2 where the CPU has
-// it, SSE2 pairs otherwise. The tile arrays are padded to a multiple of eight.
+// (auto-vectorisation gives up on this loop); inlined into clones for AVX2 where the CPU
+// has it, SSE2 pairs otherwise. The tile arrays are padded to a multiple of eight. Mono
+// shading reads the texel in mono_blocked, colour in rgb_flat: each gets only its index.
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = std::int32_t __attribute__((vector_size(32)));
 
-__attribute__((target_clones("avx2", "default"))) void ground_pass(
-    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
-    const GroundPassInput& in, GroundPassTile& __restrict out) {
+template <bool kMono>
+__attribute__((always_inline)) inline void ground_pass(int m, const float* __restrict rx,
+                                                       const float* __restrict ry,
+                                                       const float* __restrict rz,
+                                                       const GroundPassInput& in,
+                                                       GroundPassTile& __restrict out) {
   const float inf = std::numeric_limits<float>::infinity();
   const Float8 zero8 = {};
+  Int8 starts_low, starts_high;  // the level starts as a 16-entry table in two vectors
+  std::memcpy(&starts_low, in.level_start, sizeof starts_low);
+  std::memcpy(&starts_high, in.level_start + 8, sizeof starts_high);
   const bool above = in.oz > 0.f;
   for (int k = 0; k < m; k += 8) {
     Float8 x, y, z;
@@ -106,19 +121,19 @@ __attribute__((target_clones("avx2", "default"))) void ground_pass(
     sx += sxf < __builtin_convertvector(sx, Float8);  // true lanes are -1
     sy += syf < __builtin_convertvector(sy, Float8);
     const Int8 lmask = in.sand_mask >> level;
-    // Index into the flat mip chain: level L starts at 4 (N^2 - (N >> L)^2) / 3.
-    const Int8 side = (in.sand_mask + 1) >> level;
-    const Int8 level_start = (in.sand_texels - side * side) / 3 * 4;
+    // A table lookup (two vpermd with AVX2), not the vector division by 3 of the formula.
+    const Int8 level_start = __builtin_shuffle(starts_low, starts_high, level);
     const Int8 tx = (sx >> level) & lmask, ty = (sy >> level) & lmask;
     const Int8 side_bits = in.sand_bits - level;
-    const Int8 sand = level_start + (ty << side_bits) + tx;
+    Int8 sand;
+    if constexpr (kMono) {  // SandTexture::blocked_offset, lane by lane
+      constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
+      const Int8 block = ((ty >> kB) << (side_bits - kB)) + (tx >> kB);
+      sand = level_start + (block << (2 * kB)) + ((ty & kBMask) << kB) + (tx & kBMask);
+    } else {
+      sand = level_start + (ty << side_bits) + tx;
+    }
     std::memcpy(out.sand + k, &sand, sizeof sand);
-    // SandTexture::blocked_offset, lane by lane.
-    constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
-    const Int8 block = ((ty >> kB) << (side_bits - kB)) + (tx >> kB);
-    const Int8 sand_block =
-        level_start + (block << (2 * kB)) + ((ty & kBMask) << kB) + (tx & kBMask);
-    std::memcpy(out.sand_block + k, &sand_block, sizeof sand_block);
     const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
     Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
     mx += mxf < __builtin_convertvector(mx, Float8);
@@ -128,6 +143,18 @@ __attribute__((target_clones("avx2", "default"))) void ground_pass(
     std::memcpy(out.mark_x + k, &mx, sizeof mx);
     std::memcpy(out.mark_y + k, &my, sizeof my);
   }
+}
+
+__attribute__((target_clones("avx2", "default"))) void ground_pass_mono(
+    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
+    const GroundPassInput& in, GroundPassTile& __restrict out) {
+  ground_pass<true>(m, rx, ry, rz, in, out);
+}
+
+__attribute__((target_clones("avx2", "default"))) void ground_pass_rgb(
+    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
+    const GroundPassInput& in, GroundPassTile& __restrict out) {
+  ground_pass<false>(m, rx, ry, rz, in, out);
 }
 
 // A facet mirrors the sun into the camera when its normal is near the half vector
@@ -151,6 +178,8 @@ int shade_glint(const Eigen::Vector3f& normal, const Eigen::Vector3f& sun, float
 // What the ground looks like this frame, for the per-pixel shading.
 struct GroundShading {
   const std::uint8_t* sand_mono;          // SandTexture::mono_blocked
+  const int* level_start;                 // per mip level: its start in the chains
+  int sand_levels, sand_bits;             // mip levels; log2 of level 0's side
   const std::uint32_t* sand_rgb;          // SandTexture::rgb_flat
   std::uint32_t sand_scale;               // sand texel byte -> radiance, in 1/256 steps
   const std::uint8_t* const* mark_tiles;  // marking grid tiles (null: no paint)
@@ -163,6 +192,20 @@ struct GroundShading {
   Eigen::Vector3f sun;
   float cos_glint, glint_radiance;
 };
+
+// The index in the flat mip chains (SandTexture::mono_flat) of a texel given by its index
+// in mono_blocked: a mono facet's id is hashed from it. Only facet texels need it.
+std::uint32_t flat_index(const GroundShading& s, int blocked) {
+  int level = 0;
+  while (level + 1 < s.sand_levels && blocked >= s.level_start[level + 1]) ++level;
+  constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
+  const int offset = blocked - s.level_start[level];
+  const int side_bits = s.sand_bits - level;
+  const int block = offset >> (2 * kB);
+  const int x = ((block & ((1 << (side_bits - kB)) - 1)) << kB) | (offset & kBMask);
+  const int y = ((block >> (side_bits - kB)) << kB) | ((offset >> kB) & kBMask);
+  return static_cast<std::uint32_t>(s.level_start[level] + (y << side_bits) + x);
+}
 
 // Paint index (0: none) of lane k's marking texel.
 std::uint8_t paint_at(const GroundShading& s, const GroundPassRow& g, int k) {
@@ -191,9 +234,9 @@ Label shade_ground(const GroundShading& s, const GroundPassRow& g, int k, std::u
     }
     facet = texel >> 24;
   } else {
-    const std::uint8_t texel = s.sand_mono[g.sand_block[k]];
+    const std::uint8_t texel = s.sand_mono[g.sand[k]];
     px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
-    facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k])) : 0u;
+    facet = (texel & 1u) ? SandTexture::mono_facet_id(flat_index(s, g.sand[k])) : 0u;
   }
   if (facet) {
     glints += shade_glint<kChannels>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k],
@@ -310,7 +353,7 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
     const __m256i paint =
         _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(paint_bytes)));
     const __m256i has_paint = _mm256_cmpgt_epi32(paint, zero);
-    const __m256i texel = sand_texels_avx2(s.sand_mono, g.sand_block + k);
+    const __m256i texel = sand_texels_avx2(s.sand_mono, g.sand + k);
     // Paint covers a facet, as in shade_ground.
     const __m256i facet = _mm256_andnot_si256(
         has_paint, _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground));
@@ -534,6 +577,9 @@ Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground, K
     : camera_(camera),
       ground_(ground),
       use_avx2_(kernels == Kernels::best && __builtin_cpu_supports("avx2")) {
+  if (ground.sand.levels > kMaxSandLevels) {
+    throw std::invalid_argument("Renderer: the sand texture has more mip levels than it handles");
+  }
   build_ray_table();
   build_tiles();
 }
@@ -813,8 +859,13 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   in.mark_origin_y = marks.origin_texels_y;
   in.sand_mask = sand.size - 1;
   in.sand_bits = std::countr_zero(static_cast<unsigned>(sand.size));
-  in.sand_texels = sand.size * sand.size;
   in.top_level = sand.levels - 1;
+  for (int level = 0; level < kMaxSandLevels; ++level) {
+    in.level_start[level] = sand_level_start(sand.size, std::min(level, in.top_level));
+  }
+  shading.level_start = in.level_start;
+  shading.sand_levels = sand.levels;
+  shading.sand_bits = in.sand_bits;
 
   const std::uint8_t* const valid = valid_.data();
 
@@ -836,8 +887,12 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
       const std::size_t rays = tile * kTilePixels;
       if (!cone.empty) {
-        ground_pass((y1 - y0) * kTileWidth, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in,
-                    ground);
+        const int lanes = (y1 - y0) * kTileWidth;
+        if constexpr (kChannels == 1) {
+          ground_pass_mono(lanes, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, ground);
+        } else {
+          ground_pass_rgb(lanes, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, ground);
+        }
       }
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
