@@ -61,6 +61,7 @@ struct GroundPassTile {
   float t[Renderer::kTilePixels];
   int sand[Renderer::kTilePixels];
   int mark_x[Renderer::kTilePixels], mark_y[Renderer::kTilePixels];
+  int mark_min_x, mark_min_y, mark_max_x, mark_max_y;  // bounds of mark_x, mark_y over the tile
   GroundPassRow row(int y) const {
     const int o = y * Renderer::kTileWidth;
     return {dx + o, dy + o, dz + o, t + o, sand + o, mark_x + o, mark_y + o};
@@ -86,6 +87,8 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
   Int8 starts_low, starts_high;  // the level starts as a 16-entry table in two vectors
   std::memcpy(&starts_low, in.level_start, sizeof starts_low);
   std::memcpy(&starts_high, in.level_start + 8, sizeof starts_high);
+  Int8 min_x = Int8{} + std::numeric_limits<int>::max(), min_y = min_x;
+  Int8 max_x = Int8{} + std::numeric_limits<int>::min(), max_y = max_x;
   const bool above = in.oz > 0.f;
   for (int k = 0; k < m; k += 8) {
     Float8 x, y, z;
@@ -142,6 +145,18 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
     my -= in.mark_origin_y;
     std::memcpy(out.mark_x + k, &mx, sizeof mx);
     std::memcpy(out.mark_y + k, &my, sizeof my);
+    min_x = mx < min_x ? mx : min_x;
+    min_y = my < min_y ? my : min_y;
+    max_x = mx > max_x ? mx : max_x;
+    max_y = my > max_y ? my : max_y;
+  }
+  out.mark_min_x = min_x[0], out.mark_min_y = min_y[0];
+  out.mark_max_x = max_x[0], out.mark_max_y = max_y[0];
+  for (int j = 1; j < 8; ++j) {
+    out.mark_min_x = std::min(out.mark_min_x, static_cast<int>(min_x[j]));
+    out.mark_min_y = std::min(out.mark_min_y, static_cast<int>(min_y[j]));
+    out.mark_max_x = std::max(out.mark_max_x, static_cast<int>(max_x[j]));
+    out.mark_max_y = std::max(out.mark_max_y, static_cast<int>(max_y[j]));
   }
 }
 
@@ -184,6 +199,8 @@ struct GroundShading {
   std::uint32_t sand_scale;               // sand texel byte -> radiance, in 1/256 steps
   const std::uint8_t* const* mark_tiles;  // marking grid tiles (null: no paint)
   const std::int32_t* mark_slot;          // per grid tile: its slot in mark_texels, 0 for none
+  const std::int32_t* painted_before;     // per grid corner (x, y): painted tiles left of x
+                                          // and above y, (mark_tiles_x + 1) per row
   const std::uint8_t* mark_texels;        // painted tiles one after another; slot 0 is bare
   unsigned mark_tiles_x, mark_tiles_y;
   const std::uint16_t (*palette)[3];  // radiance per paint index
@@ -205,6 +222,21 @@ std::uint32_t flat_index(const GroundShading& s, int blocked) {
   const int x = ((block & ((1 << (side_bits - kB)) - 1)) << kB) | (offset & kBMask);
   const int y = ((block >> (side_bits - kB)) << kB) | ((offset >> kB) & kBMask);
   return static_cast<std::uint32_t>(s.level_start[level] + (y << side_bits) + x);
+}
+
+// Whether any lane of a tile's ground pass may be on a painted marking tile: the painted
+// tiles within the bounds of its marking texels, counted with a summed-area table. Lanes
+// off the ground are in the bounds too (conservative; their shading reads no paint).
+bool may_show_paint(const GroundShading& s, const GroundPassTile& g) {
+  constexpr int kShift = MarkingMap::kTileShift;  // arithmetic shifts: floors
+  const int x0 = std::max(0, g.mark_min_x >> kShift);
+  const int y0 = std::max(0, g.mark_min_y >> kShift);
+  const int x1 = std::min(static_cast<int>(s.mark_tiles_x), (g.mark_max_x >> kShift) + 1);
+  const int y1 = std::min(static_cast<int>(s.mark_tiles_y), (g.mark_max_y >> kShift) + 1);
+  if (x0 >= x1 || y0 >= y1) return false;
+  const std::size_t row = s.mark_tiles_x + 1;
+  const std::int32_t* p = s.painted_before;
+  return p[y1 * row + x1] - p[y0 * row + x1] - p[y1 * row + x0] + p[y0 * row + x0] > 0;
 }
 
 // Paint index (0: none) of lane k's marking texel.
@@ -305,19 +337,45 @@ __attribute__((target("avx2"))) __m256i sand_texels_avx2(const std::uint8_t* san
   return _mm256_cvtepu8_epi32(_mm_unpacklo_epi32(lo, hi));
 }
 
+// Paint indices (one byte per lane) of group k's ground lanes.
+__attribute__((target("avx2"))) std::uint64_t group_paint_avx2(const GroundShading& s,
+                                                               const GroundPassRow& g, int k,
+                                                               __m256i hit_ground) {
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256i tiles_x = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_x));
+  const __m256i tiles_y = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_y));
+  const __m256i mtx = _mm256_srli_epi32(
+      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k)), MarkingMap::kTileShift);
+  const __m256i mty = _mm256_srli_epi32(
+      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k)), MarkingMap::kTileShift);
+  const __m256i in_grid = _mm256_and_si256(
+      hit_ground,
+      _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
+  const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
+  // Usually all eight lanes are in one marking tile (1.28 m): then one slot says it all.
+  const int in_bits = _mm256_movemask_ps(_mm256_castsi256_ps(in_grid));
+  const int same_tile_bits = _mm256_movemask_ps(
+      _mm256_castsi256_ps(_mm256_cmpeq_epi32(tile, _mm256_permutevar8x32_epi32(tile, zero))));
+  __m256i slot = zero;
+  if (in_bits == 0xff && same_tile_bits == 0xff) {
+    slot = _mm256_set1_epi32(s.mark_slot[_mm256_cvtsi256_si32(tile)]);
+  } else if (in_bits != 0) {
+    slot = _mm256_mask_i32gather_epi32(zero, s.mark_slot, tile, in_grid, 4);
+  }
+  return _mm256_testz_si256(slot, slot) ? 0 : paint_bytes_avx2(s, g, k, slot);
+}
+
 // A mono row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
 // sky, paint and sand. Groups of eight where a lane shows a glint facet go through
 // shade_unobstructed, as does a row's tail: the bytes are those of the portable path.
+// kPaint false: the caller knows that no lane of the row is on a painted marking tile.
 // Returns the glint count.
-__attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, const GroundShading& s,
-                                                                     const GroundPassRow& g,
-                                                                     const std::uint8_t* valid,
-                                                                     std::uint16_t* dst,
-                                                                     Label* labels) {
+template <bool kPaint>
+__attribute__((target("avx2"), always_inline)) inline int shade_unobstructed_row_mono_avx2(
+    int m, const GroundShading& s, const GroundPassRow& g, const std::uint8_t* valid,
+    std::uint16_t* dst, Label* labels) {
   const __m256i zero = _mm256_setzero_si256();
   const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
-  const __m256i tiles_x = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_x));
-  const __m256i tiles_y = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_y));
   const __m256i sand_scale = _mm256_set1_epi32(static_cast<int>(s.sand_scale));
   const __m256i sky = _mm256_set1_epi32(s.sky[0]);
   int glints = 0;
@@ -329,27 +387,7 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
         _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(valid_bytes))), zero);
     const __m256i hit_ground = _mm256_and_si256(
         lane_valid, _mm256_castps_si256(_mm256_cmp_ps(_mm256_loadu_ps(g.t + k), inf, _CMP_LT_OQ)));
-    // Marking tile of each ground lane; any painted tile sends the group to the scalar path.
-    const __m256i mtx = _mm256_srli_epi32(
-        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k)), MarkingMap::kTileShift);
-    const __m256i mty = _mm256_srli_epi32(
-        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k)), MarkingMap::kTileShift);
-    const __m256i in_grid = _mm256_and_si256(
-        hit_ground,
-        _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
-    const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
-    // Usually all eight lanes are in one marking tile (1.28 m): then one slot says it all.
-    const int in_bits = _mm256_movemask_ps(_mm256_castsi256_ps(in_grid));
-    const int same_tile_bits = _mm256_movemask_ps(
-        _mm256_castsi256_ps(_mm256_cmpeq_epi32(tile, _mm256_permutevar8x32_epi32(tile, zero))));
-    __m256i slot = zero;
-    if (in_bits == 0xff && same_tile_bits == 0xff) {
-      slot = _mm256_set1_epi32(s.mark_slot[_mm256_cvtsi256_si32(tile)]);
-    } else if (in_bits != 0) {
-      slot = _mm256_mask_i32gather_epi32(zero, s.mark_slot, tile, in_grid, 4);
-    }
-    const std::uint64_t paint_bytes =
-        _mm256_testz_si256(slot, slot) ? 0 : paint_bytes_avx2(s, g, k, slot);
+    const std::uint64_t paint_bytes = kPaint ? group_paint_avx2(s, g, k, hit_ground) : 0;
     const __m256i paint =
         _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(paint_bytes)));
     const __m256i has_paint = _mm256_cmpgt_epi32(paint, zero);
@@ -389,6 +427,32 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
   for (; k < m; ++k) {
     const Label label = shade_unobstructed<1>(s, g, valid, k, dst + k, glints);
     if (labels) labels[k] = label;
+  }
+  return glints;
+}
+
+// shade_unobstructed_row_mono_avx2 for a row whose lanes `open` says (primitives cover
+// the others). Returns the glint count.
+__attribute__((target("avx2"))) int shade_open_row_mono_avx2(bool paint, int m,
+                                                             const GroundShading& s,
+                                                             const GroundPassRow& g,
+                                                             const std::uint8_t* open,
+                                                             std::uint16_t* dst, Label* labels) {
+  return paint ? shade_unobstructed_row_mono_avx2<true>(m, s, g, open, dst, labels)
+               : shade_unobstructed_row_mono_avx2<false>(m, s, g, open, dst, labels);
+}
+
+// Every row of a tile no primitive can reach, one call per tile: `dst` and `labels` (null:
+// none) point at the tile's first pixel, rows `stride` pixels apart. Returns the glint count.
+template <bool kPaint>
+__attribute__((target("avx2"))) int shade_unobstructed_tile_mono_avx2(
+    int rows, int m, const GroundShading& s, const GroundPassTile& g, const std::uint8_t* valid,
+    std::uint16_t* dst, Label* labels, std::size_t stride) {
+  int glints = 0;
+  for (int y = 0; y < rows; ++y) {
+    glints += shade_unobstructed_row_mono_avx2<kPaint>(
+        m, s, g.row(y), valid + y * Renderer::kTileWidth, dst + y * stride,
+        labels ? labels + y * stride : nullptr);
   }
   return glints;
 }
@@ -834,6 +898,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   shading.sand_scale = sand_scale;
   shading.mark_tiles = mark_tiles_.data();
   shading.mark_slot = mark_slot_.data();
+  shading.painted_before = mark_painted_before_.data();
   shading.mark_texels = mark_texels_.data();
   shading.mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
   shading.mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
@@ -894,6 +959,21 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           ground_pass_rgb(lanes, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, ground);
         }
       }
+      const bool paint = !cone.empty && may_show_paint(shading, ground);
+      if (vector_rows && count == 0 && !cone.empty) {
+        std::uint16_t* dst = out.radiance
+                                 ? &out.radiance->data[static_cast<std::size_t>(y0) * w + x0]
+                                 : &band_[static_cast<std::size_t>(x0)];
+        Label* tile_labels =
+            labels ? labels->data() + static_cast<std::size_t>(y0) * w + x0 : nullptr;
+        const std::uint8_t* tile_valid = valid + rays;
+        stats.glint_pixels +=
+            paint ? shade_unobstructed_tile_mono_avx2<true>(y1 - y0, x1 - x0, shading, ground,
+                                                            tile_valid, dst, tile_labels, w)
+                  : shade_unobstructed_tile_mono_avx2<false>(y1 - y0, x1 - x0, shading, ground,
+                                                             tile_valid, dst, tile_labels, w);
+        continue;
+      }
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
         const int m = x1 - x0;
@@ -909,11 +989,6 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
         const GroundPassRow g = ground.row(y - y0);
         const std::uint8_t* row_valid =
             valid + rays + static_cast<std::size_t>(y - y0) * kTileWidth;
-        if (vector_rows && count == 0) {
-          stats.glint_pixels += shade_unobstructed_row_mono_avx2(
-              m, shading, g, row_valid, dst, labels ? labels->data() + row + x0 : nullptr);
-          continue;
-        }
         int hits[kTileWidth];
         bool backs[kTileWidth];
         if (count == 0) {  // colour rows and the portable path: nothing to test
@@ -931,7 +1006,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           for (int k = 0; k < m; ++k) open[k] = row_valid[k] && hits[k] < 0;
           Label* row_labels = labels ? labels->data() + row + x0 : nullptr;
           stats.glint_pixels +=
-              shade_unobstructed_row_mono_avx2(m, shading, g, open, dst, row_labels);
+              shade_open_row_mono_avx2(paint, m, shading, g, open, dst, row_labels);
           for (int k = 0; k < m; ++k) {
             if (!row_valid[k]) continue;
             stats.primitive_tests += count;
@@ -982,6 +1057,16 @@ void Renderer::refresh_marking_slots(const MarkingMap& marks) {
                                [](const std::uint8_t* a, const auto& b) { return a == b.get(); });
   if (same) return;  // painted tiles are immutable: the same pointers hold the same paint
   constexpr std::size_t kTileTexels = std::size_t{1} << (2 * MarkingMap::kTileShift);
+  const std::size_t row = static_cast<std::size_t>(marks.tiles_x) + 1;
+  mark_painted_before_.assign(row * (marks.tiles_y + 1), 0);
+  for (int y = 0; y < marks.tiles_y; ++y) {
+    for (int x = 0; x < marks.tiles_x; ++x) {
+      const bool painted = marks.tiles[static_cast<std::size_t>(y) * marks.tiles_x + x] != nullptr;
+      mark_painted_before_[(y + 1) * row + x + 1] = mark_painted_before_[y * row + x + 1] +
+                                                    mark_painted_before_[(y + 1) * row + x] -
+                                                    mark_painted_before_[y * row + x] + painted;
+    }
+  }
   mark_tiles_.resize(marks.tiles.size());
   mark_slot_.assign(marks.tiles.size(), 0);
   mark_texels_.assign(kTileTexels, 0);  // slot 0: bare ground

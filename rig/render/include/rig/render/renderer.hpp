@@ -126,9 +126,10 @@ class Renderer {
   // Per-frame scratch, kept to avoid allocation.
   std::vector<Primitive> primitives_;
   // The marking grid as the inner loops read it, rebuilt when its tiles change.
-  std::vector<const std::uint8_t*> mark_tiles_;  //!< the grid's tiles (null: no paint)
-  std::vector<std::int32_t> mark_slot_;          //!< per tile: its slot in mark_texels_, 0: none
-  std::vector<std::uint8_t> mark_texels_;        //!< painted tiles in slots; slot 0 is bare
+  std::vector<const std::uint8_t*> mark_tiles_;    //!< the grid's tiles (null: no paint)
+  std::vector<std::int32_t> mark_slot_;            //!< per tile: its slot in mark_texels_, 0: none
+  std::vector<std::uint8_t> mark_texels_;          //!< painted tiles in slots; slot 0 is bare
+  std::vector<std::int32_t> mark_painted_before_;  //!< summed-area table of painted tiles
   std::vector<std::uint16_t> tile_lists_;
   std::vector<std::uint8_t> tile_counts_;
   std::vector<std::uint16_t> band_;  //!< one band of tile rows' radiance (fused sensor)
