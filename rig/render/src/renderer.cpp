@@ -61,7 +61,6 @@ struct GroundPassTile {
   float t[Renderer::kTilePixels];
   int sand[Renderer::kTilePixels];
   int mark_x[Renderer::kTilePixels], mark_y[Renderer::kTilePixels];
-  int mark_min_x, mark_min_y, mark_max_x, mark_max_y;  // bounds of mark_x, mark_y over the tile
   GroundPassRow row(int y) const {
     const int o = y * Renderer::kTileWidth;
     return {dx + o, dy + o, dz + o, t + o, sand + o, mark_x + o, mark_y + o};
@@ -73,10 +72,11 @@ struct GroundPassTile {
 // (auto-vectorisation gives up on this loop); inlined into clones for AVX2 where the CPU
 // has it, SSE2 pairs otherwise. The tile arrays are padded to a multiple of eight. Mono
 // shading reads the texel in mono_blocked, colour in rgb_flat: each gets only its index.
+// kMarks false leaves out the marking texels, for tiles where no paint can show.
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = std::int32_t __attribute__((vector_size(32)));
 
-template <bool kMono>
+template <bool kMono, bool kMarks>
 __attribute__((always_inline)) inline void ground_pass(int m, const float* __restrict rx,
                                                        const float* __restrict ry,
                                                        const float* __restrict rz,
@@ -87,8 +87,6 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
   Int8 starts_low, starts_high;  // the level starts as a 16-entry table in two vectors
   std::memcpy(&starts_low, in.level_start, sizeof starts_low);
   std::memcpy(&starts_high, in.level_start + 8, sizeof starts_high);
-  Int8 min_x = Int8{} + std::numeric_limits<int>::max(), min_y = min_x;
-  Int8 max_x = Int8{} + std::numeric_limits<int>::min(), max_y = max_x;
   const bool above = in.oz > 0.f;
   for (int k = 0; k < m; k += 8) {
     Float8 x, y, z;
@@ -137,6 +135,7 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
       sand = level_start + (ty << side_bits) + tx;
     }
     std::memcpy(out.sand + k, &sand, sizeof sand);
+    if constexpr (!kMarks) continue;
     const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
     Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
     mx += mxf < __builtin_convertvector(mx, Float8);
@@ -145,31 +144,25 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
     my -= in.mark_origin_y;
     std::memcpy(out.mark_x + k, &mx, sizeof mx);
     std::memcpy(out.mark_y + k, &my, sizeof my);
-    min_x = mx < min_x ? mx : min_x;
-    min_y = my < min_y ? my : min_y;
-    max_x = mx > max_x ? mx : max_x;
-    max_y = my > max_y ? my : max_y;
-  }
-  out.mark_min_x = min_x[0], out.mark_min_y = min_y[0];
-  out.mark_max_x = max_x[0], out.mark_max_y = max_y[0];
-  for (int j = 1; j < 8; ++j) {
-    out.mark_min_x = std::min(out.mark_min_x, static_cast<int>(min_x[j]));
-    out.mark_min_y = std::min(out.mark_min_y, static_cast<int>(min_y[j]));
-    out.mark_max_x = std::max(out.mark_max_x, static_cast<int>(max_x[j]));
-    out.mark_max_y = std::max(out.mark_max_y, static_cast<int>(max_y[j]));
   }
 }
 
 __attribute__((target_clones("avx2", "default"))) void ground_pass_mono(
     int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
     const GroundPassInput& in, GroundPassTile& __restrict out) {
-  ground_pass<true>(m, rx, ry, rz, in, out);
+  ground_pass<true, true>(m, rx, ry, rz, in, out);
+}
+
+__attribute__((target_clones("avx2", "default"))) void ground_pass_mono_bare(
+    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
+    const GroundPassInput& in, GroundPassTile& __restrict out) {
+  ground_pass<true, false>(m, rx, ry, rz, in, out);
 }
 
 __attribute__((target_clones("avx2", "default"))) void ground_pass_rgb(
     int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
     const GroundPassInput& in, GroundPassTile& __restrict out) {
-  ground_pass<false>(m, rx, ry, rz, in, out);
+  ground_pass<false, true>(m, rx, ry, rz, in, out);
 }
 
 // A facet mirrors the sun into the camera when its normal is near the half vector
@@ -224,15 +217,38 @@ std::uint32_t flat_index(const GroundShading& s, int blocked) {
   return static_cast<std::uint32_t>(s.level_start[level] + (y << side_bits) + x);
 }
 
-// Whether any lane of a tile's ground pass may be on a painted marking tile: the painted
-// tiles within the bounds of its marking texels, counted with a summed-area table. Lanes
-// off the ground are in the bounds too (conservative; their shading reads no paint).
-bool may_show_paint(const GroundShading& s, const GroundPassTile& g) {
-  constexpr int kShift = MarkingMap::kTileShift;  // arithmetic shifts: floors
-  const int x0 = std::max(0, g.mark_min_x >> kShift);
-  const int y0 = std::max(0, g.mark_min_y >> kShift);
-  const int x1 = std::min(static_cast<int>(s.mark_tiles_x), (g.mark_max_x >> kShift) + 1);
-  const int y1 = std::min(static_cast<int>(s.mark_tiles_y), (g.mark_max_y >> kShift) + 1);
+// Whether a ray within a cone (world frame: unit axis, sine of the half angle) can reach a
+// painted marking tile on the ground: the painted tiles within the bounds of the cone's
+// footprint, counted with a summed-area table. The footprint is bounded exactly: the ground
+// x of a ray d is ox + oz f with f = d_x / -d_z, and f is extreme on the two planes
+// d_x + f d_z = 0 tangent to the cone, where (a_x + f a_z)^2 = sin^2 (1 + f^2); likewise y.
+// A cone that reaches the horizon may show paint anywhere.
+bool may_show_paint(const GroundShading& s, const GroundPassInput& in, const Eigen::Vector3d& a,
+                    double sin_half) {
+  if (s.mark_tiles_x == 0 || s.mark_tiles_y == 0 || !(in.oz > 0.f)) return false;
+  constexpr double kHorizonMargin = 1e-3, kSlack = 1e-4;  // relative slack over float error
+  const double s2 = sin_half * sin_half, denominator = a.z() * a.z() - s2;
+  if (!(-a.z() > sin_half + kHorizonMargin)) return true;
+  int lo[2], hi[2];  // marking tiles, as the ground pass's texels shifted down
+  for (int axis = 0; axis < 2; ++axis) {
+    const double ai = a[axis], root = sin_half * std::sqrt(ai * ai + a.z() * a.z() - s2);
+    const double f_lo = (-ai * a.z() - root) / denominator;
+    const double f_hi = (-ai * a.z() + root) / denominator;
+    const double o = axis == 0 ? in.ox : in.oy;
+    const int origin = axis == 0 ? in.mark_origin_x : in.mark_origin_y;
+    const double g_lo = o + in.oz * (f_lo - kSlack * (1.0 + std::abs(f_lo)));
+    const double g_hi = o + in.oz * (f_hi + kSlack * (1.0 + std::abs(f_hi)));
+    constexpr double kFar = 1e9;  // texels; keeps the casts defined
+    const double t_lo =
+        std::clamp(std::floor(g_lo * in.mark_inv_texel) - 1.0 - origin, -kFar, kFar);
+    const double t_hi =
+        std::clamp(std::floor(g_hi * in.mark_inv_texel) + 1.0 - origin, -kFar, kFar);
+    lo[axis] = static_cast<int>(t_lo) >> MarkingMap::kTileShift;  // arithmetic shifts: floors
+    hi[axis] = (static_cast<int>(t_hi) >> MarkingMap::kTileShift) + 1;
+  }
+  const int x0 = std::max(0, lo[0]), y0 = std::max(0, lo[1]);
+  const int x1 = std::min(static_cast<int>(s.mark_tiles_x), hi[0]);
+  const int y1 = std::min(static_cast<int>(s.mark_tiles_y), hi[1]);
   if (x0 >= x1 || y0 >= y1) return false;
   const std::size_t row = s.mark_tiles_x + 1;
   const std::int32_t* p = s.painted_before;
@@ -843,7 +859,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const std::size_t prim_count = std::min<std::size_t>(primitives_.size(), 65535);
   std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
   const Eigen::Matrix3f Rt = R.transpose();
-  const Eigen::Matrix3d Rt_d = Rt.cast<double>();
+  const Eigen::Matrix3d Rt_d = Rt.cast<double>(), R_d = R.cast<double>();
   const Eigen::Vector3d camera(ox, oy, oz);
   for (std::size_t k = 0; k < prim_count; ++k) {
     const Primitive& q = primitives_[k];
@@ -931,6 +947,8 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   shading.level_start = in.level_start;
   shading.sand_levels = sand.levels;
   shading.sand_bits = in.sand_bits;
+  GroundShading bare_shading = shading;  // the marking grid as if empty: no paint, no lookups
+  bare_shading.mark_tiles_x = bare_shading.mark_tiles_y = 0;
 
   const std::uint8_t* const valid = valid_.data();
 
@@ -951,15 +969,22 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       const PrimitiveList prims{primitives_.data(), list, all, count, ox, oy, oz, scene.pattern};
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
       const std::size_t rays = tile * kTilePixels;
+      // Mono tiles where no paint can show skip the marking texels and their lookups.
+      const bool paint =
+          !cone.empty &&
+          (kChannels == 3 ||
+           may_show_paint(shading, in, R_d * Eigen::Vector3d(cone.ax, cone.ay, cone.az),
+                          cone.sin_half));
+      const GroundShading& tile_shading = paint ? shading : bare_shading;
       if (!cone.empty) {
         const int lanes = (y1 - y0) * kTileWidth;
         if constexpr (kChannels == 1) {
-          ground_pass_mono(lanes, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, ground);
+          (paint ? ground_pass_mono : ground_pass_mono_bare)(lanes, &ray_x_[rays], &ray_y_[rays],
+                                                             &ray_z_[rays], in, ground);
         } else {
           ground_pass_rgb(lanes, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, ground);
         }
       }
-      const bool paint = !cone.empty && may_show_paint(shading, ground);
       if (vector_rows && count == 0 && !cone.empty) {
         std::uint16_t* dst = out.radiance
                                  ? &out.radiance->data[static_cast<std::size_t>(y0) * w + x0]
@@ -968,9 +993,9 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             labels ? labels->data() + static_cast<std::size_t>(y0) * w + x0 : nullptr;
         const std::uint8_t* tile_valid = valid + rays;
         stats.glint_pixels +=
-            paint ? shade_unobstructed_tile_mono_avx2<true>(y1 - y0, x1 - x0, shading, ground,
+            paint ? shade_unobstructed_tile_mono_avx2<true>(y1 - y0, x1 - x0, tile_shading, ground,
                                                             tile_valid, dst, tile_labels, w)
-                  : shade_unobstructed_tile_mono_avx2<false>(y1 - y0, x1 - x0, shading, ground,
+                  : shade_unobstructed_tile_mono_avx2<false>(y1 - y0, x1 - x0, tile_shading, ground,
                                                              tile_valid, dst, tile_labels, w);
         continue;
       }
@@ -1006,7 +1031,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           for (int k = 0; k < m; ++k) open[k] = row_valid[k] && hits[k] < 0;
           Label* row_labels = labels ? labels->data() + row + x0 : nullptr;
           stats.glint_pixels +=
-              shade_open_row_mono_avx2(paint, m, shading, g, open, dst, row_labels);
+              shade_open_row_mono_avx2(paint, m, tile_shading, g, open, dst, row_labels);
           for (int k = 0; k < m; ++k) {
             if (!row_valid[k]) continue;
             stats.primitive_tests += count;
@@ -1041,7 +1066,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             if (labels) (*labels)[i] = Label::sky;
             continue;
           }
-          const Label label = shade_ground<kChannels>(shading, g, k, px, stats.glint_pixels);
+          const Label label = shade_ground<kChannels>(tile_shading, g, k, px, stats.glint_pixels);
           if (labels) (*labels)[i] = label;
         }
       }
