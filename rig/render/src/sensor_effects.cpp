@@ -38,6 +38,51 @@ __attribute__((target_clones("avx2", "default"))) void expose_row_mono(
   }
 }
 
+// expose_row_mono eight pixels at a time, written out with AVX2: the same float operations
+// in the same order (no FMA), so the same bytes, in about half the instructions of the
+// compiler's vectorisation of it (which blends for the clamps and converts the column
+// index per pixel).
+__attribute__((target("avx2"))) void expose_row_mono_avx2(const std::uint16_t* __restrict src,
+                                                          std::uint8_t* __restrict dst,
+                                                          const std::int8_t* __restrict noise,
+                                                          int w, const RowSensor& p) {
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.f);
+  const __m256 cx = _mm256_set1_ps(p.cx), dy2 = _mm256_set1_ps(p.dy2);
+  const __m256 inv_half_diag2 = _mm256_set1_ps(p.inv_half_diag2);
+  const __m256 k1 = _mm256_set1_ps(p.k1), k2 = _mm256_set1_ps(p.k2);
+  const __m256 scale = _mm256_set1_ps(p.scale[0]), black = _mm256_set1_ps(p.black);
+  const __m256 read_var = _mm256_set1_ps(p.read_var), shot = _mm256_set1_ps(p.shot);
+  const __m256 noise_step = _mm256_set1_ps(1.f / kNoiseScale), white = _mm256_set1_ps(255.f);
+  const __m256 half = _mm256_set1_ps(0.5f), eight = _mm256_set1_ps(8.f);
+  // Column indices are small integers: exact in float, so adding 8 gives the converted index.
+  __m256 x = _mm256_cvtepi32_ps(
+      _mm256_add_epi32(_mm256_set1_epi32(p.x0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+  int u = 0;
+  for (; u + 8 <= w; u += 8, x = _mm256_add_ps(x, eight)) {
+    const __m256 dx = _mm256_sub_ps(x, cx);
+    const __m256 r2 = _mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), dy2), inv_half_diag2);
+    __m256 g = _mm256_add_ps(one, _mm256_mul_ps(r2, _mm256_add_ps(k1, _mm256_mul_ps(k2, r2))));
+    g = _mm256_max_ps(g, zero);  // g > 0 ? g : 0
+    const __m256 radiance = _mm256_cvtepi32_ps(
+        _mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + u))));
+    __m256 v = _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(radiance, g), scale), black);
+    const __m256 signal = _mm256_max_ps(v, zero);
+    const __m256 sigma = _mm256_sqrt_ps(_mm256_add_ps(read_var, _mm256_mul_ps(shot, signal)));
+    const __m256 n = _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_cvtepi8_epi32(_mm_loadl_epi64(
+                                       reinterpret_cast<const __m128i*>(noise + u)))),
+                                   noise_step);
+    v = _mm256_add_ps(v, _mm256_mul_ps(sigma, n));
+    // v < 0 ? 0 : min(v, 255); a -0 that max keeps rounds to 0 all the same.
+    v = _mm256_min_ps(_mm256_max_ps(v, zero), white);
+    const __m256i q = _mm256_cvttps_epi32(_mm256_add_ps(v, half));
+    const __m128i q16 = _mm_packus_epi32(_mm256_castsi256_si128(q), _mm256_extracti128_si256(q, 1));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(dst + u), _mm_packus_epi16(q16, q16));
+  }
+  RowSensor tail = p;
+  tail.x0 = p.x0 + u;
+  expose_row_mono(src + u, dst + u, noise + u, w - u, tail);
+}
+
 __attribute__((target_clones("avx2", "default"))) void expose_row_rgb(
     const std::uint16_t* __restrict src, std::uint8_t* __restrict dst,
     const std::int8_t* __restrict noise, int w, const RowSensor& p) {
@@ -224,7 +269,11 @@ void FrameExposure::expose_span(const std::uint16_t* radiance, int x0, int y, in
   if (channels_ == 3) {
     expose_row_rgb(radiance, dst, noise, n, p);
   } else {
-    expose_row_mono(radiance, dst, noise, n, p);
+    if (have_avx2()) {
+      expose_row_mono_avx2(radiance, dst, noise, n, p);
+    } else {
+      expose_row_mono(radiance, dst, noise, n, p);
+    }
   }
 }
 
