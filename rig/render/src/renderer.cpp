@@ -741,6 +741,110 @@ void Renderer::build_tiles() {
   }
   tile_lists_.assign(tiles_.size() * kMaxPrimitivesPerTile, 0);
   tile_counts_.assign(tiles_.size(), 0);
+  build_tile_groups();
+}
+
+void Renderer::build_tile_groups() {
+  constexpr double kGroupMarginRad = 1e-4;  // over the float error of the tiles' tests
+  groups_x_ = (tiles_x_ + kGroupTiles - 1) / kGroupTiles;
+  groups_y_ = (tiles_y_ + kGroupTiles - 1) / kGroupTiles;
+  tile_groups_.assign(static_cast<std::size_t>(groups_x_) * groups_y_, TileCone{});
+  for (int gy = 0; gy < groups_y_; ++gy) {
+    for (int gx = 0; gx < groups_x_; ++gx) {
+      std::vector<const TileCone*> members;
+      for (int ty = gy * kGroupTiles; ty < std::min(tiles_y_, (gy + 1) * kGroupTiles); ++ty) {
+        for (int tx = gx * kGroupTiles; tx < std::min(tiles_x_, (gx + 1) * kGroupTiles); ++tx) {
+          const TileCone& t = tiles_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
+          if (!t.empty) members.push_back(&t);
+        }
+      }
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (const TileCone* t : members) sum += Eigen::Vector3d(t->ax, t->ay, t->az);
+      if (sum.norm() == 0.0) continue;
+      // A cone around every member cone: the axis's angle to each plus its half angle.
+      const Eigen::Vector3d axis = sum.normalized();
+      double half = 0;
+      for (const TileCone* t : members) {
+        const double c =
+            std::clamp(axis.dot(Eigen::Vector3d(t->ax, t->ay, t->az).normalized()), -1.0, 1.0);
+        half = std::max(half, std::acos(c) + t->half_angle_rad);
+      }
+      half = std::min(half + kGroupMarginRad, std::numbers::pi);
+      TileCone& group = tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx];
+      group.ax = static_cast<float>(axis.x());
+      group.ay = static_cast<float>(axis.y());
+      group.az = static_cast<float>(axis.z());
+      group.cos_half = static_cast<float>(std::cos(half));
+      group.sin_half = static_cast<float>(std::sin(half));
+      group.half_angle_rad = static_cast<float>(half);
+      group.empty = false;
+    }
+  }
+}
+
+// The bounding sphere and the outline planes of one primitive, seen from the camera in the
+// optical frame: whether a cone of rays can reach the primitive.
+struct PrimitiveReach {
+  bool everywhere;  // the camera is inside the sphere
+  Eigen::Vector3f dir;
+  float sin_b, cos_b, half_b;  // the sphere's angular radius
+  OutlinePlanes outline;
+
+  template <typename Cone>
+  bool reaches(const Cone& cone) const {
+    if (!everywhere) {
+      // Angle to the sphere's centre within the sum of the two half angles.
+      const float cos_sum = cone.cos_half * cos_b - cone.sin_half * sin_b;
+      const bool wraps = cone.half_angle_rad + half_b >= std::numbers::pi_v<float>;
+      if (!wraps && cone.ax * dir.x() + cone.ay * dir.y() + cone.az * dir.z() < cos_sum) {
+        return false;
+      }
+    }
+    const bool narrow = cone.half_angle_rad < std::numbers::pi_v<float> / 2;
+    return !(narrow && outside_outline(outline, {cone.ax, cone.ay, cone.az}, cone.sin_half));
+  }
+};
+
+void Renderer::cull_tiles(const Eigen::Matrix3f& R, const Eigen::Vector3f& camera,
+                          std::size_t prim_count) {
+  std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
+  const Eigen::Matrix3f Rt = R.transpose();
+  const Eigen::Matrix3d Rt_d = Rt.cast<double>();
+  for (std::size_t k = 0; k < prim_count; ++k) {
+    const Primitive& q = primitives_[k];
+    const Eigen::Vector3f v = Rt * (Eigen::Vector3f(q.bound_x, q.bound_y, q.bound_z) - camera);
+    const float dist = v.norm();
+    PrimitiveReach p;
+    p.everywhere = dist <= q.bound_radius * 1.001f + 1e-4f;
+    p.sin_b = p.everywhere ? 1.f : q.bound_radius / dist;
+    p.cos_b = std::sqrt(std::max(0.f, 1.f - p.sin_b * p.sin_b));
+    p.half_b = std::asin(std::min(1.f, p.sin_b));
+    p.dir = p.everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
+    p.outline = outline_planes(q, Rt_d, camera.cast<double>());
+    // Groups of tiles first: most primitives reach few of them.
+    for (int gy = 0; gy < groups_y_; ++gy) {
+      for (int gx = 0; gx < groups_x_; ++gx) {
+        const TileCone& group = tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx];
+        if (group.empty || !p.reaches(group)) continue;
+        const int ty1 = std::min(tiles_y_, (gy + 1) * kGroupTiles);
+        const int tx1 = std::min(tiles_x_, (gx + 1) * kGroupTiles);
+        for (int ty = gy * kGroupTiles; ty < ty1; ++ty) {
+          for (int tx = gx * kGroupTiles; tx < tx1; ++tx) {
+            const std::size_t t = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+            if (tiles_[t].empty || tile_counts_[t] == kAllPrimitives || !p.reaches(tiles_[t])) {
+              continue;
+            }
+            if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
+              tile_counts_[t] = kAllPrimitives;
+            } else {
+              tile_lists_[t * kMaxPrimitivesPerTile + tile_counts_[t]++] =
+                  static_cast<std::uint16_t>(k);
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 Pose camera_pose(const CameraConfig& camera, const Pose& vehicle) {
@@ -855,42 +959,9 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
     primitives_.push_back(q);
   }
 
-  // Cull: which primitives can each tile's rays reach?
   const std::size_t prim_count = std::min<std::size_t>(primitives_.size(), 65535);
-  std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
-  const Eigen::Matrix3f Rt = R.transpose();
-  const Eigen::Matrix3d Rt_d = Rt.cast<double>(), R_d = R.cast<double>();
-  const Eigen::Vector3d camera(ox, oy, oz);
-  for (std::size_t k = 0; k < prim_count; ++k) {
-    const Primitive& q = primitives_[k];
-    const Eigen::Vector3f v = Rt * Eigen::Vector3f(q.bound_x - ox, q.bound_y - oy, q.bound_z - oz);
-    const float dist = v.norm();
-    const bool everywhere = dist <= q.bound_radius * 1.001f + 1e-4f;
-    const float sin_b = everywhere ? 1.f : q.bound_radius / dist;
-    const float cos_b = std::sqrt(std::max(0.f, 1.f - sin_b * sin_b));
-    const float half_b = std::asin(std::min(1.f, sin_b));
-    const Eigen::Vector3f dir = everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
-    const OutlinePlanes outline = outline_planes(q, Rt_d, camera);
-    for (std::size_t t = 0; t < tiles_.size(); ++t) {
-      const TileCone& cone = tiles_[t];
-      if (cone.empty || tile_counts_[t] == kAllPrimitives) continue;
-      bool hit = everywhere;
-      if (!hit) {
-        // Angle to the sphere's centre within the sum of the two half angles.
-        const float cos_sum = cone.cos_half * cos_b - cone.sin_half * sin_b;
-        const bool wraps = cone.half_angle_rad + half_b >= std::numbers::pi_v<float>;
-        hit = wraps || cone.ax * dir.x() + cone.ay * dir.y() + cone.az * dir.z() >= cos_sum;
-      }
-      const bool narrow = cone.half_angle_rad < std::numbers::pi_v<float> / 2;
-      if (!hit || (narrow && outside_outline(outline, {cone.ax, cone.ay, cone.az}, cone.sin_half)))
-        continue;
-      if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
-        tile_counts_[t] = kAllPrimitives;
-      } else {
-        tile_lists_[t * kMaxPrimitivesPerTile + tile_counts_[t]++] = static_cast<std::uint16_t>(k);
-      }
-    }
-  }
+  cull_tiles(R, Eigen::Vector3f(ox, oy, oz), prim_count);
+  const Eigen::Matrix3d R_d = R.cast<double>();
 
   // Ground constants.
   const SandTexture& sand = ground_.sand;

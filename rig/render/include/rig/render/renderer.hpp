@@ -115,6 +115,11 @@ class Renderer {
   std::size_t ray_index(int x, int y) const;
   void build_ray_table();
   void build_tiles();
+  //! Cones around groups of kGroupTiles x kGroupTiles tiles, for culling in two steps.
+  void build_tile_groups();
+  //! Lists in tile_lists_ the primitives each tile's rays may reach (camera: field frame).
+  void cull_tiles(const Eigen::Matrix3f& R_world_optical, const Eigen::Vector3f& camera,
+                  std::size_t prim_count);
 
   CameraConfig camera_;
   const GroundAppearance& ground_;
@@ -123,6 +128,9 @@ class Renderer {
   std::vector<float> ray_x_, ray_y_, ray_z_;  //!< unit rays in the optical frame, tile-major
   std::vector<std::uint8_t> valid_;           //!< 1 where a ray reaches the pixel, tile-major
   std::vector<TileCone> tiles_;
+  static constexpr int kGroupTiles = 4;
+  int groups_x_ = 0, groups_y_ = 0;
+  std::vector<TileCone> tile_groups_;  //!< cones around groups of tiles
   // Per-frame scratch, kept to avoid allocation.
   std::vector<Primitive> primitives_;
   // The marking grid as the inner loops read it, rebuilt when its tiles change.
