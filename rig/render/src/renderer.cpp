@@ -67,16 +67,33 @@ struct GroundPassTile {
   }
 };
 
-// Rotates the rays and intersects them with the ground, choosing each pixel's
-// sand texel and mip level, eight lanes at a time with GCC's vector extensions
-// (auto-vectorisation gives up on this loop); inlined into clones for AVX2 where the CPU
-// has it, SSE2 pairs otherwise. The tile arrays are padded to a multiple of eight. Mono
-// shading reads the texel in mono_blocked, colour in rgb_flat: each gets only its index.
-// kMarks false leaves out the marking texels, for tiles where no paint can show.
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = std::int32_t __attribute__((vector_size(32)));
 
-template <bool kMono, bool kMarks>
+// Floors of eight lanes for texel indices. kRound: by rounding down, which the AVX2
+// variant compiles to vroundps (two instructions with the conversion instead of four);
+// else by truncation, minus one where that rounded up (negative values). The two agree
+// for every value above -2^31 (below, truncation wraps): texel coordinates are far
+// inside, the ground being within max_ground_range_m of the camera.
+template <bool kRound>
+__attribute__((always_inline)) inline void floor_lanes(const Float8& v, Int8& out) {
+  if constexpr (kRound) {
+    Float8 down;
+    for (int i = 0; i < 8; ++i) down[i] = __builtin_floorf(v[i]);
+    out = __builtin_convertvector(down, Int8);
+  } else {
+    out = __builtin_convertvector(v, Int8);
+    out += v < __builtin_convertvector(out, Float8);  // true lanes are -1
+  }
+}
+
+// Rotates the rays and intersects them with the ground, choosing each pixel's
+// sand texel and mip level, eight lanes at a time with GCC's vector extensions
+// (auto-vectorisation gives up on this loop); inlined into an AVX2 variant and a portable
+// one (SSE2 pairs). The tile arrays are padded to a multiple of eight. Mono shading reads
+// the texel in mono_blocked, colour in rgb_flat: each gets only its index. kMarks false
+// leaves out the marking texels, for tiles where no paint can show.
+template <bool kMono, bool kMarks, bool kRound>
 __attribute__((always_inline)) inline void ground_pass(int m, const float* __restrict rx,
                                                        const float* __restrict ry,
                                                        const float* __restrict rz,
@@ -118,9 +135,9 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
         exponent < 0 ? Int8{} : (exponent > in.top_level ? Int8{} + in.top_level : exponent);
     // Floors: truncation, minus one where that rounded up (negative values).
     const Float8 sxf = gx * in.sand_inv_texel, syf = gy * in.sand_inv_texel;
-    Int8 sx = __builtin_convertvector(sxf, Int8), sy = __builtin_convertvector(syf, Int8);
-    sx += sxf < __builtin_convertvector(sx, Float8);  // true lanes are -1
-    sy += syf < __builtin_convertvector(sy, Float8);
+    Int8 sx, sy;
+    floor_lanes<kRound>(sxf, sx);
+    floor_lanes<kRound>(syf, sy);
     const Int8 lmask = in.sand_mask >> level;
     // A table lookup (two vpermd with AVX2), not the vector division by 3 of the formula.
     const Int8 level_start = __builtin_shuffle(starts_low, starts_high, level);
@@ -137,9 +154,9 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
     std::memcpy(out.sand + k, &sand, sizeof sand);
     if constexpr (!kMarks) continue;
     const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
-    Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
-    mx += mxf < __builtin_convertvector(mx, Float8);
-    my += myf < __builtin_convertvector(my, Float8);
+    Int8 mx, my;
+    floor_lanes<kRound>(mxf, mx);
+    floor_lanes<kRound>(myf, my);
     mx -= in.mark_origin_x;
     my -= in.mark_origin_y;
     std::memcpy(out.mark_x + k, &mx, sizeof mx);
@@ -147,22 +164,31 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
   }
 }
 
-__attribute__((target_clones("avx2", "default"))) void ground_pass_mono(
-    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
-    const GroundPassInput& in, GroundPassTile& __restrict out) {
-  ground_pass<true, true>(m, rx, ry, rz, in, out);
+using GroundPassFunction = void (*)(int m, const float* rx, const float* ry, const float* rz,
+                                    const GroundPassInput& in, GroundPassTile& out);
+
+template <bool kMono, bool kMarks>
+__attribute__((target("avx2"))) void ground_pass_avx2(int m, const float* __restrict rx,
+                                                      const float* __restrict ry,
+                                                      const float* __restrict rz,
+                                                      const GroundPassInput& in,
+                                                      GroundPassTile& __restrict out) {
+  ground_pass<kMono, kMarks, true>(m, rx, ry, rz, in, out);
 }
 
-__attribute__((target_clones("avx2", "default"))) void ground_pass_mono_bare(
-    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
-    const GroundPassInput& in, GroundPassTile& __restrict out) {
-  ground_pass<true, false>(m, rx, ry, rz, in, out);
+template <bool kMono, bool kMarks>
+void ground_pass_portable(int m, const float* __restrict rx, const float* __restrict ry,
+                          const float* __restrict rz, const GroundPassInput& in,
+                          GroundPassTile& __restrict out) {
+  ground_pass<kMono, kMarks, false>(m, rx, ry, rz, in, out);
 }
 
-__attribute__((target_clones("avx2", "default"))) void ground_pass_rgb(
-    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
-    const GroundPassInput& in, GroundPassTile& __restrict out) {
-  ground_pass<false, true>(m, rx, ry, rz, in, out);
+// The ground pass for `channels` with or without the marking texels.
+GroundPassFunction ground_pass_for(int channels, bool marks, bool avx2) {
+  if (channels == 3)
+    return avx2 ? ground_pass_avx2<false, true> : ground_pass_portable<false, true>;
+  if (marks) return avx2 ? ground_pass_avx2<true, true> : ground_pass_portable<true, true>;
+  return avx2 ? ground_pass_avx2<true, false> : ground_pass_portable<true, false>;
 }
 
 // A facet mirrors the sun into the camera when its normal is near the half vector
@@ -1018,6 +1044,8 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   shading.level_start = in.level_start;
   shading.sand_levels = sand.levels;
   shading.sand_bits = in.sand_bits;
+  const GroundPassFunction ground_pass_marks = ground_pass_for(kChannels, true, use_avx2_);
+  const GroundPassFunction ground_pass_bare = ground_pass_for(kChannels, false, use_avx2_);
   GroundShading bare_shading = shading;  // the marking grid as if empty: no paint, no lookups
   bare_shading.mark_tiles_x = bare_shading.mark_tiles_y = 0;
 
@@ -1048,13 +1076,8 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
                           cone.sin_half));
       const GroundShading& tile_shading = paint ? shading : bare_shading;
       if (!cone.empty) {
-        const int lanes = (y1 - y0) * kTileWidth;
-        if constexpr (kChannels == 1) {
-          (paint ? ground_pass_mono : ground_pass_mono_bare)(lanes, &ray_x_[rays], &ray_y_[rays],
-                                                             &ray_z_[rays], in, ground);
-        } else {
-          ground_pass_rgb(lanes, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in, ground);
-        }
+        (paint ? ground_pass_marks : ground_pass_bare)((y1 - y0) * kTileWidth, &ray_x_[rays],
+                                                       &ray_y_[rays], &ray_z_[rays], in, ground);
       }
       if (vector_rows && count == 0 && !cone.empty) {
         std::uint16_t* dst = out.radiance
