@@ -281,6 +281,14 @@ bool may_show_paint(const GroundShading& s, const GroundPassInput& in, const Eig
   return p[y1 * row + x1] - p[y0 * row + x1] - p[y1 * row + x0] + p[y0 * row + x0] > 0;
 }
 
+// The glint of lane k's mono facet texel over the sand radiance in px; returns 1 if it
+// brightened the pixel.
+int shade_mono_facet(const GroundShading& s, const GroundPassRow& g, int k, std::uint16_t* px) {
+  const unsigned facet = SandTexture::mono_facet_id(flat_index(s, g.sand[k]));
+  return shade_glint<1>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k], s.cos_glint,
+                        s.glint_radiance, px);
+}
+
 // Paint index (0: none) of lane k's marking texel.
 std::uint8_t paint_at(const GroundShading& s, const GroundPassRow& g, int k) {
   constexpr int kShift = MarkingMap::kTileShift, kMask = (1 << kShift) - 1;
@@ -300,21 +308,19 @@ Label shade_ground(const GroundShading& s, const GroundPassRow& g, int k, std::u
     for (int c = 0; c < kChannels; ++c) px[c] = s.palette[paint][c];
     return Label::marking;
   }
-  unsigned facet;
-  if constexpr (kChannels == 3) {
+  if constexpr (kChannels == 1) {
+    const std::uint8_t texel = s.sand_mono[g.sand[k]];
+    px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
+    if (texel & 1u) glints += shade_mono_facet(s, g, k, px);
+  } else {
     const std::uint32_t texel = s.sand_rgb[g.sand[k]];
     for (int c = 0; c < 3; ++c) {
       px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * s.sand_scale) >> 8);
     }
-    facet = texel >> 24;
-  } else {
-    const std::uint8_t texel = s.sand_mono[g.sand[k]];
-    px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
-    facet = (texel & 1u) ? SandTexture::mono_facet_id(flat_index(s, g.sand[k])) : 0u;
-  }
-  if (facet) {
-    glints += shade_glint<kChannels>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k],
-                                     s.cos_glint, s.glint_radiance, px);
+    if (const unsigned facet = texel >> 24) {
+      glints += shade_glint<3>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k],
+                               s.cos_glint, s.glint_radiance, px);
+    }
   }
   return Label::ground;
 }
@@ -408,8 +414,8 @@ __attribute__((target("avx2"))) std::uint64_t group_paint_avx2(const GroundShadi
 }
 
 // A mono row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
-// sky, paint and sand. Groups of eight where a lane shows a glint facet go through
-// shade_unobstructed, as does a row's tail: the bytes are those of the portable path.
+// sky, paint and sand, then the glints of facet lanes one by one; a row's tail goes
+// through shade_unobstructed. The bytes are those of the portable path.
 // kPaint false: the caller knows that no lane of the row is on a painted marking tile.
 // Returns the glint count.
 template <bool kPaint>
@@ -437,13 +443,6 @@ __attribute__((target("avx2"), always_inline)) inline int shade_unobstructed_row
     // Paint covers a facet, as in shade_ground.
     const __m256i facet = _mm256_andnot_si256(
         has_paint, _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground));
-    if (!_mm256_testz_si256(facet, facet)) {
-      for (int j = k; j < k + 8; ++j) {
-        const Label label = shade_unobstructed<1>(s, g, valid, j, dst + j, glints);
-        if (labels) labels[j] = label;
-      }
-      continue;
-    }
     // Truncated to 16 bits as the scalar cast does, then packed without saturating.
     const __m256i sand = _mm256_and_si256(
         _mm256_srli_epi32(
@@ -454,6 +453,12 @@ __attribute__((target("avx2"), always_inline)) inline int shade_unobstructed_row
     const __m256i value = _mm256_and_si256(lane_valid, _mm256_blendv_epi8(sky, ground, hit_ground));
     const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(value, value), 0x08);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + k), _mm256_castsi256_si128(packed));
+    // Facet lanes (a few in a thousand) add their glint over the sand, as shade_ground does.
+    const int facet_bits = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_slli_epi32(facet, 31)));
+    for (int bits = facet_bits; bits; bits &= bits - 1) {
+      const int j = k + std::countr_zero(static_cast<unsigned>(bits));
+      glints += shade_mono_facet(s, g, j, dst + j);
+    }
     if (labels) {
       const int valid_bits = _mm256_movemask_ps(_mm256_castsi256_ps(lane_valid));
       const int ground_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hit_ground));
