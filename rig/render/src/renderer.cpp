@@ -608,9 +608,10 @@ int nearest_hit(const PrimitiveList& p, const GroundPassRow& g, int k, bool& bac
 
 // nearest_hit for lanes [k, k + 8) at once, with the same float operations in the same
 // order, so each lane's answer is the scalar one. Patterns are looked up for the winner.
-__attribute__((target("avx2"))) void nearest_hits_avx2(const PrimitiveList& p,
-                                                       const GroundPassRow& g, int k, int* hit,
-                                                       bool* back) {
+// Returns the lanes that hit a primitive as bits.
+__attribute__((target("avx2"))) int nearest_hits_avx2(const PrimitiveList& p,
+                                                      const GroundPassRow& g, int k, int* hit,
+                                                      bool* back) {
   const __m256 dx = _mm256_loadu_ps(g.dx + k), dy = _mm256_loadu_ps(g.dy + k);
   const __m256 dz = _mm256_loadu_ps(g.dz + k);
   const __m256 zero = _mm256_setzero_ps();
@@ -671,16 +672,57 @@ __attribute__((target("avx2"))) void nearest_hits_avx2(const PrimitiveList& p,
     best_v = _mm256_blendv_ps(best_v, v, hit_now);
     wall_back = _mm256_blendv_ps(wall_back, back_now, hit_now);
   }
-  alignas(32) float us[8], vs[8];
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit + k), best_hit);
+  // back: the wall sides seen from behind as bytes (0 or 1), then the pattern hits' paint.
+  const __m256i back32 = _mm256_and_si256(_mm256_castps_si256(wall_back), _mm256_set1_epi32(1));
+  const __m128i back16 =
+      _mm_packs_epi32(_mm256_castsi256_si128(back32), _mm256_extracti128_si256(back32, 1));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(back + k), _mm_packs_epi16(back16, back16));
+  const int hit_bits =
+      _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(best_hit, _mm256_set1_epi32(-1))));
+  alignas(32) float us[8], vs[8];
   _mm256_store_ps(us, best_u);
   _mm256_store_ps(vs, best_v);
-  const int wall_back_bits = _mm256_movemask_ps(wall_back);
-  for (int j = 0; j < 8; ++j) {
-    const int h = hit[k + j];
-    const bool pattern = h >= 0 && p.primitives[h].pattern;
-    back[k + j] = pattern ? p.pattern->is_black(us[j], vs[j]) : (wall_back_bits >> j & 1) != 0;
+  for (int bits = hit_bits; bits; bits &= bits - 1) {
+    const int j = std::countr_zero(static_cast<unsigned>(bits));
+    if (p.primitives[hit[k + j]].pattern) back[k + j] = p.pattern->is_black(us[j], vs[j]);
   }
+  return hit_bits;
+}
+
+// A mono row that primitives may reach, with AVX2: each lane's nearest hit, the open lanes
+// shaded as an unobstructed row (covered lanes count as outside the lens there), then the
+// primitives painted over. Adds the ray-primitive tests to `tests`; returns the glint count.
+__attribute__((target("avx2"))) int shade_row_with_primitives_mono_avx2(
+    bool paint, int m, const GroundShading& s, const PrimitiveList& prims, const GroundPassRow& g,
+    const std::uint8_t* valid, std::uint16_t* dst, Label* labels, int& tests) {
+  int hits[Renderer::kTileWidth];
+  bool backs[Renderer::kTileWidth];
+  std::uint32_t hit_bits = 0;  // bit k: lane k hits a primitive
+  const int vector_lanes = m / 8 * 8;
+  for (int k = 0; k < vector_lanes; k += 8) {
+    hit_bits |= static_cast<std::uint32_t>(nearest_hits_avx2(prims, g, k, hits, backs)) << k;
+  }
+  for (int k = vector_lanes; k < m; ++k) {
+    hits[k] = nearest_hit(prims, g, k, backs[k]);
+    if (hits[k] >= 0) hit_bits |= 1u << k;
+  }
+  std::uint8_t open[Renderer::kTileWidth];
+  int valid_lanes = 0;
+  for (int k = 0; k < m; ++k) {
+    open[k] = valid[k] & ~(hit_bits >> k) & 1u;
+    valid_lanes += valid[k];
+  }
+  tests += prims.count * valid_lanes;
+  const int glints = shade_open_row_mono_avx2(paint, m, s, g, open, dst, labels);
+  for (std::uint32_t bits = hit_bits; bits; bits &= bits - 1) {
+    const int k = std::countr_zero(bits);
+    if (!valid[k]) continue;
+    const detail::RenderPrimitive& q = prims.primitives[hits[k]];
+    dst[k] = backs[k] ? q.radiance_back[0] : q.radiance[0];
+    if (labels) labels[k] = q.label;
+  }
+  return glints;
 }
 }  // namespace
 
@@ -1113,6 +1155,12 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
         const GroundPassRow g = ground.row(y - y0);
         const std::uint8_t* row_valid =
             valid + rays + static_cast<std::size_t>(y - y0) * kTileWidth;
+        if (vector_rows) {
+          stats.glint_pixels += shade_row_with_primitives_mono_avx2(
+              paint, m, tile_shading, prims, g, row_valid, dst,
+              labels ? labels->data() + row + x0 : nullptr, stats.primitive_tests);
+          continue;
+        }
         int hits[kTileWidth];
         bool backs[kTileWidth];
         if (count == 0) {  // colour rows and the portable path: nothing to test
@@ -1122,24 +1170,6 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           const int vector_lanes = use_avx2_ ? m / 8 * 8 : 0;
           for (int k = 0; k < vector_lanes; k += 8) nearest_hits_avx2(prims, g, k, hits, backs);
           for (int k = vector_lanes; k < m; ++k) hits[k] = nearest_hit(prims, g, k, backs[k]);
-        }
-        if (vector_rows) {
-          // The lanes no primitive covers are shaded as an unobstructed row (covered lanes
-          // count as outside the lens there), then the primitives are painted over.
-          std::uint8_t open[kTileWidth];
-          for (int k = 0; k < m; ++k) open[k] = row_valid[k] && hits[k] < 0;
-          Label* row_labels = labels ? labels->data() + row + x0 : nullptr;
-          stats.glint_pixels +=
-              shade_open_row_mono_avx2(paint, m, tile_shading, g, open, dst, row_labels);
-          for (int k = 0; k < m; ++k) {
-            if (!row_valid[k]) continue;
-            stats.primitive_tests += count;
-            if (hits[k] < 0) continue;
-            const Primitive& q = primitives_[hits[k]];
-            dst[k] = backs[k] ? q.radiance_back[0] : q.radiance[0];
-            if (row_labels) row_labels[k] = q.label;
-          }
-          continue;
         }
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
