@@ -93,7 +93,7 @@ __attribute__((always_inline)) inline void floor_lanes(const Float8& v, Int8& ou
 // one (SSE2 pairs). The tile arrays are padded to a multiple of eight. Mono shading reads
 // the texel in mono_blocked, colour in rgb_flat: each gets only its index. kMarks false
 // leaves out the marking texels, for tiles where no paint can show.
-template <bool kMono, bool kMarks, bool kRound>
+template <bool kMono, bool kMarks, bool kRound, bool kFewLevels>
 __attribute__((always_inline)) inline void ground_pass(int m, const float* __restrict rx,
                                                        const float* __restrict ry,
                                                        const float* __restrict rz,
@@ -139,8 +139,9 @@ __attribute__((always_inline)) inline void ground_pass(int m, const float* __res
     floor_lanes<kRound>(sxf, sx);
     floor_lanes<kRound>(syf, sy);
     const Int8 lmask = in.sand_mask >> level;
-    // A table lookup (two vpermd with AVX2), not the vector division by 3 of the formula.
-    const Int8 level_start = __builtin_shuffle(starts_low, starts_high, level);
+    // A table lookup (one or two vpermd with AVX2), not the vector division by 3 of the formula.
+    const Int8 level_start = kFewLevels ? __builtin_shuffle(starts_low, level)
+                                        : __builtin_shuffle(starts_low, starts_high, level);
     const Int8 tx = (sx >> level) & lmask, ty = (sy >> level) & lmask;
     const Int8 side_bits = in.sand_bits - level;
     Int8 sand;
@@ -173,14 +174,18 @@ __attribute__((target("avx2"))) void ground_pass_avx2(int m, const float* __rest
                                                       const float* __restrict rz,
                                                       const GroundPassInput& in,
                                                       GroundPassTile& __restrict out) {
-  ground_pass<kMono, kMarks, true>(m, rx, ry, rz, in, out);
+  if (in.top_level < 8) {  // one vpermd finds the level's start
+    ground_pass<kMono, kMarks, true, true>(m, rx, ry, rz, in, out);
+  } else {
+    ground_pass<kMono, kMarks, true, false>(m, rx, ry, rz, in, out);
+  }
 }
 
 template <bool kMono, bool kMarks>
 void ground_pass_portable(int m, const float* __restrict rx, const float* __restrict ry,
                           const float* __restrict rz, const GroundPassInput& in,
                           GroundPassTile& __restrict out) {
-  ground_pass<kMono, kMarks, false>(m, rx, ry, rz, in, out);
+  ground_pass<kMono, kMarks, false, false>(m, rx, ry, rz, in, out);
 }
 
 // The ground pass for `channels` with or without the marking texels.
