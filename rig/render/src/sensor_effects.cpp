@@ -17,7 +17,8 @@ struct RowSensor {
   float scale[3];  // DN per radiance unit, per channel
   float black, read_var, shot;
   float k1, k2, cx, dy2, inv_half_diag2;
-  int x0;  // image column of the span's first pixel
+  int x0;            // image column of the span's first pixel
+  const float* dx2;  // per image column x: (x - cx)^2 (for expose_row_mono_avx2)
 };
 
 // One row span: vignetting (computed), exposure and gain, shot and read noise,
@@ -41,26 +42,24 @@ __attribute__((target_clones("avx2", "default"))) void expose_row_mono(
 // expose_row_mono eight pixels at a time, written out with AVX2: the same float operations
 // in the same order (no FMA), so the same bytes, in about half the instructions of the
 // compiler's vectorisation of it (which blends for the clamps and converts the column
-// index per pixel).
+// index per pixel); (x - cx)^2 comes from the frame's table of it per column.
 __attribute__((target("avx2"))) void expose_row_mono_avx2(const std::uint16_t* __restrict src,
                                                           std::uint8_t* __restrict dst,
                                                           const std::int8_t* __restrict noise,
                                                           int w, const RowSensor& p) {
   const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.f);
-  const __m256 cx = _mm256_set1_ps(p.cx), dy2 = _mm256_set1_ps(p.dy2);
+  const __m256 dy2 = _mm256_set1_ps(p.dy2);
   const __m256 inv_half_diag2 = _mm256_set1_ps(p.inv_half_diag2);
   const __m256 k1 = _mm256_set1_ps(p.k1), k2 = _mm256_set1_ps(p.k2);
   const __m256 scale = _mm256_set1_ps(p.scale[0]), black = _mm256_set1_ps(p.black);
   const __m256 read_var = _mm256_set1_ps(p.read_var), shot = _mm256_set1_ps(p.shot);
   const __m256 noise_step = _mm256_set1_ps(1.f / kNoiseScale), white = _mm256_set1_ps(255.f);
-  const __m256 half = _mm256_set1_ps(0.5f), eight = _mm256_set1_ps(8.f);
-  // Column indices are small integers: exact in float, so adding 8 gives the converted index.
-  __m256 x = _mm256_cvtepi32_ps(
-      _mm256_add_epi32(_mm256_set1_epi32(p.x0), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7)));
+  const __m256 half = _mm256_set1_ps(0.5f);
   int u = 0;
-  for (; u + 8 <= w; u += 8, x = _mm256_add_ps(x, eight)) {
-    const __m256 dx = _mm256_sub_ps(x, cx);
-    const __m256 r2 = _mm256_mul_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), dy2), inv_half_diag2);
+  for (; u + 8 <= w; u += 8) {
+    // (x - cx)^2 from the frame's column table: the same floats as computed here.
+    const __m256 dx2 = _mm256_loadu_ps(p.dx2 + p.x0 + u);
+    const __m256 r2 = _mm256_mul_ps(_mm256_add_ps(dx2, dy2), inv_half_diag2);
     __m256 g = _mm256_add_ps(one, _mm256_mul_ps(r2, _mm256_add_ps(k1, _mm256_mul_ps(k2, r2))));
     g = _mm256_max_ps(g, zero);  // g > 0 ? g : 0
     const __m256 radiance = _mm256_cvtepi32_ps(
@@ -210,6 +209,12 @@ FrameExposure SensorSimulator::begin_frame(int width, int height, int channels, 
   e.cx_ = static_cast<float>(camera_.lens.cx_px);
   e.cy_ = static_cast<float>(camera_.lens.cy_px);
   e.inv_half_diag2_ = static_cast<float>(4.0 / (double(width) * width + double(height) * height));
+  column_dx2_.resize(static_cast<std::size_t>(width));
+  for (int x = 0; x < width; ++x) {
+    const float dx = static_cast<float>(x) - e.cx_;  // as expose_row_mono computes it
+    column_dx2_[x] = dx * dx;
+  }
+  e.dx2_ = column_dx2_.data();
   e.channels_ = channels;
   e.row_elements_ = static_cast<std::size_t>(width) * channels;
   e.noise_span_ = noise_.size() - e.row_elements_ + 1;
@@ -263,6 +268,7 @@ void FrameExposure::expose_span(const std::uint16_t* radiance, int x0, int y, in
   p.dy2 = (y - cy_) * (y - cy_);
   p.inv_half_diag2 = inv_half_diag2_;
   p.x0 = x0;
+  p.dx2 = dx2_;
   // Each row reads a contiguous stretch of the noise table that does not wrap.
   const std::int8_t* noise = noise_ + (noise_offset_ + y * row_elements_) % noise_span_ +
                              static_cast<std::size_t>(x0) * channels_;

@@ -63,6 +63,7 @@ class FrameExposure {
   std::size_t noise_span_ = 1;    // row starts wrap here so a row's noise never wraps
   std::uint64_t noise_offset_ = 0;
   const std::int8_t* noise_ = nullptr;
+  const float* dx2_ = nullptr;            // per column x: (x - cx)^2 [px^2]
   std::array<std::uint8_t, 256> dark_{};  // bytes of zero radiance per noise value + 128
 };
 
@@ -95,6 +96,7 @@ class SensorSimulator {
   std::array<double, 3> white_balance_{1, 1, 1};
   std::vector<float> vignette_;     //!< relative gain per pixel
   std::vector<std::int8_t> noise_;  //!< N(0, 1) * kNoiseScale, seeded
+  std::vector<float> column_dx2_;   //!< per image column x: (x - cx)^2, for the frame's exposure
   std::uint64_t noise_offset_ = 0;
 };
 
