@@ -94,6 +94,31 @@ TEST_P(RenderPaths, FusedSensorGivesTheBytesOfRenderThenExpose) {
   }
 }
 
+// The fisheye's dark corners take a lookup of the 256 zero-radiance bytes: as a staircase
+// of compares where the bytes climb one at a time (little noise), by shuffles otherwise.
+TEST(RenderPathsDark, DarkCornersGiveTheBytesOfExposeAtAnyNoise) {
+  const GroundAppearance ground =
+      load_ground_appearance(test::models_dir() / "render" / "arena_appearance.yaml");
+  for (const double read_noise_dn : {0.0, 1.5, 8.0, 40.0}) {
+    for (const double black_level_dn : {0.0, 2.0, 30.0}) {
+      CameraConfig cam = load_camera_config(test::camera_file("landing_bottom"), 0.25);
+      cam.sensor.read_noise_dn = read_noise_dn;
+      cam.sensor.black_level_dn = black_level_dn;
+      Renderer renderer(cam, ground);
+      SensorSimulator separate(cam, 3), fused(cam, 3);
+      RadianceImage radiance;
+      Image a, b;
+      FrameTruth ta, tb;
+      renderer.render(Scene{}, pose_of(kPoses[0]), radiance);
+      separate.expose(radiance, a, ta);
+      const FrameExposure exposure =
+          fused.begin_frame(renderer.width(), renderer.height(), renderer.channels(), b, tb);
+      renderer.render(Scene{}, pose_of(kPoses[0]), exposure, b);
+      EXPECT_EQ(a.data, b.data) << "read noise " << read_noise_dn << " black " << black_level_dn;
+    }
+  }
+}
+
 TEST(RenderPathsSize, FusedRenderRejectsAFrameBegunForAnotherSize) {
   const GroundAppearance ground =
       load_ground_appearance(test::models_dir() / "render" / "arena_appearance.yaml");

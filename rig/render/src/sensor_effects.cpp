@@ -100,6 +100,23 @@ __attribute__((target_clones("avx2", "default"))) void expose_row_rgb(
     }
   }
 }
+// The steps of a dark table, if it climbs one at a time as the noise grows (it never falls:
+// black level plus a positive sigma times the noise, clamped and rounded): where the bytes
+// step up and how many steps there are, -1 if it climbs otherwise or too often.
+DarkSteps dark_steps(const std::array<std::uint8_t, 256>& table) {
+  DarkSteps steps;
+  steps.count = 0;
+  for (int i = 1; i < 256; ++i) {
+    if (table[i] == table[i - 1]) continue;
+    if (table[i] != table[i - 1] + 1 || steps.count == DarkSteps::kMax) {
+      steps.count = -1;
+      return steps;
+    }
+    steps.first_noise[steps.count++] = static_cast<std::int8_t>(i - 128);
+  }
+  return steps;
+}
+
 // table[noise + 128] for n bytes: the exposure of zero radiance (FrameExposure::dark_).
 void lookup_dark(const std::int8_t* __restrict noise, int n, const std::uint8_t* __restrict table,
                  std::uint8_t* __restrict dst) {
@@ -131,6 +148,28 @@ __attribute__((target("avx2"))) void lookup_dark_avx2(const std::int8_t* noise, 
       out = _mm256_or_si256(
           out, _mm256_and_si256(_mm256_shuffle_epi8(rows[h], lo),
                                 _mm256_cmpeq_epi8(hi, _mm256_set1_epi8(static_cast<char>(h)))));
+    }
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + e), out);
+  }
+  lookup_dark(noise + e, n - e, table, dst + e);
+}
+
+// lookup_dark for a table that climbs in steps of one (DarkSteps): the table's first byte
+// plus one for every step the lane's noise reaches, two instructions per step for 32 bytes.
+__attribute__((target("avx2"))) void climb_dark_avx2(const std::int8_t* noise, int n,
+                                                     const std::uint8_t* table,
+                                                     const DarkSteps& steps, std::uint8_t* dst) {
+  __m256i below[DarkSteps::kMax];  // a lane reaches step i where its noise is above below[i]
+  for (int i = 0; i < steps.count; ++i) {
+    below[i] = _mm256_set1_epi8(static_cast<char>(steps.first_noise[i] - 1));
+  }
+  const __m256i base = _mm256_set1_epi8(static_cast<char>(table[0]));
+  int e = 0;
+  for (; e + 32 <= n; e += 32) {
+    const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(noise + e));
+    __m256i out = base;
+    for (int i = 0; i < steps.count; ++i) {
+      out = _mm256_sub_epi8(out, _mm256_cmpgt_epi8(v, below[i]));  // true lanes are -1
     }
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + e), out);
   }
@@ -232,6 +271,7 @@ FrameExposure SensorSimulator::begin_frame(int width, int height, int channels, 
   dark.shot = e.shot_;
   dark.inv_half_diag2 = 0.f;  // gain 1: any finite gain times zero radiance is zero
   expose_row_mono(zero.data(), e.dark_.data(), every_noise.data(), 256, dark);
+  e.dark_steps_ = dark_steps(e.dark_);
 
   truth.exposure_s = exposure_s_;
   truth.gain = s.gain;
@@ -248,7 +288,9 @@ FrameExposure SensorSimulator::begin_frame(int width, int height, int channels, 
 void FrameExposure::expose_dark_span(int x0, int y, int n, std::uint8_t* dst) const {
   const std::int8_t* noise = noise_ + (noise_offset_ + y * row_elements_) % noise_span_ +
                              static_cast<std::size_t>(x0) * channels_;
-  if (have_avx2()) {
+  if (have_avx2() && dark_steps_.count >= 0) {
+    climb_dark_avx2(noise, n * channels_, dark_.data(), dark_steps_, dst);
+  } else if (have_avx2()) {
     lookup_dark_avx2(noise, n * channels_, dark_.data(), dst);
   } else {
     lookup_dark(noise, n * channels_, dark_.data(), dst);

@@ -39,6 +39,13 @@ struct FrameTruth {
   bool frozen = false;             //!< the frame repeats an earlier image (fault)
 };
 
+//! Where a table of bytes per noise value steps up by one (sensor_effects.cpp).
+struct DarkSteps {
+  static constexpr int kMax = 24;               //!< beyond, a lookup by shuffles is as fast
+  int count = -1;                               //!< -1: the table is not such a staircase
+  std::array<std::int8_t, kMax> first_noise{};  //!< first noise value of each step
+};
+
 //! One frame's sensor constants (exposure, gain, white balance, vignetting, noise and
 //! where this frame's noise starts), fixed when the frame begins. Exposing the image
 //! span by span gives the same bytes as exposing it whole, so the renderer can expose
@@ -65,6 +72,7 @@ class FrameExposure {
   const std::int8_t* noise_ = nullptr;
   const float* dx2_ = nullptr;            // per column x: (x - cx)^2 [px^2]
   std::array<std::uint8_t, 256> dark_{};  // bytes of zero radiance per noise value + 128
+  DarkSteps dark_steps_;                  // dark_ as a staircase, for a faster lookup
 };
 
 class SensorSimulator {
