@@ -20,10 +20,18 @@ constexpr std::uint8_t kAllPrimitives = 255;
 constexpr float kConeMarginRad = 1e-3f;    // numerical slack on the tile cones
 constexpr float kMinDownRay = 1e-6f;       // rays this close to horizontal never reach the ground
 constexpr float kVerticalSkyShare = 0.5f;  // a wall sees half the sky a horizontal surface sees
+constexpr int kMaxSandLevels = 16;         // two vectors of level starts (a level is 8 x 8 or more)
 
 std::uint16_t to_radiance(float relative) {
   const float v = relative * RadianceImage::kRadianceOne;
   return static_cast<std::uint16_t>(std::clamp(v + 0.5f, 0.0f, 65535.0f));
+}
+
+// Where mip level L of a size x size texture starts in SandTexture's flat mip chains (and
+// in mono_blocked): 4 (size^2 - (size >> L)^2) / 3.
+int sand_level_start(int size, int level) {
+  const int side = size >> level;
+  return (size * size - side * side) / 3 * 4;
 }
 
 // Constants of the per-row ground pass.
@@ -34,15 +42,15 @@ struct GroundPassInput {
   float footprint_scale;  // pixel angle over the sand texel size [1/m]
   float sand_inv_texel, mark_inv_texel;
   int mark_origin_x, mark_origin_y;
-  int sand_mask, sand_bits, sand_texels, top_level;
+  int sand_mask, sand_bits, top_level;
+  int level_start[kMaxSandLevels];  // where each mip level starts in the flat chains
 };
 
 // One row of the ground pass's outputs, as the shading reads them.
 struct GroundPassRow {
   const float *dx, *dy, *dz;
   const float* t;              // ground hit distance; infinity for none
-  const int* sand;             // texel index in SandTexture's flat mip chains
-  const int* sand_block;       // the same texel's index in mono_blocked
+  const int* sand;             // texel index in mono_blocked (mono) or in rgb_flat (colour)
   const int *mark_x, *mark_y;  // marking texel from the grid's corner
 };
 
@@ -51,26 +59,51 @@ struct GroundPassRow {
 struct GroundPassTile {
   float dx[Renderer::kTilePixels], dy[Renderer::kTilePixels], dz[Renderer::kTilePixels];
   float t[Renderer::kTilePixels];
-  int sand[Renderer::kTilePixels], sand_block[Renderer::kTilePixels];
+  int sand[Renderer::kTilePixels];
   int mark_x[Renderer::kTilePixels], mark_y[Renderer::kTilePixels];
   GroundPassRow row(int y) const {
     const int o = y * Renderer::kTileWidth;
-    return {dx + o, dy + o, dz + o, t + o, sand + o, sand_block + o, mark_x + o, mark_y + o};
+    return {dx + o, dy + o, dz + o, t + o, sand + o, mark_x + o, mark_y + o};
   }
 };
 
-// Rotates the rays and intersects them with the ground, choosing each pixel's
-// sand texel and mip level, eight lanes at a time with GCC's vector extensions
-// (auto-vectorisation gives up on this loop); cloned for AVX2 where the CPU has
-// it, SSE2 pairs otherwise. The tile arrays are padded to a multiple of eight.
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = std::int32_t __attribute__((vector_size(32)));
 
-__attribute__((target_clones("avx2", "default"))) void ground_pass(
-    int m, const float* __restrict rx, const float* __restrict ry, const float* __restrict rz,
-    const GroundPassInput& in, GroundPassTile& __restrict out) {
+// Floors of eight lanes for texel indices. kRound: by rounding down, which the AVX2
+// variant compiles to vroundps (two instructions with the conversion instead of four);
+// else by truncation, minus one where that rounded up (negative values). The two agree
+// for every value above -2^31 (below, truncation wraps): texel coordinates are far
+// inside, the ground being within max_ground_range_m of the camera.
+template <bool kRound>
+__attribute__((always_inline)) inline void floor_lanes(const Float8& v, Int8& out) {
+  if constexpr (kRound) {
+    Float8 down;
+    for (int i = 0; i < 8; ++i) down[i] = __builtin_floorf(v[i]);
+    out = __builtin_convertvector(down, Int8);
+  } else {
+    out = __builtin_convertvector(v, Int8);
+    out += v < __builtin_convertvector(out, Float8);  // true lanes are -1
+  }
+}
+
+// Rotates the rays and intersects them with the ground, choosing each pixel's
+// sand texel and mip level, eight lanes at a time with GCC's vector extensions
+// (auto-vectorisation gives up on this loop); inlined into an AVX2 variant and a portable
+// one (SSE2 pairs). The tile arrays are padded to a multiple of eight. Mono shading reads
+// the texel in mono_blocked, colour in rgb_flat: each gets only its index. kMarks false
+// leaves out the marking texels, for tiles where no paint can show.
+template <bool kMono, bool kMarks, bool kRound, bool kFewLevels>
+__attribute__((always_inline)) inline void ground_pass(int m, const float* __restrict rx,
+                                                       const float* __restrict ry,
+                                                       const float* __restrict rz,
+                                                       const GroundPassInput& in,
+                                                       GroundPassTile& __restrict out) {
   const float inf = std::numeric_limits<float>::infinity();
   const Float8 zero8 = {};
+  Int8 starts_low, starts_high;  // the level starts as a 16-entry table in two vectors
+  std::memcpy(&starts_low, in.level_start, sizeof starts_low);
+  std::memcpy(&starts_high, in.level_start + 8, sizeof starts_high);
   const bool above = in.oz > 0.f;
   for (int k = 0; k < m; k += 8) {
     Float8 x, y, z;
@@ -102,32 +135,65 @@ __attribute__((target_clones("avx2", "default"))) void ground_pass(
         exponent < 0 ? Int8{} : (exponent > in.top_level ? Int8{} + in.top_level : exponent);
     // Floors: truncation, minus one where that rounded up (negative values).
     const Float8 sxf = gx * in.sand_inv_texel, syf = gy * in.sand_inv_texel;
-    Int8 sx = __builtin_convertvector(sxf, Int8), sy = __builtin_convertvector(syf, Int8);
-    sx += sxf < __builtin_convertvector(sx, Float8);  // true lanes are -1
-    sy += syf < __builtin_convertvector(sy, Float8);
+    Int8 sx, sy;
+    floor_lanes<kRound>(sxf, sx);
+    floor_lanes<kRound>(syf, sy);
     const Int8 lmask = in.sand_mask >> level;
-    // Index into the flat mip chain: level L starts at 4 (N^2 - (N >> L)^2) / 3.
-    const Int8 side = (in.sand_mask + 1) >> level;
-    const Int8 level_start = (in.sand_texels - side * side) / 3 * 4;
+    // A table lookup (one or two vpermd with AVX2), not the vector division by 3 of the formula.
+    const Int8 level_start = kFewLevels ? __builtin_shuffle(starts_low, level)
+                                        : __builtin_shuffle(starts_low, starts_high, level);
     const Int8 tx = (sx >> level) & lmask, ty = (sy >> level) & lmask;
     const Int8 side_bits = in.sand_bits - level;
-    const Int8 sand = level_start + (ty << side_bits) + tx;
+    Int8 sand;
+    if constexpr (kMono) {  // SandTexture::blocked_offset, lane by lane
+      constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
+      const Int8 block = ((ty >> kB) << (side_bits - kB)) + (tx >> kB);
+      sand = level_start + (block << (2 * kB)) + ((ty & kBMask) << kB) + (tx & kBMask);
+    } else {
+      sand = level_start + (ty << side_bits) + tx;
+    }
     std::memcpy(out.sand + k, &sand, sizeof sand);
-    // SandTexture::blocked_offset, lane by lane.
-    constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
-    const Int8 block = ((ty >> kB) << (side_bits - kB)) + (tx >> kB);
-    const Int8 sand_block =
-        level_start + (block << (2 * kB)) + ((ty & kBMask) << kB) + (tx & kBMask);
-    std::memcpy(out.sand_block + k, &sand_block, sizeof sand_block);
+    if constexpr (!kMarks) continue;
     const Float8 mxf = gx * in.mark_inv_texel, myf = gy * in.mark_inv_texel;
-    Int8 mx = __builtin_convertvector(mxf, Int8), my = __builtin_convertvector(myf, Int8);
-    mx += mxf < __builtin_convertvector(mx, Float8);
-    my += myf < __builtin_convertvector(my, Float8);
+    Int8 mx, my;
+    floor_lanes<kRound>(mxf, mx);
+    floor_lanes<kRound>(myf, my);
     mx -= in.mark_origin_x;
     my -= in.mark_origin_y;
     std::memcpy(out.mark_x + k, &mx, sizeof mx);
     std::memcpy(out.mark_y + k, &my, sizeof my);
   }
+}
+
+using GroundPassFunction = void (*)(int m, const float* rx, const float* ry, const float* rz,
+                                    const GroundPassInput& in, GroundPassTile& out);
+
+template <bool kMono, bool kMarks>
+__attribute__((target("avx2"))) void ground_pass_avx2(int m, const float* __restrict rx,
+                                                      const float* __restrict ry,
+                                                      const float* __restrict rz,
+                                                      const GroundPassInput& in,
+                                                      GroundPassTile& __restrict out) {
+  if (in.top_level < 8) {  // one vpermd finds the level's start
+    ground_pass<kMono, kMarks, true, true>(m, rx, ry, rz, in, out);
+  } else {
+    ground_pass<kMono, kMarks, true, false>(m, rx, ry, rz, in, out);
+  }
+}
+
+template <bool kMono, bool kMarks>
+void ground_pass_portable(int m, const float* __restrict rx, const float* __restrict ry,
+                          const float* __restrict rz, const GroundPassInput& in,
+                          GroundPassTile& __restrict out) {
+  ground_pass<kMono, kMarks, false, false>(m, rx, ry, rz, in, out);
+}
+
+// The ground pass for `channels` with or without the marking texels.
+GroundPassFunction ground_pass_for(int channels, bool marks, bool avx2) {
+  if (channels == 3)
+    return avx2 ? ground_pass_avx2<false, true> : ground_pass_portable<false, true>;
+  if (marks) return avx2 ? ground_pass_avx2<true, true> : ground_pass_portable<true, true>;
+  return avx2 ? ground_pass_avx2<true, false> : ground_pass_portable<true, false>;
 }
 
 // A facet mirrors the sun into the camera when its normal is near the half vector
@@ -151,10 +217,14 @@ int shade_glint(const Eigen::Vector3f& normal, const Eigen::Vector3f& sun, float
 // What the ground looks like this frame, for the per-pixel shading.
 struct GroundShading {
   const std::uint8_t* sand_mono;          // SandTexture::mono_blocked
+  const int* level_start;                 // per mip level: its start in the chains
+  int sand_levels, sand_bits;             // mip levels; log2 of level 0's side
   const std::uint32_t* sand_rgb;          // SandTexture::rgb_flat
   std::uint32_t sand_scale;               // sand texel byte -> radiance, in 1/256 steps
   const std::uint8_t* const* mark_tiles;  // marking grid tiles (null: no paint)
   const std::int32_t* mark_slot;          // per grid tile: its slot in mark_texels, 0 for none
+  const std::int32_t* painted_before;     // per grid corner (x, y): painted tiles left of x
+                                          // and above y, (mark_tiles_x + 1) per row
   const std::uint8_t* mark_texels;        // painted tiles one after another; slot 0 is bare
   unsigned mark_tiles_x, mark_tiles_y;
   const std::uint16_t (*palette)[3];  // radiance per paint index
@@ -163,6 +233,66 @@ struct GroundShading {
   Eigen::Vector3f sun;
   float cos_glint, glint_radiance;
 };
+
+// The index in the flat mip chains (SandTexture::mono_flat) of a texel given by its index
+// in mono_blocked: a mono facet's id is hashed from it. Only facet texels need it.
+std::uint32_t flat_index(const GroundShading& s, int blocked) {
+  int level = 0;
+  while (level + 1 < s.sand_levels && blocked >= s.level_start[level + 1]) ++level;
+  constexpr int kB = SandTexture::kBlockBits, kBMask = (1 << kB) - 1;
+  const int offset = blocked - s.level_start[level];
+  const int side_bits = s.sand_bits - level;
+  const int block = offset >> (2 * kB);
+  const int x = ((block & ((1 << (side_bits - kB)) - 1)) << kB) | (offset & kBMask);
+  const int y = ((block >> (side_bits - kB)) << kB) | ((offset >> kB) & kBMask);
+  return static_cast<std::uint32_t>(s.level_start[level] + (y << side_bits) + x);
+}
+
+// Whether a ray within a cone (world frame: unit axis, sine of the half angle) can reach a
+// painted marking tile on the ground: the painted tiles within the bounds of the cone's
+// footprint, counted with a summed-area table. The footprint is bounded exactly: the ground
+// x of a ray d is ox + oz f with f = d_x / -d_z, and f is extreme on the two planes
+// d_x + f d_z = 0 tangent to the cone, where (a_x + f a_z)^2 = sin^2 (1 + f^2); likewise y.
+// A cone that reaches the horizon may show paint anywhere.
+bool may_show_paint(const GroundShading& s, const GroundPassInput& in, const Eigen::Vector3d& a,
+                    double sin_half) {
+  if (s.mark_tiles_x == 0 || s.mark_tiles_y == 0 || !(in.oz > 0.f)) return false;
+  constexpr double kHorizonMargin = 1e-3, kSlack = 1e-4;  // relative slack over float error
+  const double s2 = sin_half * sin_half, denominator = a.z() * a.z() - s2;
+  if (!(-a.z() > sin_half + kHorizonMargin)) return true;
+  int lo[2], hi[2];  // marking tiles, as the ground pass's texels shifted down
+  for (int axis = 0; axis < 2; ++axis) {
+    const double ai = a[axis], root = sin_half * std::sqrt(ai * ai + a.z() * a.z() - s2);
+    const double f_lo = (-ai * a.z() - root) / denominator;
+    const double f_hi = (-ai * a.z() + root) / denominator;
+    const double o = axis == 0 ? in.ox : in.oy;
+    const int origin = axis == 0 ? in.mark_origin_x : in.mark_origin_y;
+    const double g_lo = o + in.oz * (f_lo - kSlack * (1.0 + std::abs(f_lo)));
+    const double g_hi = o + in.oz * (f_hi + kSlack * (1.0 + std::abs(f_hi)));
+    constexpr double kFar = 1e9;  // texels; keeps the casts defined
+    const double t_lo =
+        std::clamp(std::floor(g_lo * in.mark_inv_texel) - 1.0 - origin, -kFar, kFar);
+    const double t_hi =
+        std::clamp(std::floor(g_hi * in.mark_inv_texel) + 1.0 - origin, -kFar, kFar);
+    lo[axis] = static_cast<int>(t_lo) >> MarkingMap::kTileShift;  // arithmetic shifts: floors
+    hi[axis] = (static_cast<int>(t_hi) >> MarkingMap::kTileShift) + 1;
+  }
+  const int x0 = std::max(0, lo[0]), y0 = std::max(0, lo[1]);
+  const int x1 = std::min(static_cast<int>(s.mark_tiles_x), hi[0]);
+  const int y1 = std::min(static_cast<int>(s.mark_tiles_y), hi[1]);
+  if (x0 >= x1 || y0 >= y1) return false;
+  const std::size_t row = s.mark_tiles_x + 1;
+  const std::int32_t* p = s.painted_before;
+  return p[y1 * row + x1] - p[y0 * row + x1] - p[y1 * row + x0] + p[y0 * row + x0] > 0;
+}
+
+// The glint of lane k's mono facet texel over the sand radiance in px; returns 1 if it
+// brightened the pixel.
+int shade_mono_facet(const GroundShading& s, const GroundPassRow& g, int k, std::uint16_t* px) {
+  const unsigned facet = SandTexture::mono_facet_id(flat_index(s, g.sand[k]));
+  return shade_glint<1>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k], s.cos_glint,
+                        s.glint_radiance, px);
+}
 
 // Paint index (0: none) of lane k's marking texel.
 std::uint8_t paint_at(const GroundShading& s, const GroundPassRow& g, int k) {
@@ -183,21 +313,19 @@ Label shade_ground(const GroundShading& s, const GroundPassRow& g, int k, std::u
     for (int c = 0; c < kChannels; ++c) px[c] = s.palette[paint][c];
     return Label::marking;
   }
-  unsigned facet;
-  if constexpr (kChannels == 3) {
+  if constexpr (kChannels == 1) {
+    const std::uint8_t texel = s.sand_mono[g.sand[k]];
+    px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
+    if (texel & 1u) glints += shade_mono_facet(s, g, k, px);
+  } else {
     const std::uint32_t texel = s.sand_rgb[g.sand[k]];
     for (int c = 0; c < 3; ++c) {
       px[c] = static_cast<std::uint16_t>((((texel >> (8 * c)) & 0xffu) * s.sand_scale) >> 8);
     }
-    facet = texel >> 24;
-  } else {
-    const std::uint8_t texel = s.sand_mono[g.sand_block[k]];
-    px[0] = static_cast<std::uint16_t>(((texel & 0xFEu) * s.sand_scale) >> 8);
-    facet = (texel & 1u) ? SandTexture::mono_facet_id(static_cast<std::uint32_t>(g.sand[k])) : 0u;
-  }
-  if (facet) {
-    glints += shade_glint<kChannels>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k],
-                                     s.cos_glint, s.glint_radiance, px);
+    if (const unsigned facet = texel >> 24) {
+      glints += shade_glint<3>(s.facet_normals[facet], s.sun, g.dx[k], g.dy[k], g.dz[k],
+                               s.cos_glint, s.glint_radiance, px);
+    }
   }
   return Label::ground;
 }
@@ -245,19 +373,62 @@ __attribute__((target("avx2"))) __m256i palette_avx2(const GroundShading& s,
   return _mm256_load_si256(reinterpret_cast<const __m256i*>(radiance));
 }
 
-// A mono row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
-// sky, paint and sand. Groups of eight where a lane shows a glint facet go through
-// shade_unobstructed, as does a row's tail: the bytes are those of the portable path.
-// Returns the glint count.
-__attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, const GroundShading& s,
-                                                                     const GroundPassRow& g,
-                                                                     const std::uint8_t* valid,
-                                                                     std::uint16_t* dst,
-                                                                     Label* labels) {
+// The sand texels of eight lanes, one per 32-bit lane. Scalar loads: Zen 3 runs these faster
+// than a gather. Each goes straight into its byte (no shift and or per byte), in two chains
+// of four that overlap. Every index is within the texture (the ground pass masks and clamps
+// it), so no lane is skipped.
+__attribute__((target("avx2"))) __m256i sand_texels_avx2(const std::uint8_t* sand,
+                                                         const int* index) {
+  __m128i lo = _mm_cvtsi32_si128(sand[index[0]]);
+  __m128i hi = _mm_cvtsi32_si128(sand[index[4]]);
+  lo = _mm_insert_epi8(lo, sand[index[1]], 1);
+  hi = _mm_insert_epi8(hi, sand[index[5]], 1);
+  lo = _mm_insert_epi8(lo, sand[index[2]], 2);
+  hi = _mm_insert_epi8(hi, sand[index[6]], 2);
+  lo = _mm_insert_epi8(lo, sand[index[3]], 3);
+  hi = _mm_insert_epi8(hi, sand[index[7]], 3);
+  return _mm256_cvtepu8_epi32(_mm_unpacklo_epi32(lo, hi));
+}
+
+// Paint indices (one byte per lane) of group k's ground lanes.
+__attribute__((target("avx2"))) std::uint64_t group_paint_avx2(const GroundShading& s,
+                                                               const GroundPassRow& g, int k,
+                                                               __m256i hit_ground) {
   const __m256i zero = _mm256_setzero_si256();
-  const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
   const __m256i tiles_x = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_x));
   const __m256i tiles_y = _mm256_set1_epi32(static_cast<int>(s.mark_tiles_y));
+  const __m256i mtx = _mm256_srli_epi32(
+      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k)), MarkingMap::kTileShift);
+  const __m256i mty = _mm256_srli_epi32(
+      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k)), MarkingMap::kTileShift);
+  const __m256i in_grid = _mm256_and_si256(
+      hit_ground,
+      _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
+  const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
+  // Usually all eight lanes are in one marking tile (1.28 m): then one slot says it all.
+  const int in_bits = _mm256_movemask_ps(_mm256_castsi256_ps(in_grid));
+  const int same_tile_bits = _mm256_movemask_ps(
+      _mm256_castsi256_ps(_mm256_cmpeq_epi32(tile, _mm256_permutevar8x32_epi32(tile, zero))));
+  __m256i slot = zero;
+  if (in_bits == 0xff && same_tile_bits == 0xff) {
+    slot = _mm256_set1_epi32(s.mark_slot[_mm256_cvtsi256_si32(tile)]);
+  } else if (in_bits != 0) {
+    slot = _mm256_mask_i32gather_epi32(zero, s.mark_slot, tile, in_grid, 4);
+  }
+  return _mm256_testz_si256(slot, slot) ? 0 : paint_bytes_avx2(s, g, k, slot);
+}
+
+// A mono row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
+// sky, paint and sand, then the glints of facet lanes one by one; a row's tail goes
+// through shade_unobstructed. The bytes are those of the portable path.
+// kPaint false: the caller knows that no lane of the row is on a painted marking tile.
+// Returns the glint count.
+template <bool kPaint>
+__attribute__((target("avx2"), always_inline)) inline int shade_unobstructed_row_mono_avx2(
+    int m, const GroundShading& s, const GroundPassRow& g, const std::uint8_t* valid,
+    std::uint16_t* dst, Label* labels) {
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
   const __m256i sand_scale = _mm256_set1_epi32(static_cast<int>(s.sand_scale));
   const __m256i sky = _mm256_set1_epi32(s.sky[0]);
   int glints = 0;
@@ -269,48 +440,14 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
         _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(valid_bytes))), zero);
     const __m256i hit_ground = _mm256_and_si256(
         lane_valid, _mm256_castps_si256(_mm256_cmp_ps(_mm256_loadu_ps(g.t + k), inf, _CMP_LT_OQ)));
-    // Marking tile of each ground lane; any painted tile sends the group to the scalar path.
-    const __m256i mtx = _mm256_srli_epi32(
-        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_x + k)), MarkingMap::kTileShift);
-    const __m256i mty = _mm256_srli_epi32(
-        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.mark_y + k)), MarkingMap::kTileShift);
-    const __m256i in_grid = _mm256_and_si256(
-        hit_ground,
-        _mm256_and_si256(_mm256_cmpgt_epi32(tiles_x, mtx), _mm256_cmpgt_epi32(tiles_y, mty)));
-    const __m256i tile = _mm256_add_epi32(_mm256_mullo_epi32(mty, tiles_x), mtx);
-    // Usually all eight lanes are in one marking tile (1.28 m): then one slot says it all.
-    const int in_bits = _mm256_movemask_ps(_mm256_castsi256_ps(in_grid));
-    const int same_tile_bits = _mm256_movemask_ps(
-        _mm256_castsi256_ps(_mm256_cmpeq_epi32(tile, _mm256_permutevar8x32_epi32(tile, zero))));
-    __m256i slot = zero;
-    if (in_bits == 0xff && same_tile_bits == 0xff) {
-      slot = _mm256_set1_epi32(s.mark_slot[_mm256_cvtsi256_si32(tile)]);
-    } else if (in_bits != 0) {
-      slot = _mm256_mask_i32gather_epi32(zero, s.mark_slot, tile, in_grid, 4);
-    }
-    const std::uint64_t paint_bytes =
-        _mm256_testz_si256(slot, slot) ? 0 : paint_bytes_avx2(s, g, k, slot);
+    const std::uint64_t paint_bytes = kPaint ? group_paint_avx2(s, g, k, hit_ground) : 0;
     const __m256i paint =
         _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(paint_bytes)));
     const __m256i has_paint = _mm256_cmpgt_epi32(paint, zero);
-    // Sand texels by scalar loads: Zen 3 runs these faster than a gather. Every lane's index
-    // is within the texture (the ground pass masks and clamps it), so none is skipped.
-    std::uint64_t texel_bytes = 0;
-    for (int j = 0; j < 8; ++j) {
-      texel_bytes |= std::uint64_t{s.sand_mono[g.sand_block[k + j]]} << (8 * j);
-    }
-    const __m256i texel =
-        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(texel_bytes)));
+    const __m256i texel = sand_texels_avx2(s.sand_mono, g.sand + k);
     // Paint covers a facet, as in shade_ground.
     const __m256i facet = _mm256_andnot_si256(
         has_paint, _mm256_and_si256(_mm256_and_si256(texel, _mm256_set1_epi32(1)), hit_ground));
-    if (!_mm256_testz_si256(facet, facet)) {
-      for (int j = k; j < k + 8; ++j) {
-        const Label label = shade_unobstructed<1>(s, g, valid, j, dst + j, glints);
-        if (labels) labels[j] = label;
-      }
-      continue;
-    }
     // Truncated to 16 bits as the scalar cast does, then packed without saturating.
     const __m256i sand = _mm256_and_si256(
         _mm256_srli_epi32(
@@ -321,6 +458,12 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
     const __m256i value = _mm256_and_si256(lane_valid, _mm256_blendv_epi8(sky, ground, hit_ground));
     const __m256i packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(value, value), 0x08);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + k), _mm256_castsi256_si128(packed));
+    // Facet lanes (a few in a thousand) add their glint over the sand, as shade_ground does.
+    const int facet_bits = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_slli_epi32(facet, 31)));
+    for (int bits = facet_bits; bits; bits &= bits - 1) {
+      const int j = k + std::countr_zero(static_cast<unsigned>(bits));
+      glints += shade_mono_facet(s, g, j, dst + j);
+    }
     if (labels) {
       const int valid_bits = _mm256_movemask_ps(_mm256_castsi256_ps(lane_valid));
       const int ground_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hit_ground));
@@ -338,6 +481,83 @@ __attribute__((target("avx2"))) int shade_unobstructed_row_mono_avx2(int m, cons
     if (labels) labels[k] = label;
   }
   return glints;
+}
+
+// shade_unobstructed_row_mono_avx2 for a row whose lanes `open` says (primitives cover
+// the others). Returns the glint count.
+__attribute__((target("avx2"))) int shade_open_row_mono_avx2(bool paint, int m,
+                                                             const GroundShading& s,
+                                                             const GroundPassRow& g,
+                                                             const std::uint8_t* open,
+                                                             std::uint16_t* dst, Label* labels) {
+  return paint ? shade_unobstructed_row_mono_avx2<true>(m, s, g, open, dst, labels)
+               : shade_unobstructed_row_mono_avx2<false>(m, s, g, open, dst, labels);
+}
+
+// Every row of a tile no primitive can reach, one call per tile: `dst` and `labels` (null:
+// none) point at the tile's first pixel, rows `stride` pixels apart. Returns the glint count.
+template <bool kPaint>
+__attribute__((target("avx2"))) int shade_unobstructed_tile_mono_avx2(
+    int rows, int m, const GroundShading& s, const GroundPassTile& g, const std::uint8_t* valid,
+    std::uint16_t* dst, Label* labels, std::size_t stride) {
+  int glints = 0;
+  for (int y = 0; y < rows; ++y) {
+    glints += shade_unobstructed_row_mono_avx2<kPaint>(
+        m, s, g.row(y), valid + y * Renderer::kTileWidth, dst + y * stride,
+        labels ? labels + y * stride : nullptr);
+  }
+  return glints;
+}
+
+// The planes through the camera and the four edges of a primitive's outline (a patch's
+// rectangle, the square around a disk, a wall's rectangle), in the optical frame with unit
+// normals pointing inwards: the rays that can hit the primitive lie inside all four. Much
+// tighter than the bounding sphere for walls and for patches seen at a grazing angle.
+struct OutlinePlanes {
+  Eigen::Vector3f normal[4];
+  bool valid = false;  // false: the camera is (nearly) in the outline's plane; use the sphere
+};
+
+OutlinePlanes outline_planes(const detail::RenderPrimitive& q, const Eigen::Matrix3d& Rt,
+                             const Eigen::Vector3d& camera) {
+  constexpr double kMinPlaneDistance = 1e-3;  // [m]; nearer, the outline's cone is flat
+  Eigen::Vector3d middle, e1, e2;             // the outline's centre and half edges, field frame
+  double camera_distance;                     // from the outline's plane [m]
+  if (q.wall) {
+    const double half_length = 0.5 * q.half_x, half_height = 0.5 * (double{q.z_top} - q.z);
+    e1 = Eigen::Vector3d(q.c * half_length, q.s * half_length, 0.0);
+    e2 = Eigen::Vector3d(0.0, 0.0, half_height);
+    middle = Eigen::Vector3d(q.cx, q.cy, q.z) + e1 + e2;
+    camera_distance = q.nx * (camera.x() - q.cx) + q.ny * (camera.y() - q.cy);
+  } else {
+    const double hx = q.half_x, hy = q.disk ? hx : double{q.half_y};  // a disk's half_y is r^2
+    e1 = q.disk ? Eigen::Vector3d(hx, 0.0, 0.0) : Eigen::Vector3d(q.c * hx, q.s * hx, 0.0);
+    e2 = q.disk ? Eigen::Vector3d(0.0, hy, 0.0) : Eigen::Vector3d(-q.s * hy, q.c * hy, 0.0);
+    middle = Eigen::Vector3d(q.cx, q.cy, q.z);
+    camera_distance = camera.z() - q.z;
+  }
+  OutlinePlanes out;
+  if (std::abs(camera_distance) < kMinPlaneDistance) return out;
+  Eigen::Vector3d corner[4];
+  const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+  for (int i = 0; i < 4; ++i) corner[i] = Rt * (middle + sx[i] * e1 + sy[i] * e2 - camera);
+  // Going round the corners, the inside is on the same side of every edge plane.
+  const double orientation = corner[0].cross(corner[1]).dot(corner[2]) > 0.0 ? 1.0 : -1.0;
+  for (int i = 0; i < 4; ++i) {
+    out.normal[i] = (orientation * corner[i].cross(corner[(i + 1) % 4]).normalized()).cast<float>();
+  }
+  out.valid = true;
+  return out;
+}
+
+// Whether a cone of rays (unit axis, half angle below 90 degrees) lies wholly outside one of
+// the outline's planes, so that none of its rays can hit the primitive.
+bool outside_outline(const OutlinePlanes& outline, const Eigen::Vector3f& axis, float sin_half) {
+  if (!outline.valid) return false;
+  for (const Eigen::Vector3f& n : outline.normal) {
+    if (n.dot(axis) < -sin_half) return true;
+  }
+  return false;
 }
 
 // The primitives a tile's rays may hit, and the camera position, for the hit tests.
@@ -393,9 +613,10 @@ int nearest_hit(const PrimitiveList& p, const GroundPassRow& g, int k, bool& bac
 
 // nearest_hit for lanes [k, k + 8) at once, with the same float operations in the same
 // order, so each lane's answer is the scalar one. Patterns are looked up for the winner.
-__attribute__((target("avx2"))) void nearest_hits_avx2(const PrimitiveList& p,
-                                                       const GroundPassRow& g, int k, int* hit,
-                                                       bool* back) {
+// Returns the lanes that hit a primitive as bits.
+__attribute__((target("avx2"))) int nearest_hits_avx2(const PrimitiveList& p,
+                                                      const GroundPassRow& g, int k, int* hit,
+                                                      bool* back) {
   const __m256 dx = _mm256_loadu_ps(g.dx + k), dy = _mm256_loadu_ps(g.dy + k);
   const __m256 dz = _mm256_loadu_ps(g.dz + k);
   const __m256 zero = _mm256_setzero_ps();
@@ -456,16 +677,57 @@ __attribute__((target("avx2"))) void nearest_hits_avx2(const PrimitiveList& p,
     best_v = _mm256_blendv_ps(best_v, v, hit_now);
     wall_back = _mm256_blendv_ps(wall_back, back_now, hit_now);
   }
-  alignas(32) float us[8], vs[8];
   _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit + k), best_hit);
+  // back: the wall sides seen from behind as bytes (0 or 1), then the pattern hits' paint.
+  const __m256i back32 = _mm256_and_si256(_mm256_castps_si256(wall_back), _mm256_set1_epi32(1));
+  const __m128i back16 =
+      _mm_packs_epi32(_mm256_castsi256_si128(back32), _mm256_extracti128_si256(back32, 1));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(back + k), _mm_packs_epi16(back16, back16));
+  const int hit_bits =
+      _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpgt_epi32(best_hit, _mm256_set1_epi32(-1))));
+  alignas(32) float us[8], vs[8];
   _mm256_store_ps(us, best_u);
   _mm256_store_ps(vs, best_v);
-  const int wall_back_bits = _mm256_movemask_ps(wall_back);
-  for (int j = 0; j < 8; ++j) {
-    const int h = hit[k + j];
-    const bool pattern = h >= 0 && p.primitives[h].pattern;
-    back[k + j] = pattern ? p.pattern->is_black(us[j], vs[j]) : (wall_back_bits >> j & 1) != 0;
+  for (int bits = hit_bits; bits; bits &= bits - 1) {
+    const int j = std::countr_zero(static_cast<unsigned>(bits));
+    if (p.primitives[hit[k + j]].pattern) back[k + j] = p.pattern->is_black(us[j], vs[j]);
   }
+  return hit_bits;
+}
+
+// A mono row that primitives may reach, with AVX2: each lane's nearest hit, the open lanes
+// shaded as an unobstructed row (covered lanes count as outside the lens there), then the
+// primitives painted over. Adds the ray-primitive tests to `tests`; returns the glint count.
+__attribute__((target("avx2"))) int shade_row_with_primitives_mono_avx2(
+    bool paint, int m, const GroundShading& s, const PrimitiveList& prims, const GroundPassRow& g,
+    const std::uint8_t* valid, std::uint16_t* dst, Label* labels, int& tests) {
+  int hits[Renderer::kTileWidth];
+  bool backs[Renderer::kTileWidth];
+  std::uint32_t hit_bits = 0;  // bit k: lane k hits a primitive
+  const int vector_lanes = m / 8 * 8;
+  for (int k = 0; k < vector_lanes; k += 8) {
+    hit_bits |= static_cast<std::uint32_t>(nearest_hits_avx2(prims, g, k, hits, backs)) << k;
+  }
+  for (int k = vector_lanes; k < m; ++k) {
+    hits[k] = nearest_hit(prims, g, k, backs[k]);
+    if (hits[k] >= 0) hit_bits |= 1u << k;
+  }
+  std::uint8_t open[Renderer::kTileWidth];
+  int valid_lanes = 0;
+  for (int k = 0; k < m; ++k) {
+    open[k] = valid[k] & ~(hit_bits >> k) & 1u;
+    valid_lanes += valid[k];
+  }
+  tests += prims.count * valid_lanes;
+  const int glints = shade_open_row_mono_avx2(paint, m, s, g, open, dst, labels);
+  for (std::uint32_t bits = hit_bits; bits; bits &= bits - 1) {
+    const int k = std::countr_zero(bits);
+    if (!valid[k]) continue;
+    const detail::RenderPrimitive& q = prims.primitives[hits[k]];
+    dst[k] = backs[k] ? q.radiance_back[0] : q.radiance[0];
+    if (labels) labels[k] = q.label;
+  }
+  return glints;
 }
 }  // namespace
 
@@ -473,6 +735,9 @@ Renderer::Renderer(const CameraConfig& camera, const GroundAppearance& ground, K
     : camera_(camera),
       ground_(ground),
       use_avx2_(kernels == Kernels::best && __builtin_cpu_supports("avx2")) {
+  if (ground.sand.levels > kMaxSandLevels) {
+    throw std::invalid_argument("Renderer: the sand texture has more mip levels than it handles");
+  }
   build_ray_table();
   build_tiles();
 }
@@ -554,6 +819,110 @@ void Renderer::build_tiles() {
   }
   tile_lists_.assign(tiles_.size() * kMaxPrimitivesPerTile, 0);
   tile_counts_.assign(tiles_.size(), 0);
+  build_tile_groups();
+}
+
+void Renderer::build_tile_groups() {
+  constexpr double kGroupMarginRad = 1e-4;  // over the float error of the tiles' tests
+  groups_x_ = (tiles_x_ + kGroupTiles - 1) / kGroupTiles;
+  groups_y_ = (tiles_y_ + kGroupTiles - 1) / kGroupTiles;
+  tile_groups_.assign(static_cast<std::size_t>(groups_x_) * groups_y_, TileCone{});
+  for (int gy = 0; gy < groups_y_; ++gy) {
+    for (int gx = 0; gx < groups_x_; ++gx) {
+      std::vector<const TileCone*> members;
+      for (int ty = gy * kGroupTiles; ty < std::min(tiles_y_, (gy + 1) * kGroupTiles); ++ty) {
+        for (int tx = gx * kGroupTiles; tx < std::min(tiles_x_, (gx + 1) * kGroupTiles); ++tx) {
+          const TileCone& t = tiles_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
+          if (!t.empty) members.push_back(&t);
+        }
+      }
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (const TileCone* t : members) sum += Eigen::Vector3d(t->ax, t->ay, t->az);
+      if (sum.norm() == 0.0) continue;
+      // A cone around every member cone: the axis's angle to each plus its half angle.
+      const Eigen::Vector3d axis = sum.normalized();
+      double half = 0;
+      for (const TileCone* t : members) {
+        const double c =
+            std::clamp(axis.dot(Eigen::Vector3d(t->ax, t->ay, t->az).normalized()), -1.0, 1.0);
+        half = std::max(half, std::acos(c) + t->half_angle_rad);
+      }
+      half = std::min(half + kGroupMarginRad, std::numbers::pi);
+      TileCone& group = tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx];
+      group.ax = static_cast<float>(axis.x());
+      group.ay = static_cast<float>(axis.y());
+      group.az = static_cast<float>(axis.z());
+      group.cos_half = static_cast<float>(std::cos(half));
+      group.sin_half = static_cast<float>(std::sin(half));
+      group.half_angle_rad = static_cast<float>(half);
+      group.empty = false;
+    }
+  }
+}
+
+// The bounding sphere and the outline planes of one primitive, seen from the camera in the
+// optical frame: whether a cone of rays can reach the primitive.
+struct PrimitiveReach {
+  bool everywhere;  // the camera is inside the sphere
+  Eigen::Vector3f dir;
+  float sin_b, cos_b, half_b;  // the sphere's angular radius
+  OutlinePlanes outline;
+
+  template <typename Cone>
+  bool reaches(const Cone& cone) const {
+    if (!everywhere) {
+      // Angle to the sphere's centre within the sum of the two half angles.
+      const float cos_sum = cone.cos_half * cos_b - cone.sin_half * sin_b;
+      const bool wraps = cone.half_angle_rad + half_b >= std::numbers::pi_v<float>;
+      if (!wraps && cone.ax * dir.x() + cone.ay * dir.y() + cone.az * dir.z() < cos_sum) {
+        return false;
+      }
+    }
+    const bool narrow = cone.half_angle_rad < std::numbers::pi_v<float> / 2;
+    return !(narrow && outside_outline(outline, {cone.ax, cone.ay, cone.az}, cone.sin_half));
+  }
+};
+
+void Renderer::cull_tiles(const Eigen::Matrix3f& R, const Eigen::Vector3f& camera,
+                          std::size_t prim_count) {
+  std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
+  const Eigen::Matrix3f Rt = R.transpose();
+  const Eigen::Matrix3d Rt_d = Rt.cast<double>();
+  for (std::size_t k = 0; k < prim_count; ++k) {
+    const Primitive& q = primitives_[k];
+    const Eigen::Vector3f v = Rt * (Eigen::Vector3f(q.bound_x, q.bound_y, q.bound_z) - camera);
+    const float dist = v.norm();
+    PrimitiveReach p;
+    p.everywhere = dist <= q.bound_radius * 1.001f + 1e-4f;
+    p.sin_b = p.everywhere ? 1.f : q.bound_radius / dist;
+    p.cos_b = std::sqrt(std::max(0.f, 1.f - p.sin_b * p.sin_b));
+    p.half_b = std::asin(std::min(1.f, p.sin_b));
+    p.dir = p.everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
+    p.outline = outline_planes(q, Rt_d, camera.cast<double>());
+    // Groups of tiles first: most primitives reach few of them.
+    for (int gy = 0; gy < groups_y_; ++gy) {
+      for (int gx = 0; gx < groups_x_; ++gx) {
+        const TileCone& group = tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx];
+        if (group.empty || !p.reaches(group)) continue;
+        const int ty1 = std::min(tiles_y_, (gy + 1) * kGroupTiles);
+        const int tx1 = std::min(tiles_x_, (gx + 1) * kGroupTiles);
+        for (int ty = gy * kGroupTiles; ty < ty1; ++ty) {
+          for (int tx = gx * kGroupTiles; tx < tx1; ++tx) {
+            const std::size_t t = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+            if (tiles_[t].empty || tile_counts_[t] == kAllPrimitives || !p.reaches(tiles_[t])) {
+              continue;
+            }
+            if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
+              tile_counts_[t] = kAllPrimitives;
+            } else {
+              tile_lists_[t * kMaxPrimitivesPerTile + tile_counts_[t]++] =
+                  static_cast<std::uint16_t>(k);
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 Pose camera_pose(const CameraConfig& camera, const Pose& vehicle) {
@@ -668,37 +1037,9 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
     primitives_.push_back(q);
   }
 
-  // Cull: which primitives can each tile's rays reach?
   const std::size_t prim_count = std::min<std::size_t>(primitives_.size(), 65535);
-  std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
-  const Eigen::Matrix3f Rt = R.transpose();
-  for (std::size_t k = 0; k < prim_count; ++k) {
-    const Primitive& q = primitives_[k];
-    const Eigen::Vector3f v = Rt * Eigen::Vector3f(q.bound_x - ox, q.bound_y - oy, q.bound_z - oz);
-    const float dist = v.norm();
-    const bool everywhere = dist <= q.bound_radius * 1.001f + 1e-4f;
-    const float sin_b = everywhere ? 1.f : q.bound_radius / dist;
-    const float cos_b = std::sqrt(std::max(0.f, 1.f - sin_b * sin_b));
-    const float half_b = std::asin(std::min(1.f, sin_b));
-    const Eigen::Vector3f dir = everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
-    for (std::size_t t = 0; t < tiles_.size(); ++t) {
-      const TileCone& cone = tiles_[t];
-      if (cone.empty || tile_counts_[t] == kAllPrimitives) continue;
-      bool hit = everywhere;
-      if (!hit) {
-        // Angle to the sphere's centre within the sum of the two half angles.
-        const float cos_sum = cone.cos_half * cos_b - cone.sin_half * sin_b;
-        const bool wraps = cone.half_angle_rad + half_b >= std::numbers::pi_v<float>;
-        hit = wraps || cone.ax * dir.x() + cone.ay * dir.y() + cone.az * dir.z() >= cos_sum;
-      }
-      if (!hit) continue;
-      if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
-        tile_counts_[t] = kAllPrimitives;
-      } else {
-        tile_lists_[t * kMaxPrimitivesPerTile + tile_counts_[t]++] = static_cast<std::uint16_t>(k);
-      }
-    }
-  }
+  cull_tiles(R, Eigen::Vector3f(ox, oy, oz), prim_count);
+  const Eigen::Matrix3d R_d = R.cast<double>();
 
   // Ground constants.
   const SandTexture& sand = ground_.sand;
@@ -722,6 +1063,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   shading.sand_scale = sand_scale;
   shading.mark_tiles = mark_tiles_.data();
   shading.mark_slot = mark_slot_.data();
+  shading.painted_before = mark_painted_before_.data();
   shading.mark_texels = mark_texels_.data();
   shading.mark_tiles_x = static_cast<unsigned>(marks.tiles_x);
   shading.mark_tiles_y = static_cast<unsigned>(marks.tiles_y);
@@ -747,8 +1089,17 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   in.mark_origin_y = marks.origin_texels_y;
   in.sand_mask = sand.size - 1;
   in.sand_bits = std::countr_zero(static_cast<unsigned>(sand.size));
-  in.sand_texels = sand.size * sand.size;
   in.top_level = sand.levels - 1;
+  for (int level = 0; level < kMaxSandLevels; ++level) {
+    in.level_start[level] = sand_level_start(sand.size, std::min(level, in.top_level));
+  }
+  shading.level_start = in.level_start;
+  shading.sand_levels = sand.levels;
+  shading.sand_bits = in.sand_bits;
+  const GroundPassFunction ground_pass_marks = ground_pass_for(kChannels, true, use_avx2_);
+  const GroundPassFunction ground_pass_bare = ground_pass_for(kChannels, false, use_avx2_);
+  GroundShading bare_shading = shading;  // the marking grid as if empty: no paint, no lookups
+  bare_shading.mark_tiles_x = bare_shading.mark_tiles_y = 0;
 
   const std::uint8_t* const valid = valid_.data();
 
@@ -769,9 +1120,30 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       const PrimitiveList prims{primitives_.data(), list, all, count, ox, oy, oz, scene.pattern};
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
       const std::size_t rays = tile * kTilePixels;
+      // Mono tiles where no paint can show skip the marking texels and their lookups.
+      const bool paint =
+          !cone.empty &&
+          (kChannels == 3 ||
+           may_show_paint(shading, in, R_d * Eigen::Vector3d(cone.ax, cone.ay, cone.az),
+                          cone.sin_half));
+      const GroundShading& tile_shading = paint ? shading : bare_shading;
       if (!cone.empty) {
-        ground_pass((y1 - y0) * kTileWidth, &ray_x_[rays], &ray_y_[rays], &ray_z_[rays], in,
-                    ground);
+        (paint ? ground_pass_marks : ground_pass_bare)((y1 - y0) * kTileWidth, &ray_x_[rays],
+                                                       &ray_y_[rays], &ray_z_[rays], in, ground);
+      }
+      if (vector_rows && count == 0 && !cone.empty) {
+        std::uint16_t* dst = out.radiance
+                                 ? &out.radiance->data[static_cast<std::size_t>(y0) * w + x0]
+                                 : &band_[static_cast<std::size_t>(x0)];
+        Label* tile_labels =
+            labels ? labels->data() + static_cast<std::size_t>(y0) * w + x0 : nullptr;
+        const std::uint8_t* tile_valid = valid + rays;
+        stats.glint_pixels +=
+            paint ? shade_unobstructed_tile_mono_avx2<true>(y1 - y0, x1 - x0, tile_shading, ground,
+                                                            tile_valid, dst, tile_labels, w)
+                  : shade_unobstructed_tile_mono_avx2<false>(y1 - y0, x1 - x0, tile_shading, ground,
+                                                             tile_valid, dst, tile_labels, w);
+        continue;
       }
       for (int y = y0; y < y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * w;
@@ -788,9 +1160,10 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
         const GroundPassRow g = ground.row(y - y0);
         const std::uint8_t* row_valid =
             valid + rays + static_cast<std::size_t>(y - y0) * kTileWidth;
-        if (vector_rows && count == 0) {
-          stats.glint_pixels += shade_unobstructed_row_mono_avx2(
-              m, shading, g, row_valid, dst, labels ? labels->data() + row + x0 : nullptr);
+        if (vector_rows) {
+          stats.glint_pixels += shade_row_with_primitives_mono_avx2(
+              paint, m, tile_shading, prims, g, row_valid, dst,
+              labels ? labels->data() + row + x0 : nullptr, stats.primitive_tests);
           continue;
         }
         int hits[kTileWidth];
@@ -802,24 +1175,6 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           const int vector_lanes = use_avx2_ ? m / 8 * 8 : 0;
           for (int k = 0; k < vector_lanes; k += 8) nearest_hits_avx2(prims, g, k, hits, backs);
           for (int k = vector_lanes; k < m; ++k) hits[k] = nearest_hit(prims, g, k, backs[k]);
-        }
-        if (vector_rows) {
-          // The lanes no primitive covers are shaded as an unobstructed row (covered lanes
-          // count as outside the lens there), then the primitives are painted over.
-          std::uint8_t open[kTileWidth];
-          for (int k = 0; k < m; ++k) open[k] = row_valid[k] && hits[k] < 0;
-          Label* row_labels = labels ? labels->data() + row + x0 : nullptr;
-          stats.glint_pixels +=
-              shade_unobstructed_row_mono_avx2(m, shading, g, open, dst, row_labels);
-          for (int k = 0; k < m; ++k) {
-            if (!row_valid[k]) continue;
-            stats.primitive_tests += count;
-            if (hits[k] < 0) continue;
-            const Primitive& q = primitives_[hits[k]];
-            dst[k] = backs[k] ? q.radiance_back[0] : q.radiance[0];
-            if (row_labels) row_labels[k] = q.label;
-          }
-          continue;
         }
         for (int k = 0; k < m; ++k) {
           std::uint16_t* px = dst + k * kChannels;
@@ -845,7 +1200,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
             if (labels) (*labels)[i] = Label::sky;
             continue;
           }
-          const Label label = shade_ground<kChannels>(shading, g, k, px, stats.glint_pixels);
+          const Label label = shade_ground<kChannels>(tile_shading, g, k, px, stats.glint_pixels);
           if (labels) (*labels)[i] = label;
         }
       }
@@ -861,6 +1216,16 @@ void Renderer::refresh_marking_slots(const MarkingMap& marks) {
                                [](const std::uint8_t* a, const auto& b) { return a == b.get(); });
   if (same) return;  // painted tiles are immutable: the same pointers hold the same paint
   constexpr std::size_t kTileTexels = std::size_t{1} << (2 * MarkingMap::kTileShift);
+  const std::size_t row = static_cast<std::size_t>(marks.tiles_x) + 1;
+  mark_painted_before_.assign(row * (marks.tiles_y + 1), 0);
+  for (int y = 0; y < marks.tiles_y; ++y) {
+    for (int x = 0; x < marks.tiles_x; ++x) {
+      const bool painted = marks.tiles[static_cast<std::size_t>(y) * marks.tiles_x + x] != nullptr;
+      mark_painted_before_[(y + 1) * row + x + 1] = mark_painted_before_[y * row + x + 1] +
+                                                    mark_painted_before_[(y + 1) * row + x] -
+                                                    mark_painted_before_[y * row + x] + painted;
+    }
+  }
   mark_tiles_.resize(marks.tiles.size());
   mark_slot_.assign(marks.tiles.size(), 0);
   mark_texels_.assign(kTileTexels, 0);  // slot 0: bare ground

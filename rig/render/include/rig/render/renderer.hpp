@@ -115,6 +115,11 @@ class Renderer {
   std::size_t ray_index(int x, int y) const;
   void build_ray_table();
   void build_tiles();
+  //! Cones around groups of kGroupTiles x kGroupTiles tiles, for culling in two steps.
+  void build_tile_groups();
+  //! Lists in tile_lists_ the primitives each tile's rays may reach (camera: field frame).
+  void cull_tiles(const Eigen::Matrix3f& R_world_optical, const Eigen::Vector3f& camera,
+                  std::size_t prim_count);
 
   CameraConfig camera_;
   const GroundAppearance& ground_;
@@ -123,12 +128,16 @@ class Renderer {
   std::vector<float> ray_x_, ray_y_, ray_z_;  //!< unit rays in the optical frame, tile-major
   std::vector<std::uint8_t> valid_;           //!< 1 where a ray reaches the pixel, tile-major
   std::vector<TileCone> tiles_;
+  static constexpr int kGroupTiles = 4;
+  int groups_x_ = 0, groups_y_ = 0;
+  std::vector<TileCone> tile_groups_;  //!< cones around groups of tiles
   // Per-frame scratch, kept to avoid allocation.
   std::vector<Primitive> primitives_;
   // The marking grid as the inner loops read it, rebuilt when its tiles change.
-  std::vector<const std::uint8_t*> mark_tiles_;  //!< the grid's tiles (null: no paint)
-  std::vector<std::int32_t> mark_slot_;          //!< per tile: its slot in mark_texels_, 0: none
-  std::vector<std::uint8_t> mark_texels_;        //!< painted tiles in slots; slot 0 is bare
+  std::vector<const std::uint8_t*> mark_tiles_;    //!< the grid's tiles (null: no paint)
+  std::vector<std::int32_t> mark_slot_;            //!< per tile: its slot in mark_texels_, 0: none
+  std::vector<std::uint8_t> mark_texels_;          //!< painted tiles in slots; slot 0 is bare
+  std::vector<std::int32_t> mark_painted_before_;  //!< summed-area table of painted tiles
   std::vector<std::uint16_t> tile_lists_;
   std::vector<std::uint8_t> tile_counts_;
   std::vector<std::uint16_t> band_;  //!< one band of tile rows' radiance (fused sensor)

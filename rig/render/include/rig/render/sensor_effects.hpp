@@ -39,6 +39,13 @@ struct FrameTruth {
   bool frozen = false;             //!< the frame repeats an earlier image (fault)
 };
 
+//! Where a table of bytes per noise value steps up by one (sensor_effects.cpp).
+struct DarkSteps {
+  static constexpr int kMax = 24;               //!< beyond, a lookup by shuffles is as fast
+  int count = -1;                               //!< -1: the table is not such a staircase
+  std::array<std::int8_t, kMax> first_noise{};  //!< first noise value of each step
+};
+
 //! One frame's sensor constants (exposure, gain, white balance, vignetting, noise and
 //! where this frame's noise starts), fixed when the frame begins. Exposing the image
 //! span by span gives the same bytes as exposing it whole, so the renderer can expose
@@ -63,7 +70,9 @@ class FrameExposure {
   std::size_t noise_span_ = 1;    // row starts wrap here so a row's noise never wraps
   std::uint64_t noise_offset_ = 0;
   const std::int8_t* noise_ = nullptr;
+  const float* dx2_ = nullptr;            // per column x: (x - cx)^2 [px^2]
   std::array<std::uint8_t, 256> dark_{};  // bytes of zero radiance per noise value + 128
+  DarkSteps dark_steps_;                  // dark_ as a staircase, for a faster lookup
 };
 
 class SensorSimulator {
@@ -95,6 +104,7 @@ class SensorSimulator {
   std::array<double, 3> white_balance_{1, 1, 1};
   std::vector<float> vignette_;     //!< relative gain per pixel
   std::vector<std::int8_t> noise_;  //!< N(0, 1) * kNoiseScale, seeded
+  std::vector<float> column_dx2_;   //!< per image column x: (x - cx)^2, for the frame's exposure
   std::uint64_t noise_offset_ = 0;
 };
 
