@@ -773,6 +773,16 @@ void Renderer::build_ray_table() {
   }
 }
 
+void Renderer::TileCone::set(const Eigen::Vector3d& axis, double half_rad) {
+  ax = static_cast<float>(axis.x());
+  ay = static_cast<float>(axis.y());
+  az = static_cast<float>(axis.z());
+  cos_half = static_cast<float>(std::cos(half_rad));
+  sin_half = static_cast<float>(std::sin(half_rad));
+  half_angle_rad = static_cast<float>(half_rad);
+  empty = false;
+}
+
 void Renderer::build_tiles() {
   const int w = width(), h = height();
   tiles_.assign(static_cast<std::size_t>(tiles_x_) * tiles_y_, TileCone{});
@@ -801,12 +811,7 @@ void Renderer::build_tiles() {
         }
       }
       max_angle += kConeMarginRad;
-      cone.ax = static_cast<float>(axis.x());
-      cone.ay = static_cast<float>(axis.y());
-      cone.az = static_cast<float>(axis.z());
-      cone.cos_half = static_cast<float>(std::cos(max_angle));
-      cone.sin_half = static_cast<float>(std::sin(max_angle));
-      cone.half_angle_rad = static_cast<float>(max_angle);
+      cone.set(axis, max_angle);
       // Angular pixel size at the tile centre, from the lens itself.
       const double uc = (x0 + x1) / 2.0, vc = (y0 + y1) / 2.0;
       const auto r0 = camera_.lens.unproject({uc, vc});
@@ -814,7 +819,6 @@ void Renderer::build_tiles() {
       cone.pixel_angle_rad =
           (r0 && r1) ? static_cast<float>(std::acos(std::clamp(r0->dot(*r1), -1.0, 1.0)))
                      : static_cast<float>(max_angle / kTileWidth);
-      cone.empty = false;
     }
   }
   tile_lists_.assign(tiles_.size() * kMaxPrimitivesPerTile, 0);
@@ -848,14 +852,7 @@ void Renderer::build_tile_groups() {
         half = std::max(half, std::acos(c) + t->half_angle_rad);
       }
       half = std::min(half + kGroupMarginRad, std::numbers::pi);
-      TileCone& group = tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx];
-      group.ax = static_cast<float>(axis.x());
-      group.ay = static_cast<float>(axis.y());
-      group.az = static_cast<float>(axis.z());
-      group.cos_half = static_cast<float>(std::cos(half));
-      group.sin_half = static_cast<float>(std::sin(half));
-      group.half_angle_rad = static_cast<float>(half);
-      group.empty = false;
+      tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx].set(axis, half);
     }
   }
 }

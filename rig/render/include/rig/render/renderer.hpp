@@ -95,6 +95,8 @@ class Renderer {
     float cos_half = 1, sin_half = 0, half_angle_rad = 0;
     float pixel_angle_rad = 0;  //!< angle between neighbouring pixels' rays
     bool empty = true;          //!< no pixel of the tile sees through the lens
+    //! Makes this the (non-empty) cone about unit `axis` with half angle `half_rad`.
+    void set(const Eigen::Vector3d& axis, double half_rad);
   };
   using Primitive = detail::RenderPrimitive;
 
