@@ -71,6 +71,8 @@ detector:
   perpendicular_tolerance_deg: {value: 8.0, unit: deg, min: 0.5, max: 45, description: allowed deviation of the two cross lines from perpendicular}
   ring_min_support: {value: 0.35, unit: "1", min: 0.0, max: 2.0, description: ring votes relative to a complete ring needed to measure the height from the ring}
   min_confidence: {value: 0.70, unit: "1", min: 0.0, max: 1.0, description: overlay agreement (balanced accuracy) needed for a detection}
+  overlay_edge_band_px: {value: 0.9, unit: px, min: 0.0, max: 10, description: "overlay: bird's-eye pixels this close to an expected edge of the pattern are mixed and not compared"}
+  overlay_band_max_line_share: {value: 0.333333333333, unit: "1", min: 0.0, max: 0.5, description: "overlay: the edge band is at most this share of the line width, so that a thin line keeps a dark core (a 0.9 px band left none below 1.8 px)"}
   track_confidence: {value: 0.85, unit: "1", min: 0.0, max: 1.0, description: confidence that switches to tracking mode}
   track_window_margin_m: {value: 1.0, unit: m, min: 0.0, max: 20, description: tracking window half size beyond the platform half side}
   track_max_misses: {value: 3, unit: frames, min: 1, max: 1000, description: frames without a detection before falling back to full detection}

@@ -68,6 +68,8 @@ PerceptionConfig load_perception_config(const ParameterNode& root) {
   p.perpendicular_tolerance_rad = d.number("perpendicular_tolerance_deg", 0.0, 89.0) * kDegToRad;
   p.ring_min_support = d.number("ring_min_support", 0.0, 100.0);
   p.min_confidence = d.number("min_confidence", 0.0, 1.0);
+  p.overlay_edge_band_px = d.number("overlay_edge_band_px", 0.0, 10.0);
+  p.overlay_band_max_line_share = d.number("overlay_band_max_line_share", 0.0, 0.5);
   p.track_confidence = d.number("track_confidence", 0.0, 1.0);
   p.track_window_margin_m = d.number("track_window_margin_m", 0.0, 1e3);
   p.track_max_misses = static_cast<int>(d.integer("track_max_misses", 1, 1000000));

@@ -29,18 +29,19 @@ Expect classify(double x_m, double y_m, const PatternGeometry& p, double band_m)
 
 OverlayScore overlay_confidence(const BirdsEyeView& view, const Eigen::Vector2d& centre_px,
                                 double angle_rad, double scale_px_per_m,
-                                const PatternGeometry& pattern) {
+                                const PatternGeometry& pattern, const OverlayEdgeBand& band) {
   OverlayScore score;
   const cv::Mat& img = view.image;
   // White margin inside the platform beyond the ring, at most a third of the ring radius.
   const double margin_m = std::min(0.5 * pattern.platform_side_m - pattern.outer_radius_m(),
                                    pattern.outer_radius_m() / 3);
   const double extent_m = pattern.outer_radius_m() + std::max(0.0, margin_m);
-  // Pixels within the band of an edge are mixed and not compared. For lines narrower than
-  // about three pixels (far patterns, or a pattern that the ring shows smaller than the
-  // height input expected) the band shrinks to a third of the line so that its middle third
-  // still counts as dark: a fixed 0.9 px band left no dark pixel below 1.8 px.
-  const double band_m = std::min(0.9 / scale_px_per_m, pattern.line_width_m / 3);
+  // Pixels within the band of an edge are mixed and not compared. For thin lines (far
+  // patterns, or a pattern that the ring shows smaller than the height input expected) the
+  // band shrinks to a share of the line (a third) so that its middle still counts as dark:
+  // a fixed 0.9 px band left no dark pixel below 1.8 px.
+  const double band_m =
+      std::min(band.width_px / scale_px_per_m, pattern.line_width_m * band.max_line_share);
   const double c = std::cos(angle_rad), s = std::sin(angle_rad);
   const int r_px = static_cast<int>(std::ceil(extent_m * scale_px_per_m));
   std::vector<unsigned char> values;

@@ -142,7 +142,8 @@ std::optional<PatternDetection> PatternDetector::detect(const cv::Mat& image, do
     // The ring's apparent size against the expected one corrects the height.
     const double height_ratio = ring_ok ? ring_px / ring.radius_px : 1.0;
     const OverlayScore score =
-        overlay_confidence(view_, cross.centre_px, cross.angle_rad, scale / height_ratio, pattern_);
+        overlay_confidence(view_, cross.centre_px, cross.angle_rad, scale / height_ratio, pattern_,
+                           {params_.overlay_edge_band_px, params_.overlay_band_max_line_share});
     debug_.scores.push_back(score);
     if (score.confidence < params_.min_confidence) continue;
     if (best && best->confidence >= score.confidence) continue;

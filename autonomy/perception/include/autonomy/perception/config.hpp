@@ -49,13 +49,15 @@ struct DetectorParams {
   double line_angle_bin_rad = 0.035;     //!< line Hough angle bin [rad]
   double line_max_offset_px = 4;         //!< cross line distance from hypothesis [px]
   double line_min_support = 0.3;         //!< line Hough peak vs full line [1]
-  double perpendicular_tolerance_rad = 0.14;  //!< cross perpendicularity [rad]
-  double ring_min_support = 0.35;             //!< ring votes for a height measurement [1]
-  double min_confidence = 0.8;                //!< overlay agreement for a detection [1]
-  double track_confidence = 0.85;             //!< overlay agreement to start tracking [1]
-  double track_window_margin_m = 1.0;         //!< tracking window margin [m]
-  int track_max_misses = 3;                   //!< misses before full detection again [frames]
-  double min_height_above_pattern_m = 0.4;    //!< least camera height over the pattern [m]
+  double perpendicular_tolerance_rad = 0.14;     //!< cross perpendicularity [rad]
+  double ring_min_support = 0.35;                //!< ring votes for a height measurement [1]
+  double min_confidence = 0.8;                   //!< overlay agreement for a detection [1]
+  double overlay_edge_band_px = 0.9;             //!< overlay: mixed pixels about an edge [px]
+  double overlay_band_max_line_share = 1.0 / 3;  //!< ... at most this share of the line [1]
+  double track_confidence = 0.85;                //!< overlay agreement to start tracking [1]
+  double track_window_margin_m = 1.0;            //!< tracking window margin [m]
+  int track_max_misses = 3;                      //!< misses before full detection again [frames]
+  double min_height_above_pattern_m = 0.4;       //!< least camera height over the pattern [m]
 };
 
 //! Everything the perception reads from its YAML.

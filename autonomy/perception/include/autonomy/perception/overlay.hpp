@@ -22,10 +22,16 @@ struct OverlayScore {
   int pixels = 0;         //!< pixels compared
 };
 
+//! Pixels not compared because they straddle an expected edge (DetectorParams).
+struct OverlayEdgeBand {
+  double width_px = 0.9;            //!< band on each side of an edge [px]
+  double max_line_share = 1.0 / 3;  //!< but at most this share of the line width [1]
+};
+
 //! Scores the pattern at `centre_px` (bird's-eye), cross direction `angle_rad`,
 //! and `scale_px_per_m` (the measured scale, which may differ from the view's).
 OverlayScore overlay_confidence(const BirdsEyeView& view, const Eigen::Vector2d& centre_px,
                                 double angle_rad, double scale_px_per_m,
-                                const PatternGeometry& pattern);
+                                const PatternGeometry& pattern, const OverlayEdgeBand& band = {});
 
 }  // namespace autonomy::perception
