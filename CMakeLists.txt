@@ -19,6 +19,14 @@ option(HILRIG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(HILRIG_BUILD_BENCHMARKS "Build the benchmark targets (not run by ctest)" ON)
 option(HILRIG_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
+# ccache, where installed (scripts/setup installs it): rebuilds on a fresh clone and in
+# other worktrees reuse the objects compiled before.
+find_program(HILRIG_CCACHE ccache)
+if(HILRIG_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${HILRIG_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HILRIG_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HilrigTargets)
 
