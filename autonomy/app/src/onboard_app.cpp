@@ -217,8 +217,11 @@ void OnboardApp::carry_out(missions::FcRequest r) {
 }
 
 void OnboardApp::control_step(const FcState& raw) {
-  loop_.run_once(
-      0ms);  // foot switches, corrections and anything else stamped before this broadcast
+  // Foot switches, corrections and anything else stamped before this broadcast. The
+  // switches are read directly: a pty's bytes can still sit in the kernel's flip
+  // buffer, not yet readable by poll, when the broadcast written after them arrives.
+  if (feet_) feet_->read_now();
+  loop_.run_once(0ms);
   FcState s = raw;
   if (correction_) {
     const auto change = correction_->step(s.t_s);

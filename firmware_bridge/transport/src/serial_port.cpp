@@ -178,6 +178,10 @@ void SerialPort::update_write_interest() {
   loop_->modify_fd(fd_.get(), EPOLLIN | (want ? EPOLLOUT : 0u));
 }
 
+void SerialPort::drain() {
+  if (fd_ && loop_) on_events(EPOLLIN);
+}
+
 void SerialPort::on_events(std::uint32_t events) {
   if (events & EPOLLOUT) flush();
   if (events & (EPOLLIN | EPOLLHUP | EPOLLERR)) {

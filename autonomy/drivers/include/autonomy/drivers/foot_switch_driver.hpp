@@ -37,6 +37,10 @@ class FootSwitchDriver {
 
   void attach(firmware_bridge::transport::EventLoop& loop);
   void detach();
+  //! Takes every byte the bridge has sent so far (SerialPort::drain): called
+  //! after the FC broadcast that closes a period, it sees every report written
+  //! before that broadcast, however late the kernel moved it.
+  void read_now() { port_.drain(); }
   //! Feeds bytes as if read at `now`.
   void on_bytes(std::span<const std::uint8_t> bytes, Clock::time_point now);
   //! A frame arrived within the timeout before `now`.

@@ -81,6 +81,13 @@ class SerialPort {
   //! `on_data`, flushes on EPOLLOUT, and reopens after hang-ups. The port must
   //! outlive the loop's use of it, or call detach() first.
   void attach(EventLoop& loop, DataCallback on_data, StateCallback on_state = {});
+  //! Attached: reads what the tty holds now and hands it to the data callback,
+  //! without waiting for the loop to report the fd readable. A read also takes
+  //! bytes the kernel has accepted but not yet passed to the line discipline (a
+  //! pty's flip buffer, moved by a kernel worker), which readiness can miss: a
+  //! reader that must see everything written before some other event (lockstep)
+  //! calls this after that event.
+  void drain();
   void detach();
 
   const SerialPortConfig& config() const { return config_; }
