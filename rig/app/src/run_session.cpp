@@ -486,7 +486,10 @@ void RunSession::Impl::write_outputs(std::int64_t t_ns) {
 // Lockstep replies. Until the autonomy's first movement frame (the
 // handshake), each request it waits on is the period's reply; once its control
 // loop streams, only the movement frame that ends each step is, and requests
-// inside a step are answered within the period.
+// inside a step are answered within the period. Every ACK goes out at once:
+// before the first broadcast the driver times its requests on the local clock,
+// so an ACK held back for a period of physics could time out under load and be
+// asked for again, which changed the recording.
 std::uint64_t RunSession::Impl::replies(const MavSlot& m) const {
   const auto& c = m.fc->counters();
   const std::uint64_t movement = c.movement_accepted + c.movement_ignored;
@@ -533,7 +536,7 @@ bool RunSession::Impl::pump_inputs(MavSlot& m, std::int64_t t_ns, bool one_reply
     const std::uint8_t byte = m.fc_inbox.front();
     m.fc_inbox.pop_front();
     m.fc->receive(std::span(&byte, 1), t_ns);
-    if (m.streaming && acks() != acks_answered) {
+    if (acks() != acks_answered) {
       answer_now(m, t_ns);
       acks_answered = acks();
     }
