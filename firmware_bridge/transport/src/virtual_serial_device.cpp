@@ -66,7 +66,7 @@ void VirtualSerialDevice::publish_link() {
 void VirtualSerialDevice::send(std::span<const std::uint8_t> bytes, ShaperClock::time_point now) {
   if (!master_) return;  // a disconnected line carries nothing
   to_driver_.push(bytes, now);
-  write_master(now);
+  if (config_.write_on_send) write_master(now);
   rearm_timer();
 }
 

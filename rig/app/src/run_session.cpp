@@ -140,6 +140,10 @@ struct RunSession::Impl {
   std::int64_t now_ns() const { return world->steps() * step_ns; }
   void build_world();
   void start_devices(MavSlot& m);
+  // Lockstep: the autonomy sees a line's bytes only at the period boundary, foot
+  // switches before the broadcast; written as they cross, the broadcast that
+  // closes a period reached it mid-period and its step raced the foot switches.
+  bool lockstep_lines() const { return scenario.clock.kind == clock::ClockKind::kLockstep; }
   void start_autonomy(MavSlot& m);
   void step_physics();
   void capture_frames(std::int64_t t_ns);
@@ -368,7 +372,8 @@ void RunSession::Impl::start_devices(MavSlot& m) {
       transport::VirtualSerialConfig{.link_path = dir / "fc",
                                      .baud_rate = static_cast<std::uint32_t>(fc_params.baud_rate),
                                      .throttle = true,
-                                     .seed = seed});
+                                     .seed = seed,
+                                     .write_on_send = !lockstep_lines()});
   const auto feet_node =
       ParameterNode::load_file(options.models_dir / "devices/foot_switch_bridge.yaml");
   const auto feet_config = devices::FootSwitchBridgeConfig::load(feet_node);
@@ -383,7 +388,8 @@ void RunSession::Impl::start_devices(MavSlot& m) {
       transport::VirtualSerialConfig{.link_path = dir / "feet",
                                      .baud_rate = feet_config.baud_rate,
                                      .throttle = true,
-                                     .seed = seed + 1});
+                                     .seed = seed + 1,
+                                     .write_on_send = !lockstep_lines()});
   const auto cameras = cameras_of_role(options.models_dir, m.setup.role);
   if (!cameras.empty()) {
     if (!ground) {

@@ -29,6 +29,11 @@ struct VirtualSerialConfig {
   std::uint32_t baud_rate = 230400;   //!< line rate for throttling (8N1)
   bool throttle = true;               //!< limit both directions to baud/10 bytes per second
   std::uint64_t seed = 0;             //!< seeds the fault draws
+  //! true: send() already writes what has crossed the line by its time (a bench on
+  //! the wall clock). false: the driver sees bytes only at service() (a lockstep
+  //! rig's period boundary), so nothing of a period reaches it before the
+  //! boundary's other outputs do.
+  bool write_on_send = true;
 };
 
 enum class LinkDirection {
