@@ -3,7 +3,8 @@
 //   rig run SCENARIO [--seed N] [--clock lockstep|realtime|scaled:N] [--out DIR]
 //   rig serve SCENARIO [--out DIR]
 //
-// Exit codes (run): 0 success criteria met (landed), 1 mission failed,
+// Exit codes (run): 0 the judge says the goal was met (landed; completed for a
+// survival judge), 1 mission failed,
 // 2 configuration error. serve: 0 after SIGINT, 2 configuration error.
 #include <unistd.h>
 
@@ -123,6 +124,6 @@ int main(int argc, char** argv) {
         "  result: %s/result.json\n  pictures: %s/top_view.png, %s/height_*.png\n  logs: "
         "%s/logs/\n",
         out_dir.c_str(), out_dir.c_str(), out_dir.c_str(), out_dir.c_str());
-    return result.outcome == "landed" ? 0 : 1;
+    return result.success ? 0 : 1;  // the judge says whether the goal was met
   });
 }

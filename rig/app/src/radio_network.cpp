@@ -164,7 +164,8 @@ std::optional<supervisor::ExitStatus> RadioNetwork::basestation_exit() {
   return basestation_->exit;
 }
 
-void RadioNetwork::step(std::int64_t t_ns) {
+void RadioNetwork::step(const StepTime& t) {
+  const std::int64_t t_ns = t.t_ns;
   if (!basestation_) return;
   auto& b = *basestation_;
   const double period_s = 1.0 / b.config.rate_hz;

@@ -103,6 +103,9 @@ Scenario Scenario::load(const std::filesystem::path& file) {
     s.landing_vehicle.enabled = lv.boolean("enabled");
     if (lv.has("start_s_m")) s.landing_vehicle.start_s_m = lv.number("start_s_m", 0.0, 1.0e6);
   }
+  // Scoring (rig/app/judge.hpp): landing by default where there is a vehicle to land on.
+  s.judge = root.has("judge") ? root.choice("judge", {"landing", "survival"})
+                              : (s.landing_vehicle.enabled ? "landing" : "survival");
   if (root.has("wind")) {
     const auto w = root.child("wind");
     s.wind.steady_world_m_s = vector3(w, "steady_world_m_s");

@@ -21,8 +21,9 @@ struct FieldOrigin {
 
 //! What the rig created for one MAV's autonomy.
 struct AutonomyDevices {
-  std::filesystem::path fc_device{};                           //!< the flight controller's pty
-  std::filesystem::path feet_device{};                         //!< the foot-switch bridge's pty
+  std::filesystem::path fc_device{};    //!< the flight controller's pty
+  std::uint32_t fc_baud = 0;            //!< its line rate (models/devices/flight_controller.yaml)
+  std::filesystem::path feet_device{};  //!< the foot-switch bridge's pty
   std::vector<std::pair<std::string, std::string>> cameras{};  //!< (name, stream URI)
   bool synchronous_perception = false;  //!< lockstep: every frame before its control step
   std::uint16_t downlink_port = 0;      //!< the MAV's port at the rig's radio relay

@@ -31,6 +31,7 @@
 #include "firmware_bridge/field_frame/field_frame.hpp"
 #include "firmware_bridge/transport/udp_endpoint.hpp"
 #include "firmware_bridge/transport/virtual_serial_device.hpp"
+#include "rig/app/device.hpp"
 #include "rig/devices/gnss_receiver_emulator.hpp"
 #include "rig/devices/radio_relay.hpp"
 #include "rig/scenario/scenario.hpp"
@@ -62,10 +63,10 @@ struct BasestationCounters {
   std::uint64_t broadcasts_missed = 0;    //!< lockstep waits that timed out
 };
 
-class RadioNetwork {
+class RadioNetwork final : public Device {
  public:
   RadioNetwork(RadioNetworkSetup setup, const firmware_bridge::field_frame::FieldFrame& field);
-  ~RadioNetwork();
+  ~RadioNetwork() override;
 
   //! A MAV on the radio: its downlink reaches the ground, the corrections reach it.
   void add_mav(const std::string& id);
@@ -81,12 +82,13 @@ class RadioNetwork {
   //! The base station's exit, once it has ended (polls).
   std::optional<supervisor::ExitStatus> basestation_exit();
 
-  void step(std::int64_t t_ns);
-  void write_outputs(std::int64_t t_ns);
+  DeviceStage stage() const override { return DeviceStage::radio; }
+  void step(const StepTime& t) override;
+  void write_outputs(std::int64_t t_ns) override;
   //! Lockstep: waits up to `timeout` for the broadcast the station owes; true if none owed or it
   //! came.
   bool wait_for_basestation(std::int64_t t_ns, std::chrono::nanoseconds timeout);
-  void receive(std::int64_t t_ns);
+  void receive(std::int64_t t_ns) override;
   //! The downlink datagrams delivered to the ground since the last call, in order.
   std::vector<std::vector<std::uint8_t>> take_downlink();
 

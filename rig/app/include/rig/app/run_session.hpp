@@ -1,6 +1,9 @@
 #pragma once
 // One run of a scenario: the ODE world with its vehicles, the emulated devices
-// on ptys, the autonomy processes, the clock, scoring and the run folder.
+// on ptys, the autonomy processes, the clock, scoring and the run folder. The
+// session wires the parts (docs/architecture.md): scenario_builder.hpp (world
+// and devices), period_pump.hpp (the clock), judge.hpp (scoring),
+// run_report.hpp (result.json, devices.json).
 //
 // Per control period (the autonomy's 20 ms): step the physics; at the
 // boundary write every device's output up to t (foot switches first, the FC
@@ -15,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "rig/app/run_report.hpp"
 #include "rig/clock/clock_mode.hpp"
 #include "rig/scenario/scenario.hpp"
 
@@ -29,20 +33,6 @@ struct RunOptions {
   bool serve = false;                          //!< `rig serve`: no autonomy, run until SIGINT
   bool progress = true;                        //!< progress lines on stderr
   double camera_scale = 1.0;                   //!< camera resolution factor (1 = the camera files')
-};
-
-//! What result.json holds.
-struct RunResult {
-  std::string outcome = "timeout";        //!< landed, timeout, crashed, aborted
-  std::optional<double> t_landed_s{};     //!< landed: on the platform, rotors stopped [s]
-  std::optional<double> t_touchdown_s{};  //!< first contact of the feet with the platform [s]
-  std::optional<double> t_first_detection_s{};
-  std::optional<double> touchdown_offset_m{};
-  double max_tilt_deg = 0;
-  std::int64_t missed_deadlines = 0;
-  double sim_time_s = 0;
-  double wall_time_s = 0;
-  std::string detail{};  //!< a sentence a person can read
 };
 
 class RunSession {

@@ -82,6 +82,9 @@ struct Scenario {
   //! `disks:` key: models/arenas/<disks>.yaml placed in the world (e.g. treasure_hunt_disks);
   //! empty: none.
   std::string disks{};
+  //! `judge:` key, how the run is scored (rig/app/judge.hpp): "landing" or "survival";
+  //! landing when absent and the landing vehicle is enabled, else survival.
+  std::string judge{};
   bool basestation = false;  //!< `basestation:` key: run the base station (corrections)
   //! `radio:` map overriding models/devices/radio.yaml (latency_s, loss_probability, queue_limit);
   //! validated where the relay is made.

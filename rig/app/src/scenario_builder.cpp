@@ -1,0 +1,275 @@
+#include "rig/app/scenario_builder.hpp"
+
+#include <cstdio>
+#include <numbers>
+
+#include "firmware_bridge/params/parameter_file.hpp"
+#include "firmware_bridge/transport/udp_endpoint.hpp"
+
+namespace rig::app {
+
+namespace fs = std::filesystem;
+namespace transport = firmware_bridge::transport;
+using firmware_bridge::params::ParameterNode;
+
+namespace {
+
+devices::RcMode rc_mode(scenario::RcSwitch s) {
+  switch (s) {
+    case scenario::RcSwitch::p:
+      return devices::RcMode::p;
+    case scenario::RcSwitch::a:
+      return devices::RcMode::a;
+    case scenario::RcSwitch::f:
+      return devices::RcMode::f;
+  }
+  return devices::RcMode::f;
+}
+
+// A loopback port nobody uses now, for the payload node's CAN-over-UDP hub.
+std::uint16_t free_loopback_udp_port() {
+  return transport::UdpEndpoint(transport::UdpAddress{"127.0.0.1", 0}).local_address().port;
+}
+
+FieldOrigin field_origin(const ParameterNode& arena) {
+  const auto g = arena.child("geodetic");
+  return {g.number("origin_latitude_deg"), g.number("origin_longitude_deg"),
+          g.number("origin_height_m"), g.number("x_bearing_deg")};
+}
+
+firmware_bridge::field_frame::FieldFrame field_frame(const FieldOrigin& o) {
+  return {{o.latitude_deg, o.longitude_deg, o.height_m},
+          o.x_bearing_deg * std::numbers::pi / 180.0};
+}
+
+// Standing on the feet: the body origin sits above the ground by the feet's depth.
+double feet_depth_m(const vehicle::Matrice100Params& p) {
+  double depth = 0;
+  for (const auto& foot : p.feet.positions_body_m)
+    depth = std::max(depth, -foot.z() + p.feet.pad_box_m.z() / 2);
+  return depth;
+}
+
+}  // namespace
+
+render::Scene RunWorld::scene_at(double t_s) const {
+  render::Scene scene;
+  if (landing_vehicle) {
+    const Eigen::Vector3d top = landing_vehicle->platform_top_world_m(t_s);
+    render::add_landing_vehicle(scene, pattern, top.head<2>(),
+                                landing_vehicle->pose_at(t_s).heading_rad);
+  }
+  return scene;
+}
+
+ScenarioBuilder::ScenarioBuilder(const scenario::Scenario& scenario, BuilderOptions options)
+    : scenario_(scenario), options_(std::move(options)) {}
+
+RunWorld ScenarioBuilder::build_world() const {
+  const auto arena_root =
+      ParameterNode::load_file(options_.models_dir / "arenas" / (scenario_.arena + ".yaml"));
+  const FieldOrigin origin = field_origin(arena_root);
+  RunWorld w{.arena = world::ArenaParams::load(arena_root),
+             .origin = origin,
+             .field = field_frame(origin)};
+  const auto physics = world::WorldParams::load_default(options_.models_dir.string());
+  w.step_ns = std::llround(physics.step_s * 1e9);
+  w.steps_per_period = static_cast<int>(std::lround(scenario_.control_period_s / physics.step_s));
+  auto params = physics;
+  params.wind.steady_world_m_s = scenario_.wind.steady_world_m_s;
+  if (scenario_.wind.gust_std_m_s > 0) {
+    params.wind.gust_std_horizontal_m_s = scenario_.wind.gust_std_m_s;
+    params.wind.gust_correlation_time_s = scenario_.wind.gust_correlation_time_s;
+  }
+  w.world = std::make_unique<world::World>(params, scenario_.seed);
+  world::apply_arena_ground(*w.world, w.arena);
+  if (scenario_.landing_vehicle.enabled) {
+    w.landing_vehicle = std::make_unique<world::LandingVehicle>(
+        *w.world, w.arena.landing_vehicle, scenario_.landing_vehicle.start_s_m);
+  }
+  if (!scenario_.disks.empty()) {
+    w.disks = std::make_unique<world::Disks>(
+        *w.world,
+        world::DiskFieldParams::load_named(options_.models_dir.string(), scenario_.disks));
+  }
+  if (scenario_.sensors == scenario::SensorMode::realistic) {
+    const auto nav = sensors::NavigationSensorParams::load(options_.models_dir / "sensors");
+    w.atmosphere = std::make_unique<sensors::GnssAtmosphericError>(
+        nav.atmosphere, w.world->derive_seed(0x61746d6fULL));
+  }
+  return w;
+}
+
+std::unique_ptr<RadioNetwork> ScenarioBuilder::build_radio(const RunWorld& w) const {
+  fs::create_directories(options_.out_dir / "logs");
+  const RadioNetworkSetup setup{.models_dir = options_.models_dir,
+                                .out_dir = options_.out_dir,
+                                .arena = scenario_.arena,
+                                .seed = w.world->derive_seed(0x726164696fULL),
+                                .period_ns = w.period_ns(),
+                                .radio_override = scenario_.radio,
+                                .basestation = scenario_.basestation,
+                                .atmosphere = w.atmosphere.get()};
+  return std::make_unique<RadioNetwork>(setup, w.field);
+}
+
+std::unique_ptr<Mav> ScenarioBuilder::build_mav(RunWorld& w, const scenario::VehicleSetup& setup,
+                                                SceneCache& scenes, const bool& late) const {
+  auto m = std::make_unique<Mav>();
+  m->setup = setup;
+  const auto params = vehicle::Matrice100Params::load_default(options_.models_dir.string());
+  m->rest_z_m = feet_depth_m(params);
+  const Eigen::Vector3d start = setup.start_p_world_m + Eigen::Vector3d(0, 0, m->rest_z_m);
+  m->body =
+      std::make_unique<vehicle::Matrice100>(*w.world, params, setup.id, start, setup.start_yaw_rad);
+  m->adapter = std::make_unique<aircraft::FcVehicleAdapter>(*m->body, w.field, 0.0);
+  m->adapter->set_rc_mode(rc_mode(setup.flight_controller.rc_mode));
+  add_sensors(w, *m);
+  if (setup.role == "picking") add_payload(w, *m);
+  add_flight_controller(w, *m);
+  add_foot_switches(w, *m);
+  add_cameras(w, *m, scenes, late);
+  return m;
+}
+
+// The N1's estimate (realistic sensors) and its magnetometer, which runs in both
+// sensor modes: its disturbance flag drives the compass failsafe. Ideal sensors:
+// no noise and no residual hard iron.
+void ScenarioBuilder::add_sensors(const RunWorld& w, Mav& m) const {
+  const std::string& id = m.setup.id;
+  if (w.atmosphere) {
+    m.adapter->use_realistic_sensors(
+        sensors::NavigationSensorParams::load(options_.models_dir / "sensors"), *w.atmosphere,
+        w.world->derive_seed(std::hash<std::string>{}(id + "/nav")));
+  }
+  auto mag = sensors::MagnetometerParams::load(
+      ParameterNode::load_file(options_.models_dir / "sensors/magnetometer.yaml"));
+  if (scenario_.sensors == scenario::SensorMode::ideal) {
+    mag.noise_density_gauss_sqrt_hz = 0.0;
+    mag.hard_iron_sigma_gauss = 0.0;
+  }
+  m.adapter->use_magnetometer(mag, w.world->derive_seed(std::hash<std::string>{}(id + "/mag")));
+}
+
+// Lockstep: the autonomy sees a line's bytes only at the period boundary, foot
+// switches before the broadcast; written as they crossed, the broadcast that
+// closes a period reached it mid-period and its step raced the foot switches.
+bool ScenarioBuilder::lockstep_lines() const {
+  return scenario_.clock.kind == clock::ClockKind::kLockstep;
+}
+
+fs::path ScenarioBuilder::device_dir(const Mav& m) const {
+  return options_.out_dir / "devices" / m.setup.id;
+}
+
+void ScenarioBuilder::add_flight_controller(const RunWorld& w, Mav& m) const {
+  const auto params = devices::FlightControllerParams::load_file(options_.models_dir /
+                                                                 "devices/flight_controller.yaml");
+  devices::FlightControllerScenario fc_scenario;
+  fc_scenario.app_id = m.setup.flight_controller.app_id;
+  fc_scenario.app_key_hex = m.setup.flight_controller.app_key_hex;
+  auto emulator =
+      std::make_unique<devices::FlightControllerEmulator>(params, fc_scenario, *m.adapter, 0);
+  const auto baud = static_cast<std::uint32_t>(params.baud_rate);
+  auto line = std::make_unique<transport::VirtualSerialDevice>(transport::VirtualSerialConfig{
+      .link_path = device_dir(m) / "fc",
+      .baud_rate = baud,
+      .throttle = true,
+      .seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id)),
+      .write_on_send = !lockstep_lines()});
+  m.devices.fc = std::make_unique<FlightControllerDevice>(std::move(emulator), std::move(line),
+                                                          *m.adapter, w.period_ns(), baud);
+}
+
+// Ideal sensors: the switches follow the contacts exactly (stuck faults still apply).
+void ScenarioBuilder::add_foot_switches(const RunWorld& w, Mav& m) const {
+  const std::uint64_t seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id));
+  const auto config = devices::FootSwitchBridgeConfig::load(
+      ParameterNode::load_file(options_.models_dir / "devices/foot_switch_bridge.yaml"));
+  auto switch_params = sensors::ContactSwitchParams::load(
+      ParameterNode::load_file(options_.models_dir / "sensors/contact_switches.yaml"));
+  if (scenario_.sensors == scenario::SensorMode::ideal) switch_params.bounce_duration_s = 0.0;
+  auto bank = std::make_unique<sensors::ContactSwitchBank>(
+      switch_params, vehicle::Matrice100::kSwitches, seed + 2);
+  auto line = std::make_unique<transport::VirtualSerialDevice>(
+      transport::VirtualSerialConfig{.link_path = device_dir(m) / "feet",
+                                     .baud_rate = config.baud_rate,
+                                     .throttle = true,
+                                     .seed = seed + 1,
+                                     .write_on_send = !lockstep_lines()});
+  m.devices.feet = std::make_unique<FootSwitchDevice>(
+      *m.body, std::move(bank), std::make_unique<devices::FootSwitchEmulator>(config),
+      std::move(line), w.step_ns * 1e-9);
+}
+
+void ScenarioBuilder::add_cameras(RunWorld& w, Mav& m, SceneCache& scenes, const bool& late) const {
+  const auto cameras = cameras_of_role(options_.models_dir, m.setup.role);
+  if (cameras.empty()) return;
+  if (!w.ground) {
+    w.ground = std::make_unique<render::GroundAppearance>(
+        render::load_ground_appearance(options_.models_dir / "render/arena_appearance.yaml"));
+    w.pattern = render::load_landing_pattern(options_.models_dir / "arenas/landing_pattern.yaml");
+  }
+  // Lockstep: a frame is complete at the autonomy before the period's broadcast.
+  const auto mode = scenario_.clock.kind == clock::ClockKind::kLockstep
+                        ? firmware_bridge::camera::DeliveryMode::lockstep
+                        : firmware_bridge::camera::DeliveryMode::realtime;
+  const std::uint64_t seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id)) + 2;
+  auto set = std::make_unique<MavCameras>(cameras, options_.camera_scale, *w.ground, device_dir(m),
+                                          mode, seed);
+  m.devices.cameras = std::make_unique<CameraDevice>(std::move(set), *m.body, scenes, late);
+}
+
+void ScenarioBuilder::add_payload(RunWorld& w, Mav& m) const {
+  const std::string bus = m.setup.payload_bus.empty()
+                              ? "udp-hub:127.0.0.1:" + std::to_string(free_loopback_udp_port())
+                              : m.setup.payload_bus;
+  auto payload = std::make_unique<MavPayload>(
+      *w.world, m.body->ode_body(),
+      MavPayloadSetup{
+          .models_dir = options_.models_dir,
+          .id = m.setup.id,
+          .bus_address = bus,
+          .body_height_m = m.rest_z_m,
+          .switch_bounce = scenario_.sensors == scenario::SensorMode::realistic,
+          .seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id + "/payload"))});
+  m.devices.payload = std::make_unique<PayloadDevice>(std::move(payload), w.step_ns * 1e-9);
+}
+
+std::unique_ptr<faults::FaultInjector> ScenarioBuilder::build_faults(
+    RunWorld& w, RadioNetwork& radio, const std::vector<std::unique_ptr<Mav>>& mavs) const {
+  auto injector = std::make_unique<faults::FaultInjector>(faults::FaultSchedule::load(scenario_));
+  injector->add_wind(w.world->wind());
+  std::vector<std::string> ids;
+  for (const auto& m : mavs) ids.push_back(m->setup.id);
+  injector->add_radio(radio.relay(), ids, radio.has_basestation() ? kBasestationNode : "");
+  if (w.atmosphere) injector->add_gnss_atmosphere(*w.atmosphere);
+  for (const auto& m : mavs) {
+    auto* nav = m->adapter->navigation();
+    injector->add_mav({.id = m->setup.id,
+                       .body = m->body.get(),
+                       .magnetometer = m->adapter->magnetometer(),
+                       .fc_link = &m->devices.fc->line(),
+                       .feet_link = &m->devices.feet->line(),
+                       .foot_switches = &m->devices.feet->switches(),
+                       .gnss = nav ? &nav->receiver() : nullptr,
+                       .baro = nav ? &nav->barometer() : nullptr});
+    if (m->devices.payload) {
+      MavPayload& p = m->devices.payload->payload();
+      injector->add_lidar(m->setup.id + "/lidar", p.lidar().model());
+      injector->add_switches(m->setup.id + "/gripper", p.rod_switch(), 1);
+      injector->add_gripper(m->setup.id + "/gripper", p.gripper());
+      injector->add_payload_node(m->setup.id + "/payload", p.node());
+    }
+  }
+  for (const auto* f : injector->unbound()) {
+    std::fprintf(stderr,
+                 "[rig] %s: fault %s on %s: that device is not emulated in rig run yet; "
+                 "ignored\n",
+                 f->where.c_str(), std::string(faults::to_string(f->kind)).c_str(),
+                 f->device.c_str());
+  }
+  return injector;
+}
+
+}  // namespace rig::app
