@@ -1,5 +1,6 @@
 hilrig_test(NAME firmware_bridge_dji_test
-  SOURCES crc_test.cpp frame_test.cpp parser_test.cpp aes_test.cpp messages_test.cpp alloc_counter.cpp
+  SOURCES crc_test.cpp frame_test.cpp parser_test.cpp aes_test.cpp messages_test.cpp
+    golden_vectors_test.cpp alloc_counter.cpp
   DEPENDS firmware_bridge_dji
   LABELS unit)
 
