@@ -411,6 +411,20 @@ TEST(DjiGolden, VirtualRcDataPayload) {
   expect_command_payload(d, full);
 }
 
+TEST(DjiGolden, VirtualRcDataAtDjisDocumentedId) {
+  // [vrc] lists channel data as CMD ID 0x01, and SDK 3.1 sends it there ([api31]
+  // VIRTUALRC_CODE: SETTINGS 0, DATA 1); SDK 3.3+ sends it as 05:00 ([cmd]). The N1
+  // must take both; 05:01 carries only the 64-byte data.
+  Bytes data;
+  for (int i = 0; i < 16; ++i) data.insert(data.end(), {0x00, 0x04, 0x00, 0x00});
+  const auto msg = decode_message(0x05, 0x01, data);
+  ASSERT_TRUE(msg);
+  ASSERT_TRUE(std::holds_alternative<VirtualRcData>(*msg));
+  for (const auto c : std::get<VirtualRcData>(*msg).channels) EXPECT_EQ(c, 1024U);
+  EXPECT_FALSE(decode_message(0x05, 0x01, Bytes{0x03})) << "settings are 05:00 only";
+  EXPECT_FALSE(decode_message(0x05, 0x02, data));
+}
+
 // ---- ACKs --------------------------------------------------------------------------
 
 TEST(DjiGolden, AckCodesAreDjis) {

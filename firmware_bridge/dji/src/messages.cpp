@@ -425,6 +425,9 @@ std::optional<Message> decode_message(std::uint8_t set, std::uint8_t id,
       // SDK 3.3+ sends settings and data under one id; the length tells them apart.
       return payload.size() == 1 ? as_message<VirtualRcSettings>(payload)
                                  : as_message<VirtualRcData>(payload);
+    case (cmd::kSetVirtualRc << 8) | cmd::kIdVirtualRcData:
+      // DJI's Virtual RC Protocol page and SDK <= 3.1 put channel data at 05:01.
+      return as_message<VirtualRcData>(payload);
     default:
       return std::nullopt;
   }

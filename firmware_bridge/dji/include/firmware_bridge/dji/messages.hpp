@@ -17,6 +17,7 @@
 //   02:00  | push: FlightData (u16 flag + items)          | -
 //   02:01  | push: 1 byte 0x04 lost control authority     | -
 //   05:00  | 1 byte VirtualRcSettings / 64 byte VirtualRcData (told apart by length)
+//   05:01  | 64 byte VirtualRcData (decoded only: DJI's documented id, SDK <= 3.1)
 //
 // VersionReply: u16 code (0 activated, 0xFF01 not), u32 version CRC, 11 bytes
 // serial (10 printable + NUL), 32 bytes name "SDK-v1.0 BETA M100-03.01.01.00".
@@ -52,6 +53,9 @@ inline constexpr std::uint8_t kIdArm = 0x05;
 inline constexpr std::uint8_t kIdFlightData = 0x00;
 inline constexpr std::uint8_t kIdLostAuthority = 0x01;
 inline constexpr std::uint8_t kIdVirtualRc = 0x00;
+//! Virtual RC channel data as DJI's Virtual RC Protocol page and SDK <= 3.1
+//! send it; SDK 3.3+ sends it as 05:00. Decoded, never sent.
+inline constexpr std::uint8_t kIdVirtualRcData = 0x01;
 }  // namespace cmd
 
 // ---- ACK codes -------------------------------------------------------------
