@@ -6,4 +6,4 @@ hilrig_module(NAME firmware_bridge_camera
     src/stream_socket.cpp
     src/frame_server.cpp
     src/frame_client.cpp
-  DEPENDS firmware_bridge_transport)
+  DEPENDS firmware_bridge_bytes firmware_bridge_transport)

@@ -1,7 +1,6 @@
 # MCAP recordings and CSV series of a run (docs/recording.md, docs/run-folder.md).
 hilrig_module(NAME rig_record
   SOURCES
-    src/crc32.cpp
     src/csv_series_writer.cpp
     src/foxglove_image.cpp
     src/json_text.cpp
@@ -12,6 +11,6 @@ hilrig_module(NAME rig_record
     src/run_recording.cpp
     src/run_recording_schemas.cpp
     src/run_series.cpp
-  DEPENDS firmware_bridge_params firmware_bridge_dji firmware_bridge_telemetry
+  DEPENDS firmware_bridge_bytes firmware_bridge_params firmware_bridge_dji firmware_bridge_telemetry
     firmware_bridge_transport rig_devices rig_vehicle rig_world
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

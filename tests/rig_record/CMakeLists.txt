@@ -1,5 +1,5 @@
 hilrig_test(NAME rig_record_unit_test
-  SOURCES crc32_test.cpp recorder_test.cpp mcap_reader_test.cpp csv_series_writer_test.cpp
+  SOURCES recorder_test.cpp mcap_reader_test.cpp csv_series_writer_test.cpp
     run_series_test.cpp recover_test.cpp foxglove_image_test.cpp run_recording_test.cpp
   DEPENDS rig_record nlohmann_json::nlohmann_json
   LABELS unit)

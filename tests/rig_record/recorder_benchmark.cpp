@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
-#include "rig/record/crc32.hpp"
+#include "firmware_bridge/bytes/crc32.hpp"
 #include "rig/record/recorder.hpp"
 #include "rig/record/run_recording.hpp"
 
 namespace {
 
 using namespace rig::record;
+using firmware_bridge::bytes::crc32;
 
 void BM_RecorderWrite200ByteMessages(benchmark::State& state) {
   const auto path = std::filesystem::temp_directory_path() / "rig_record_benchmark.mcap";

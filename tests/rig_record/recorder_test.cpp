@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rig/record/crc32.hpp"
+#include "firmware_bridge/bytes/crc32.hpp"
 #include "rig/record/mcap_reader.hpp"
 #include "synthetic_run.hpp"
 #include "test_files.hpp"
@@ -19,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Bytes = std::vector<std::uint8_t>;
+using firmware_bridge::bytes::crc32;
 
 // Spec serialisation written out independently of mcap::ByteWriter.
 void le(Bytes& b, std::uint64_t v, int n) {

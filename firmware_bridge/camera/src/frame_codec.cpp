@@ -3,57 +3,31 @@
 #include <algorithm>
 #include <cstring>
 
+#include "firmware_bridge/bytes/little_endian.hpp"
+
 namespace firmware_bridge::camera {
 
 namespace {
 
 constexpr std::size_t kCrcOffset = 60;
 
-std::array<std::uint32_t, 256> make_crc_table() {
-  std::array<std::uint32_t, 256> table{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    table[i] = c;
-  }
-  return table;
-}
-
-void put16(std::uint8_t* p, std::uint16_t v) {
-  p[0] = static_cast<std::uint8_t>(v);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
-}
-void put32(std::uint8_t* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-void put64(std::uint8_t* p, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
-}
-std::uint16_t get16(const std::uint8_t* p) {
-  return static_cast<std::uint16_t>(p[0] | (p[1] << 8));
-}
-std::uint32_t get32(const std::uint8_t* p) {
-  return std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
-         (std::uint32_t{p[3]} << 24);
-}
-std::uint64_t get64(const std::uint8_t* p) {
-  return std::uint64_t{get32(p)} | (std::uint64_t{get32(p + 4)} << 32);
-}
+using bytes::load_le;
+using bytes::store_le;
 
 FrameHeader parse(const std::uint8_t* p) {
   FrameHeader h;
-  h.camera_id = get16(p + 8);
-  h.pixel_format = static_cast<PixelFormat>(get16(p + 10));
-  h.sequence = get32(p + 12);
-  h.width = get32(p + 16);
-  h.height = get32(p + 20);
-  h.stride = get32(p + 24);
-  h.payload_size = get32(p + 28);
-  h.timestamp_us = get64(p + 32);
-  h.exposure_us = get32(p + 40);
-  h.gain_milli = get32(p + 44);
-  h.sender_dropped = get32(p + 48);
-  h.flags = get32(p + 52);
+  h.camera_id = load_le<std::uint16_t>(p + 8);
+  h.pixel_format = static_cast<PixelFormat>(load_le<std::uint16_t>(p + 10));
+  h.sequence = load_le<std::uint32_t>(p + 12);
+  h.width = load_le<std::uint32_t>(p + 16);
+  h.height = load_le<std::uint32_t>(p + 20);
+  h.stride = load_le<std::uint32_t>(p + 24);
+  h.payload_size = load_le<std::uint32_t>(p + 28);
+  h.timestamp_us = load_le<std::uint64_t>(p + 32);
+  h.exposure_us = load_le<std::uint32_t>(p + 40);
+  h.gain_milli = load_le<std::uint32_t>(p + 44);
+  h.sender_dropped = load_le<std::uint32_t>(p + 48);
+  h.flags = load_le<std::uint32_t>(p + 52);
   return h;
 }
 
@@ -69,32 +43,25 @@ int bytes_per_pixel(PixelFormat format) {
   return 0;
 }
 
-std::uint32_t crc32(std::span<const std::uint8_t> bytes) {
-  static const auto table = make_crc_table();
-  std::uint32_t c = 0xFFFFFFFFu;
-  for (const std::uint8_t b : bytes) c = table[(c ^ b) & 0xff] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
-
 std::array<std::uint8_t, kFrameHeaderSize> encode_header(const FrameHeader& h) {
   std::array<std::uint8_t, kFrameHeaderSize> out{};
   std::uint8_t* p = out.data();
   std::copy(kFrameMagic.begin(), kFrameMagic.end(), p);
-  put16(p + 4, kFrameVersion);
-  put16(p + 6, static_cast<std::uint16_t>(kFrameHeaderSize));
-  put16(p + 8, h.camera_id);
-  put16(p + 10, static_cast<std::uint16_t>(h.pixel_format));
-  put32(p + 12, h.sequence);
-  put32(p + 16, h.width);
-  put32(p + 20, h.height);
-  put32(p + 24, h.stride);
-  put32(p + 28, h.payload_size);
-  put64(p + 32, h.timestamp_us);
-  put32(p + 40, h.exposure_us);
-  put32(p + 44, h.gain_milli);
-  put32(p + 48, h.sender_dropped);
-  put32(p + 52, h.flags);
-  put32(p + kCrcOffset, crc32({p, kCrcOffset}));
+  store_le<std::uint16_t>(p + 4, kFrameVersion);
+  store_le<std::uint16_t>(p + 6, static_cast<std::uint16_t>(kFrameHeaderSize));
+  store_le<std::uint16_t>(p + 8, h.camera_id);
+  store_le<std::uint16_t>(p + 10, static_cast<std::uint16_t>(h.pixel_format));
+  store_le<std::uint32_t>(p + 12, h.sequence);
+  store_le<std::uint32_t>(p + 16, h.width);
+  store_le<std::uint32_t>(p + 20, h.height);
+  store_le<std::uint32_t>(p + 24, h.stride);
+  store_le<std::uint32_t>(p + 28, h.payload_size);
+  store_le<std::uint64_t>(p + 32, h.timestamp_us);
+  store_le<std::uint32_t>(p + 40, h.exposure_us);
+  store_le<std::uint32_t>(p + 44, h.gain_milli);
+  store_le<std::uint32_t>(p + 48, h.sender_dropped);
+  store_le<std::uint32_t>(p + 52, h.flags);
+  store_le<std::uint32_t>(p + kCrcOffset, crc32({p, kCrcOffset}));
   return out;
 }
 
@@ -159,8 +126,9 @@ bool FrameDecoder::pop(Frame& out) {
     if (buffer_.size() - begin_ < kFrameHeaderSize) return false;
     const std::uint8_t* head = buffer_.data() + begin_;
     const FrameHeader header = parse(head);
-    const bool crc_ok = get32(head + kCrcOffset) == crc32({head, kCrcOffset});
-    const bool version_ok = get16(head + 4) == kFrameVersion && get16(head + 6) == kFrameHeaderSize;
+    const bool crc_ok = load_le<std::uint32_t>(head + kCrcOffset) == crc32({head, kCrcOffset});
+    const bool version_ok = load_le<std::uint16_t>(head + 4) == kFrameVersion &&
+                            load_le<std::uint16_t>(head + 6) == kFrameHeaderSize;
     if (!crc_ok || !version_ok || !header_is_valid(header, max_payload_)) {
       ++stats_.bad_headers;
       if (crc_ok && version_ok && header.payload_size > max_payload_) ++stats_.oversize;

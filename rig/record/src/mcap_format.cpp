@@ -15,7 +15,8 @@ std::size_t ByteWriter::begin_record(Op op) {
 }
 
 void ByteWriter::end_record(std::size_t length_pos) {
-  patch(length_pos, out_.size() - length_pos - 8, 8);
+  firmware_bridge::bytes::store_le<std::uint64_t>(out_.data() + length_pos,
+                                                  out_.size() - length_pos - 8);
 }
 
 std::size_t ByteWriter::begin_u32_length() {
@@ -25,18 +26,8 @@ std::size_t ByteWriter::begin_u32_length() {
 }
 
 void ByteWriter::end_u32_length(std::size_t pos) {
-  patch(pos, out_.size() - pos - 4, 4);
-}
-
-std::uint64_t ByteReader::little_endian(int n) {
-  if (!ok_ || remaining() < static_cast<std::size_t>(n)) {
-    ok_ = false;
-    return 0;
-  }
-  std::uint64_t v = 0;
-  for (int i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(in_[pos_ + i]) << (8 * i);
-  pos_ += static_cast<std::size_t>(n);
-  return v;
+  firmware_bridge::bytes::store_le(out_.data() + pos,
+                                   static_cast<std::uint32_t>(out_.size() - pos - 4));
 }
 
 std::span<const std::uint8_t> ByteReader::bytes(std::uint64_t n) {

@@ -7,12 +7,13 @@
 #include <iterator>
 #include <system_error>
 
-#include "rig/record/crc32.hpp"
+#include "firmware_bridge/bytes/crc32.hpp"
 #include "rig/record/mcap_format.hpp"
 
 namespace rig::record {
 namespace {
 
+using firmware_bridge::bytes::crc32;
 using mcap::ByteReader;
 using mcap::Op;
 

@@ -11,6 +11,7 @@
 
 namespace rig::record {
 
+using firmware_bridge::bytes::crc32;
 using mcap::ByteWriter;
 using mcap::Op;
 

@@ -35,6 +35,8 @@
 #include <span>
 #include <vector>
 
+#include "firmware_bridge/bytes/crc32.hpp"
+
 namespace firmware_bridge::camera {
 
 inline constexpr std::array<std::uint8_t, 4> kFrameMagic{'H', 'R', 'F', 'S'};
@@ -68,8 +70,8 @@ struct Frame {
   std::vector<std::uint8_t> payload;
 };
 
-//! CRC-32 (reflected, polynomial 0xEDB88320, init and final xor 0xFFFFFFFF).
-std::uint32_t crc32(std::span<const std::uint8_t> bytes);
+//! The header's CRC: CRC-32/ISO-HDLC (firmware_bridge/bytes/crc32.hpp).
+using firmware_bridge::bytes::crc32;
 
 //! Writes the 64-byte header; payload_size must already equal stride * height.
 std::array<std::uint8_t, kFrameHeaderSize> encode_header(const FrameHeader& header);

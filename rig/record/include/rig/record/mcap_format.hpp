@@ -30,10 +30,10 @@
 // | 0x0E | SummaryOffset | group_opcode u8, group_start u64, group_length u64                  |
 // | 0x0F | DataEnd       | data_section_crc u32                                                |
 //
-// CRCs (CRC-32, see crc32.hpp): Chunk.uncompressed_crc over the records field;
-// DataEnd.data_section_crc over every byte from the leading magic up to the
-// DataEnd record; Footer.summary_crc over every byte from summary_start up to
-// and including Footer.summary_offset_start (opcode and length included).
+// CRCs (CRC-32/ISO-HDLC, firmware_bridge/bytes/crc32.hpp): Chunk.uncompressed_crc over the records
+// field; DataEnd.data_section_crc over every byte from the leading magic up to the DataEnd record;
+// Footer.summary_crc over every byte from summary_start up to and including
+// Footer.summary_offset_start (opcode and length included).
 
 #include <array>
 #include <cstdint>
@@ -43,6 +43,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "firmware_bridge/bytes/little_endian.hpp"
 
 namespace rig::record::mcap {
 
@@ -78,9 +80,9 @@ class ByteWriter {
  public:
   explicit ByteWriter(std::vector<std::uint8_t>& out) : out_(out) {}
   void u8(std::uint8_t v) { out_.push_back(v); }
-  void u16(std::uint16_t v) { little_endian(v, 2); }
-  void u32(std::uint32_t v) { little_endian(v, 4); }
-  void u64(std::uint64_t v) { little_endian(v, 8); }
+  void u16(std::uint16_t v) { little_endian(v); }
+  void u32(std::uint32_t v) { little_endian(v); }
+  void u64(std::uint64_t v) { little_endian(v); }
   //! Raw bytes with no prefix.
   void bytes(std::string_view b) { append(b.data(), b.size()); }
   void bytes(std::span<const std::uint8_t> b) { append(b.data(), b.size()); }
@@ -104,11 +106,11 @@ class ByteWriter {
     out_.resize(at + n);
     std::memcpy(out_.data() + at, data, n);
   }
-  void little_endian(std::uint64_t v, int n) {
-    for (int i = 0; i < n; ++i) out_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-  }
-  void patch(std::size_t pos, std::uint64_t v, int n) {
-    for (int i = 0; i < n; ++i) out_[pos + i] = static_cast<std::uint8_t>(v >> (8 * i));
+  template <typename T>
+  void little_endian(T v) {
+    const std::size_t at = out_.size();
+    out_.resize(at + sizeof(T));
+    firmware_bridge::bytes::store_le(out_.data() + at, v);
   }
   std::vector<std::uint8_t>& out_;
 };
@@ -118,10 +120,10 @@ class ByteWriter {
 class ByteReader {
  public:
   explicit ByteReader(std::span<const std::uint8_t> in) : in_(in) {}
-  std::uint8_t u8() { return static_cast<std::uint8_t>(little_endian(1)); }
-  std::uint16_t u16() { return static_cast<std::uint16_t>(little_endian(2)); }
-  std::uint32_t u32() { return static_cast<std::uint32_t>(little_endian(4)); }
-  std::uint64_t u64() { return little_endian(8); }
+  std::uint8_t u8() { return little_endian<std::uint8_t>(); }
+  std::uint16_t u16() { return little_endian<std::uint16_t>(); }
+  std::uint32_t u32() { return little_endian<std::uint32_t>(); }
+  std::uint64_t u64() { return little_endian<std::uint64_t>(); }
   //! A String (u32 length + bytes).
   std::string str();
   //! `n` raw bytes.
@@ -133,7 +135,16 @@ class ByteReader {
   bool ok() const { return ok_; }
 
  private:
-  std::uint64_t little_endian(int n);
+  template <typename T>
+  T little_endian() {
+    if (!ok_ || remaining() < sizeof(T)) {
+      ok_ = false;
+      return 0;
+    }
+    const T v = firmware_bridge::bytes::load_le<T>(in_.data() + pos_);
+    pos_ += sizeof(T);
+    return v;
+  }
   std::span<const std::uint8_t> in_;
   std::size_t pos_ = 0;
   bool ok_ = true;

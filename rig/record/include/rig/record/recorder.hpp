@@ -23,8 +23,8 @@
 #include <string_view>
 #include <vector>
 
+#include "firmware_bridge/bytes/crc32.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
-#include "rig/record/crc32.hpp"
 
 namespace rig::record {
 
@@ -117,7 +117,7 @@ class Recorder {
   int fd_ = -1;
   bool closed_ = false;
   std::uint64_t offset_ = 0;  // bytes written to the file
-  Crc32 data_crc_;
+  firmware_bridge::bytes::Crc32 data_crc_;
   std::vector<SchemaInfo> schemas_;    // id = index + 1
   std::vector<ChannelInfo> channels_;  // id = index + 1
   std::vector<ChunkIndexEntry> chunk_indexes_;

@@ -1,15 +1,20 @@
-// CRC-32 against the published check values of CRC-32/ISO-HDLC (the CRC MCAP uses).
-#include "rig/record/crc32.hpp"
+// CRC-32 against published check values (the CRC RevEng catalogue's "123456789"
+// column) and a bitwise reference on every length the slicing loop and its tail see.
+#include "firmware_bridge/bytes/crc32.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
-namespace rig::record {
+namespace firmware_bridge::bytes {
 namespace {
 
-TEST(Crc32, CatalogueCheckValue) {
+std::span<const std::uint8_t> as_bytes(std::string_view s) {
+  return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+
+TEST(Crc32, IsoHdlcCatalogueCheckValue) {
   EXPECT_EQ(crc32("123456789"), 0xCBF43926u);
 }
 
@@ -19,8 +24,14 @@ TEST(Crc32, KnownVectors) {
   EXPECT_EQ(crc32("The quick brown fox jumps over the lazy dog"), 0x414FA339u);
 }
 
-// Bitwise reference (one polynomial step per bit), to check the table-driven code
-// on lengths that exercise the 8-byte loop and every tail length.
+TEST(Crc32, RegisterUpdateGivesTheOtherVariantsOfThePolynomial) {
+  // CRC-32/JAMCRC: init 0xFFFFFFFF, no final XOR.
+  EXPECT_EQ(crc32_update(0xFFFFFFFFu, as_bytes("123456789")), 0x340BC6D9u);
+  // The DJI OPEN frame CRC32: init 0x3AA3, no final XOR (firmware_bridge/dji/crc.hpp).
+  EXPECT_EQ(crc32_update(0x3AA3u, as_bytes("123456789")), 0xE4D9DC14u);
+}
+
+// Bitwise reference (one polynomial step per bit).
 std::uint32_t crc32_bitwise(std::span<const std::uint8_t> bytes) {
   std::uint32_t c = 0xFFFFFFFFu;
   for (std::uint8_t b : bytes) {
@@ -56,4 +67,4 @@ TEST(Crc32, IncrementalEqualsOneShot) {
 }
 
 }  // namespace
-}  // namespace rig::record
+}  // namespace firmware_bridge::bytes
