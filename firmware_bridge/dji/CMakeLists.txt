@@ -3,4 +3,4 @@
 hilrig_module(NAME firmware_bridge_dji
   SOURCES src/crc.cpp src/frame.cpp src/parser.cpp src/aes.cpp src/messages.cpp
   DEPENDS
-  PRIVATE_DEPENDS OpenSSL::Crypto)
+  PRIVATE_DEPENDS firmware_bridge_bytes OpenSSL::Crypto)

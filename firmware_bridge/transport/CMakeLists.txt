@@ -9,4 +9,5 @@ hilrig_module(NAME firmware_bridge_transport
     src/udp_endpoint.cpp
     src/uri.cpp
     src/virtual_serial_device.cpp
-  DEPENDS Threads::Threads)
+  DEPENDS Threads::Threads
+  PRIVATE_DEPENDS firmware_bridge_bytes)

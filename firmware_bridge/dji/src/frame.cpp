@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "firmware_bridge/bytes/little_endian.hpp"
 #include "firmware_bridge/dji/aes.hpp"
 #include "firmware_bridge/dji/crc.hpp"
 
@@ -11,11 +12,6 @@ namespace {
 
 std::size_t padding_for(std::size_t data_size, Encryption encryption) {
   return encryption == Encryption::aes ? kAesBlock - (data_size % kAesBlock) : 0;
-}
-
-void put_u16(std::uint8_t* p, std::uint16_t v) {
-  p[0] = static_cast<std::uint8_t>(v & 0xFFU);
-  p[1] = static_cast<std::uint8_t>(v >> 8);
 }
 
 // Writes `parts` one after another as the data of the frame; the parts let a
@@ -33,12 +29,12 @@ std::size_t encode_parts(const FrameHeader& h, std::span<const std::uint8_t> pre
 
   std::uint8_t* p = out.data();
   p[0] = kSof;
-  put_u16(p + 1, static_cast<std::uint16_t>(len));  // VER = 0 in bits 10-15
+  bytes::store_le(p + 1, static_cast<std::uint16_t>(len));  // VER = 0 in bits 10-15
   p[3] = static_cast<std::uint8_t>((h.session & 0x1FU) | (h.is_ack ? 0x20U : 0U));
   p[4] = static_cast<std::uint8_t>((pad & 0x1FU) | (static_cast<unsigned>(h.encryption) << 5));
   p[5] = p[6] = p[7] = 0;
-  put_u16(p + 8, h.seq);
-  put_u16(p + 10, crc16({p, 10}));
+  bytes::store_le(p + 8, h.seq);
+  bytes::store_le(p + 10, crc16({p, 10}));
   if (len == kHeaderSize) return len;
 
   std::uint8_t* d = p + kHeaderSize;
@@ -49,12 +45,7 @@ std::size_t encode_parts(const FrameHeader& h, std::span<const std::uint8_t> pre
     std::span<std::uint8_t> block{d, w + pad};
     if (!cipher->encrypt(block, block)) return 0;
   }
-  const std::uint32_t c = crc32({p, len - kCrc32Size});
-  std::uint8_t* t = p + len - kCrc32Size;
-  t[0] = static_cast<std::uint8_t>(c);
-  t[1] = static_cast<std::uint8_t>(c >> 8);
-  t[2] = static_cast<std::uint8_t>(c >> 16);
-  t[3] = static_cast<std::uint8_t>(c >> 24);
+  bytes::store_le(p + len - kCrc32Size, crc32({p, len - kCrc32Size}));
   return len;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "firmware_bridge/bytes/little_endian.hpp"
 #include "firmware_bridge/dji/aes.hpp"
 #include "firmware_bridge/dji/crc.hpp"
 
@@ -96,7 +97,7 @@ std::size_t FrameParser::append(std::span<const std::uint8_t> bytes) {
 bool FrameParser::check_header(std::size_t& frame_len) {
   const std::uint8_t* h = buf_.data();
   if (crc16({h, kHeaderSize}) != 0) return reject(Rejection::bad_header_crc, 1), false;
-  const unsigned len_ver = h[1] | (static_cast<unsigned>(h[2]) << 8);
+  const unsigned len_ver = bytes::load_le<std::uint16_t>(h + 1);
   if ((len_ver >> 10) != 0) return reject(Rejection::bad_version, 1), false;
   if ((h[3] & 0xC0U) != 0 || h[5] != 0 || h[6] != 0 || h[7] != 0) {
     return reject(Rejection::bad_reserved, 1), false;
@@ -158,7 +159,7 @@ bool FrameParser::evaluate(FrameView& view) {
     view.header.session = h[3] & 0x1FU;
     view.header.is_ack = (h[3] & 0x20U) != 0;
     view.header.encryption = aes ? Encryption::aes : Encryption::none;
-    view.header.seq = static_cast<std::uint16_t>(h[8] | (h[9] << 8));
+    view.header.seq = bytes::load_le<std::uint16_t>(h + 8);
     view.data = data;
     view.wire = {h, frame_len};
     ++counters_.frames;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "firmware_bridge/bytes/little_endian.hpp"
+
 namespace firmware_bridge::gnss {
 
 namespace {
@@ -11,18 +13,12 @@ namespace {
 //! Little-endian writer/reader over a fixed buffer.
 template <typename T>
 void put(std::uint8_t* buf, std::size_t off, T v) {
-  using U = std::make_unsigned_t<T>;
-  const U u = static_cast<U>(v);
-  for (std::size_t i = 0; i < sizeof(T); ++i)
-    buf[off + i] = static_cast<std::uint8_t>(u >> (8 * i));
+  bytes::store_le(buf + off, v);
 }
 
 template <typename T>
 T get(std::span<const std::uint8_t> buf, std::size_t off) {
-  using U = std::make_unsigned_t<T>;
-  U u = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) u |= static_cast<U>(U{buf[off + i]} << (8 * i));
-  return static_cast<T>(u);
+  return bytes::load_le<T>(buf.data() + off);
 }
 
 std::int32_t clamp_i32(double v) {

@@ -1,5 +1,7 @@
 #include "firmware_bridge/payload/payload_codec.hpp"
 
+#include "firmware_bridge/bytes/little_endian.hpp"
+
 namespace firmware_bridge::payload {
 
 namespace {
@@ -10,11 +12,10 @@ constexpr std::uint8_t kTimeoutBit = 0x08;
 constexpr std::uint8_t kReservedBits = 0xF0;
 
 void put16(std::array<std::uint8_t, 8>& d, std::size_t off, std::uint16_t v) {
-  d[off] = static_cast<std::uint8_t>(v & 0xff);
-  d[off + 1] = static_cast<std::uint8_t>(v >> 8);
+  bytes::store_le(d.data() + off, v);
 }
 std::uint16_t get16(const std::array<std::uint8_t, 8>& d, std::size_t off) {
-  return static_cast<std::uint16_t>(d[off] | (d[off + 1] << 8));
+  return bytes::load_le<std::uint16_t>(d.data() + off);
 }
 }  // namespace
 
@@ -33,7 +34,7 @@ PayloadFrame encode_status(const PayloadIds& ids, const Status& s) {
 
 PayloadFrame encode_heartbeat(const PayloadIds& ids, const Heartbeat& h) {
   PayloadFrame f{ids.heartbeat(), 8, {}};
-  for (std::size_t i = 0; i < 4; ++i) f.data[i] = static_cast<std::uint8_t>(h.uptime_ms >> (8 * i));
+  bytes::store_le(f.data.data(), h.uptime_ms);
   f.data[4] = static_cast<std::uint8_t>(h.state);
   f.data[5] = h.version;
   put16(f.data, 6, h.rx_errors);
@@ -68,8 +69,7 @@ std::variant<Message, DecodeError> decode(const PayloadIds& ids, const PayloadFr
     if (f.dlc != 8) return DecodeError::kBadDlc;
     if (d[4] > 2) return DecodeError::kBadValue;
     Heartbeat h;
-    h.uptime_ms = static_cast<std::uint32_t>(d[0] | (d[1] << 8) | (d[2] << 16) |
-                                             (static_cast<std::uint32_t>(d[3]) << 24));
+    h.uptime_ms = bytes::load_le<std::uint32_t>(d.data());
     h.state = static_cast<NodeState>(d[4]);
     h.version = d[5];
     h.rx_errors = get16(d, 6);

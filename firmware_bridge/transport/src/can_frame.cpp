@@ -1,5 +1,7 @@
 #include "firmware_bridge/transport/can_frame.hpp"
 
+#include "firmware_bridge/bytes/little_endian.hpp"
+
 namespace firmware_bridge::transport {
 namespace {
 constexpr std::uint32_t kExtendedFlag = 0x80000000u;  // CAN_EFF_FLAG
@@ -39,8 +41,7 @@ std::array<std::uint8_t, kCanWireSize> encode_can_frame(const CanFrame& frame) {
   if (frame.extended) can_id |= kExtendedFlag;
   if (frame.remote) can_id |= kRemoteFlag;
   std::array<std::uint8_t, kCanWireSize> out{};
-  for (int i = 0; i < 4; ++i)
-    out[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(can_id >> (8 * i));
+  bytes::store_le(out.data(), can_id);
   out[4] = frame.dlc;
   for (std::size_t i = 0; i < frame.dlc && i < 8; ++i) out[8 + i] = frame.data[i];
   return out;
@@ -49,9 +50,7 @@ std::array<std::uint8_t, kCanWireSize> encode_can_frame(const CanFrame& frame) {
 std::optional<CanFrame> decode_can_frame(std::span<const std::uint8_t> bytes,
                                          CanDecodeError* error) {
   if (bytes.size() != kCanWireSize) return fail(error, CanDecodeError::wrong_size);
-  std::uint32_t can_id = 0;
-  for (int i = 0; i < 4; ++i)
-    can_id |= static_cast<std::uint32_t>(bytes[static_cast<std::size_t>(i)]) << (8 * i);
+  const std::uint32_t can_id = firmware_bridge::bytes::load_le<std::uint32_t>(bytes.data());
   if (can_id & kErrorFlag) return fail(error, CanDecodeError::error_frame);
   CanFrame frame;
   frame.extended = (can_id & kExtendedFlag) != 0;
