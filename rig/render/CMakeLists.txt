@@ -1,9 +1,8 @@
-# Camera renderer: lens models, scene of plain data, per-pixel ray casting onto
+# Camera renderer: cameras from firmware_bridge/camera_model, scene of plain data, per-pixel ray casting onto
 # the (mostly planar) arena, and the sensor's imperfections. Independent of the
 # world simulation: an adapter feeds it poses.
 hilrig_module(NAME rig_render
   SOURCES
-    src/lens.cpp
     src/camera_config.cpp
     src/appearance.cpp
     src/scene.cpp
@@ -11,7 +10,7 @@ hilrig_module(NAME rig_render
     src/sensor_effects.cpp
     src/camera_faults.cpp
     src/camera_device.cpp
-  DEPENDS firmware_bridge_params firmware_bridge_camera Eigen3::Eigen)
+  DEPENDS firmware_bridge_params firmware_bridge_camera firmware_bridge_camera_model Eigen3::Eigen)
 
 hilrig_benchmark(NAME bench_render SOURCES bench/bench_render.cpp DEPENDS rig_render)
 if(TARGET bench_render)

@@ -1,5 +1,5 @@
 hilrig_test(NAME rig_render_test
-  SOURCES lens_test.cpp projection_test.cpp pattern_visibility_test.cpp sensor_effects_test.cpp
+  SOURCES projection_test.cpp pattern_visibility_test.cpp sensor_effects_test.cpp
           appearance_test.cpp camera_faults_test.cpp render_paths_test.cpp render_golden_test.cpp
   DEPENDS rig_render test_support ${OpenCV_LIBS} opencv_calib3d
   LABELS unit)

@@ -1,9 +1,5 @@
 #include "rig/render/camera_config.hpp"
 
-#include <Eigen/Geometry>
-#include <cmath>
-#include <numbers>
-
 #include "firmware_bridge/params/parameter_file.hpp"
 
 namespace rig::render {
@@ -11,28 +7,6 @@ namespace rig::render {
 using firmware_bridge::params::ParameterNode;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-LensModel load_lens(const ParameterNode& node) {
-  LensModel lens;
-  const std::string model = node.choice("model", {"equidistant", "radtan"});
-  lens.type = model == "equidistant" ? LensType::equidistant : LensType::radtan;
-  lens.width_px = static_cast<int>(node.integer("width_px", 16, 16384));
-  lens.height_px = static_cast<int>(node.integer("height_px", 16, 16384));
-  lens.fx_px = node.number("fx_px", 1.0, 1e5);
-  lens.fy_px = node.number("fy_px", 1.0, 1e5);
-  lens.cx_px = node.number("cx_px");
-  lens.cy_px = node.number("cy_px");
-  lens.max_half_angle_rad = node.number("max_half_angle_deg", 1.0, 120.0) * kDeg;
-  if (lens.type == LensType::equidistant) {
-    const char* keys[] = {"k1", "k2", "k3", "k4"};
-    for (int i = 0; i < 4; ++i) lens.distortion[i] = node.number(keys[i]);
-  } else {
-    const char* keys[] = {"k1", "k2", "p1", "p2", "k3"};
-    for (int i = 0; i < 5; ++i) lens.distortion[i] = node.number(keys[i]);
-  }
-  return lens;
-}
 
 SensorModel load_sensor(const ParameterNode& n) {
   SensorModel s;
@@ -52,40 +26,11 @@ SensorModel load_sensor(const ParameterNode& n) {
 }
 }  // namespace
 
-int bytes_per_pixel(PixelFormat format) {
-  return format == PixelFormat::rgb8 ? 3 : 1;
-}
-
-Eigen::Matrix3d mount_rotation(double yaw_rad, double pitch_down_rad, double roll_rad) {
-  // View frame: x along the view, y left, z up; yaw about z, then pitch down
-  // (a positive rotation about y tips x towards -z), then roll about the view.
-  const Eigen::Matrix3d R_body_view = (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
-                                       Eigen::AngleAxisd(pitch_down_rad, Eigen::Vector3d::UnitY()) *
-                                       Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()))
-                                          .toRotationMatrix();
-  // Optical axes in the view frame: x right = -y, y down = -z, z along = x.
-  Eigen::Matrix3d R_view_optical;
-  R_view_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  return R_body_view * R_view_optical;
-}
-
 CameraConfig load_camera_config(const std::filesystem::path& path, double scale) {
-  const ParameterNode root = ParameterNode::load_file(path);
-  const ParameterNode cam = root.child("camera");
+  const ParameterNode cam = ParameterNode::load_file(path).child("camera");
   CameraConfig c;
-  c.name = cam.text("name");
-  c.camera_id = static_cast<std::uint16_t>(cam.integer("camera_id", 0, 65535));
-  c.format = cam.choice("pixel_format", {"mono8", "rgb8"}) == "rgb8" ? PixelFormat::rgb8
-                                                                     : PixelFormat::mono8;
-  c.rate_hz = cam.number("rate_hz", 0.1, 1000.0);
-  c.lens = load_lens(cam.child("lens"));
-  if (scale != 1.0) c.lens = c.lens.scaled(scale);
-  const ParameterNode mount = cam.child("mount");
-  const auto p = mount.numbers("p_body_m", 3);
-  c.mount.p_body_m = Eigen::Vector3d(p[0], p[1], p[2]);
-  c.mount.R_body_camera = mount_rotation(mount.number("yaw_deg", -180, 180) * kDeg,
-                                         mount.number("pitch_down_deg", -90, 90) * kDeg,
-                                         mount.number("roll_deg", -180, 180) * kDeg);
+  static_cast<CameraDescription&>(c) =
+      firmware_bridge::camera_model::load_camera_description(cam, scale);
   c.sensor = load_sensor(cam.child("sensor"));
   return c;
 }

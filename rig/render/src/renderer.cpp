@@ -924,7 +924,7 @@ void Renderer::cull_tiles(const Eigen::Matrix3f& R, const Eigen::Vector3f& camer
 
 Pose camera_pose(const CameraConfig& camera, const Pose& vehicle) {
   Pose out;
-  out.p_world_m = vehicle.p_world_m + vehicle.q_world_body * camera.mount.p_body_m;
+  out.p_world_m = vehicle.p_world_m + vehicle.q_world_body * camera.mount.p_body_camera_m;
   out.q_world_body = vehicle.q_world_body * Eigen::Quaterniond(camera.mount.R_body_camera);
   return out;
 }

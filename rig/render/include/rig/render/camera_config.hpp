@@ -1,6 +1,7 @@
 #pragma once
-// A camera as data: lens, mounting pose on the vehicle, pixel format, rate and
-// the sensor's imperfections, loaded from models/cameras/*.yaml.
+// A camera as the renderer needs it: the shared camera description (lens,
+// mounting pose on the vehicle, pixel format, rate: firmware_bridge/camera_model)
+// and the sensor's imperfections, loaded from models/cameras/*.yaml.
 //
 // Frames: the vehicle body frame is x forward, y left, z up. The mount gives the
 // viewing direction by yaw (about body z), pitch (down is positive, 90 deg looks
@@ -8,27 +9,20 @@
 // frame follows OpenCV (x right, y down, z along the view).
 
 #include <Eigen/Core>
-#include <cstdint>
 #include <filesystem>
-#include <string>
 
-#include "rig/render/lens.hpp"
+#include "firmware_bridge/camera/frame_codec.hpp"
+#include "firmware_bridge/camera_model/camera_description.hpp"
 
 namespace rig::render {
 
-enum class PixelFormat : std::uint16_t { mono8 = 1, rgb8 = 2 };
-
-//! Bytes per pixel of a format.
-int bytes_per_pixel(PixelFormat format);
-
-struct CameraMount {
-  Eigen::Vector3d p_body_m = Eigen::Vector3d::Zero();  //!< optical centre in the body frame [m]
-  Eigen::Matrix3d R_body_camera =
-      Eigen::Matrix3d::Identity();  //!< optical frame axes in the body frame
-};
-
-//! Builds the body-to-optical rotation from a viewing direction (see the file comment).
-Eigen::Matrix3d mount_rotation(double yaw_rad, double pitch_down_rad, double roll_rad);
+using firmware_bridge::camera::bytes_per_pixel;
+using firmware_bridge::camera::PixelFormat;
+using firmware_bridge::camera_model::CameraDescription;
+using firmware_bridge::camera_model::CameraMount;
+using firmware_bridge::camera_model::LensModel;
+using firmware_bridge::camera_model::LensType;
+using firmware_bridge::camera_model::mount_rotation;
 
 //! The sensor between the lens and the bytes: exposure, gain, noise, vignetting.
 struct SensorModel {
@@ -48,14 +42,9 @@ struct SensorModel {
   double black_level_dn = 0;  //!< offset added before quantisation [DN]
 };
 
-struct CameraConfig {
-  std::string name;             //!< e.g. "landing_bottom"
-  std::uint16_t camera_id = 0;  //!< id carried in every frame header
-  PixelFormat format = PixelFormat::mono8;
-  double rate_hz = 40.0;  //!< frame rate [Hz]
-  LensModel lens;
-  CameraMount mount;
-  SensorModel sensor;
+//! The camera file: the shared description plus the sensor.
+struct CameraConfig : CameraDescription {
+  SensorModel sensor;  //!< exposure, gain, noise, vignetting
 };
 
 //! Loads a camera file; `scale` scales the resolution (1 = the file's, 0.25 for quick CI runs).

@@ -1,9 +1,9 @@
-#include "rig/render/lens.hpp"
+#include "firmware_bridge/camera_model/lens.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
 
-namespace rig::render {
+namespace firmware_bridge::camera_model {
 
 namespace {
 constexpr int kNewtonIterations = 30;
@@ -108,4 +108,4 @@ LensModel LensModel::scaled(double factor) const {
   return out;
 }
 
-}  // namespace rig::render
+}  // namespace firmware_bridge::camera_model

@@ -1,6 +1,7 @@
 #pragma once
-// Lens models in OpenCV's conventions, so the autonomy can undistort rendered
-// images with OpenCV's own functions:
+// The lens models of every camera, defined once for the rig's renderer and the
+// autonomy's perception, in OpenCV's conventions (tests/firmware_bridge_camera_model
+// checks them against cv::fisheye and cv::projectPoints):
 //
 //   equidistant  cv::fisheye:  theta = angle off the optical axis,
 //                theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8),
@@ -20,15 +21,21 @@
 #include <array>
 #include <optional>
 
-namespace rig::render {
+namespace firmware_bridge::camera_model {
 
-enum class LensType { equidistant, radtan };
+//! Projection model of a lens.
+enum class LensType {
+  equidistant,  //!< cv::fisheye: k1..k4
+  radtan        //!< pinhole with radial-tangential distortion: k1 k2 p1 p2 k3
+};
 
+//! A lens on its sensor: resolution, intrinsics, distortion and field.
 struct LensModel {
-  LensType type = LensType::radtan;
-  int width_px = 0;   //!< image width [px]
-  int height_px = 0;  //!< image height [px]
-  double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
+  LensType type = LensType::radtan;  //!< projection model
+  int width_px = 0;                  //!< image width [px]
+  int height_px = 0;                 //!< image height [px]
+  double fx_px = 0, fy_px = 0;       //!< focal lengths [px]
+  double cx_px = 0, cy_px = 0;       //!< principal point [px] (pixel centres at integers)
   //! equidistant: k1..k4 (index 4 unused); radtan: k1, k2, p1, p2, k3 (OpenCV order)
   std::array<double, 5> distortion{};
   //! Rays further off the optical axis than this do not reach the sensor [rad]
@@ -45,10 +52,13 @@ struct LensModel {
   //! The same lens for an image scaled by `factor` (intrinsics scaled, distortion kept).
   LensModel scaled(double factor) const;
 
+  //! Number of distortion coefficients the model uses (equidistant 4, radtan 5).
+  int distortion_count() const { return type == LensType::equidistant ? 4 : 5; }
+
   //! Distorted normalised coordinates for a ray at angle theta (equidistant: theta_d(theta)).
   double fisheye_theta_d(double theta) const;
   //! Distorted normalised point of an undistorted one (radtan).
   Eigen::Vector2d radtan_distort(const Eigen::Vector2d& xy) const;
 };
 
-}  // namespace rig::render
+}  // namespace firmware_bridge::camera_model
