@@ -16,4 +16,4 @@ hilrig_module(NAME autonomy_perception
     src/overlay.cpp
     src/pattern_detector.cpp
     src/perception_runner.cpp
-  DEPENDS firmware_bridge_params Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads)
+  DEPENDS firmware_bridge_camera_model firmware_bridge_params Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads)

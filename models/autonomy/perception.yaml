@@ -9,42 +9,19 @@ pattern:
   line_width_m: {value: 0.05, unit: m, min: 0.01, max: 0.5, description: width of the ring and of both cross lines (assumed)}
   height_above_ground_m: {value: 1.7, unit: m, min: 0.0, max: 5.0, description: height of the pattern plane above the ground (paper about 1.7 m; draft rules 1.5 m)}
 
-# Lenses as the renderer and OpenCV model them: fisheye = cv::fisheye equidistant
-# (k1..k4), pinhole = radial-tangential (k1 k2 p1 p2 k3). The mount gives the
-# optical axis in the body frame: yaw from forward towards right, pitch down from
-# the horizontal; image x stays horizontal (to the right) for pitch < 90 deg, and
-# points along body +y at pitch 90 deg (image top towards forward).
-# The intrinsics and mounts must equal models/cameras/landing_{bottom,front}.yaml, with which
-# the rig renders (tests/params checks it); the mount here is in body FRD.
+# The cameras perception uses. Lens (model, intrinsics, distortion, resolution) and
+# mount come from the camera file named here, models/cameras/<camera_file>.yaml,
+# the same description the rig renders with (firmware_bridge/camera_model; that
+# file's body frame is FLU, perception turns the mount into body FRD).
 cameras:
   - name: bottom
     id: {value: 0, unit: "1", min: 0, max: 15, description: camera id carried by detections}
-    lens: {value: fisheye, unit: "1", description: "lens model: fisheye (equidistant) or pinhole (radial-tangential)"}
-    width_px: {value: 1920, unit: px, min: 16, max: 8192, description: image width}
-    height_px: {value: 1200, unit: px, min: 16, max: 8192, description: image height}
-    fx_px: {value: 344.21, unit: px, min: 10, max: 20000, description: focal length x (equidistant 195 deg circle inside 1200 rows)}
-    fy_px: {value: 344.21, unit: px, min: 10, max: 20000, description: focal length y}
-    cx_px: {value: 959.5, unit: px, min: 0, max: 8192, description: principal point x}
-    cy_px: {value: 599.5, unit: px, min: 0, max: 8192, description: principal point y}
-    distortion: {value: [0.01, -0.002, 0.0005, 0.0], unit: "1", description: "cv::fisheye k1 k2 k3 k4"}
-    field_of_view_deg: {value: 195.0, unit: deg, min: 10, max: 220, description: full apex angle of the lens}
-    mount_pitch_down_deg: {value: 90.0, unit: deg, min: -90, max: 90, description: optical axis below the body horizontal}
-    mount_yaw_deg: {value: 0.0, unit: deg, min: -180, max: 180, description: optical axis azimuth from body forward towards right}
-    p_body_camera_m: {value: [0.0, 0.0, 0.12], unit: m, description: camera centre in body FRD (below the body origin)}
+    camera_file: landing_bottom
+    field_of_view_deg: {value: 195.0, unit: deg, min: 10, max: 220, description: "full apex angle of the rays perception uses (at most the lens's, 2 max_half_angle_deg of the camera file; beyond 176 deg the 88 deg limit of normalised coordinates applies)"}
   - name: front
     id: {value: 1, unit: "1", min: 0, max: 15, description: camera id carried by detections}
-    lens: {value: pinhole, unit: "1", description: "lens model: fisheye (equidistant) or pinhole (radial-tangential)"}
-    width_px: {value: 1920, unit: px, min: 16, max: 8192, description: image width}
-    height_px: {value: 1200, unit: px, min: 16, max: 8192, description: image height}
-    fx_px: {value: 1114.7, unit: px, min: 10, max: 20000, description: focal length x (85 deg horizontal field of view)}
-    fy_px: {value: 1114.7, unit: px, min: 10, max: 20000, description: focal length y (square pixels)}
-    cx_px: {value: 959.5, unit: px, min: 0, max: 8192, description: principal point x}
-    cy_px: {value: 599.5, unit: px, min: 0, max: 8192, description: principal point y}
-    distortion: {value: [-0.08, 0.01, 0.0005, -0.0003, 0.0], unit: "1", description: k1 k2 p1 p2 k3 (radial-tangential)}
-    field_of_view_deg: {value: 100.0, unit: deg, min: 10, max: 220, description: full diagonal apex angle used to reject rays}
-    mount_pitch_down_deg: {value: 30.0, unit: deg, min: -90, max: 90, description: optical axis below the body horizontal}
-    mount_yaw_deg: {value: 0.0, unit: deg, min: -180, max: 180, description: optical axis azimuth from body forward towards right}
-    p_body_camera_m: {value: [0.15, 0.0, 0.05], unit: m, description: camera centre in body FRD}
+    camera_file: landing_front
+    field_of_view_deg: {value: 100.0, unit: deg, min: 10, max: 220, description: "full apex angle of the rays perception uses (the image corners are at 96 deg; the lens's field is 120 deg)"}
 
 detector:
   rho_target_px: {value: 60, unit: px, min: 10, max: 400, description: "desired pattern diameter in the bird's-eye image (paper rho)"}

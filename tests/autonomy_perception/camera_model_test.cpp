@@ -1,12 +1,17 @@
-// Camera model and ground frame against independent geometry.
+// Camera model and ground frame against independent geometry: the shared lens
+// model (firmware_bridge/camera_model) against OpenCV's cv::fisheye and
+// cv::projectPoints / cv::undistortPoints, which perception called before.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <opencv2/calib3d.hpp>
+#include <random>
 #include <sstream>
 
 #include "autonomy/perception/ground_frame.hpp"
+#include "firmware_bridge/camera_model/camera_description.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 #include "synthetic_scene.hpp"
 
@@ -18,9 +23,10 @@ using perception_test::attitude;
 TEST(CameraModel, ConfigLoadsBothCamerasWithTheirLensModels) {
   const PerceptionConfig cfg = perception_test::repository_config();
   ASSERT_EQ(cfg.cameras.size(), 2u);
-  EXPECT_EQ(cfg.cameras[0].lens, LensModel::kFisheyeEquidistant);
-  EXPECT_EQ(cfg.cameras[1].lens, LensModel::kPinholeRadTan);
+  EXPECT_EQ(cfg.cameras[0].lens.type, LensType::equidistant);
+  EXPECT_EQ(cfg.cameras[1].lens.type, LensType::radtan);
   EXPECT_NEAR(cfg.cameras[0].max_incidence_rad, 97.5 * M_PI / 180, 1e-9);
+  EXPECT_NEAR(cfg.cameras[1].max_incidence_rad, 50.0 * M_PI / 180, 1e-9);
   // Bottom camera looks down with image top towards forward.
   const Eigen::Matrix3d& R = cfg.cameras[0].R_body_camera;
   EXPECT_TRUE((R * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitZ()));
@@ -29,6 +35,126 @@ TEST(CameraModel, ConfigLoadsBothCamerasWithTheirLensModels) {
   const Eigen::Vector3d axis = cfg.cameras[1].R_body_camera * Eigen::Vector3d::UnitZ();
   EXPECT_NEAR(std::asin(axis.z()), 30.0 * M_PI / 180, 1e-12);
   EXPECT_NEAR(axis.y(), 0.0, 1e-12);
+  // Below and in front of the body origin (FRD: z down).
+  EXPECT_EQ(cfg.cameras[0].p_body_camera_m, Eigen::Vector3d(0.0, 0.0, 0.12));
+  EXPECT_EQ(cfg.cameras[1].p_body_camera_m, Eigen::Vector3d(0.15, 0.0, 0.05));
+}
+
+// The lens and the mount are the camera file's, the one the rig renders with.
+TEST(CameraModel, LensAndMountAreTheCameraFilesOnes) {
+  namespace cm = firmware_bridge::camera_model;
+  const PerceptionConfig cfg = perception_test::repository_config();
+  const std::string cameras = perception_test::repository_root() + "/models/cameras/";
+  for (const auto& [index, file] : {std::pair{0, "landing_bottom"}, {1, "landing_front"}}) {
+    const CameraModel& cam = cfg.cameras[static_cast<std::size_t>(index)];
+    const cm::CameraDescription d = cm::load_camera_description(cameras + file + ".yaml");
+    EXPECT_EQ(cam.lens.type, d.lens.type) << file;
+    EXPECT_EQ(cam.width_px(), d.lens.width_px) << file;
+    EXPECT_EQ(cam.height_px(), d.lens.height_px) << file;
+    EXPECT_EQ(cam.lens.fx_px, d.lens.fx_px) << file;
+    EXPECT_EQ(cam.lens.cy_px, d.lens.cy_px) << file;
+    EXPECT_EQ(cam.lens.distortion, d.lens.distortion) << file;
+    const cm::BodyFrdMount frd = cm::to_body_frd(d.mount);
+    EXPECT_EQ(cam.R_body_camera, frd.R_body_camera) << file;
+    EXPECT_EQ(cam.p_body_camera_m, frd.p_body_camera_m) << file;
+    EXPECT_LE(cam.max_incidence_rad, d.lens.max_half_angle_rad + 1e-12) << file;
+  }
+}
+
+// OpenCV's functions, as perception called them before the shared lens model:
+// the cross-check of project_points and unproject_pixels.
+std::vector<cv::Point2d> opencv_project(const CameraModel& cam,
+                                        const std::vector<cv::Point3d>& p_camera) {
+  std::vector<cv::Point2d> out;
+  if (cam.lens.type == LensType::equidistant) {
+    std::vector<cv::Point2d> normalised;
+    for (const auto& p : p_camera) normalised.emplace_back(p.x / p.z, p.y / p.z);
+    cv::fisheye::distortPoints(normalised, out, cam.K(), cam.D());
+  } else {
+    cv::projectPoints(p_camera, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), cam.K(), cam.D(), out);
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3d> opencv_unproject(const CameraModel& cam,
+                                              const std::vector<cv::Point2d>& pixels) {
+  std::vector<cv::Point2d> normalised;
+  if (cam.lens.type == LensType::equidistant) {
+    cv::fisheye::undistortPoints(
+        pixels, normalised, cam.K(), cam.D(), cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 40, 1e-14));
+  } else {
+    cv::undistortPoints(
+        pixels, normalised, cam.K(), cam.D(), cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 40, 1e-14));
+  }
+  std::vector<Eigen::Vector3d> rays;
+  for (const auto& n : normalised) rays.push_back(Eigen::Vector3d(n.x, n.y, 1.0).normalized());
+  return rays;
+}
+
+// Seeded random directions within the camera's usable field (and 85 deg).
+std::vector<cv::Point3d> random_points(const CameraModel& cam, int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double max_angle = std::min(cam.max_incidence_rad, 85.0 * M_PI / 180);
+  std::vector<cv::Point3d> out;
+  for (int i = 0; i < count; ++i) {
+    const double theta = std::acos(1 - u(rng) * (1 - std::cos(max_angle)));
+    const double phi = 2 * M_PI * u(rng);
+    const double range = 0.5 + 50 * u(rng);
+    out.emplace_back(range * std::sin(theta) * std::cos(phi),
+                     range * std::sin(theta) * std::sin(phi), range * std::cos(theta));
+  }
+  return out;
+}
+
+// project_points / unproject_pixels, the shared lens model and OpenCV called
+// directly agree: to sub-micro-pixels, and rays to 1e-8 rad.
+TEST(CameraModel, ProjectionEqualsOpenCvToSubMicroPixels) {
+  const PerceptionConfig cfg = perception_test::repository_config();
+  for (const double scale : {1.0, 0.5}) {
+    for (const CameraModel& full : cfg.cameras) {
+      const CameraModel cam = full.scaled(scale);
+      const auto points = random_points(cam, 5000, 21);
+      std::vector<cv::Point2d> ours;
+      project_points(cam, points, ours);
+      const auto theirs = opencv_project(cam, points);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        ASSERT_GT(ours[i].x, -1e5) << cam.name << " point " << points[i];
+        EXPECT_NEAR(ours[i].x, theirs[i].x, 1e-7) << cam.name;
+        EXPECT_NEAR(ours[i].y, theirs[i].y, 1e-7) << cam.name;
+        const auto shared =
+            cam.lens.project(Eigen::Vector3d(points[i].x, points[i].y, points[i].z));
+        ASSERT_TRUE(shared.has_value()) << cam.name;
+        EXPECT_NEAR(shared->x(), theirs[i].x, 1e-7) << cam.name;
+        EXPECT_NEAR(shared->y(), theirs[i].y, 1e-7) << cam.name;
+      }
+    }
+  }
+}
+
+TEST(CameraModel, UnprojectionEqualsOpenCvAndRoundTrips) {
+  const PerceptionConfig cfg = perception_test::repository_config();
+  for (const CameraModel& cam : cfg.cameras) {
+    const auto points = random_points(cam, 3000, 23);
+    std::vector<cv::Point2d> px;
+    project_points(cam, points, px);
+    std::vector<Eigen::Vector3d> ours;
+    unproject_pixels(cam, px, ours);
+    const auto theirs = opencv_unproject(cam, px);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3d truth =
+          Eigen::Vector3d(points[i].x, points[i].y, points[i].z).normalized();
+      ASSERT_FALSE(ours[i].isZero()) << cam.name << " pixel " << px[i];
+      EXPECT_LT((ours[i] - truth).norm(), 1e-9) << cam.name << " pixel " << px[i];
+      EXPECT_LT((ours[i] - theirs[i]).norm(), 1e-8) << cam.name << " pixel " << px[i];
+      const auto shared = cam.lens.unproject(Eigen::Vector2d(px[i].x, px[i].y));
+      ASSERT_TRUE(shared.has_value()) << cam.name << " pixel " << px[i];
+      EXPECT_LT((*shared - theirs[i]).norm(), 1e-8) << cam.name << " pixel " << px[i];
+      EXPECT_LT((*shared - truth).norm(), 1e-9) << cam.name << " pixel " << px[i];
+    }
+  }
 }
 
 TEST(CameraModel, UnprojectInvertsOpenCvProjectionForBothLenses) {
@@ -70,7 +196,7 @@ TEST(CameraModel, FisheyeRaysBeyondNinetyDegreesAreRejectedNotFolded) {
   EXPECT_LT(px[0].x, 0);
   // A pixel near the edge of the image circle (about 96 deg) unprojects to nothing.
   std::vector<Eigen::Vector3d> back;
-  unproject_pixels(cam, {cv::Point2d(cam.cx_px + 590, cam.cy_px)}, back);
+  unproject_pixels(cam, {cv::Point2d(cam.lens.cx_px + 590, cam.lens.cy_px)}, back);
   EXPECT_TRUE(back[0].isZero());
 }
 
@@ -110,22 +236,25 @@ TEST(PerceptionConfig, BadFilesAreReportedWithFileLineAndKey) {
   std::stringstream text;
   text << in.rdbuf();
   const std::string good = text.str();
-  auto error_of = [](const std::string& yaml) -> std::string {
+  const std::string cameras = perception_test::repository_root() + "/models/cameras";
+  auto error_of = [&](const std::string& yaml) -> std::string {
     try {
-      autonomy::perception::load_perception_config(ParameterNode::load_text(yaml, "p.yaml"));
+      autonomy::perception::load_perception_config(ParameterNode::load_text(yaml, "p.yaml"),
+                                                   cameras);
     } catch (const ParameterError& e) {
       return e.what();
     }
     return "";
   };
   EXPECT_EQ(error_of(good), "");
-  std::string bad_lens = good;
-  bad_lens.replace(bad_lens.find("value: fisheye"), 14, "value: fishy");
-  EXPECT_NE(error_of(bad_lens).find("lens"), std::string::npos) << error_of(bad_lens);
-  std::string bad_dist = good;
-  const std::string distortion = "[0.01, -0.002, 0.0005, 0.0]";
-  bad_dist.replace(bad_dist.find(distortion), distortion.size(), "[0.02]");
-  EXPECT_NE(error_of(bad_dist).find("distortion"), std::string::npos) << error_of(bad_dist);
+  std::string bad_file = good;
+  bad_file.replace(bad_file.find("camera_file: landing_front"), 26, "camera_file: landing_rear");
+  EXPECT_NE(error_of(bad_file).find("camera_file"), std::string::npos) << error_of(bad_file);
+  std::string wide = good;
+  // The front lens's field is 120 deg: perception cannot use more.
+  wide.replace(wide.find("field_of_view_deg: {value: 100.0"), 32,
+               "field_of_view_deg: {value: 130.0");
+  EXPECT_NE(error_of(wide).find("field_of_view_deg"), std::string::npos) << error_of(wide);
   std::string bad_range = good;
   bad_range.replace(bad_range.find("rho_min_px: {value: 20"), 22, "rho_min_px: {value: 2");
   EXPECT_NE(error_of(bad_range).find("p.yaml:"), std::string::npos) << error_of(bad_range);

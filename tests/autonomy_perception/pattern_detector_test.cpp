@@ -270,10 +270,10 @@ TEST(PatternDetector, BadInputIsCountedAndAnsweredWithNothing) {
   const CameraModel& cam = cfg.cameras[0];
   PatternDetector det(cam, cfg.pattern, cfg.detector);
   const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  const cv::Mat good(cam.height_px, cam.width_px, CV_8UC1, cv::Scalar(128));
+  const cv::Mat good(cam.height_px(), cam.width_px(), CV_8UC1, cv::Scalar(128));
   EXPECT_FALSE(det.detect(cv::Mat(), 0, q, 8).has_value());
   EXPECT_FALSE(det.detect(cv::Mat(100, 100, CV_8UC1, cv::Scalar(0)), 0, q, 8).has_value());
-  EXPECT_FALSE(det.detect(cv::Mat(cam.height_px, cam.width_px, CV_8UC3), 0, q, 8).has_value());
+  EXPECT_FALSE(det.detect(cv::Mat(cam.height_px(), cam.width_px(), CV_8UC3), 0, q, 8).has_value());
   EXPECT_FALSE(det.detect(good, 0, Eigen::Quaterniond(NAN, 0, 0, 0), 8).has_value());
   EXPECT_FALSE(det.detect(good, 0, Eigen::Quaterniond(0, 0, 0, 0), 8).has_value());
   EXPECT_FALSE(det.detect(good, 0, q, NAN).has_value());

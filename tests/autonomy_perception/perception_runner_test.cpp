@@ -54,7 +54,8 @@ TEST(PerceptionRunner, BothCamerasDetectOnTheirOwnThreads) {
 TEST(PerceptionRunner, ANewerFrameReplacesOneNotYetStarted) {
   const PerceptionConfig cfg = perception_test::repository_config();
   PerceptionRunner runner(cfg);
-  const cv::Mat grey(cfg.cameras[0].height_px, cfg.cameras[0].width_px, CV_8UC1, cv::Scalar(120));
+  const cv::Mat grey(cfg.cameras[0].height_px(), cfg.cameras[0].width_px(), CV_8UC1,
+                     cv::Scalar(120));
   for (int i = 0; i < 20; ++i)
     runner.submit({grey, 0.001 * i, cfg.cameras[0].id, {1, 0, 0, 0}, 8.0});
   runner.wait_idle();

@@ -10,7 +10,7 @@
 namespace perception_test {
 
 using autonomy::perception::CameraModel;
-using autonomy::perception::LensModel;
+using autonomy::perception::LensType;
 using autonomy::perception::PatternGeometry;
 
 namespace {
@@ -98,7 +98,7 @@ void project(const CameraModel& camera, const std::vector<cv::Point3d>& pts,
   if (in.empty()) return;
   std::vector<cv::Point2d> out;
   const cv::Vec3d zero(0, 0, 0);
-  if (camera.lens == LensModel::kFisheyeEquidistant) {
+  if (camera.lens.type == LensType::equidistant) {
     cv::fisheye::projectPoints(in, out, zero, zero, camera.K(), camera.D());
   } else {
     cv::projectPoints(in, zero, zero, camera.K(), camera.D(), out);
@@ -113,7 +113,7 @@ void draw_object(const CameraModel& camera, const CameraPose& cp, const PatternG
   const Eigen::Vector3d c_cam = cp.R_camera_ground * (centre - cp.p_ground_camera_m);
   const double dist = c_cam.norm() - ext;
   if (c_cam.norm() <= 0) return;
-  const double f = std::max(camera.fx_px, camera.fy_px);
+  const double f = std::max(camera.lens.fx_px, camera.lens.fy_px);
   // Finest pixel footprint: the nearest point at the lens's largest magnification.
   double step = std::max(dist, 0.05) / (f * kSamplesPerPixel * 1.5);
   const double n_side = 2 * ext / step;
@@ -142,7 +142,8 @@ void draw_object(const CameraModel& camera, const CameraPose& cp, const PatternG
     for (std::size_t k = 0; k < px.size(); ++k) {
       const int u = static_cast<int>(std::lround(px[k].x));
       const int v = static_cast<int>(std::lround(px[k].y));
-      if (px[k].x < 0 || u < 0 || v < 0 || u >= camera.width_px || v >= camera.height_px) continue;
+      if (px[k].x < 0 || u < 0 || v < 0 || u >= camera.width_px() || v >= camera.height_px())
+        continue;
       sum.at<float>(v, u) += values[k];
       count.at<float>(v, u) += 1.0f;
     }
@@ -170,7 +171,7 @@ Eigen::Quaterniond attitude(double roll_rad, double pitch_rad, double yaw_rad) {
 cv::Mat render(const CameraModel& camera, const BodyPose& pose, const PatternGeometry& geometry,
                const std::vector<PlanarObject>& objects, const RenderOptions& options) {
   cv::RNG rng(options.seed);
-  const cv::Size size(camera.width_px, camera.height_px);
+  const cv::Size size(camera.width_px(), camera.height_px());
   // Sand: blobs of a few scales, grain, glints.
   cv::Mat ground(size, CV_32FC1, cv::Scalar(options.sand_mean));
   for (int scale : {64, 16, 4}) {

@@ -137,8 +137,8 @@ std::optional<NavigationSample> TargetTracker::navigation_at(double t_s) const {
 
 bool TargetTracker::submit(Camera& camera, camera_source::CameraFrame& frame) {
   const auto image = grey_image(frame);
-  const double scale = static_cast<double>(frame.width) / camera.model.width_px;
-  if (!image || std::lround(camera.model.height_px * scale) != frame.height) {
+  const double scale = static_cast<double>(frame.width) / camera.model.width_px();
+  if (!image || std::lround(camera.model.height_px() * scale) != frame.height) {
     ++stats_.frames_bad;
     return false;
   }

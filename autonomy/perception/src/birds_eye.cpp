@@ -71,7 +71,7 @@ void render_birds_eye(const cv::Mat& source, const CameraModel& camera,
   project_points(camera, rays, nodes_d);
   // A cell is interpolated only if its four nodes are on the lens and near the
   // image (the fixed-point map must not overflow 16 bits).
-  const double lim_x = camera.width_px + 4.0 * s, lim_y = camera.height_px + 4.0 * s;
+  const double lim_x = camera.width_px() + 4.0 * s, lim_y = camera.height_px() + 4.0 * s;
   std::vector<cv::Point2f> nodes(nodes_d.size());
   std::vector<unsigned char> ok(nodes_d.size());
   for (std::size_t n = 0; n < nodes_d.size(); ++n) {

@@ -17,12 +17,12 @@ double usable_incidence(const CameraModel& camera) {
 }
 
 // Equidistant distorted angle theta_d(theta) of cv::fisheye.
-double fisheye_theta_d(const std::vector<double>& k, double theta) {
+double fisheye_theta_d(const CameraModel& camera, double theta) {
   const double t2 = theta * theta;
   double poly = 1.0;
   double power = t2;
-  for (double ki : k) {
-    poly += ki * power;
+  for (int i = 0; i < camera.lens.distortion_count(); ++i) {
+    poly += camera.lens.distortion[static_cast<std::size_t>(i)] * power;
     power *= t2;
   }
   return theta * poly;
@@ -31,24 +31,14 @@ double fisheye_theta_d(const std::vector<double>& k, double theta) {
 }  // namespace
 
 cv::Matx33d CameraModel::K() const {
-  return {fx_px, 0.0, cx_px, 0.0, fy_px, cy_px, 0.0, 0.0, 1.0};
+  return {lens.fx_px, 0.0, lens.cx_px, 0.0, lens.fy_px, lens.cy_px, 0.0, 0.0, 1.0};
 }
 
 cv::Mat CameraModel::D() const {
-  cv::Mat d(1, static_cast<int>(distortion.size()), CV_64F);
-  for (std::size_t i = 0; i < distortion.size(); ++i)
-    d.at<double>(0, static_cast<int>(i)) = distortion[i];
+  const int n = lens.distortion_count();
+  cv::Mat d(1, n, CV_64F);
+  for (int i = 0; i < n; ++i) d.at<double>(0, i) = lens.distortion[static_cast<std::size_t>(i)];
   return d;
-}
-
-Eigen::Matrix3d mount_rotation(double pitch_down_rad, double yaw_rad) {
-  const Eigen::Vector3d z(std::cos(pitch_down_rad) * std::cos(yaw_rad),
-                          std::cos(pitch_down_rad) * std::sin(yaw_rad), std::sin(pitch_down_rad));
-  const Eigen::Vector3d x(-std::sin(yaw_rad), std::cos(yaw_rad), 0.0);
-  const Eigen::Vector3d y = z.cross(x);
-  Eigen::Matrix3d r;
-  r << x, y, z;
-  return r;
 }
 
 void project_points(const CameraModel& camera, const std::vector<cv::Point3d>& p_camera,
@@ -64,7 +54,7 @@ void project_points(const CameraModel& camera, const std::vector<cv::Point3d>& p
   }
   if (index.empty()) return;
   std::vector<cv::Point2d> out;
-  if (camera.lens == LensModel::kFisheyeEquidistant) {
+  if (camera.lens.type == LensType::equidistant) {
     std::vector<cv::Point2d> normalised;
     normalised.reserve(index.size());
     for (int i : index)
@@ -85,20 +75,20 @@ void unproject_pixels(const CameraModel& camera, const std::vector<cv::Point2d>&
   if (pixels.empty()) return;
   const double max_incidence = usable_incidence(camera);
   std::vector<cv::Point2d> normalised;
-  if (camera.lens == LensModel::kFisheyeEquidistant) {
+  if (camera.lens.type == LensType::equidistant) {
     cv::fisheye::undistortPoints(pixels, normalised, camera.K(), camera.D());
   } else {
     cv::undistortPoints(
         pixels, normalised, camera.K(), camera.D(), cv::noArray(), cv::noArray(),
         cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 40, 1e-12));
   }
-  const double theta_d_max = fisheye_theta_d(camera.distortion, max_incidence);
+  const double theta_d_max = fisheye_theta_d(camera, max_incidence);
   const double cos_max = std::cos(max_incidence);
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    if (camera.lens == LensModel::kFisheyeEquidistant) {
+    if (camera.lens.type == LensType::equidistant) {
       // Past theta_d_max OpenCV's inversion folds back; reject before it does.
-      const double xd = (pixels[i].x - camera.cx_px) / camera.fx_px;
-      const double yd = (pixels[i].y - camera.cy_px) / camera.fy_px;
+      const double xd = (pixels[i].x - camera.lens.cx_px) / camera.lens.fx_px;
+      const double yd = (pixels[i].y - camera.lens.cy_px) / camera.lens.fy_px;
       if (std::hypot(xd, yd) > theta_d_max) continue;
     }
     const Eigen::Vector3d ray = Eigen::Vector3d(normalised[i].x, normalised[i].y, 1.0).normalized();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware_bridge/camera_model/camera_description.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 
 namespace autonomy::perception {
@@ -12,28 +13,28 @@ namespace {
 constexpr double kDegToRad = M_PI / 180.0;
 }
 
-CameraModel load_camera(const ParameterNode& node) {
+CameraModel load_camera(const ParameterNode& node, const std::filesystem::path& cameras_dir) {
+  namespace cm = firmware_bridge::camera_model;
   CameraModel c;
   c.name = node.text("name");
   c.id = static_cast<int>(node.integer("id", 0, 255));
-  const std::string lens = node.choice("lens", {"fisheye", "pinhole"});
-  c.lens = lens == "fisheye" ? LensModel::kFisheyeEquidistant : LensModel::kPinholeRadTan;
-  c.width_px = static_cast<int>(node.integer("width_px", 16, 8192));
-  c.height_px = static_cast<int>(node.integer("height_px", 16, 8192));
-  c.fx_px = node.number("fx_px", 1e-3, 1e6);
-  c.fy_px = node.number("fy_px", 1e-3, 1e6);
-  c.cx_px = node.number("cx_px");
-  c.cy_px = node.number("cy_px");
-  c.distortion = node.numbers("distortion", c.lens == LensModel::kFisheyeEquidistant ? 4 : 5);
-  c.max_incidence_rad = 0.5 * node.number("field_of_view_deg", 1.0, 359.0) * kDegToRad;
-  c.R_body_camera = mount_rotation(node.number("mount_pitch_down_deg", -90.0, 90.0) * kDegToRad,
-                                   node.number("mount_yaw_deg") * kDegToRad);
-  const auto p = node.numbers("p_body_camera_m", 3);
-  c.p_body_camera_m = Eigen::Vector3d(p[0], p[1], p[2]);
+  const std::string file = node.text("camera_file");
+  const std::filesystem::path path = cameras_dir / (file + ".yaml");
+  if (!std::filesystem::exists(path)) {
+    node.fail("camera_file", "a camera in " + cameras_dir.string() + " (no " + path.string() + ")");
+  }
+  const cm::CameraDescription camera = cm::load_camera_description(path);
+  c.lens = camera.lens;
+  const cm::BodyFrdMount mount = cm::to_body_frd(camera.mount);
+  c.R_body_camera = mount.R_body_camera;
+  c.p_body_camera_m = mount.p_body_camera_m;
+  const double max_fov_deg = 2.0 * camera.lens.max_half_angle_rad / kDegToRad;
+  c.max_incidence_rad = 0.5 * node.number("field_of_view_deg", 1.0, max_fov_deg + 1e-9) * kDegToRad;
   return c;
 }
 
-PerceptionConfig load_perception_config(const ParameterNode& root) {
+PerceptionConfig load_perception_config(const ParameterNode& root,
+                                        const std::filesystem::path& cameras_dir) {
   PerceptionConfig cfg;
   const ParameterNode pat = root.child("pattern");
   cfg.pattern.platform_side_m = pat.number("platform_side_m", 1e-3, 100.0);
@@ -77,12 +78,15 @@ PerceptionConfig load_perception_config(const ParameterNode& root) {
 
   const ParameterNode cams = root.child("cameras");
   if (!cams.is_sequence()) cams.fail("", "a list of cameras");
-  for (std::size_t i = 0; i < cams.size(); ++i) cfg.cameras.push_back(load_camera(cams.element(i)));
+  for (std::size_t i = 0; i < cams.size(); ++i)
+    cfg.cameras.push_back(load_camera(cams.element(i), cameras_dir));
   return cfg;
 }
 
 PerceptionConfig load_perception_config(const std::filesystem::path& path) {
-  return load_perception_config(ParameterNode::load_file(path));
+  // models/autonomy/perception.yaml names the camera files of models/cameras/.
+  return load_perception_config(ParameterNode::load_file(path),
+                                path.parent_path().parent_path() / "cameras");
 }
 
 }  // namespace autonomy::perception

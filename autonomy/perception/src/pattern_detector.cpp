@@ -15,7 +15,7 @@ constexpr double kVotesPerRingPixel = 2.0;
 bool valid_input(const cv::Mat& image, const CameraModel& camera, const Eigen::Quaterniond& q,
                  double height_m) {
   if (image.empty() || image.type() != CV_8UC1) return false;
-  if (image.cols != camera.width_px || image.rows != camera.height_px) return false;
+  if (image.cols != camera.width_px() || image.rows != camera.height_px()) return false;
   if (!q.coeffs().allFinite() || q.norm() < 0.5 || q.norm() > 2.0) return false;
   return std::isfinite(height_m);
 }

@@ -44,8 +44,8 @@ ResolutionRegion RegionFinder::find(const CameraModel& camera, const GroundAlign
                                     const PatternGeometry& pattern, const DetectorParams& params) {
   ResolutionRegion out;
   const int k = params.grid_stride_px;
-  const int nx = camera.width_px / k;
-  const int ny = camera.height_px / k;
+  const int nx = camera.width_px() / k;
+  const int ny = camera.height_px() / k;
   if (nx < 2 || ny < 2 || frame.height_m <= 0.0) return out;
   out.nodes_total = nx * ny;
   grid_px_.resize(static_cast<std::size_t>(nx) * ny);

@@ -67,11 +67,15 @@ struct PerceptionConfig {
   std::vector<CameraModel> cameras;  //!< cameras in file order
 };
 
-//! Reads a camera entry (intrinsics, lens, mount).
-CameraModel load_camera(const firmware_bridge::params::ParameterNode& node);
-//! Reads the whole file; throws firmware_bridge::params::ParameterError naming file and line.
+//! Reads a camera entry: its name, id and usable field, and the lens and mount
+//! of the camera file it names (`camera_file`: <cameras_dir>/<camera_file>.yaml).
+CameraModel load_camera(const firmware_bridge::params::ParameterNode& node,
+                        const std::filesystem::path& cameras_dir);
+//! Reads the whole file, and the camera files it names from models/cameras/ next to
+//! its folder; throws firmware_bridge::params::ParameterError naming file and line.
 PerceptionConfig load_perception_config(const std::filesystem::path& path);
-//! Same from an already parsed document.
-PerceptionConfig load_perception_config(const firmware_bridge::params::ParameterNode& root);
+//! Same from an already parsed document, with the camera files in `cameras_dir`.
+PerceptionConfig load_perception_config(const firmware_bridge::params::ParameterNode& root,
+                                        const std::filesystem::path& cameras_dir);
 
 }  // namespace autonomy::perception
