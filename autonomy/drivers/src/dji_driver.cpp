@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "firmware_bridge/dji/timing.hpp"
+
 namespace autonomy::drivers {
 
 namespace dji = firmware_bridge::dji;
@@ -12,7 +14,6 @@ using std::chrono::nanoseconds;
 namespace {
 
 constexpr std::uint8_t kFirstAckSession = 2;  // sessions 2-31 want an ACK
-constexpr double kNsPerTickS = 1.0 / 400.0;
 constexpr std::size_t kReadChunk = 512;
 constexpr int kMaxReadsPerPoll = 64;  // bounds the work of one poll()
 constexpr int kMaxWriteAttempts = 20;
@@ -272,7 +273,7 @@ void DjiDriver::handle_broadcast(std::span<const std::uint8_t> payload) {
   b.data = *fd;
   b.received = port_.now();
   if (fd->has(dji::BroadcastItem::time)) {
-    b.fc_time_s = fd->time.ticks * kNsPerTickS + fd->time.ns * 1e-9;
+    b.fc_time_s = dji::seconds(fd->time);
   } else if (latest_) {
     b.fc_time_s = latest_->fc_time_s;
   }

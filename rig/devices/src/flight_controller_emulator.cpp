@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "firmware_bridge/dji/timing.hpp"
+
 namespace rig::devices {
 
 namespace dji = firmware_bridge::dji;
@@ -13,9 +15,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::int64_t kNsPerS = 1'000'000'000;
-// Broadcast time base: 400 ticks per second; the fastest item rate is 100 Hz.
-constexpr std::int64_t kNsPerTick = kNsPerS / 400;
-constexpr std::int64_t kBroadcastPeriodNs = kNsPerS / 100;
+// Broadcast schedule: one slot per period of the fastest item rate
+// (firmware_bridge/dji/timing.hpp).
+constexpr std::int64_t kBroadcastPeriodNs = kNsPerS / dji::kMaxBroadcastHz;
 // RC channel values on the wire.
 constexpr std::int16_t kRcModeP = -8000, kRcModeA = 0, kRcModeF = 8000;
 constexpr std::int16_t kGearUp = -10000, kGearDown = -4545;
@@ -462,7 +464,8 @@ void FlightControllerEmulator::run_broadcasts(const FcVehicleState& s, std::int6
     std::uint16_t flag = 0;
     for (std::size_t i = 0; i < dji::kBroadcastItems; ++i) {
       const unsigned hz = rates_hz_[i];
-      if (hz != 0 && tick_index_ % (100U / hz) == 0) flag |= static_cast<std::uint16_t>(1U << i);
+      if (hz != 0 && tick_index_ % (dji::kMaxBroadcastHz / hz) == 0)
+        flag |= static_cast<std::uint16_t>(1U << i);
     }
     ++tick_index_;
     if (flag == 0) continue;
@@ -481,8 +484,8 @@ dji::FlightData FlightControllerEmulator::make_broadcast(const FcVehicleState& s
   dji::FlightData fd;
   fd.flag = flag;
   const std::int64_t since_ns = tick_ns - t0_ns_;
-  fd.time.ticks = static_cast<std::uint32_t>(since_ns / kNsPerTick);
-  fd.time.ns = static_cast<std::uint32_t>(since_ns % kNsPerTick);
+  fd.time.ticks = static_cast<std::uint32_t>(since_ns / dji::kNsPerTick);
+  fd.time.ns = static_cast<std::uint32_t>(since_ns % dji::kNsPerTick);
   const auto& q = s.q_ground_body;
   fd.q_ground_body = {static_cast<float>(q.w()), static_cast<float>(q.x()),
                       static_cast<float>(q.y()), static_cast<float>(q.z())};
