@@ -12,3 +12,10 @@ gnss_correction:
   max_field_mismatch_m: {value: 1.0, unit: m, min: 0.0, max: 1000.0, description: messages whose field centre lies farther than this from the configured one are refused (another field or a misconfigured station)}
   max_bearing_mismatch_deg: {value: 1.0, unit: deg, min: 0.0, max: 180.0, description: messages whose field x bearing differs from the configured one by more than this are refused}
   adopt_grid_s: {value: 0.25, unit: s, min: 0.02, max: 10.0, description: "a received correction is adopted at the first control step of each cell of this length in flight-controller time, so a datagram delivered up to a cell late (loopback UDP trailing the pty under load) changes nothing and lockstep runs repeat exactly; the 1 Hz offset changes slowly"}
+
+# Periodic work, in flight-controller time from the first control step (the same rates
+# whatever the control period; each a whole number of control periods).
+schedule:
+  downlink_period_s: {value: 0.2, unit: s, min: 0.005, max: 60.0, description: "one downlink message per window of this length (5 Hz), sent on the window's last control step so it carries the whole window; a step with mission events sends one at once"}
+  status_log_period_s: {value: 1.0, unit: s, min: 0.005, max: 600.0, description: "with --verbose, the mission state, flight status and position are logged on the first control step of each window of this length"}
+  summary_log_period_s: {value: 5.0, unit: s, min: 0.005, max: 3600.0, description: "the payload node's counters (and with --verbose the perception's) are logged on the first control step of each window of this length"}
