@@ -1,7 +1,7 @@
 hilrig_test(NAME autonomy_app_test
   SOURCES gnss_correction_test.cpp step_trigger_test.cpp periodic_schedule_test.cpp
           step_inputs_test.cpp flight_time_limit_test.cpp command_composition_test.cpp
-          downlink_composer_test.cpp
+          downlink_composer_test.cpp autonomy_config_test.cpp
   DEPENDS autonomy_app
   LABELS unit)
 

@@ -45,6 +45,8 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
     c.perception_synchronous = root.child("perception").boolean("synchronous");
   if (root.has("max_flight_time_s"))
     c.max_flight_time_s = root.number("max_flight_time_s", 1, 7200);
+  if (root.has("control_period_s"))
+    c.control_period_s = root.number("control_period_s", 0.0025, 1.0);
   try {
     c.validate();
   } catch (const std::invalid_argument& e) {

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <thread>
 
+#include "autonomy/app/command_composition.hpp"
+#include "autonomy/app/step_inputs.hpp"
 #include "firmware_bridge/transport/uri.hpp"
 
 namespace autonomy::app {
@@ -20,16 +22,24 @@ std::atomic<bool> OnboardApp::stop_requested_{false};
 
 namespace {
 
-constexpr double kTicksPerSecond = 400.0;  // the DJI broadcast's time unit
+ParameterNode fc_parameters(const AutonomyConfig& c) {
+  return ParameterNode::load_file(c.models_dir / "devices/flight_controller.yaml");
+}
 
-drivers::DjiDriverConfig driver_config(const AutonomyConfig& c) {
+drivers::DjiDriverConfig driver_config(const AutonomyConfig& c, const ParameterNode& fc_params) {
   drivers::DjiDriverConfig d;
   d.app_id = c.app_id;
   d.app_key_hex = c.app_key_hex;
   d.bundle_id = "hilrig.autonomy." + c.vehicle;
-  d.load_timing(
-      ParameterNode::load_file(c.models_dir / "devices/flight_controller.yaml").child("driver"));
+  d.load_timing(fc_params.child("driver"));
+  if (c.control_period_s) d.control_period_s = *c.control_period_s;
   return d;
+}
+
+// The configured rate, else the N1's.
+std::uint32_t fc_baud(const AutonomyConfig& c, const ParameterNode& fc_params) {
+  if (c.fc_baud) return *c.fc_baud;
+  return static_cast<std::uint32_t>(fc_params.child("serial").integer("baud_rate", 9600, 1000000));
 }
 
 firmware_bridge::field_frame::FieldFrame field_of(const AutonomyConfig& c) {
@@ -37,14 +47,27 @@ firmware_bridge::field_frame::FieldFrame field_of(const AutonomyConfig& c) {
           c.field_x_bearing_deg * std::numbers::pi / 180.0};
 }
 
+std::string status_line(const std::string& state, const FcState& s) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%s: flight status %d, p = (%.2f, %.2f, %.2f) m", state.c_str(),
+                static_cast<int>(s.status), s.mav.p_world_m[0], s.mav.p_world_m[1],
+                s.mav.p_world_m[2]);
+  return line;
+}
+
 }  // namespace
 
 OnboardApp::OnboardApp(AutonomyConfig config)
     : config_(std::move(config)),
+      fc_params_(fc_parameters(config_)),
       field_(field_of(config_)),
-      serial_({.path = config_.fc_device, .baud_rate = config_.fc_baud}),
+      serial_({.path = config_.fc_device, .baud_rate = fc_baud(config_, fc_params_)}),
       clock_port_(serial_, 500ms),
-      driver_(clock_port_, driver_config(config_)),
+      driver_(clock_port_, driver_config(config_, fc_params_)),
+      step_trigger_(
+          control_timing(fc_params_, driver_config(config_, fc_params_), config_.control_period_s)),
+      schedule_(ScheduleParams::load(config_.models_dir / "autonomy/onboard.yaml")),
+      flight_time_limit_(config_.max_flight_time_s),
       mpc_(planning::MpcParameters::load_file(config_.models_dir / "autonomy/navigation.yaml")),
       mission_(missions::LandingMissionParams::load_file(config_.models_dir /
                                                          "autonomy/landing_mission.yaml")) {
@@ -71,6 +94,7 @@ OnboardApp::OnboardApp(AutonomyConfig config)
     const auto uri = transport::parse_device_uri(*config_.downlink);
     downlink_.emplace();
     downlink_to_ = transport::UdpAddress{uri.host, uri.port};
+    downlink_composer_.emplace(config_.vehicle);
   }
   if (config_.corrections) {
     const auto uri = transport::parse_device_uri(*config_.corrections);
@@ -138,8 +162,8 @@ std::string OnboardApp::payload_summary() const {
 }
 
 void OnboardApp::log(const std::string& line) const {
-  const double t =
-      last_step_period_ ? *last_step_period_ * ticks_per_period_ / kTicksPerSecond : 0.0;
+  const auto period = step_trigger_.last_period();
+  const double t = period ? step_trigger_.timing().period_start_s(*period) : 0.0;
   std::fprintf(stderr, "[autonomy %s t=%.2f] %s\n", config_.vehicle.c_str(), t, line.c_str());
 }
 
@@ -182,17 +206,8 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
         {s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
          Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1], s.mav.p_world_m[2])});
   }
-  const std::uint32_t ticks = b.data.time.ticks;
-  const std::uint32_t period = ticks / ticks_per_period_;
-  // The step runs on the broadcast that closes its period: the next broadcast
-  // would start a new one. If that one was lost, the first of a later period
-  // stands in for it, so a lost frame costs latency, not a step.
-  const bool closes = (ticks + ticks_per_broadcast_) % ticks_per_period_ == 0;
-  const bool skipped = last_step_period_ && period > *last_step_period_ + 1;
-  if ((closes || skipped) && (!last_step_period_ || period > *last_step_period_)) {
-    last_step_period_ = period;
-    due_steps_.push_back(fc_state_from_broadcast(*driver_.latest(), field_));
-  }
+  if (const auto period = step_trigger_.on_broadcast(b.data.time.ticks))
+    due_steps_.push_back({*period, fc_state_from_broadcast(*driver_.latest(), field_)});
 }
 
 void OnboardApp::carry_out(missions::FcRequest r) {
@@ -216,109 +231,72 @@ void OnboardApp::carry_out(missions::FcRequest r) {
   if (!result) log("request failed: " + result.message);
 }
 
-void OnboardApp::control_step(const FcState& raw) {
-  loop_.run_once(
-      0ms);  // foot switches, corrections and anything else stamped before this broadcast
-  FcState s = raw;
+// The tracker's part of a step: the target predicted to the step's time, the newest
+// detections queued for the downlink, and the visually corrected height in `s`.
+std::optional<missions::TargetEstimate> OnboardApp::track_target(FcState& s) {
+  if (!tracker_) return std::nullopt;
+  auto target = tracker_->step(s.t_s);
+  if (downlink_composer_) downlink_composer_->add_detections(tracker_->last_detections());
+  // The mission, the MPC and the downlink use the visually corrected height; the N1
+  // only gets climb rates, so the offset never reaches it.
+  s.mav.p_world_m[2] += tracker_->height_offset_m();
+  if (tracker_->height_corrected() && !height_correction_logged_) {
+    height_correction_logged_ = true;
+    char line[96];
+    std::snprintf(line, sizeof line, "visual height correction starts: offset %+.2f m",
+                  tracker_->height_offset_m());
+    log(line);
+  }
+  return target;
+}
+
+void OnboardApp::log_periodic(const DueWork& due, const FcState& s,
+                              const missions::MissionOutputs& out) {
+  if (payload_ && due.summary_log) log(payload_summary());
+  if (config_.verbose && due.status_log) log(status_line(out.state, s));
+  if (config_.verbose && tracker_ && due.summary_log) log("perception: " + tracker_->summary());
+}
+
+void OnboardApp::control_step(const DueStep& step) {
+  // Foot switches, corrections and anything else stamped before this broadcast.
+  loop_.run_once(0ms);
+  FcState s = step.state;
   if (correction_) {
-    const auto change = correction_->step(s.t_s);
-    if (change != GnssCorrection::Change::none) {
-      const Eigen::Vector2d o = correction_->offset_field_m();
-      char line[160];
-      if (change == GnssCorrection::Change::started) {
-        std::snprintf(line, sizeof line,
-                      "GNSS corrections from the base station start: offset (%.2f, %.2f) m", o.x(),
-                      o.y());
-      } else {
-        std::snprintf(line, sizeof line,
-                      "GNSS corrections stop: none for %.1f s; using the raw GNSS position",
-                      correction_->params().stale_timeout_s);
-      }
-      log(line);
-    }
-    correction_->apply(s.mav);
+    if (const auto line = correct_position(*correction_, s.t_s, s.mav)) log(*line);
   }
-  missions::MissionInputs in;
-  in.t_s = s.t_s;
-  in.mav = s.mav;
-  in.fc_status = s.status;
-  in.has_authority = driver_.has_authority();
-  if (tracker_) {
-    last_target_ = tracker_->step(s.t_s);
-    in.target = last_target_;
-    if (downlink_) {  // the newest detections go down with the next message
-      const auto& fused = tracker_->last_detections();
-      pending_detections_.insert(pending_detections_.end(), fused.begin(), fused.end());
-      const std::size_t keep = firmware_bridge::telemetry::kMaxDownlinkDetections;
-      if (pending_detections_.size() > keep)
-        pending_detections_.erase(pending_detections_.begin(), pending_detections_.end() - keep);
-    }
-    // The mission, the MPC and the downlink use the visually corrected height; the N1
-    // only gets climb rates, so the offset never reaches it.
-    s.mav.p_world_m[2] += tracker_->height_offset_m();
-    in.mav = s.mav;
-    if (tracker_->height_corrected() && !height_correction_logged_) {
-      height_correction_logged_ = true;
-      char line[96];
-      std::snprintf(line, sizeof line, "visual height correction starts: offset %+.2f m",
-                    tracker_->height_offset_m());
-      log(line);
-    }
-  }
-  if (feet_ && feet_->switches()) {
-    std::array<bool, 8> closed{};
-    for (int i = 0; i < 8; ++i)
-      closed[static_cast<std::size_t>(i)] = (*feet_->switches() >> i) & 1u;
-    in.foot_switches = closed;
-  }
-  if (airborne_since_s_ && !safety_landing_ &&
-      s.t_s - *airborne_since_s_ > config_.max_flight_time_s) {
-    // A safety net independent of the mission: the battery and the rules bound a flight.
+  last_target_ = track_target(s);
+  const auto in = mission_inputs(s, driver_.has_authority(), last_target_,
+                                 feet_ ? feet_->switches() : std::nullopt);
+  if (flight_time_limit_.exceeded(s.t_s)) {
     log("flight time limit of " + std::to_string(config_.max_flight_time_s) +
         " s reached: landing");
-    safety_landing_ = true;
     carry_out(missions::FcRequest::land);
   }
-  if (safety_landing_) {
+  if (flight_time_limit_.landing()) {
     driver_.send_movement(
         movement_from_attitude({}));  // the landing task flies; keep the period's frame
     return;
   }
   const auto out = mission_.step(in);
-  if (payload_ && steps_ % 250 == 0) log(payload_summary());  // every 5 s
-  if (config_.verbose && steps_ % 50 == 0) {                  // once a second
-    char line[160];
-    std::snprintf(line, sizeof line, "%s: flight status %d, p = (%.2f, %.2f, %.2f) m",
-                  out.state.c_str(), static_cast<int>(s.status), s.mav.p_world_m[0],
-                  s.mav.p_world_m[1], s.mav.p_world_m[2]);
-    log(line);
-    if (tracker_ && steps_ % 250 == 0) log("perception: " + tracker_->summary());
-  }
+  const DueWork due = schedule_.step(step.period);
+  log_periodic(due, s, out);
   for (const auto& e : out.events) {
     log(e);
-    pending_events_.push_back(e);
+    if (downlink_composer_) downlink_composer_->add_event(e);
   }
   carry_out(out.request);
-
-  planning::AttitudeCommand command;  // level, no climb, no yaw: a hover request
-  if (out.navigation && s.status == missions::FcStatus::in_air) {
-    command = mpc_.step(s.mav, *out.navigation, out.mode);
-    if (!command.status.ok()) log("MPC: " + command.status.message);
-  }
-  if (!out.navigation && out.climb_rate_m_s) command.climb_rate_m_s = *out.climb_rate_m_s;
-  if (out.yaw_rate_rad_s && s.status == missions::FcStatus::in_air)
-    command.yaw_rate_rad_s = *out.yaw_rate_rad_s;
-  last_command_ = command;
+  last_command_ = compose_command(
+      out, s.status, [&](const planning::NavigationTarget& target, planning::OperationMode mode) {
+        auto command = mpc_.step(s.mav, target, mode);
+        if (!command.status.ok()) log("MPC: " + command.status.message);
+        return command;
+      });
   // The downlink goes out before the movement frame: a lockstep rig takes that
   // frame as the step's reply, and then finds the step's downlink already
   // waiting at its radio relay, so the relay stamps it with this period.
-  if (++steps_ % 10 == 0 || !out.events.empty()) send_downlink(s, out);
-  driver_.send_movement(movement_from_attitude(command));
-
-  if (s.status == missions::FcStatus::in_air) {
-    if (!airborne_since_s_) airborne_since_s_ = s.t_s;
-  }
-  last_state_ = out.state;
+  if (due.downlink || !out.events.empty()) send_downlink(s, out);
+  driver_.send_movement(movement_from_attitude(last_command_));
+  flight_time_limit_.observe(s.t_s, s.status);
   if (out.finished && !finished_) {
     finished_ = true;
     log("mission finished: " + out.outcome);
@@ -326,30 +304,17 @@ void OnboardApp::control_step(const FcState& raw) {
 }
 
 void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs& out) {
-  if (!downlink_) return;
-  firmware_bridge::telemetry::DownlinkMessage m;
-  m.vehicle = config_.vehicle;
-  m.seq = downlink_seq_++;
-  m.t_fc_s = s.t_s;
-  m.mission_state = out.state;
-  m.p_world_m = s.mav.p_world_m;
-  m.v_world_m_s = s.mav.v_world_m_s;
-  m.yaw_rad = s.mav.yaw_rad;
-  m.setpoint = {last_command_.roll_rad, last_command_.pitch_rad, last_command_.climb_rate_m_s,
-                last_command_.yaw_rate_rad_s};
-  if (last_target_) {
-    m.target = firmware_bridge::telemetry::DownlinkTarget{
-        last_target_->p_world_m, last_target_->v_world_m_s, last_target_->visible};
-  }
-  for (const auto& d : pending_detections_) {
-    m.detections.push_back(
-        {d.camera_id, d.stamp_s, {d.p_world_m.x(), d.p_world_m.y()}, d.confidence, d.tracking});
-  }
-  pending_detections_.clear();
-  if (tracker_ && tracker_->height_corrected()) m.height_offset_m = tracker_->height_offset_m();
-  m.events = std::move(pending_events_);
-  pending_events_.clear();
-  const std::string datagram = firmware_bridge::telemetry::encode(m);
+  if (!downlink_composer_) return;
+  DownlinkSample sample;
+  sample.t_fc_s = s.t_s;
+  sample.mission_state = out.state;
+  sample.mav = s.mav;
+  sample.command = last_command_;
+  sample.target = last_target_;
+  if (tracker_ && tracker_->height_corrected())
+    sample.height_offset_m = tracker_->height_offset_m();
+  const std::string datagram =
+      firmware_bridge::telemetry::encode(downlink_composer_->compose(sample));
   downlink_->send_to(
       *downlink_to_,
       std::span(reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()));
@@ -373,9 +338,9 @@ int OnboardApp::run() {
     driver_.poll();
     loop_.run_once(0ms);
     while (!due_steps_.empty() && !stop_requested_) {
-      const FcState s = due_steps_.front();
+      const DueStep step = due_steps_.front();
       due_steps_.pop_front();
-      control_step(s);
+      control_step(step);
     }
     if (!driver_.connected()) {
       log("flight controller hung up; reconnecting");

@@ -7,7 +7,10 @@
 //
 //   vehicle: mav1
 //   models: /path/to/models            # parameter files (defaults next to the binary's source)
-//   flight_controller: {device: /dev/ttyUSB0, baud: 230400, app_id: 1022384, app_key: <64 hex>}
+//   flight_controller: {device: /dev/ttyUSB0, app_id: 1022384, app_key: <64 hex>}
+//                      # baud: optional, default the N1's (models/devices/flight_controller.yaml)
+//   control_period_s: 0.02        # optional: one movement-control frame per period, a whole
+//                                 # number of broadcast periods (default: the driver's, ibid.)
 //   foot_switches: {device: /dev/ttyACM0}          # optional
 //   field: {latitude_deg: 24.4539, longitude_deg: 54.3773, height_m: 5, x_bearing_deg: 90}
 //   mission: landing                                # landing | hover_test
@@ -38,7 +41,7 @@ struct AutonomyConfig {
   std::string vehicle = "mav1";
   std::filesystem::path models_dir{};
   std::string fc_device{};
-  std::uint32_t fc_baud = 230400;
+  std::optional<std::uint32_t> fc_baud{};  //!< none: the N1's rate from its parameters
   std::uint32_t app_id = 0;
   std::string app_key_hex{};
   std::optional<std::string> foot_switch_device{};
@@ -53,7 +56,8 @@ struct AutonomyConfig {
   std::vector<CameraStreamConfig> cameras{};  //!< the landing pattern's cameras
   bool perception_synchronous = false;        //!< see TargetTracker
   double max_flight_time_s = 600;
-  bool verbose = false;  //!< log state and position once a second (--verbose)
+  std::optional<double> control_period_s{};  //!< none: the driver's (flight_controller.yaml)
+  bool verbose = false;                      //!< log state and position once a second (--verbose)
 
   //! Loads and validates; throws firmware_bridge::params::ParameterError naming file, line, key.
   static AutonomyConfig load(const std::filesystem::path& file);

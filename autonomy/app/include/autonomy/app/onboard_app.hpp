@@ -1,10 +1,14 @@
 #pragma once
 // The onboard program: drivers, mission state machine and MPC around one
-// event loop. Time is the flight controller's: the 50 Hz control step runs on
-// the broadcast that closes each 20 ms period, after draining every other
-// input, and ends with exactly one movement-control frame (the rig's lockstep
-// clock waits for it). Requests to the flight controller (control authority,
-// take-off, rotors off) go out inside the step, before that frame.
+// event loop. Time is the flight controller's: the control step (50 Hz unless
+// configured otherwise) runs on the broadcast that closes each control period
+// (StepTrigger), after draining every other input, and ends with exactly one
+// movement-control frame (the rig's lockstep clock waits for it). Requests to
+// the flight controller (control authority, take-off, rotors off) go out inside
+// the step, before that frame. Periodic work (downlink, logs) is scheduled in
+// flight-controller time (OnboardSchedule). The step's parts take inputs and
+// return outputs: step_inputs.hpp, flight_time_limit.hpp, command_composition.hpp,
+// downlink_composer.hpp.
 // SIGINT/SIGTERM: hover, release control authority, exit.
 
 #include <atomic>
@@ -13,9 +17,13 @@
 #include <optional>
 
 #include "autonomy/app/autonomy_config.hpp"
+#include "autonomy/app/downlink_composer.hpp"
 #include "autonomy/app/fc_clock_port.hpp"
 #include "autonomy/app/fc_state.hpp"
+#include "autonomy/app/flight_time_limit.hpp"
 #include "autonomy/app/gnss_correction.hpp"
+#include "autonomy/app/periodic_schedule.hpp"
+#include "autonomy/app/step_trigger.hpp"
 #include "autonomy/app/target_tracker.hpp"
 #include "autonomy/drivers/dji_driver.hpp"
 #include "autonomy/drivers/dji_serial_port.hpp"
@@ -43,9 +51,17 @@ class OnboardApp {
   static void request_stop() { stop_requested_ = true; }
 
  private:
+  //! A control step that fell due: the period and the broadcast state closing it.
+  struct DueStep {
+    ControlPeriod period;
+    FcState state;
+  };
+
   bool connect();
   void on_broadcast(const drivers::DjiBroadcast& b);
-  void control_step(const FcState& raw);
+  void control_step(const DueStep& step);
+  std::optional<missions::TargetEstimate> track_target(FcState& s);
+  void log_periodic(const DueWork& due, const FcState& s, const missions::MissionOutputs& out);
   void read_corrections();
   void carry_out(missions::FcRequest r);
   void send_downlink(const FcState& s, const missions::MissionOutputs& out);
@@ -54,10 +70,14 @@ class OnboardApp {
   void shutdown();
 
   AutonomyConfig config_;
+  firmware_bridge::params::ParameterNode fc_params_;  // models/devices/flight_controller.yaml
   firmware_bridge::field_frame::FieldFrame field_;
   drivers::DjiSerialPort serial_;
   FcClockPort clock_port_;
   drivers::DjiDriver driver_;
+  StepTrigger step_trigger_;
+  OnboardSchedule schedule_;
+  FlightTimeLimit flight_time_limit_;
   planning::Mpc mpc_;
   missions::LandingMission mission_;
   firmware_bridge::transport::EventLoop loop_;
@@ -67,23 +87,14 @@ class OnboardApp {
   std::optional<missions::TargetEstimate> last_target_;
   std::optional<firmware_bridge::transport::UdpEndpoint> downlink_;
   std::optional<firmware_bridge::transport::UdpAddress> downlink_to_;
-  std::unique_ptr<GnssCorrection> correction_;  // none without `corrections:`
+  std::optional<DownlinkComposer> downlink_composer_;  // with the downlink
+  std::unique_ptr<GnssCorrection> correction_;         // none without `corrections:`
   std::optional<firmware_bridge::transport::UdpEndpoint> corrections_socket_;
 
-  std::deque<FcState> due_steps_;
-  std::optional<std::uint32_t> last_step_period_;
-  std::uint32_t ticks_per_broadcast_ = 4;  // 100 Hz items in 1/400 s ticks
-  std::uint32_t ticks_per_period_ = 8;     // 50 Hz
-  std::uint64_t steps_ = 0;
-  std::uint64_t downlink_seq_ = 0;
-  std::vector<std::string> pending_events_;
-  std::vector<FusedDetection> pending_detections_;  // fused since the last downlink message
+  std::deque<DueStep> due_steps_;
   planning::AttitudeCommand last_command_{};
-  std::string last_state_;
   bool finished_ = false;
-  bool safety_landing_ = false;
   bool height_correction_logged_ = false;  // "visual height correction starts" logged
-  std::optional<double> airborne_since_s_;
   static std::atomic<bool> stop_requested_;
 };
 
