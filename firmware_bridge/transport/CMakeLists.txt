@@ -4,6 +4,7 @@ hilrig_module(NAME firmware_bridge_transport
     src/can_frame.cpp
     src/event_loop.cpp
     src/file_descriptor.cpp
+    src/framed_serial_reader.cpp
     src/line_shaper.cpp
     src/serial_port.cpp
     src/udp_endpoint.cpp

@@ -1,5 +1,6 @@
 hilrig_test(NAME transport_unit_test
   SOURCES uri_test.cpp line_shaper_test.cpp can_frame_test.cpp event_loop_test.cpp
+          framed_serial_reader_test.cpp
   DEPENDS firmware_bridge_transport
   LABELS unit)
 

@@ -4,8 +4,6 @@
 
 namespace autonomy::drivers {
 
-namespace transport = firmware_bridge::transport;
-
 FootSwitchDriverConfig FootSwitchDriverConfig::load(const firmware_bridge::params::ParameterNode& n,
                                                     std::string port_path) {
   FootSwitchDriverConfig c;
@@ -18,34 +16,23 @@ FootSwitchDriverConfig FootSwitchDriverConfig::load(const firmware_bridge::param
 FootSwitchDriver::FootSwitchDriver(FootSwitchDriverConfig config, ReportCallback on_report)
     : config_(std::move(config)),
       on_report_(std::move(on_report)),
-      port_({.path = config_.port_path, .baud_rate = config_.baud_rate}) {}
+      reader_({.path = config_.port_path, .baud_rate = config_.baud_rate},
+              config_.no_data_timeout_s, [this](auto bytes) { return decode(bytes); }) {}
 
 FootSwitchDriver::~FootSwitchDriver() {
   detach();
 }
 
-void FootSwitchDriver::attach(transport::EventLoop& loop) {
-  port_.try_open();
-  port_.attach(loop, [this](std::span<const std::uint8_t> b) { on_bytes(b, Clock::now()); });
-}
-
-void FootSwitchDriver::detach() {
-  port_.detach();
-}
-
-void FootSwitchDriver::on_bytes(std::span<const std::uint8_t> bytes, Clock::time_point now) {
+std::size_t FootSwitchDriver::decode(std::span<const std::uint8_t> bytes) {
+  std::size_t frames = 0;
   for (const auto b : bytes) {
     if (const auto r = decoder_.push(b)) {
       switches_ = r->switches;
-      last_frame_time_ = now;
+      ++frames;
       if (on_report_) on_report_(*r);
     }
   }
-}
-
-bool FootSwitchDriver::receiving(Clock::time_point now) const {
-  return last_frame_time_ &&
-         now - *last_frame_time_ <= std::chrono::duration<double>(config_.no_data_timeout_s);
+  return frames;
 }
 
 int FootSwitchDriver::closed_count() const {

@@ -13,7 +13,7 @@
 #include "firmware_bridge/footswitch/footswitch_codec.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 #include "firmware_bridge/transport/event_loop.hpp"
-#include "firmware_bridge/transport/serial_port.hpp"
+#include "firmware_bridge/transport/framed_serial_reader.hpp"
 
 namespace autonomy::drivers {
 
@@ -35,12 +35,14 @@ class FootSwitchDriver {
   FootSwitchDriver(const FootSwitchDriver&) = delete;
   FootSwitchDriver& operator=(const FootSwitchDriver&) = delete;
 
-  void attach(firmware_bridge::transport::EventLoop& loop);
-  void detach();
+  void attach(firmware_bridge::transport::EventLoop& loop) { reader_.attach(loop); }
+  void detach() { reader_.detach(); }
   //! Feeds bytes as if read at `now`.
-  void on_bytes(std::span<const std::uint8_t> bytes, Clock::time_point now);
+  void on_bytes(std::span<const std::uint8_t> bytes, Clock::time_point now) {
+    reader_.on_bytes(bytes, now);
+  }
   //! A frame arrived within the timeout before `now`.
-  bool receiving(Clock::time_point now) const;
+  bool receiving(Clock::time_point now) const { return reader_.receiving(now); }
   //! Latest switch bits (bit i = switch i closed); empty before the first frame.
   std::optional<std::uint8_t> switches() const { return switches_; }
   //! Number of closed switches in the latest report.
@@ -48,15 +50,18 @@ class FootSwitchDriver {
   const firmware_bridge::footswitch::DecoderCounters& counters() const {
     return decoder_.counters();
   }
-  const firmware_bridge::transport::SerialPortStats& port_stats() const { return port_.stats(); }
+  const firmware_bridge::transport::SerialPortStats& port_stats() const {
+    return reader_.port_stats();
+  }
 
  private:
+  std::size_t decode(std::span<const std::uint8_t> bytes);
+
   FootSwitchDriverConfig config_;
   ReportCallback on_report_;
-  firmware_bridge::transport::SerialPort port_;
   firmware_bridge::footswitch::Decoder decoder_;
   std::optional<std::uint8_t> switches_;
-  std::optional<Clock::time_point> last_frame_time_;
+  firmware_bridge::transport::FramedSerialReader reader_;
 };
 
 }  // namespace autonomy::drivers

@@ -17,7 +17,7 @@
 #include "firmware_bridge/gnss/stream_decoder.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 #include "firmware_bridge/transport/event_loop.hpp"
-#include "firmware_bridge/transport/serial_port.hpp"
+#include "firmware_bridge/transport/framed_serial_reader.hpp"
 
 namespace firmware_bridge::gnss_driver {
 
@@ -44,26 +44,31 @@ class GnssDriver {
   GnssDriver& operator=(const GnssDriver&) = delete;
 
   //! Opens the port (or keeps retrying while it is absent) and reads it from `loop`.
-  void attach(firmware_bridge::transport::EventLoop& loop);
-  void detach();
+  void attach(firmware_bridge::transport::EventLoop& loop) { reader_.attach(loop); }
+  void detach() { reader_.detach(); }
 
   //! Feeds bytes as if read at `now` (the attached port calls this; tests and replays may too).
-  void on_bytes(std::span<const std::uint8_t> bytes, Clock::time_point now);
+  void on_bytes(std::span<const std::uint8_t> bytes, Clock::time_point now) {
+    reader_.on_bytes(bytes, now);
+  }
   //! A fix arrived within the timeout before `now`.
-  bool receiving(Clock::time_point now) const;
+  bool receiving(Clock::time_point now) const { return reader_.receiving(now); }
   //! The latest fix passed on.
   const std::optional<firmware_bridge::gnss::GnssFix>& last_fix() const { return last_fix_; }
   const firmware_bridge::gnss::GnssDecoderCounters& counters() const { return decoder_.counters(); }
-  const firmware_bridge::transport::SerialPortStats& port_stats() const { return port_.stats(); }
+  const firmware_bridge::transport::SerialPortStats& port_stats() const {
+    return reader_.port_stats();
+  }
 
  private:
+  std::size_t decode(std::span<const std::uint8_t> bytes);
+
   GnssDriverConfig config_;
   FixCallback on_fix_;
-  firmware_bridge::transport::SerialPort port_;
   firmware_bridge::gnss::GnssStreamDecoder decoder_;
   std::vector<firmware_bridge::gnss::GnssFix> scratch_;
   std::optional<firmware_bridge::gnss::GnssFix> last_fix_;
-  std::optional<Clock::time_point> last_fix_time_;
+  firmware_bridge::transport::FramedSerialReader reader_;
 };
 
 }  // namespace firmware_bridge::gnss_driver
