@@ -46,6 +46,12 @@ function(hilrig_test)
     HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HILRIG_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
   # Integration tests pace real processes on the wall clock: run them one at a
   # time so a parallel unit test does not starve them on a 2-core machine.
+  # Per label, the test programs that carry it: `hilrig_tests_<label>` builds only
+  # those (scripts/test --label, the sanitized CI job).
+  foreach(label ${T_LABELS})
+    set_property(GLOBAL APPEND PROPERTY HILRIG_TESTS_${label} ${T_NAME})
+    set_property(GLOBAL APPEND PROPERTY HILRIG_TEST_LABELS ${label})
+  endforeach()
   set(serial FALSE)
   if("integration" IN_LIST T_LABELS)
     set(serial TRUE)
@@ -77,4 +83,19 @@ function(hilrig_add_module_folders)
       add_subdirectory(${child})
     endif()
   endforeach()
+endfunction()
+
+# One target per test label, made after every test folder was added.
+function(hilrig_add_label_targets)
+  get_property(labels GLOBAL PROPERTY HILRIG_TEST_LABELS)
+  list(REMOVE_DUPLICATES labels)
+  foreach(label ${labels})
+    get_property(tests GLOBAL PROPERTY HILRIG_TESTS_${label})
+    add_custom_target(hilrig_tests_${label})
+    add_dependencies(hilrig_tests_${label} ${tests})
+    list(APPEND all ${tests})
+  endforeach()
+  # Every test program (and the programs they start), without the benchmarks.
+  add_custom_target(hilrig_tests)
+  add_dependencies(hilrig_tests ${all})
 endfunction()

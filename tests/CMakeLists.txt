@@ -2,3 +2,4 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 hilrig_add_module_folders()
+hilrig_add_label_targets()

@@ -116,6 +116,37 @@ TEST_P(LandingSeeds, LandsOnTheMovingVehicleInLockstep) {
 
 INSTANTIATE_TEST_SUITE_P(ThreeSeeds, LandingSeeds, ::testing::Values(1, 2, 3));
 
+// Timing comes from data: with a 10 ms control period in the scenario the rig
+// writes it into the autonomy's configuration, the autonomy steps once per
+// period on the FC's clock (100 movement frames a second), and it still lands.
+TEST(RigRun, ALandingWithA10MsControlPeriodStepsEveryPeriodAndLands) {
+  const fs::path out = fresh_dir("c1-10ms");
+  std::string text = read_text(kSource / "models/scenarios/c1_landing.yaml");
+  const std::string from = "control_period_s: {value: 0.02,";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "control_period_s: {value: 0.01,");
+  const fs::path scenario = out / "c1_landing_10ms.yaml";
+  std::ofstream(scenario) << text;
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--seed",
+                             "2", "--camera-scale", "0.5", "--out", (out / "run").string(),
+                             "--plot-script", ""},
+                    .log_path = out / "rig.log"});
+  const auto status = rig.wait_for(400s);
+  ASSERT_TRUE(status) << read_text(out / "rig.log");
+  const auto result = read_json(out / "run/result.json");
+  ASSERT_EQ(result["outcome"], "landed") << result.dump(2);
+  EXPECT_EQ(result["missed_deadlines"], 0);
+  EXPECT_THAT(read_text(out / "run/mav1-autonomy.yaml"), HasSubstr("control_period_s: 0.01\n"));
+  // One movement frame per 10 ms period from the first step to the landing (and
+  // through the shutdown, at most 3 s, that the counters include).
+  const double sim_s = result["sim_time_s"].get<double>();
+  const double frames = result["vehicles"]["mav1"]["fc_movement_accepted"].get<double>();
+  EXPECT_GT(frames, 100.0 * (sim_s - 1.0)) << result.dump(2);
+  EXPECT_LE(frames, 100.0 * (sim_s + 3.1)) << result.dump(2);
+  fs::remove_all(out);
+}
+
 // Finds the autonomy started for `config` by its command line.
 pid_t find_autonomy(const fs::path& config) {
   for (const auto& entry : fs::directory_iterator("/proc")) {

@@ -1,8 +1,9 @@
 #pragma once
-// The independent reader: @mcap/core under Node.js, installed with `npm ci`
-// from the committed package-lock.json into build/tests/rig_record_mcap_reader/.
-// The install is redone whenever the lock file changes; if npm cannot reach
-// the registry the install fails and so does every test that needs it.
+// The independent reader: @mcap/core under Node.js, installed by scripts/setup
+// with `npm ci` from the committed package-lock.json into
+// tests/rig_record/mcap_reader/node_modules (never from inside a test). A test
+// that needs it fails, naming scripts/setup, when the install is missing or
+// older than the lock file.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
@@ -26,36 +27,18 @@ inline std::string file_text(const std::filesystem::path& p) {
   return ss.str();
 }
 
-//! Installs the reader once (under a file lock, as ctest may run tests in
-//! parallel) and returns its folder; fails the test if npm fails.
+//! The reader's folder in the sources, with the packages scripts/setup installed
+//! there (`npm ci`, from its package-lock.json); fails the test if they are missing.
 inline std::filesystem::path install_node_reader() {
   namespace fs = std::filesystem;
   const char* source = std::getenv("HILRIG_SOURCE_DIR");
   if (!source) ADD_FAILURE() << "ctest sets HILRIG_SOURCE_DIR";
-  const fs::path from = fs::path(source ? source : ".") / "tests/rig_record/mcap_reader";
-  const fs::path dir = test_program_dir() / "rig_record_mcap_reader";
-  fs::create_directories(dir);
-  const int lock = ::open((dir / ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-  ::flock(lock, LOCK_EX);
-  for (const char* name : {"package.json", "package-lock.json", "check.mjs"}) {
-    fs::copy_file(from / name, dir / name, fs::copy_options::overwrite_existing);
-  }
+  const fs::path dir = fs::path(source ? source : ".") / "tests/rig_record/mcap_reader";
   const fs::path stamp = dir / "node_modules" / ".hilrig-installed-lock";
   if (!fs::exists(stamp) || file_text(stamp) != file_text(dir / "package-lock.json")) {
-    const auto npm = run({"sh", "-c",
-                          "npm ci --no-audit --no-fund --fetch-retries=1 "
-                          "--fetch-retry-mintimeout=2000 --fetch-retry-maxtimeout=5000 2>&1"},
-                         dir);
-    if (npm.exit_code != 0) {
-      ADD_FAILURE() << "npm ci of @mcap/core failed (exit " << npm.exit_code
-                    << "); is the npm registry reachable?\n"
-                    << npm.output;
-    } else {
-      fs::copy_file(dir / "package-lock.json", stamp, fs::copy_options::overwrite_existing);
-    }
+    ADD_FAILURE() << "@mcap/core is not installed in " << dir.string()
+                  << " or is older than its package-lock.json: run scripts/setup";
   }
-  ::flock(lock, LOCK_UN);
-  ::close(lock);
   return dir;
 }
 

@@ -14,6 +14,7 @@ void AutonomyLine::start(const AutonomyLaunch& launch, RadioNetwork& radio,
   const fs::path config = launch.out_dir / (mav_.setup.id + "-autonomy.yaml");
   AutonomyDevices devices{.fc_device = fs::absolute(dir / "fc"),
                           .fc_baud = mav_.devices.fc->baud_rate(),
+                          .control_period_s = launch.control_period_s,
                           .feet_device = fs::absolute(dir / "feet"),
                           .cameras = {},
                           .synchronous_perception = launch.lockstep,

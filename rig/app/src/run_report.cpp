@@ -1,5 +1,6 @@
 #include "rig/app/run_report.hpp"
 
+#include <cstdio>
 #include <fstream>
 
 namespace rig::app {
@@ -115,6 +116,32 @@ nlohmann::json device_map_json(const scenario::Scenario& scenario,
     map["vehicles"].push_back(v);
   }
   return map;
+}
+
+nlohmann::json fault_events_json(const std::vector<faults::FaultEvent>& history) {
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& e : history) {
+    events.push_back({{"t_s", e.t_s},
+                      {"device", e.device},
+                      {"kind", faults::to_string(e.kind)},
+                      {"phase", faults::to_string(e.phase)}});
+  }
+  return events;
+}
+
+std::string progress_line(double t_s, double wall_s, const std::vector<MavReport>& mavs) {
+  char head[96];
+  std::snprintf(head, sizeof head, "[rig] t=%.0f s  %.1fx real time", t_s,
+                wall_s > 0 ? t_s / wall_s : 0.0);
+  std::string line = head;
+  for (const auto& r : mavs) {
+    const auto p = r.mav.body->state().p_world_m;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "  %s: %s (%.1f, %.1f, %.1f) m", r.mav.setup.id.c_str(),
+                  r.mission.state.c_str(), p.x(), p.y(), p.z());
+    line += buf;
+  }
+  return line;
 }
 
 void write_json_atomically(const fs::path& file, const nlohmann::json& j) {

@@ -169,7 +169,8 @@ void RunSession::Impl::start_processes() {
   const AutonomyLaunch launch{.binary = options.autonomy_binary,
                               .models_dir = options.models_dir,
                               .out_dir = options.out_dir,
-                              .lockstep = scenario.clock.kind == clock::ClockKind::kLockstep};
+                              .lockstep = scenario.clock.kind == clock::ClockKind::kLockstep,
+                              .control_period_s = scenario.control_period_s};
   for (std::size_t i = 0; i < mavs.size(); ++i) {
     if (mavs[i]->setup.start_autonomy) autonomies[i]->start(launch, *radio, world.origin);
   }
@@ -210,14 +211,7 @@ void RunSession::Impl::write_device_map() const {
 void RunSession::Impl::write_result(const RunResult& r) const {
   auto j = result_json(scenario, r, reports());
   j["recording"] = nlohmann::json::parse(records->summary_json());
-  nlohmann::json fault_events = nlohmann::json::array();
-  for (const auto& e : faults->schedule().history()) {
-    fault_events.push_back({{"t_s", e.t_s},
-                            {"device", e.device},
-                            {"kind", faults::to_string(e.kind)},
-                            {"phase", faults::to_string(e.phase)}});
-  }
-  j["fault_events"] = fault_events;
+  j["fault_events"] = fault_events_json(faults->schedule().history());
   j["radio"] = radio->summary();
   j["ground_station"] = {{"malformed", ground->malformed()},
                          {"unknown_vehicle", ground->unknown_vehicle()}};
@@ -225,19 +219,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
 }
 
 void RunSession::Impl::progress(double t_s, double wall_s) const {
-  if (!options.progress) return;
-  char head[96];
-  std::snprintf(head, sizeof head, "[rig] t=%.0f s  %.1fx real time", t_s,
-                wall_s > 0 ? t_s / wall_s : 0.0);
-  std::string line = head;
-  for (std::size_t i = 0; i < mavs.size(); ++i) {
-    const auto p = mavs[i]->body->state().p_world_m;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "  %s: %s (%.1f, %.1f, %.1f) m", mavs[i]->setup.id.c_str(),
-                  ground->reports()[i].state.c_str(), p.x(), p.y(), p.z());
-    line += buf;
-  }
-  std::fprintf(stderr, "%s\n", line.c_str());
+  if (options.progress) std::fprintf(stderr, "%s\n", progress_line(t_s, wall_s, reports()).c_str());
 }
 
 void RunSession::request_stop() {

@@ -23,6 +23,7 @@ struct FieldOrigin {
 struct AutonomyDevices {
   std::filesystem::path fc_device{};    //!< the flight controller's pty
   std::uint32_t fc_baud = 0;            //!< its line rate (models/devices/flight_controller.yaml)
+  double control_period_s = 0.02;       //!< the scenario's control period: one step per period
   std::filesystem::path feet_device{};  //!< the foot-switch bridge's pty
   std::vector<std::pair<std::string, std::string>> cameras{};  //!< (name, stream URI)
   bool synchronous_perception = false;  //!< lockstep: every frame before its control step

@@ -24,6 +24,7 @@ struct AutonomyLaunch {
   std::filesystem::path models_dir{};  //!< models/, as the autonomy reads it
   std::filesystem::path out_dir{};     //!< the run folder
   bool lockstep = true;                //!< synchronous perception (frames before the broadcast)
+  double control_period_s = 0.02;      //!< the scenario's, written into the configuration
 };
 
 class AutonomyLine final : public ReplySource {

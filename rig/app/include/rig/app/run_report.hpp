@@ -14,6 +14,7 @@
 
 #include "rig/app/ground_station.hpp"
 #include "rig/app/scenario_builder.hpp"
+#include "rig/faults/fault_schedule.hpp"
 #include "rig/scenario/scenario.hpp"
 #include "rig/supervisor/child_process.hpp"
 
@@ -50,6 +51,12 @@ nlohmann::json result_json(const scenario::Scenario& scenario, const RunResult& 
 //! devices.json: each MAV's links, its app id, its cameras and payload bus.
 nlohmann::json device_map_json(const scenario::Scenario& scenario,
                                const std::vector<MavReport>& mavs);
+
+//! result.json's "fault_events": each fault's begin and end as it happened.
+nlohmann::json fault_events_json(const std::vector<faults::FaultEvent>& history);
+//! The progress line of a run at `t_s` after `wall_s` of wall time: speed, and each
+//! MAV's mission state and position.
+std::string progress_line(double t_s, double wall_s, const std::vector<MavReport>& mavs);
 
 //! Writes `j` to `file` through a temporary beside it and a rename.
 void write_json_atomically(const std::filesystem::path& file, const nlohmann::json& j);
