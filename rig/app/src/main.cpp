@@ -32,6 +32,28 @@ fs::path self_dir() {
   return ec ? fs::current_path() : exe.parent_path();
 }
 
+// What a person reads at the end of a run: the outcome, the times, where the files are.
+void print_outcome(const rig::scenario::Scenario& scenario, const rig::app::RunResult& result,
+                   const std::string& out_dir) {
+  std::printf("\n%s (seed %llu, %s): %s\n  %s\n", scenario.name.c_str(),
+              static_cast<unsigned long long>(scenario.seed), scenario.clock.to_string().c_str(),
+              result.outcome.c_str(), result.detail.c_str());
+  if (result.t_first_detection_s)
+    std::printf("  first detection at %.2f s\n", *result.t_first_detection_s);
+  if (result.t_touchdown_s) std::printf("  touchdown at %.2f s\n", *result.t_touchdown_s);
+  if (result.t_landed_s)
+    std::printf("  rotors off at %.2f s, %.2f m from the platform centre\n", *result.t_landed_s,
+                result.touchdown_offset_m.value_or(NAN));
+  std::printf(
+      "  simulated %.1f s in %.1f s of wall time; max tilt %.1f deg; missed deadlines %lld\n",
+      result.sim_time_s, result.wall_time_s, result.max_tilt_deg,
+      static_cast<long long>(result.missed_deadlines));
+  std::printf(
+      "  result: %s/result.json\n  pictures: %s/top_view.png, %s/height_*.png\n  logs: "
+      "%s/logs/\n",
+      out_dir.c_str(), out_dir.c_str(), out_dir.c_str(), out_dir.c_str());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,23 +129,7 @@ int main(int argc, char** argv) {
     rig::app::RunSession session(scenario, options);
     const auto result = session.run();
     if (serving) return 0;
-    std::printf("\n%s (seed %llu, %s): %s\n  %s\n", scenario.name.c_str(),
-                static_cast<unsigned long long>(scenario.seed), scenario.clock.to_string().c_str(),
-                result.outcome.c_str(), result.detail.c_str());
-    if (result.t_first_detection_s)
-      std::printf("  first detection at %.2f s\n", *result.t_first_detection_s);
-    if (result.t_touchdown_s) std::printf("  touchdown at %.2f s\n", *result.t_touchdown_s);
-    if (result.t_landed_s)
-      std::printf("  rotors off at %.2f s, %.2f m from the platform centre\n", *result.t_landed_s,
-                  result.touchdown_offset_m.value_or(NAN));
-    std::printf(
-        "  simulated %.1f s in %.1f s of wall time; max tilt %.1f deg; missed deadlines %lld\n",
-        result.sim_time_s, result.wall_time_s, result.max_tilt_deg,
-        static_cast<long long>(result.missed_deadlines));
-    std::printf(
-        "  result: %s/result.json\n  pictures: %s/top_view.png, %s/height_*.png\n  logs: "
-        "%s/logs/\n",
-        out_dir.c_str(), out_dir.c_str(), out_dir.c_str(), out_dir.c_str());
+    print_outcome(scenario, result, out_dir);
     return result.success ? 0 : 1;  // the judge says whether the goal was met
   });
 }
