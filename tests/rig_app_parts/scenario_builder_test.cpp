@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <set>
 
 #include "rig/app/run_report.hpp"
 
@@ -84,6 +85,31 @@ TEST_F(ScenarioBuilderTest, TheReportsAreWrittenWhole) {
   EXPECT_EQ(j["t_landed_s"], 21.5);
   EXPECT_TRUE(j["t_touchdown_s"].is_null());
   EXPECT_EQ(j["clock"], "lockstep");
+}
+
+}  // namespace
+
+namespace {
+
+// Seeds by name: each source its own, the same on every run of the scenario seed.
+TEST_F(ScenarioBuilderTest, EveryRandomSourceHasItsOwnSeedFromItsName) {
+  auto scenario = rig::scenario::Scenario::load(kSource / "models/scenarios/c1_landing.yaml");
+  rig::app::ScenarioBuilder builder(scenario, {.models_dir = kSource / "models", .out_dir = out_});
+  const auto a = builder.build_world();
+  const auto b = builder.build_world();
+  const std::vector<std::string> names = {
+      "mav1/fc/line",       "mav1/feet/line", "mav1/feet/switches", "mav1/cameras/bottom",
+      "mav1/cameras/front", "mav2/feet/line", "radio/relay",        "basestation/gnss/receiver"};
+  std::set<std::uint64_t> seeds;
+  for (const auto& n : names) {
+    seeds.insert(a.world->derive_seed(n));
+    EXPECT_EQ(a.world->derive_seed(n), b.world->derive_seed(n)) << n;
+  }
+  EXPECT_EQ(seeds.size(), names.size());
+  scenario.seed += 1;
+  rig::app::ScenarioBuilder other(scenario, {.models_dir = kSource / "models", .out_dir = out_});
+  EXPECT_NE(other.build_world().world->derive_seed("mav1/feet/line"),
+            a.world->derive_seed("mav1/feet/line"));
 }
 
 }  // namespace

@@ -34,7 +34,8 @@ std::vector<RoleCamera> cameras_of_role(const fs::path& models_dir, const std::s
 
 MavCameras::MavCameras(const std::vector<RoleCamera>& cameras, double scale,
                        const render::GroundAppearance& ground, const fs::path& socket_dir,
-                       firmware_bridge::camera::DeliveryMode mode, std::uint64_t seed) {
+                       firmware_bridge::camera::DeliveryMode mode,
+                       const std::function<std::uint64_t(const std::string& camera)>& seed_for) {
   fs::create_directories(socket_dir);
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     const auto config = render::load_camera_config(cameras[i].camera_file, scale);
@@ -51,7 +52,8 @@ MavCameras::MavCameras(const std::vector<RoleCamera>& cameras, double scale,
     firmware_bridge::camera::FrameServerOptions options;
     options.mode = mode;
     c.device = std::make_unique<render::CameraDevice>(
-        config, ground, firmware_bridge::transport::parse_device_uri(c.uri), options, seed + i);
+        config, ground, firmware_bridge::transport::parse_device_uri(c.uri), options,
+        seed_for(c.name));
     c.period_ns = std::llround(1e9 / config.rate_hz);
     cameras_.push_back(std::move(c));
   }

@@ -58,7 +58,8 @@ RadioNetwork::RadioNetwork(RadioNetworkSetup setup,
   auto params = devices::RadioParams::load(
       ParameterNode::load_file(setup_.models_dir / "devices/radio.yaml"));
   if (setup_.radio_override) params = devices::RadioParams::load(*setup_.radio_override, params);
-  relay_ = std::make_unique<devices::RadioRelay>(params, setup_.seed, setup_.period_ns);
+  relay_ = std::make_unique<devices::RadioRelay>(params, setup_.seed_for("radio/relay"),
+                                                 setup_.period_ns);
   relay_->add_local_endpoint(
       kGroundNode, [this](std::int64_t, const std::string&, std::span<const std::uint8_t> d) {
         downlink_.emplace_back(d.begin(), d.end());
@@ -87,12 +88,13 @@ RadioNetwork::RadioNetwork(RadioNetworkSetup setup,
       ParameterNode::load_file(setup_.models_dir / "sensors/gnss.yaml").child("receiver"));
   b->ideal = receiver_params;
   if (setup_.atmosphere)
-    b->receiver = std::make_unique<sensors::GnssReceiverModel>(receiver_params, setup_.seed + 17);
+    b->receiver = std::make_unique<sensors::GnssReceiverModel>(
+        receiver_params, setup_.seed_for("basestation/gnss/receiver"));
   b->link = std::make_unique<transport::VirtualSerialDevice>(
       transport::VirtualSerialConfig{.link_path = setup_.out_dir / "devices/basestation/gnss",
                                      .baud_rate = b->config.baud_rate,
                                      .throttle = true,
-                                     .seed = setup_.seed + 18});
+                                     .seed = setup_.seed_for("basestation/gnss/line")});
   basestation_ = std::move(b);
 }
 

@@ -95,21 +95,22 @@ RunWorld ScenarioBuilder::build_world() const {
   if (scenario_.sensors == scenario::SensorMode::realistic) {
     const auto nav = sensors::NavigationSensorParams::load(options_.models_dir / "sensors");
     w.atmosphere = std::make_unique<sensors::GnssAtmosphericError>(
-        nav.atmosphere, w.world->derive_seed(0x61746d6fULL));
+        nav.atmosphere, w.world->derive_seed("gnss/atmosphere"));
   }
   return w;
 }
 
 std::unique_ptr<RadioNetwork> ScenarioBuilder::build_radio(const RunWorld& w) const {
   fs::create_directories(options_.out_dir / "logs");
-  const RadioNetworkSetup setup{.models_dir = options_.models_dir,
-                                .out_dir = options_.out_dir,
-                                .arena = scenario_.arena,
-                                .seed = w.world->derive_seed(0x726164696fULL),
-                                .period_ns = w.period_ns(),
-                                .radio_override = scenario_.radio,
-                                .basestation = scenario_.basestation,
-                                .atmosphere = w.atmosphere.get()};
+  const RadioNetworkSetup setup{
+      .models_dir = options_.models_dir,
+      .out_dir = options_.out_dir,
+      .arena = scenario_.arena,
+      .seed_for = [&w](std::string_view name) { return w.world->derive_seed(name); },
+      .period_ns = w.period_ns(),
+      .radio_override = scenario_.radio,
+      .basestation = scenario_.basestation,
+      .atmosphere = w.atmosphere.get()};
   return std::make_unique<RadioNetwork>(setup, w.field);
 }
 
@@ -140,7 +141,7 @@ void ScenarioBuilder::add_sensors(const RunWorld& w, Mav& m) const {
   if (w.atmosphere) {
     m.adapter->use_realistic_sensors(
         sensors::NavigationSensorParams::load(options_.models_dir / "sensors"), *w.atmosphere,
-        w.world->derive_seed(std::hash<std::string>{}(id + "/nav")));
+        w.world->derive_seed(id + "/nav"));
   }
   auto mag = sensors::MagnetometerParams::load(
       ParameterNode::load_file(options_.models_dir / "sensors/magnetometer.yaml"));
@@ -148,7 +149,7 @@ void ScenarioBuilder::add_sensors(const RunWorld& w, Mav& m) const {
     mag.noise_density_gauss_sqrt_hz = 0.0;
     mag.hard_iron_sigma_gauss = 0.0;
   }
-  m.adapter->use_magnetometer(mag, w.world->derive_seed(std::hash<std::string>{}(id + "/mag")));
+  m.adapter->use_magnetometer(mag, w.world->derive_seed(id + "/mag"));
 }
 
 // Lockstep: the autonomy sees a line's bytes only at the period boundary, foot
@@ -171,31 +172,31 @@ void ScenarioBuilder::add_flight_controller(const RunWorld& w, Mav& m) const {
   auto emulator =
       std::make_unique<devices::FlightControllerEmulator>(params, fc_scenario, *m.adapter, 0);
   const auto baud = static_cast<std::uint32_t>(params.baud_rate);
-  auto line = std::make_unique<transport::VirtualSerialDevice>(transport::VirtualSerialConfig{
-      .link_path = device_dir(m) / "fc",
-      .baud_rate = baud,
-      .throttle = true,
-      .seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id)),
-      .write_on_send = !lockstep_lines()});
+  auto line = std::make_unique<transport::VirtualSerialDevice>(
+      transport::VirtualSerialConfig{.link_path = device_dir(m) / "fc",
+                                     .baud_rate = baud,
+                                     .throttle = true,
+                                     .seed = w.world->derive_seed(m.setup.id + "/fc/line"),
+                                     .write_on_send = !lockstep_lines()});
   m.devices.fc = std::make_unique<FlightControllerDevice>(std::move(emulator), std::move(line),
                                                           *m.adapter, w.period_ns(), baud);
 }
 
 // Ideal sensors: the switches follow the contacts exactly (stuck faults still apply).
 void ScenarioBuilder::add_foot_switches(const RunWorld& w, Mav& m) const {
-  const std::uint64_t seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id));
   const auto config = devices::FootSwitchBridgeConfig::load(
       ParameterNode::load_file(options_.models_dir / "devices/foot_switch_bridge.yaml"));
   auto switch_params = sensors::ContactSwitchParams::load(
       ParameterNode::load_file(options_.models_dir / "sensors/contact_switches.yaml"));
   if (scenario_.sensors == scenario::SensorMode::ideal) switch_params.bounce_duration_s = 0.0;
   auto bank = std::make_unique<sensors::ContactSwitchBank>(
-      switch_params, vehicle::Matrice100::kSwitches, seed + 2);
+      switch_params, vehicle::Matrice100::kSwitches,
+      w.world->derive_seed(m.setup.id + "/feet/switches"));
   auto line = std::make_unique<transport::VirtualSerialDevice>(
       transport::VirtualSerialConfig{.link_path = device_dir(m) / "feet",
                                      .baud_rate = config.baud_rate,
                                      .throttle = true,
-                                     .seed = seed + 1,
+                                     .seed = w.world->derive_seed(m.setup.id + "/feet/line"),
                                      .write_on_send = !lockstep_lines()});
   m.devices.feet = std::make_unique<FootSwitchDevice>(
       *m.body, std::move(bank), std::make_unique<devices::FootSwitchEmulator>(config),
@@ -214,9 +215,11 @@ void ScenarioBuilder::add_cameras(RunWorld& w, Mav& m, SceneCache& scenes, const
   const auto mode = scenario_.clock.kind == clock::ClockKind::kLockstep
                         ? firmware_bridge::camera::DeliveryMode::lockstep
                         : firmware_bridge::camera::DeliveryMode::realtime;
-  const std::uint64_t seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id)) + 2;
+  const auto seed_for = [&w, &m](const std::string& camera) {
+    return w.world->derive_seed(m.setup.id + "/cameras/" + camera);
+  };
   auto set = std::make_unique<MavCameras>(cameras, options_.camera_scale, *w.ground, device_dir(m),
-                                          mode, seed);
+                                          mode, seed_for);
   m.devices.cameras = std::make_unique<CameraDevice>(std::move(set), *m.body, scenes, late);
 }
 
@@ -226,13 +229,12 @@ void ScenarioBuilder::add_payload(RunWorld& w, Mav& m) const {
                               : m.setup.payload_bus;
   auto payload = std::make_unique<MavPayload>(
       *w.world, m.body->ode_body(),
-      MavPayloadSetup{
-          .models_dir = options_.models_dir,
-          .id = m.setup.id,
-          .bus_address = bus,
-          .body_height_m = m.rest_z_m,
-          .switch_bounce = scenario_.sensors == scenario::SensorMode::realistic,
-          .seed = w.world->derive_seed(std::hash<std::string>{}(m.setup.id + "/payload"))});
+      MavPayloadSetup{.models_dir = options_.models_dir,
+                      .id = m.setup.id,
+                      .bus_address = bus,
+                      .body_height_m = m.rest_z_m,
+                      .switch_bounce = scenario_.sensors == scenario::SensorMode::realistic,
+                      .seed = w.world->derive_seed(m.setup.id + "/payload")});
   m.devices.payload = std::make_unique<PayloadDevice>(std::move(payload), w.step_ns * 1e-9);
 }
 

@@ -103,6 +103,15 @@ std::uint64_t World::derive_seed(std::uint64_t salt) const {
   return mix(seed_ ^ mix(salt));
 }
 
+std::uint64_t World::derive_seed(std::string_view name) const {
+  std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a, 64 bit
+  for (const char c : name) {
+    h ^= static_cast<std::uint8_t>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return derive_seed(h);
+}
+
 MaterialId World::add_material(const Material& material) {
   materials_.push_back(material);
   return static_cast<MaterialId>(materials_.size() - 1);

@@ -7,6 +7,7 @@
 // flight controller's broadcast that closes the period.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,10 +39,12 @@ struct CameraCounters {
 
 class MavCameras {
  public:
-  //! Opens a stream per camera at `socket_dir`/<name>.sock; `scale` scales the resolution.
+  //! Opens a stream per camera at `socket_dir`/<name>.sock; `scale` scales the resolution;
+  //! each camera's sensor noise is seeded by `seed_for(name)`.
   MavCameras(const std::vector<RoleCamera>& cameras, double scale,
              const render::GroundAppearance& ground, const std::filesystem::path& socket_dir,
-             firmware_bridge::camera::DeliveryMode mode, std::uint64_t seed);
+             firmware_bridge::camera::DeliveryMode mode,
+             const std::function<std::uint64_t(const std::string& camera)>& seed_for);
 
   //! True if some camera's exposure is due at or before `t_ns`.
   bool due(std::int64_t t_ns) const;

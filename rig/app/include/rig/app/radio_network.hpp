@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -45,10 +46,12 @@ inline constexpr const char* kGroundNode = "ground";
 inline constexpr const char* kBasestationNode = "basestation";
 
 struct RadioNetworkSetup {
-  std::filesystem::path models_dir{};   //!< models/
-  std::filesystem::path out_dir{};      //!< the run folder
-  std::string arena{};                  //!< models/arenas/<arena>.yaml
-  std::uint64_t seed = 0;               //!< derived seed for the relay and the receiver
+  std::filesystem::path models_dir{};  //!< models/
+  std::filesystem::path out_dir{};     //!< the run folder
+  std::string arena{};                 //!< models/arenas/<arena>.yaml
+  //! The seed of each random source by name: "radio/relay", "basestation/gnss/receiver",
+  //! "basestation/gnss/line".
+  std::function<std::uint64_t(std::string_view name)> seed_for{};
   std::int64_t period_ns = 20'000'000;  //!< the control period: the relay's delivery grid
   std::optional<firmware_bridge::params::ParameterNode> radio_override{};  //!< scenario `radio:`
   bool basestation = false;  //!< scenario `basestation: true`

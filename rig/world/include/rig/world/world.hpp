@@ -21,6 +21,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rig/world/truth.hpp"
@@ -92,6 +93,10 @@ class World {
   dSpaceID ode_space() const { return space_; }
   //! A seed for a named sub-model (derived from the world seed; stable across runs).
   std::uint64_t derive_seed(std::uint64_t salt) const;
+  //! The seed of the random source called `name` (e.g. "mav1/feet/switches"): the
+  //! scenario's seed mixed with a hash of the name (FNV-1a, the same on every
+  //! machine), so every source has its own and none is another's plus one.
+  std::uint64_t derive_seed(std::string_view name) const;
 
   //! Adds a material; its index is its id.
   MaterialId add_material(const Material& material);
