@@ -14,11 +14,18 @@ hilrig_benchmark(NAME bench_dji
 #   build-fuzz/fuzz/fuzz_dji_parser -max_total_time=60 tests/firmware_bridge_dji/fuzz/corpus
 if(HILRIG_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES Clang)
   # The codec sources are compiled into the target so libFuzzer sees their coverage.
-  get_target_property(dji_sources firmware_bridge_dji SOURCES)
-  get_target_property(dji_dir firmware_bridge_dji SOURCE_DIR)
-  list(TRANSFORM dji_sources PREPEND ${dji_dir}/)
-  add_executable(fuzz_dji_parser fuzz/parser_fuzz.cpp ${dji_sources})
-  target_include_directories(fuzz_dji_parser PRIVATE ${dji_dir}/include)
+  # The byte helpers (CRC-32, little-endian) the codec uses go in the same way.
+  set(fuzzed_sources)
+  set(fuzzed_includes)
+  foreach(lib firmware_bridge_dji firmware_bridge_bytes)
+    get_target_property(sources ${lib} SOURCES)
+    get_target_property(dir ${lib} SOURCE_DIR)
+    list(TRANSFORM sources PREPEND ${dir}/)
+    list(APPEND fuzzed_sources ${sources})
+    list(APPEND fuzzed_includes ${dir}/include)
+  endforeach()
+  add_executable(fuzz_dji_parser fuzz/parser_fuzz.cpp ${fuzzed_sources})
+  target_include_directories(fuzz_dji_parser PRIVATE ${fuzzed_includes})
   target_compile_options(fuzz_dji_parser PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_dji_parser PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_dji_parser PRIVATE hilrig_warnings OpenSSL::Crypto)
