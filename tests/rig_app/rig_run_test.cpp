@@ -127,11 +127,11 @@ TEST(RigRun, ALandingWithA10MsControlPeriodStepsEveryPeriodAndLands) {
   text.replace(text.find(from), from.size(), "control_period_s: {value: 0.01,");
   const fs::path scenario = out / "c1_landing_10ms.yaml";
   std::ofstream(scenario) << text;
-  ChildProcess rig({.name = "rig",
-                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--seed",
-                             "2", "--camera-scale", "0.5", "--out", (out / "run").string(),
-                             "--plot-script", ""},
-                    .log_path = out / "rig.log"});
+  ChildProcess rig(
+      {.name = "rig",
+       .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--seed", "2",
+                "--camera-scale", "0.5", "--out", (out / "run").string(), "--plot-script", ""},
+       .log_path = out / "rig.log"});
   const auto status = rig.wait_for(400s);
   ASSERT_TRUE(status) << read_text(out / "rig.log");
   const auto result = read_json(out / "run/result.json");
