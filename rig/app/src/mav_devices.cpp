@@ -4,11 +4,7 @@
 
 namespace rig::app {
 
-namespace {
-firmware_bridge::transport::ShaperClock::time_point sim_time_point(std::int64_t t_ns) {
-  return firmware_bridge::transport::ShaperClock::time_point(std::chrono::nanoseconds(t_ns));
-}
-}  // namespace
+using firmware_bridge::transport::sim_time_point;
 
 FlightControllerDevice::FlightControllerDevice(
     std::unique_ptr<devices::FlightControllerEmulator> emulator,

@@ -197,8 +197,7 @@ void RadioNetwork::step(const StepTime& t) {
   ++b.next_epoch;
   const auto fix = devices::gnss_fix_from_measurement(m, gnss::LocalTangentFrame(field_.origin()),
                                                       b.geoid_separation_m, utc_ns);
-  b.link->send(b.emulator->make_epoch(fix),
-               transport::ShaperClock::time_point(std::chrono::nanoseconds(t_ns)));
+  b.link->send(b.emulator->make_epoch(fix), transport::sim_time_point(t_ns));
   ++b.counters.epochs;
   // The station broadcasts on the first fix of each broadcast period.
   const std::int64_t period = utc_ns / b.broadcast_period_ns;
@@ -213,7 +212,7 @@ void RadioNetwork::step(const StepTime& t) {
 
 void RadioNetwork::write_outputs(std::int64_t t_ns) {
   if (basestation_) {
-    basestation_->link->service(transport::ShaperClock::time_point(std::chrono::nanoseconds(t_ns)));
+    basestation_->link->service(transport::sim_time_point(t_ns));
   }
   relay_->deliver(t_ns);
 }

@@ -93,9 +93,9 @@ RunWorld ScenarioBuilder::build_world() const {
         world::DiskFieldParams::load_named(options_.models_dir.string(), scenario_.disks));
   }
   if (scenario_.sensors == scenario::SensorMode::realistic) {
-    const auto nav = sensors::NavigationSensorParams::load(options_.models_dir / "sensors");
+    w.navigation = sensors::NavigationSensorParams::load(options_.models_dir / "sensors");
     w.atmosphere = std::make_unique<sensors::GnssAtmosphericError>(
-        nav.atmosphere, w.world->derive_seed("gnss/atmosphere"));
+        w.navigation->atmosphere, w.world->derive_seed("gnss/atmosphere"));
   }
   return w;
 }
@@ -139,9 +139,8 @@ std::unique_ptr<Mav> ScenarioBuilder::build_mav(RunWorld& w, const scenario::Veh
 void ScenarioBuilder::add_sensors(const RunWorld& w, Mav& m) const {
   const std::string& id = m.setup.id;
   if (w.atmosphere) {
-    m.adapter->use_realistic_sensors(
-        sensors::NavigationSensorParams::load(options_.models_dir / "sensors"), *w.atmosphere,
-        w.world->derive_seed(id + "/nav"));
+    m.adapter->use_realistic_sensors(*w.navigation, *w.atmosphere,
+                                     w.world->derive_seed(id + "/nav"));
   }
   auto mag = sensors::MagnetometerParams::load(
       ParameterNode::load_file(options_.models_dir / "sensors/magnetometer.yaml"));

@@ -4,11 +4,7 @@ namespace rig::devices {
 
 using firmware_bridge::transport::ShaperClock;
 
-namespace {
-ShaperClock::time_point sim_time_point(std::int64_t t_ns) {
-  return ShaperClock::time_point(std::chrono::nanoseconds(t_ns));
-}
-}  // namespace
+using firmware_bridge::transport::sim_time_point;
 
 FlightControllerLink::FlightControllerLink(FlightControllerEmulator& emulator,
                                            firmware_bridge::transport::VirtualSerialDevice& device,

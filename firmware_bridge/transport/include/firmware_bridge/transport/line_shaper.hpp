@@ -15,6 +15,11 @@
 namespace firmware_bridge::transport {
 
 using ShaperClock = std::chrono::steady_clock;
+//! A simulated time [ns] on the shaper's clock: a rig on simulated time passes
+//! these as "now" (the shaper only compares and subtracts them).
+inline ShaperClock::time_point sim_time_point(std::int64_t t_ns) {
+  return ShaperClock::time_point(std::chrono::nanoseconds(t_ns));
+}
 
 //! Faults applied to bytes as they enter the line.
 struct LinkFaults {

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "firmware_bridge/field_frame/field_frame.hpp"
@@ -28,6 +29,7 @@
 #include "rig/render/scene.hpp"
 #include "rig/scenario/scenario.hpp"
 #include "rig/sensors/gnss_error.hpp"
+#include "rig/sensors/navigation_sensors.hpp"
 #include "rig/vehicle/matrice100.hpp"
 #include "rig/world/disks.hpp"
 #include "rig/world/landing_vehicle.hpp"
@@ -44,8 +46,10 @@ struct RunWorld {
   std::unique_ptr<world::LandingVehicle> landing_vehicle{};     //!< if the scenario enables it
   std::unique_ptr<world::Disks> disks{};                        //!< if the scenario names a field
   std::unique_ptr<sensors::GnssAtmosphericError> atmosphere{};  //!< sensors: realistic
-  std::int64_t step_ns = 1'000'000;                             //!< physics step [ns]
-  int steps_per_period = 20;  //!< physics steps per control period
+  //! sensors: realistic: the models behind each N1's estimate (models/sensors/).
+  std::optional<sensors::NavigationSensorParams> navigation{};
+  std::int64_t step_ns = 1'000'000;  //!< physics step [ns]
+  int steps_per_period = 20;         //!< physics steps per control period
   //! Loaded once, if some MAV has cameras: the arena's look and the landing pattern.
   std::unique_ptr<render::GroundAppearance> ground{};
   render::LandingPattern pattern{};
