@@ -100,10 +100,18 @@ TEST(FusedNavigationModel, GpsHealthBySatellitesAndOutage) {
   auto out = nav.step(0.2, truth, gnss_at({1.0, 0.0, 0.0}, p.satellites_for_health_5), {});
   EXPECT_EQ(out.gps_health, 5);
   GnssMeasurement lost;  // outage: epochs without a fix
-  for (int k = 0; k < 10; ++k) out = nav.step(0.2, truth, lost, {});
+  // Stale after 1 s: from then on the N1 dead-reckons, its position error
+  // integrating its velocity error (truth is at rest, so the estimate is the error).
+  Eigen::Vector2d expected(1.0, 0.0);
+  for (int k = 0; k < 10; ++k) {
+    out = nav.step(0.2, truth, lost, {});
+    if (!out.gnss_valid) expected += 0.2 * out.v_ned_m_s.head<2>();
+  }
   EXPECT_FALSE(out.gnss_valid);
   EXPECT_EQ(out.gps_health, 0);
-  EXPECT_NEAR(out.p_ned_m.x(), 1.0, 1e-12);  // the last error is held
+  EXPECT_NEAR(out.p_ned_m.x(), expected.x(), 1e-12);
+  EXPECT_NEAR(out.p_ned_m.y(), expected.y(), 1e-12);
+  EXPECT_GT((out.p_ned_m.head<2>() - Eigen::Vector2d(1.0, 0.0)).norm(), 1e-4) << "it drifts";
 }
 
 }  // namespace

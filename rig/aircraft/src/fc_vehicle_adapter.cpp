@@ -22,12 +22,16 @@ FcVehicleAdapter::FcVehicleAdapter(vehicle::Matrice100& mav,
   v_prev_world_m_s_ = mav.state().v_world_m_s;
 }
 
+FcVehicleAdapter::~FcVehicleAdapter() {
+  if (navigation_) mav_.set_state_estimate({});
+}
+
 void FcVehicleAdapter::use_realistic_sensors(const sensors::NavigationSensorParams& params,
                                              sensors::GnssAtmosphericError& atmosphere,
                                              std::uint64_t seed) {
   navigation_ = std::make_unique<sensors::NavigationSensors>(params, atmosphere, seed);
-  motors_were_on_ = mav_.flight_controller().motors_are_on();
   step_navigation(t_s_);
+  mav_.set_state_estimate([this](const vehicle::VehicleState& truth) { return estimated(truth); });
 }
 
 void FcVehicleAdapter::use_magnetometer(const sensors::MagnetometerParams& params,
@@ -44,12 +48,32 @@ void FcVehicleAdapter::step_navigation(double t_s) {
   truth.altitude_m = field_.geodetic_from_field(s.p_world_m).height_m;
   // The surface below is taken as the take-off level (the ground effect fades by 2 m).
   truth.height_agl_m = s.p_world_m.z() - takeoff_z_m_;
-  const bool motors_on = mav_.flight_controller().motors_are_on();
-  truth.rotors_on = motors_on;
-  navigation_->step(t_s, truth);
-  // The N1 latches its take-off height reference when the motors start.
-  if (motors_on && !motors_were_on_) navigation_->latch_takeoff_reference();
-  motors_were_on_ = motors_on;
+  truth.rotors_on = mav_.flight_controller().motors_are_on();
+  const sensors::FusedNavigation& e = navigation_->step(t_s, truth);
+  estimate_error_.p_world_m = field_.field_from_ned(e.p_ned_m) - s.p_world_m;
+  estimate_error_.p_world_m.z() = e.height_above_takeoff_m - truth.height_agl_m;
+  estimate_error_.v_world_m_s = field_.field_from_ned(e.v_ned_m_s) - s.v_world_m_s;
+  estimate_error_.q_world = field_.q_field_flu(e.q_ned_body) * s.q_world_body.conjugate();
+}
+
+vehicle::VehicleState FcVehicleAdapter::estimated(const vehicle::VehicleState& truth) const {
+  if (!navigation_) return truth;
+  vehicle::VehicleState s = truth;
+  s.p_world_m += estimate_error_.p_world_m;
+  s.v_world_m_s += estimate_error_.v_world_m_s;
+  s.q_world_body = (estimate_error_.q_world * truth.q_world_body).normalized();
+  return s;
+}
+
+// The N1 latches its take-off height reference when the motors start, before its
+// loops take their home point from the estimate (the same control step), so the
+// height they hold and the height it broadcasts agree.
+void FcVehicleAdapter::latch_takeoff_reference_if_motors_off() {
+  if (navigation_ && !mav_.flight_controller().motors_are_on()) {
+    navigation_->latch_takeoff_reference();
+    // The fused height reads zero from here (its next step shows it).
+    estimate_error_.p_world_m.z() = takeoff_z_m_ - mav_.state().p_world_m.z();
+  }
 }
 
 void FcVehicleAdapter::update(double t_s) {
@@ -106,6 +130,7 @@ devices::FcVehicleState FcVehicleAdapter::state() const {
 
 void FcVehicleAdapter::set_motors(bool on) {
   if (on) {
+    latch_takeoff_reference_if_motors_off();
     mav_.flight_controller().motors_on();
   } else {
     mav_.flight_controller().motors_off();
@@ -116,6 +141,7 @@ void FcVehicleAdapter::start_task(devices::FcTask task) {
   auto& fc = mav_.flight_controller();
   switch (task) {
     case devices::FcTask::take_off:
+      latch_takeoff_reference_if_motors_off();
       fc.take_off();
       break;
     case devices::FcTask::land:

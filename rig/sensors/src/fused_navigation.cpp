@@ -71,12 +71,15 @@ FusedNavigation FusedNavigationModel::step(double dt_s, const NavigationTruth& t
   if (!takeoff_altitude_m_) takeoff_altitude_m_ = altitude_m_;
 
   FusedNavigation out;
-  out.p_ned_m = truth.p_ned_m + position_error_m_;
   Eigen::Vector3d dv, da;
   for (std::size_t i = 0; i < 3; ++i) {
     dv[static_cast<Eigen::Index>(i)] = velocity_error_[i].step(dt_s, normal_(rng_));
     da[static_cast<Eigen::Index>(i)] = attitude_error_[i].step(dt_s, normal_(rng_));
   }
+  // Without GNSS the N1 dead-reckons: its position error integrates its velocity
+  // error (horizontally; the height stays barometric) until a fix pulls it back.
+  if (have_position_error_ && !gnss_valid_) position_error_m_.head<2>() += dv.head<2>() * dt_s;
+  out.p_ned_m = truth.p_ned_m + position_error_m_;
   out.v_ned_m_s = truth.v_ned_m_s + dv;
   const double angle = da.norm();
   const Eigen::Quaterniond error = angle > 0.0

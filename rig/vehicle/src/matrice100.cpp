@@ -98,7 +98,10 @@ void Matrice100::set_magnet_force_scale(double scale) {
 }
 
 void Matrice100::before_step(world::World& world, double t_s, double h_s) {
-  if (step_count_ % control_divider_ == 0) omega_cmd_ = fc_.update(state(), t_s);
+  if (step_count_ % control_divider_ == 0) {
+    const VehicleState truth = state();
+    omega_cmd_ = fc_.update(state_estimate_ ? state_estimate_(truth) : truth, t_s);
+  }
   ++step_count_;
   motors_.step(omega_cmd_, h_s);
   battery_.step(motors_.omega_rad_s(), h_s);

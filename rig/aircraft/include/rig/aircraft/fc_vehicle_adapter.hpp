@@ -12,6 +12,10 @@
 // truth + GNSS error, height above take-off = barometric with its drift and
 // ground effect, velocity and attitude with small correlated errors, GPS health
 // from the satellites. Angular rate and acceleration stay truth-derived.
+// With realistic sensors the N1's own loops (height, velocity and position hold,
+// attitude) fly on that same estimate, as on the aircraft: the adapter attaches
+// it to the vehicle (Matrice100::set_state_estimate) as the estimate's errors
+// applied to the truth of each control step. The gyro rates stay truth.
 //
 // The N1's magnetometer (use_magnetometer) runs in either mode: its field goes
 // into the broadcast's item 6 and its disturbance flag is what the emulator's
@@ -32,6 +36,9 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
   //! `mav` must outlive the adapter. `t_s` is the simulated time at creation.
   FcVehicleAdapter(vehicle::Matrice100& mav, const firmware_bridge::field_frame::FieldFrame& field,
                    double t_s);
+  ~FcVehicleAdapter();
+  FcVehicleAdapter(const FcVehicleAdapter&) = delete;
+  FcVehicleAdapter& operator=(const FcVehicleAdapter&) = delete;
 
   //! Call after every physics step: tracks time and the acceleration estimate.
   void update(double t_s);
@@ -50,6 +57,10 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
   //! Its last sample (zero field, no disturbance if not modelled).
   const sensors::MagnetometerSample& magnetometer_sample() const { return magnetometer_sample_; }
 
+  //! The state the N1's loops fly on for a true state: the truth plus the fused
+  //! estimate's current errors (the truth itself with ideal sensors).
+  vehicle::VehicleState estimated(const vehicle::VehicleState& truth) const;
+
   devices::FcVehicleState state() const override;
   void set_motors(bool on) override;
   void start_task(devices::FcTask task) override;
@@ -62,7 +73,16 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
       double max_total_thrust_n);
 
  private:
+  // The fused estimate's errors against the truth it was made from, in the field
+  // frame: what the N1 believes minus what is.
+  struct EstimateError {
+    Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();  // z: barometric height error
+    Eigen::Vector3d v_world_m_s = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond q_world = Eigen::Quaterniond::Identity();  // left error rotation
+  };
+
   void step_navigation(double t_s);
+  void latch_takeoff_reference_if_motors_off();
 
   vehicle::Matrice100& mav_;
   const firmware_bridge::field_frame::FieldFrame& field_;
@@ -74,7 +94,7 @@ class FcVehicleAdapter : public devices::FlightControllerVehicle {
   std::unique_ptr<sensors::NavigationSensors> navigation_;
   std::unique_ptr<sensors::MagnetometerModel> magnetometer_;
   sensors::MagnetometerSample magnetometer_sample_{};
-  bool motors_were_on_ = false;
+  EstimateError estimate_error_;
 };
 
 }  // namespace rig::aircraft

@@ -1,7 +1,8 @@
 #pragma once
 // What the flight controller's estimator (the N1 fusing GNSS, barometer and
 // IMU) reports, as an outcome model rather than a filter: position is truth
-// plus the smoothed GNSS error (atmosphere and receiver), height above
+// plus the smoothed GNSS error (atmosphere and receiver; while GNSS is stale
+// the error integrates the velocity error, as dead reckoning), height above
 // take-off is the barometric height since the take-off reference (with its
 // drift and ground effect), velocity and attitude carry small correlated
 // errors. This is what the DJI broadcast must carry, not truth.

@@ -1,8 +1,8 @@
 #pragma once
 // The emulated N1 flight controller: the physics side of the DJI autopilot as
 // the Onboard SDK sees it. It takes SI setpoints (flight_controller_setpoint.hpp)
-// and tasks (motors on/off, take-off, land, go-home) and turns the vehicle's
-// true state into rotor speed commands.
+// and tasks (motors on/off, take-off, land, go-home) and turns the state it
+// estimates (its own fused estimate, or the truth with ideal sensors) into rotor speed commands.
 //
 // Shape of the loop (every 1/control_rate_hz):
 //   setpoint -> tilt command (tilt mode directly; velocity and position modes
@@ -38,8 +38,8 @@
 
 namespace rig::vehicle {
 
-//! The true state the N1 controls on (its estimator is taken as perfect here;
-//! sensor error models belong to rig/sensors).
+//! The state the N1 controls on: its own fused estimate (Matrice100::set_state_estimate;
+//! the sensor error models belong to rig/sensors), or the truth with ideal sensors.
 struct VehicleState {
   Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();               //!< position [m]
   Eigen::Vector3d v_world_m_s = Eigen::Vector3d::Zero();             //!< velocity [m/s]

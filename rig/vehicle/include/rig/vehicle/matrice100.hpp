@@ -14,6 +14,7 @@
 //   world.step_until(10.0);
 
 #include <array>
+#include <functional>
 #include <string>
 
 #include "rig/vehicle/battery.hpp"
@@ -65,6 +66,11 @@ class Matrice100 : public world::Actor {
 
   //! True state of the body.
   VehicleState state() const;
+  //! What the N1's loops fly on: its own estimate of the state, computed from
+  //! the truth by the aircraft's sensor models. Empty: the loops fly on the truth
+  //! (ideal sensors). The callable must stay valid while it is set.
+  using StateEstimate = std::function<VehicleState(const VehicleState& truth)>;
+  void set_state_estimate(StateEstimate estimate) { state_estimate_ = std::move(estimate); }
   //! Acceleration of the centre of mass over the last step [m/s^2, world frame]
   //! (the IMU's specific force is this minus gravity).
   const Eigen::Vector3d& acceleration_world_m_s2() const { return accel_world_m_s2_; }
@@ -95,6 +101,7 @@ class Matrice100 : public world::Actor {
   MotorBank motors_;
   Battery battery_;
   FlightController fc_;
+  StateEstimate state_estimate_;
   dBodyID body_ = nullptr;
   world::BodyId body_id_ = -1;
   world::ActorId actor_ = -1;
