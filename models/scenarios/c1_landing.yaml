@@ -1,6 +1,10 @@
 # MBZIRC 2017 Challenge 1: land on the vehicle driving the figure eight at
 # 15 km/h. One landing MAV starts in the start zone; the vehicle's start
-# position along the track is drawn from the seed.
+# position along the track is drawn from the seed. Sensors as the aircraft has
+# them: the N1 flies on its own fused estimate (GNSS with the arena's common
+# atmospheric error, the barometer with its drift and ground effect), the base
+# station broadcasts GNSS corrections through the radio relay, and a light
+# breeze blows. c1_landing_ideal is the same run on ideal sensors.
 name: c1_landing
 description: Challenge 1 landing on the vehicle moving at 15 km/h (random start position)
 arena: mbzirc2017
@@ -10,6 +14,15 @@ time_limit_s: {value: 60, unit: s, min: 1, max: 1200, description: the run ends 
 control_period_s: {value: 0.02, unit: s, min: 0.005, max: 0.1, description: lockstep period (the autonomy's 50 Hz control step)}
 late_threshold_s: {value: 0.025, unit: s, min: 0.0, max: 10, description: "realtime and scaled clocks: a rig further behind the wall clock than this skips camera exposures instead of slowing the world down (about one 40 Hz frame)"}
 reply_timeout_s: {value: 1.0, unit: s, min: 0.01, max: 30, description: lockstep wait for each autonomy's reply per period (wall clock) before a missed deadline is counted}
+sensors: realistic
+basestation: true
+radio:
+  latency_s: {value: 0.05, unit: s, min: 0.0, max: 10.0, description: one-way radio latency (WiFi under load; three 20 ms periods)}
+  loss_probability: {value: 0.0, unit: '1', min: 0.0, max: 1.0, description: "datagram loss on every link; 0 here because the rig scores mission events (first_detection) from the downlink, which sends each event once; the corrections ride out loss through the autonomy's 3 s stale timeout"}
+wind:
+  steady_world_m_s: {value: [2.3, 0.9, 0.0], unit: m/s, description: "a light breeze (2.5 m/s, Beaufort 2) towards the east-north-east, as c1_landing_wind's direction"}
+  gust_std_m_s: {value: 0.7, unit: m/s, min: 0.0, max: 10.0, description: standard deviation of the horizontal gusts}
+  gust_correlation_time_s: {value: 3.0, unit: s, min: 0.1, max: 600.0, description: correlation time of the gusts}
 landing_vehicle: {enabled: true}
 vehicles:
   - id: mav1

@@ -8,6 +8,7 @@ arena: mbzirc2017
 seed: 1
 clock: realtime
 time_limit_s: {value: 3600, unit: s, min: 1, max: 86400, description: rig serve runs until SIGINT; rig run ends here}
+sensors: ideal
 landing_vehicle: {enabled: false}
 vehicles:
   - id: mav1

@@ -34,7 +34,7 @@ TEST_F(ScenarioBuilderTest, BuildsTheLandingWorldAndAMavStandingOnItsFeetWithIts
   auto world = builder.build_world();
   EXPECT_EQ(world.steps_per_period * world.step_ns, 20'000'000);  // control_period_s 0.02
   ASSERT_TRUE(world.landing_vehicle);
-  EXPECT_FALSE(world.atmosphere);  // ideal sensors
+  EXPECT_TRUE(world.atmosphere);  // realistic sensors, the default: the arena's GNSS error
   auto radio = builder.build_radio(world);
   rig::app::SceneCache scenes([&](double t) { return world.scene_at(t); });
   bool late = false;

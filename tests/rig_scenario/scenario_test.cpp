@@ -103,10 +103,11 @@ TEST(Scenario, LateThresholdDefaultsToAboutOneFrameAndIsChecked) {
   EXPECT_THAT(error_of(bad), HasSubstr(":4: late_threshold_s: expected a number in [0, 10]"));
 }
 
-TEST(Scenario, SensorsAreIdealUnlessTheScenarioAsksForRealisticOnes) {
-  EXPECT_EQ(Scenario::load(write(good_text())).sensors, SensorMode::ideal);
-  const auto realistic = replace(good_text(), "seed: 7\n", "seed: 7\nsensors: realistic\n");
-  EXPECT_EQ(Scenario::load(write(realistic)).sensors, SensorMode::realistic);
+// The rig is never kinder than the aircraft unless asked to be.
+TEST(Scenario, SensorsAreRealisticUnlessTheScenarioAsksForIdealOnes) {
+  EXPECT_EQ(Scenario::load(write(good_text())).sensors, SensorMode::realistic);
+  const auto ideal = replace(good_text(), "seed: 7\n", "seed: 7\nsensors: ideal\n");
+  EXPECT_EQ(Scenario::load(write(ideal)).sensors, SensorMode::ideal);
   EXPECT_THAT(error_of(replace(good_text(), "seed: 7\n", "seed: 7\nsensors: noisy\n")),
               HasSubstr(":4: sensors: expected one of ideal, realistic"));
 }

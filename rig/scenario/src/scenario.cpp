@@ -87,6 +87,9 @@ Scenario Scenario::load(const std::filesystem::path& file) {
       root.fail("disks", "the name of a disk file in models/arenas (e.g. treasure_hunt_disks)");
   }
   if (root.has("basestation")) s.basestation = root.boolean("basestation");
+  if (root.has("expected_outcome"))
+    s.expected_outcome =
+        root.choice("expected_outcome", {"landed", "completed", "aborted", "timeout"});
   if (root.has("radio")) {
     s.radio = root.child("radio");
     if (!s.radio->is_map())

@@ -9,6 +9,7 @@ clock: lockstep
 time_limit_s: {value: 15, unit: s, min: 1, max: 1200, description: the run ends as a timeout after this much simulated time}
 control_period_s: {value: 0.02, unit: s, min: 0.005, max: 0.1, description: lockstep period (the autonomy's 50 Hz control step)}
 reply_timeout_s: {value: 1.0, unit: s, min: 0.01, max: 30, description: lockstep wait for each autonomy's reply per period (wall clock) before a missed deadline is counted}
+sensors: ideal
 landing_vehicle: {enabled: true}
 vehicles:
   - id: mav1

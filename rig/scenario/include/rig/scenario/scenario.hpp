@@ -76,7 +76,7 @@ struct Scenario {
   double late_threshold_s = 0.025;
   LandingVehicleSetup landing_vehicle{};
   WindSetup wind{};
-  SensorMode sensors = SensorMode::ideal;  //!< `sensors:` key; ideal when absent
+  SensorMode sensors = SensorMode::realistic;  //!< `sensors:` key; realistic when absent
   std::vector<VehicleSetup> vehicles{};
   std::vector<FaultEntry> faults{};
   //! `disks:` key: models/arenas/<disks>.yaml placed in the world (e.g. treasure_hunt_disks);
@@ -86,6 +86,9 @@ struct Scenario {
   //! landing when absent and the landing vehicle is enabled, else survival.
   std::string judge{};
   bool basestation = false;  //!< `basestation:` key: run the base station (corrections)
+  //! `expected_outcome:` key: the outcome the scenario is written to end with (a
+  //! regression scenario's statement: landed, completed, aborted or timeout); empty: none.
+  std::string expected_outcome{};
   //! `radio:` map overriding models/devices/radio.yaml (latency_s, loss_probability, queue_limit);
   //! validated where the relay is made.
   std::optional<firmware_bridge::params::ParameterNode> radio{};
