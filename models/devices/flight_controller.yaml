@@ -19,6 +19,7 @@ serial:
 control:
   movement_timeout_s: {value: 0.5, unit: s, min: 0.05, max: 10.0, description: after this long without movement control the aircraft brakes and hovers}
   takeoff_complete_height_m: {value: 0.9, unit: m, min: 0.2, max: 5.0, description: height above take-off at which the take-off task reports in air (below the N1's 1.2 m take-off target, which its height hold approaches from below)}
+  liftoff_height_m: {value: 0.3, unit: m, min: 0.0, max: 5.0, description: "under movement control from standby the N1 reports in air once its own height above take-off exceeds this with no foot in contact: it decides from its estimate, not from a landing gear tipping on its pads (assumed; the vehicle's in_air_height_m)"}
   takeoff_timeout_s: {value: 10.0, unit: s, min: 1.0, max: 60.0, description: a take-off still on the ground after this long falls back to standby}
   finishing_landing_s: {value: 1.5, unit: s, min: 0.0, max: 10.0, description: time in finishing-landing after touchdown before motors stop and standby}
   go_home_min_gps_health: {value: 3, unit: "1", min: 0, max: 5, description: GPS health needed to accept go home}

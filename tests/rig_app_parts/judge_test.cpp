@@ -98,6 +98,19 @@ TEST(LandingJudge, StandingBeforeTakeOffIsNeitherALandingNorACrash) {
   EXPECT_EQ(judge.max_tilt_deg(), 0.0);
 }
 
+// A dead rotor at take-off: the MAV tips over on the ground with its rotors turning.
+TEST(LandingJudge, TippingOverOnTheGroundWithTheRotorsOnIsACrash) {
+  auto judge = landing_judge();
+  MavSample tipping{.id = "mav1", .p_world_m = {10, 5, 0.3}, .closed_foot_switches = 4};
+  tipping.motors_on = true;
+  tipping.q_world_body = Eigen::AngleAxisd(75 * std::numbers::pi / 180, Eigen::Vector3d::UnitX());
+  judge.observe(at(0.5, tipping));
+  EXPECT_NEAR(judge.max_tilt_deg(), 75.0, 1e-9);
+  const auto v = judge.verdict(at(0.5, tipping), running());
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->outcome, "crashed");
+}
+
 TEST(LandingJudge, TiltBeyondTheLimitOnceAirborneIsACrash) {
   auto judge = landing_judge();
   auto m = flying({0, 0, 5});

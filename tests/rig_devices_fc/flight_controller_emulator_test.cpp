@@ -243,6 +243,25 @@ TEST(FcEmulator, OffTheGroundWithMotorsOffIsNotFlight) {
   EXPECT_EQ(h.fc.flight_status(), dji::FlightStatus::in_air);
 }
 
+// A dead rotor at take-off: the MAV tips on its pads (every switch open, the body a
+// few centimetres up). The N1 judges lift-off by its own height, so it is still on
+// the ground in standby and accepts the disarm the onboard computer sends.
+TEST(FcEmulator, TippingOnThePadsIsNoLiftOffAndTheDisarmIsAccepted) {
+  FcHarness h;
+  h.activate_and_obtain();
+  h.vehicle.s.motors_on = true;
+  h.vehicle.s.on_ground = false;
+  h.vehicle.s.height_above_takeoff_m = 0.09;
+  h.run(0.5);
+  EXPECT_EQ(h.fc.flight_status(), dji::FlightStatus::standby);
+  EXPECT_EQ(h.code(h.send(dji::ArmRequest{false})), 0) << "disarmed on the ground";
+  EXPECT_FALSE(h.vehicle.s.motors_on);
+  h.vehicle.s.motors_on = true;
+  h.vehicle.s.height_above_takeoff_m = h.params.liftoff_height_m + 0.05;
+  h.run(0.05);
+  EXPECT_EQ(h.fc.flight_status(), dji::FlightStatus::in_air) << "lifted off by its own height";
+}
+
 TEST(FcEmulator, TasksNeedAuthorityAndGoHomeNeedsGps) {
   FcHarness h;
   ASSERT_EQ(h.code(h.send(dji::ActivateRequest{kAppId, 2, 0x03010A00, {}})), 0);

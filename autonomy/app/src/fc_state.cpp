@@ -33,6 +33,7 @@ FcState fc_state_from_broadcast(const drivers::DjiBroadcast& b,
   const Eigen::Vector3d p = field.field_from_geodetic(
       {d.position.latitude_rad * kDeg, d.position.longitude_rad * kDeg, field.origin().height_m});
   s.height_above_takeoff_m = d.position.height_m;
+  s.gps_health = d.position.gps_health;
   s.mav.p_world_m = {p.x(), p.y(), takeoff_ground_z_m + d.position.height_m};
   s.mav.v_world_m_s = {v.x(), v.y(), v.z()};
   s.mav.a_world_m_s2 = {a.x(), a.y(), a.z()};

@@ -218,6 +218,9 @@ void OnboardApp::carry_out(missions::FcRequest r) {
     case missions::FcRequest::obtain_control:
       result = driver_.obtain_control();
       break;
+    case missions::FcRequest::motors_on:
+      result = driver_.arm(true);
+      break;
     case missions::FcRequest::take_off:
       result = driver_.take_off();
       break;

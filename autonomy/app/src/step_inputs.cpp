@@ -1,5 +1,7 @@
 #include "autonomy/app/step_inputs.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace autonomy::app {
@@ -40,6 +42,8 @@ missions::MissionInputs mission_inputs(const FcState& s, bool has_authority,
   in.mav = s.mav;
   in.fc_status = s.status;
   in.has_authority = has_authority;
+  in.gps_health = s.gps_health;
+  in.tilt_rad = std::acos(std::clamp(std::cos(s.roll_rad) * std::cos(s.pitch_rad), -1.0, 1.0));
   in.target = target;
   if (foot_switch_bits) in.foot_switches = switches_closed(*foot_switch_bits);
   return in;

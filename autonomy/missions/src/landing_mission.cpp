@@ -38,6 +38,8 @@ const char* LandingMission::name(State s) {
       return "fly_home";
     case State::land_at_home:
       return "land_at_home";
+    case State::regain_control:
+      return "regain_control";
     case State::done:
       return "done";
   }
@@ -67,11 +69,109 @@ bool LandingMission::final_descent_lost(const MissionInputs& in) const {
   return !blind_zone || unseen_s > p_.lost_timeout_s + p_.final_descent_blind_s;
 }
 
-bool LandingMission::touchdown(const MissionInputs& in) const {
-  if (!in.foot_switches) return false;
-  const int closed =
-      static_cast<int>(std::count(in.foot_switches->begin(), in.foot_switches->end(), true));
-  return closed >= p_.touchdown_switches;
+// A switch closed high above the ground and the pattern touches nothing: stuck
+// or miswired. It stays suspect for the rest of the flight.
+void LandingMission::note_suspect_switches(const MissionInputs& in, MissionOutputs& out) {
+  const bool flying = in.fc_status == FcStatus::in_air || in.fc_status == FcStatus::taking_off;
+  if (!in.foot_switches || !flying) return;
+  double clearance_m = in.mav.p_world_m[2];
+  if (in.target) clearance_m = std::min(clearance_m, clearance_m - in.target->pattern_height_m);
+  if (clearance_m < p_.suspect_switch_height_m) return;
+  for (std::size_t i = 0; i < suspect_switches_.size(); ++i) {
+    if ((*in.foot_switches)[i] && !suspect_switches_[i]) {
+      suspect_switches_[i] = true;
+      out.events.push_back("suspect_switch_" + std::to_string(i));
+    }
+  }
+}
+
+int LandingMission::trusted_closed_switches(const MissionInputs& in) const {
+  if (!in.foot_switches) return 0;
+  int closed = 0;
+  for (std::size_t i = 0; i < suspect_switches_.size(); ++i) {
+    if ((*in.foot_switches)[i] && !suspect_switches_[i]) ++closed;
+  }
+  return closed;
+}
+
+// Enough trusted switches closed is a contact; it is a touchdown only where the
+// platform is: the own height near the pattern's and the pattern close below.
+LandingMission::Contact LandingMission::contact(const MissionInputs& in) const {
+  if (trusted_closed_switches(in) < p_.touchdown_switches) return Contact::none;
+  if (!in.target) return Contact::elsewhere;
+  const double above_pattern_m = in.mav.p_world_m[2] - in.target->pattern_height_m;
+  const double offset_m = horizontal_distance(in.mav.p_world_m, in.target->p_world_m);
+  const bool at_platform = std::abs(above_pattern_m) < p_.touchdown_height_tolerance_m &&
+                           offset_m < p_.touchdown_max_offset_m;
+  return at_platform ? Contact::on_platform : Contact::elsewhere;
+}
+
+// Feet on something that is not the platform (the ground beside the vehicle, its
+// edge): never rotors off there; climb away to the search point and try again.
+void LandingMission::reject_contact(const MissionInputs& in, MissionOutputs& out) {
+  out.events.push_back("touchdown_rejected");
+  enter(State::fly_to_search, in.t_s, out);
+  search_point_target(in, out);
+}
+
+// Rotors off is requested once (the paper's blue ring); pressing down keeps the
+// MAV on the platform until the flight controller has them off (the red ring),
+// by the request or by its own landing detection. Feet that leave the platform
+// meanwhile (it slid off the edge of the moving vehicle) end the pressing: climb.
+void LandingMission::press_on_platform(const MissionInputs& in, MissionOutputs& out) {
+  if (!request_sent_) {
+    out.request = FcRequest::motors_off;
+    request_sent_ = true;
+  }
+  if (in.fc_status == FcStatus::standby) {
+    out.events.push_back("rotors_off");
+    outcome_ = "landed";
+    enter(State::done, in.t_s, out);
+    return;
+  }
+  if (trusted_closed_switches(in) >= p_.touchdown_switches) touchdown_contact_s_ = in.t_s;
+  if (in.fc_status == FcStatus::in_air &&
+      in.t_s - touchdown_contact_s_ > p_.touchdown_contact_loss_s) {
+    out.events.push_back("touchdown_lost");
+    enter(State::fly_to_search, in.t_s, out);
+    search_point_target(in, out);
+    return;
+  }
+  out.climb_rate_m_s = -p_.touchdown_press_rate_m_s;
+}
+
+// In flight without authority (compass failsafe, pilot's switch) the N1 holds
+// and ignores our commands: stop flying the plan and ask for control again.
+bool LandingMission::check_authority(const MissionInputs& in, MissionOutputs& out) {
+  switch (state_) {
+    case State::fly_to_search:
+    case State::search:
+    case State::rotate_to_target:
+    case State::approach:
+    case State::final_descent:
+    case State::fly_home:
+      break;
+    default:
+      return false;
+  }
+  if (in.has_authority) return false;
+  out.events.push_back("authority_lost");
+  enter(State::regain_control, in.t_s, out);
+  control_requested_s_ = -1e300;
+  return true;
+}
+
+void LandingMission::regain_control(const MissionInputs& in, MissionOutputs& out) {
+  if (in.has_authority) {
+    out.events.push_back("authority_regained");
+    enter(State::fly_to_search, in.t_s, out);
+    search_point_target(in, out);
+    return;
+  }
+  if (in.t_s - control_requested_s_ >= p_.regain_control_interval_s) {
+    out.request = FcRequest::obtain_control;
+    control_requested_s_ = in.t_s;
+  }
 }
 
 void LandingMission::search_point_target(const MissionInputs& in, MissionOutputs& out) const {
@@ -132,12 +232,39 @@ bool LandingMission::landing_decision(const MissionInputs& in) const {
       std::abs(planning::wrap_angle(std::atan2(t.v_world_m_s[1], t.v_world_m_s[0]) -
                                     in.mav.yaw_rad)) < p_.decision_yaw_error_rad;
   // Visibility: the decision needs the pattern in the current frames.
-  return target_fresh(in) && t.visible && aligned && distance < p_.decision_distance_m &&
-         above < p_.decision_height_m && rel_speed < p_.decision_relative_speed_m_s;
+  const bool gnss_fix = in.gps_health >= p_.decision_min_gps_health;
+  return target_fresh(in) && t.visible && aligned && gnss_fix &&
+         distance < p_.decision_distance_m && above < p_.decision_height_m &&
+         rel_speed < p_.decision_relative_speed_m_s;
+}
+
+// Arm, then climb vertically with movement control. While the MAV is below the
+// take-off height a tilt past the limit is a motor that does not lift: stop the
+// motors (the N1 accepts it on the ground, in standby) and end the mission.
+void LandingMission::take_off(const MissionInputs& in, MissionOutputs& out) {
+  if (in.tilt_rad > p_.takeoff_abort_tilt_rad) {
+    out.events.push_back("takeoff_failure");
+    out.request = FcRequest::motors_off;
+    outcome_ = "aborted";
+    enter(State::done, in.t_s, out);
+    return;
+  }
+  const bool on_ground = in.fc_status == FcStatus::standby;
+  if (on_ground && in.t_s - motors_requested_s_ >= p_.takeoff_retry_s) {
+    out.request = FcRequest::motors_on;  // again: "already on" is harmless, a lost ACK is not
+    motors_requested_s_ = in.t_s;
+  }
+  out.climb_rate_m_s = p_.takeoff_climb_rate_m_s;
+  if (airborne(in.fc_status) && in.mav.p_world_m[2] >= p_.takeoff_height_m) {
+    enter(State::fly_to_search, in.t_s, out);
+    search_point_target(in, out);
+  }
 }
 
 MissionOutputs LandingMission::step(const MissionInputs& in) {
   MissionOutputs out;
+  note_suspect_switches(in, out);
+  check_authority(in, out);
   if (target_fresh(in) && !first_detection_s_) {
     first_detection_s_ = in.t_s;
     out.events.push_back("first_detection");
@@ -155,16 +282,7 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       }
       break;
     case State::take_off:
-      if (!request_sent_ && in.fc_status == FcStatus::standby) {
-        out.request = FcRequest::take_off;
-        request_sent_ = true;
-      }
-      // The N1 reports "in air" when its take-off task is done. Its own height estimate
-      // decides, not ours: with ground effect on the barometer the fused height can hover
-      // just below any threshold of ours while the N1 considers the take-off complete.
-      if (airborne(in.fc_status)) {
-        enter(State::fly_to_search, in.t_s, out);
-      }
+      take_off(in, out);
       break;
     case State::fly_to_search:
       search_point_target(in, out);
@@ -214,11 +332,14 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       break;
     }
     case State::approach:
-      if (touchdown(in)) {
+      if (contact(in) == Contact::elsewhere) {
+        reject_contact(in, out);
+        break;
+      }
+      if (contact(in) == Contact::on_platform) {
         out.events.push_back("premature_touchdown");
         enter(State::touchdown, in.t_s, out);
-        out.request = FcRequest::motors_off;
-        request_sent_ = true;
+        press_on_platform(in, out);
         break;
       }
       if (!target_fresh(in)) {
@@ -234,10 +355,22 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       }
       break;
     case State::final_descent:
-      if (touchdown(in)) {
+      if (contact(in) == Contact::elsewhere) {
+        reject_contact(in, out);
+        break;
+      }
+      if (contact(in) == Contact::on_platform) {
         enter(State::touchdown, in.t_s, out);
-        out.request = FcRequest::motors_off;
-        request_sent_ = true;
+        touchdown_contact_s_ = in.t_s;
+        press_on_platform(in, out);
+        break;
+      }
+      if (in.target &&
+          in.mav.p_world_m[2] - in.target->pattern_height_m < -p_.touchdown_height_tolerance_m) {
+        // Below the platform's top with no contact: it went past the platform's side.
+        out.events.push_back("platform_missed");
+        enter(State::fly_to_search, in.t_s, out);
+        search_point_target(in, out);
         break;
       }
       if (!in.target || final_descent_lost(in)) {
@@ -257,19 +390,7 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
       }
       break;
     case State::touchdown:
-      // Rotors off is requested once (the paper's blue ring); pressing down
-      // keeps the MAV on the platform until the flight controller has them
-      // off (the red ring), by the request or by its own landing detection.
-      if (!request_sent_) {
-        out.request = FcRequest::motors_off;
-        request_sent_ = true;
-      }
-      out.climb_rate_m_s = -p_.touchdown_press_rate_m_s;
-      if (in.fc_status == FcStatus::standby) {
-        out.events.push_back("rotors_off");
-        outcome_ = "landed";
-        enter(State::done, in.t_s, out);
-      }
+      press_on_platform(in, out);
       break;
     case State::fly_home: {
       planning::NavigationTarget home;
@@ -291,6 +412,9 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
         enter(State::done, in.t_s, out);
         outcome_ = "landed_at_home";
       }
+      break;
+    case State::regain_control:
+      regain_control(in, out);
       break;
     case State::done:
       out.finished = true;

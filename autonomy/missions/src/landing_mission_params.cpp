@@ -9,6 +9,10 @@ LandingMissionParams LandingMissionParams::load(
   const auto search = m.numbers("search_point_world_m", 2);
   p.search_point_world_m = {search[0], search[1]};
   p.search_height_m = m.number("search_height_m");
+  p.takeoff_height_m = m.number("takeoff_height_m", 0.3, 5.0);
+  p.takeoff_climb_rate_m_s = m.number("takeoff_climb_rate_m_s", 0.1, 5.0);
+  p.takeoff_abort_tilt_rad = m.number("takeoff_abort_tilt_rad", 0.05, 1.5);
+  p.takeoff_retry_s = m.number("takeoff_retry_s", 0.1, 10.0);
   p.search_yaw_rate_rad_s = m.number("search_yaw_rate_rad_s");
   p.search_arrival_radius_m = m.number("search_arrival_radius_m");
   p.search_timeout_s = m.number("search_timeout_s");
@@ -27,8 +31,14 @@ LandingMissionParams LandingMissionParams::load(
   p.final_descent_blind_height_m = m.number("final_descent_blind_height_m");
   p.final_descent_blind_s = m.number("final_descent_blind_s");
   p.touchdown_switches = static_cast<int>(m.integer("touchdown_switches", 1, 8));
+  p.touchdown_height_tolerance_m = m.number("touchdown_height_tolerance_m", 0.05, 3.0);
+  p.touchdown_max_offset_m = m.number("touchdown_max_offset_m", 0.1, 5.0);
+  p.suspect_switch_height_m = m.number("suspect_switch_height_m", 0.2, 20.0);
+  p.touchdown_contact_loss_s = m.number("touchdown_contact_loss_s", 0.02, 10.0);
   p.touchdown_press_rate_m_s = m.number("touchdown_press_rate_m_s", 0.1, 10.0);
   p.home_arrival_radius_m = m.number("home_arrival_radius_m");
+  p.decision_min_gps_health = static_cast<int>(m.integer("decision_min_gps_health", 0, 5));
+  p.regain_control_interval_s = m.number("regain_control_interval_s", 0.02, 60.0);
   return p;
 }
 

@@ -17,13 +17,14 @@ double tilt_deg(const Eigen::Quaterniond& q_world_body) {
 }
 
 // The tilt counts from the step after the vehicle first reports itself in the
-// air: standing on uneven ground before take-off is no crash.
+// air, and whenever its rotors turn: standing on uneven ground before take-off is
+// no crash, tipping over on the ground with the rotors spinning is.
 void FlightLog::observe(const RunSample& sample) {
   airborne_.resize(sample.mavs.size(), false);
   tilt_.resize(sample.mavs.size(), 0.0);
   for (std::size_t i = 0; i < sample.mavs.size(); ++i) {
     const auto& m = sample.mavs[i];
-    if (airborne_[i]) tilt_[i] = std::max(tilt_[i], tilt_deg(m.q_world_body));
+    if (airborne_[i] || m.motors_on) tilt_[i] = std::max(tilt_[i], tilt_deg(m.q_world_body));
     if (m.in_air) airborne_[i] = true;
   }
 }

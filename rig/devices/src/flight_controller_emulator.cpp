@@ -207,8 +207,9 @@ bool FlightControllerEmulator::airborne_status() const {
 std::uint16_t FlightControllerEmulator::on_arm(const dji::ArmRequest& r) {
   using A = dji::ArmAck;
   if (!authority_) return static_cast<std::uint16_t>(A::needs_control);
+  // "In air" is the N1's own flight status: it has no foot switches to consult.
+  if (airborne_status()) return static_cast<std::uint16_t>(A::in_air);
   const auto s = vehicle_.state();
-  if (airborne_status() || !s.on_ground) return static_cast<std::uint16_t>(A::in_air);
   if (s.motors_on == r.arm) return static_cast<std::uint16_t>(A::already_in_state);
   vehicle_.set_motors(r.arm);
   return static_cast<std::uint16_t>(A::ok);
@@ -420,9 +421,11 @@ void FlightControllerEmulator::update_status(const FcVehicleState& s, std::int64
   const F before = status_;
   switch (status_) {
     case F::standby:
-      // A thrust take-off under movement control. With the motors off, leaving the ground
-      // is the airframe settling or being carried, not flight.
-      if (!s.on_ground && s.motors_on) status_ = F::in_air;
+      // A take-off under movement control, judged as the N1 judges it: its own height
+      // has risen. With the motors off, leaving the ground is the airframe settling or
+      // being carried; a MAV tipping on its pads (a dead rotor) has not lifted off.
+      if (!s.on_ground && s.motors_on && s.height_above_takeoff_m > params_.liftoff_height_m)
+        status_ = F::in_air;
       break;
     case F::taking_off:
       if (!s.on_ground &&

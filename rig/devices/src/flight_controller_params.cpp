@@ -41,6 +41,7 @@ FlightControllerParams FlightControllerParams::load(
   const auto c = root.child("control");
   p.movement_timeout_s = c.number("movement_timeout_s");
   p.takeoff_complete_height_m = c.number("takeoff_complete_height_m");
+  p.liftoff_height_m = c.number("liftoff_height_m");
   p.takeoff_timeout_s = c.number("takeoff_timeout_s");
   p.finishing_landing_s = c.number("finishing_landing_s");
   p.go_home_min_gps_health = static_cast<std::uint8_t>(c.integer("go_home_min_gps_health", 0, 5));

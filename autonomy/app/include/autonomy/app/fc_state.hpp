@@ -18,6 +18,7 @@ struct FcState {
   double height_above_takeoff_m = 0;  //!< the broadcast's fused height [m]
   missions::FcStatus status = missions::FcStatus::unknown;
   double roll_rad = 0, pitch_rad = 0;  //!< FLU roll and pitch, for limits and the downlink [rad]
+  int gps_health = 0;                  //!< the broadcast's GPS health, 0 (none) .. 5 (best)
 };
 
 //! Converts a broadcast. Position: GNSS latitude/longitude mapped into the

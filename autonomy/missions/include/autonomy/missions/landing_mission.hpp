@@ -4,6 +4,10 @@
 //   take_off -> fly_to_search -> search -> rotate_to_target -> approach
 //       -> final_descent -> touchdown (rotors off)
 //
+// - take off by arming the motors and climbing with movement control (not the
+//   N1's take-off task, during which it refuses to stop the motors): a tilt past
+//   takeoff_abort_tilt_rad before takeoff_height_m (a dead motor or ESC) stops the
+//   motors while the MAV is still on the ground (event takeoff_failure, aborted);
 // - take off with the flight controller's task, then fly at full speed to the
 //   search point (field centre, 8 m) while yawing at 0.1 Hz;
 // - on detection, yaw the front camera to the pattern; below 20 deg of yaw error
@@ -14,10 +18,26 @@
 // - the landing decision needs relative position, relative height, relative
 //   velocity and visibility inside their bounds; then descend to 40 cm below
 //   the pattern until the foot switches fire, and switch the rotors off;
+// - the switches alone do not decide a touchdown: the contact must also be where
+//   the platform is (own height near the pattern's, horizontal offset to the
+//   pattern small); a switch found closed high in the air is suspect and no
+//   longer counts (event suspect_switch_N); a contact anywhere else (the ground
+//   beside the vehicle) is rejected and the MAV climbs away to search again
+//   (event touchdown_rejected), so the rotors never stop off the platform; the
+//   final descent ends the same way when the own height drops below the
+//   pattern's without a contact (event platform_missed);
+// - after touchdown, while the N1 still has the rotors on (it refuses to disarm
+//   on a moving platform and stops them by its own landing detection), feet that
+//   leave the platform (sliding off its edge) mean climbing away, not pressing on;
 // - a pattern lost for longer than lost_timeout_s aborts back to the search
 //   point; foot switches firing before the decision (premature touchdown)
 //   also switch the rotors off;
-// - with no detection for search_timeout_s (when set) the MAV flies home and lands.
+// - with no detection for search_timeout_s (when set) the MAV flies home and lands;
+// - no landing decision without a GNSS fix (GPS health below
+//   decision_min_gps_health): the MAV keeps following the pattern until it returns;
+// - control authority lost in flight (the N1's compass failsafe, the pilot's
+//   switch): the N1 holds; the mission asks for control again every
+//   regain_control_interval_s and restarts from the search point when it has it.
 // Every number is in models/autonomy/landing_mission.yaml.
 
 #include <filesystem>
@@ -31,8 +51,12 @@ namespace autonomy::missions {
 struct LandingMissionParams {
   std::array<double, 2> search_point_world_m{};  //!< where to search [m]
   double search_height_m = 8.0;                  //!< search altitude [m]
-  double search_yaw_rate_rad_s = 0.628;          //!< rotation while searching (0.1 Hz) [rad/s]
-  double search_arrival_radius_m = 1.0;          //!< search point reached within [m]
+  double takeoff_height_m = 1.2;                 //!< take-off climbs vertically to this height [m]
+  double takeoff_climb_rate_m_s = 1.5;           //!< at this rate [m/s]
+  double takeoff_abort_tilt_rad = 0.35;          //!< tilt that aborts the take-off (20 deg) [rad]
+  double takeoff_retry_s = 1.0;  //!< motors-on asked again after this long on the ground [s]
+  double search_yaw_rate_rad_s = 0.628;  //!< rotation while searching (0.1 Hz) [rad/s]
+  double search_arrival_radius_m = 1.0;  //!< search point reached within [m]
   double search_timeout_s = 0.0;  //!< fly home after this long without detection (0: never) [s]
   double rotate_yaw_tolerance_rad = 0.349;  //!< approach starts below this yaw error (20 deg) [rad]
   double yaw_along_flight_distance_m =
@@ -50,9 +74,17 @@ struct LandingMissionParams {
   double lost_timeout_s = 1.0;           //!< abort when unseen for longer [s]
   double final_descent_blind_height_m = 0.5;  //!< below this above the pattern, fly on blind [m]
   double final_descent_blind_s = 1.5;         //!< that long beyond lost_timeout_s [s]
-  int touchdown_switches = 2;                 //!< foot switches closed that mean touchdown
-  double touchdown_press_rate_m_s = 2.0;  //!< descent commanded after touchdown until rotors off
-  double home_arrival_radius_m = 1.0;     //!< home reached within [m]
+  int touchdown_switches = 2;                 //!< trusted foot switches closed for a touchdown
+  double touchdown_height_tolerance_m =
+      0.6;                              //!< touchdown: own height within this of the pattern [m]
+  double touchdown_max_offset_m = 1.0;  //!< touchdown: horizontal offset to the pattern below [m]
+  double suspect_switch_height_m =
+      1.0;  //!< a switch closed this high above everything is suspect [m]
+  double touchdown_contact_loss_s = 0.3;   //!< after touchdown, feet off this long: climb away [s]
+  double touchdown_press_rate_m_s = 2.0;   //!< descent commanded after touchdown until rotors off
+  double home_arrival_radius_m = 1.0;      //!< home reached within [m]
+  int decision_min_gps_health = 1;         //!< landing decision: GPS health at least this
+  double regain_control_interval_s = 1.0;  //!< authority lost: ask for it again this often [s]
 
   static LandingMissionParams load(const firmware_bridge::params::ParameterNode& root);
   static LandingMissionParams load_file(const std::filesystem::path& path);
@@ -71,6 +103,7 @@ class LandingMission {
     touchdown,
     fly_home,
     land_at_home,
+    regain_control,
     done
   };
 
@@ -87,7 +120,16 @@ class LandingMission {
  private:
   void enter(State s, double t_s, MissionOutputs& out);
   bool target_fresh(const MissionInputs& in) const;
-  bool touchdown(const MissionInputs& in) const;
+  //! What the foot switches say this period, read against the rest.
+  enum class Contact { none, on_platform, elsewhere };
+  Contact contact(const MissionInputs& in) const;
+  int trusted_closed_switches(const MissionInputs& in) const;
+  void press_on_platform(const MissionInputs& in, MissionOutputs& out);
+  void note_suspect_switches(const MissionInputs& in, MissionOutputs& out);
+  void reject_contact(const MissionInputs& in, MissionOutputs& out);
+  bool check_authority(const MissionInputs& in, MissionOutputs& out);
+  void regain_control(const MissionInputs& in, MissionOutputs& out);
+  void take_off(const MissionInputs& in, MissionOutputs& out);
   bool final_descent_lost(const MissionInputs& in) const;
   void search_point_target(const MissionInputs& in, MissionOutputs& out) const;
   void approach_target(const MissionInputs& in, MissionOutputs& out, double z_world_m) const;
@@ -104,6 +146,10 @@ class LandingMission {
   std::optional<double> first_detection_s_;
   double search_started_s_ = -1.0;
   std::string outcome_;
+  std::array<bool, 8> suspect_switches_{};
+  double control_requested_s_ = -1e300;
+  double motors_requested_s_ = -1e300;
+  double touchdown_contact_s_ = 0.0;  // last period with trusted feet closed, after touchdown
 };
 
 }  // namespace autonomy::missions

@@ -36,14 +36,16 @@ struct MissionInputs {
   double t_s = 0.0;          //!< flight-controller time [s]
   planning::MavState mav{};  //!< position, velocity, acceleration, yaw (field frame)
   FcStatus fc_status = FcStatus::unknown;
-  bool has_authority = false;                          //!< this computer holds control authority
+  bool has_authority = false;  //!< this computer holds control authority
+  int gps_health = 5;          //!< the N1's GPS health, 0 (no fix) .. 5 (best)
+  double tilt_rad = 0.0;       //!< the body's tilt from upright (the N1's attitude) [rad]
   std::optional<TargetEstimate> target{};              //!< none until the pattern was first seen
   std::optional<std::array<bool, 8>> foot_switches{};  //!< none without the foot-switch bridge
 };
 
 //! A request to the flight controller that the app carries out before the period's movement
 //! command.
-enum class FcRequest { none, obtain_control, take_off, land, motors_off };
+enum class FcRequest { none, obtain_control, motors_on, take_off, land, motors_off };
 
 struct MissionOutputs {
   FcRequest request = FcRequest::none;

@@ -25,6 +25,7 @@ struct FlightControllerParams {
   std::size_t max_frame_size = 1023;        //!< largest LEN accepted
   double movement_timeout_s = 0.5;          //!< brake and hover after this silence [s]
   double takeoff_complete_height_m = 1.2;   //!< take-off reports in air above this [m]
+  double liftoff_height_m = 0.3;            //!< standby to in air above this own height [m]
   double takeoff_timeout_s = 10;            //!< take-off gives up after [s]
   double finishing_landing_s = 1.5;         //!< touchdown to standby [s]
   std::uint8_t go_home_min_gps_health = 3;  //!< needed for go home
