@@ -25,3 +25,12 @@ hilrig_test(NAME rig_payload_bench_test
   LABELS integration
   TIMEOUT 120)
 add_dependencies(rig_payload_bench_test rig)
+
+# The paper's field record as scenarios, and every fault of c1_landing_faults ending
+# on the platform (docs/field-record.md): full lockstep landings, so label slow.
+hilrig_test(NAME rig_field_record_test
+  SOURCES field_record_test.cpp
+  DEPENDS rig_supervisor nlohmann_json::nlohmann_json
+  LABELS slow
+  TIMEOUT 1500)
+add_dependencies(rig_field_record_test rig autonomy basestation)

@@ -65,6 +65,7 @@ nlohmann::json vehicle_json(const MavReport& r) {
   const auto& c = fc.counters();
   nlohmann::json v = {{"mission_state", r.mission.state},
                       {"exit", r.exit ? r.exit->describe() : "stopped by the rig"},
+                      {"motors_on_at_end", r.mav.body->flight_controller().motors_are_on()},
                       {"fc_requests", c.requests},
                       {"fc_movement_accepted", c.movement_accepted},
                       {"fc_movement_ignored", c.movement_ignored},
@@ -93,6 +94,10 @@ nlohmann::json result_json(const scenario::Scenario& scenario, const RunResult& 
                       {"missed_deadlines", r.missed_deadlines},
                       {"sim_time_s", r.sim_time_s},
                       {"wall_time_s", r.wall_time_s}};
+  if (!scenario.expected_outcome.empty()) {
+    j["expected_outcome"] = scenario.expected_outcome;
+    j["as_expected"] = scenario.expected_outcome == r.outcome;
+  }
   nlohmann::json vehicles = nlohmann::json::object();
   for (const auto& m : mavs) vehicles[m.mav.setup.id] = vehicle_json(m);
   j["vehicles"] = vehicles;
