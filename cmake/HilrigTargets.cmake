@@ -73,6 +73,40 @@ function(hilrig_benchmark)
   set_target_properties(${B_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endfunction()
 
+# hilrig_fuzzer(NAME <exe> SOURCES ... DEPENDS ... CORPUS <folder> [DICT <file>])
+# A libFuzzer target (only with HILRIG_BUILD_FUZZERS, which instruments every
+# library). Its seed corpus and dictionary are listed in BUILD/fuzz/targets.txt,
+# one "name corpus dict" line each, which scripts/fuzz runs.
+function(hilrig_fuzzer)
+  cmake_parse_arguments(F "" "NAME;CORPUS;DICT" "SOURCES;DEPENDS" ${ARGN})
+  if(NOT HILRIG_BUILD_FUZZERS)
+    return()
+  endif()
+  add_executable(${F_NAME} ${F_SOURCES})
+  target_link_libraries(${F_NAME} PRIVATE hilrig_warnings ${F_DEPENDS})
+  target_link_options(${F_NAME} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${F_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  set(dict -)
+  if(F_DICT)
+    set(dict ${CMAKE_CURRENT_SOURCE_DIR}/${F_DICT})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY HILRIG_FUZZERS
+    "${F_NAME} ${CMAKE_CURRENT_SOURCE_DIR}/${F_CORPUS} ${dict}")
+endfunction()
+
+# hilrig_write_fuzzer_list(): BUILD/fuzz/targets.txt, after every test folder was added.
+function(hilrig_write_fuzzer_list)
+  get_property(fuzzers GLOBAL PROPERTY HILRIG_FUZZERS)
+  if(NOT fuzzers)
+    return()
+  endif()
+  list(JOIN fuzzers "\n" lines)
+  file(WRITE ${CMAKE_BINARY_DIR}/fuzz/targets.txt "${lines}\n")
+  list(TRANSFORM fuzzers REPLACE " .*" "")
+  add_custom_target(hilrig_fuzzers)
+  add_dependencies(hilrig_fuzzers ${fuzzers})
+endfunction()
+
 # hilrig_add_module_folders(): adds every direct subfolder that has a
 # CMakeLists.txt, in name order, so a new module needs no edit of its parent.
 function(hilrig_add_module_folders)

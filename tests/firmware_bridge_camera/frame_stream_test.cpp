@@ -285,5 +285,39 @@ TEST(FrameStream, AbsentCameraTimesOutAndCountsAttempts) {
   EXPECT_FALSE(client.connected());
 }
 
+// Found by fuzz_camera_client: frames that arrived in the same reads as the
+// hang-up were thrown away with the partial data. A camera that sends and
+// goes away must lose nothing it sent completely.
+TEST(FrameClientHangUp, FramesSentBeforeTheHangUpAreDelivered) {
+  const DeviceUri address = unix_address("hangup");
+  FileDescriptor listener = listen_stream(address);
+  FrameClientOptions options;
+  options.reconnect_interval = std::chrono::hours(1);
+  options.read_chunk_bytes = 64;  // several reads per frame, the last one sees the hang-up
+  FrameClient client(address, options);
+  Frame f;
+  EXPECT_FALSE(client.next(f, std::chrono::milliseconds(0)));  // connects
+  FileDescriptor peer = accept_stream(listener.get());
+  ASSERT_TRUE(peer);
+  std::vector<std::uint8_t> bytes;
+  for (std::uint32_t s = 0; s < 3; ++s) {
+    FrameHeader h = header(s, 4, 4);
+    const auto frame = encode_frame(h, std::vector<std::uint8_t>(16, static_cast<std::uint8_t>(s)));
+    bytes.insert(bytes.end(), frame.begin(), frame.end());
+  }
+  bytes.resize(bytes.size() + 10, 0x48);  // and the start of garbage
+  ASSERT_EQ(write_some(peer.get(), bytes).bytes, bytes.size());
+  peer.reset();
+  for (std::uint32_t s = 0; s < 3; ++s) {
+    ASSERT_TRUE(client.next(f, std::chrono::milliseconds(0))) << "frame " << s;
+    EXPECT_EQ(f.header.sequence, s);
+    EXPECT_EQ(f.payload, std::vector<std::uint8_t>(16, static_cast<std::uint8_t>(s)));
+  }
+  EXPECT_FALSE(client.next(f, std::chrono::milliseconds(0)));
+  EXPECT_FALSE(client.connected());
+  EXPECT_EQ(client.stats().disconnects, 1u);
+  ::unlink(address.path.c_str());
+}
+
 }  // namespace
 }  // namespace firmware_bridge::camera

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace firmware_bridge::gnss {
@@ -92,6 +93,27 @@ TEST(UbxNavPvt, RoundTripThroughTheReader) {
   EXPECT_EQ(f.utc_time_ns, in.utc_time_ns);
   EXPECT_EQ(f.satellites_used, 11);
   EXPECT_NEAR(f.pdop, 1.61, 1e-9);
+}
+
+// Found by fuzz_gnss_stream: the geoid separation was the difference of two
+// I4 fields in int, which overflows for corrupt frames (undefined behaviour).
+TEST(UbxNavPvt, ExtremeHeightsGiveTheExactSeparation) {
+  NavPvt p = nav_pvt_from_fix(sample_fix(), 18);
+  p.height_mm = std::numeric_limits<std::int32_t>::min();
+  p.h_msl_mm = std::numeric_limits<std::int32_t>::max();
+  const GnssFix f = fix_from_nav_pvt(p);
+  EXPECT_DOUBLE_EQ(f.geoid_separation_m, (-2147483648.0 - 2147483647.0) * 1e-3);
+}
+
+// A year no receiver reports (corrupt frame) is not a valid time: it would
+// overflow the nanosecond clock.
+TEST(UbxNavPvt, YearsOutsideTheGpsEraAreNotValidTime) {
+  NavPvt p = nav_pvt_from_fix(sample_fix(), 18);
+  ASSERT_TRUE(fix_from_nav_pvt(p).time_valid);
+  p.year = 65535;
+  EXPECT_FALSE(fix_from_nav_pvt(p).time_valid);
+  p.year = 1979;
+  EXPECT_FALSE(fix_from_nav_pvt(p).time_valid);
 }
 
 TEST(UbxReader, EveryFlippedByteIsCaughtAndTheNextFrameStillReads) {

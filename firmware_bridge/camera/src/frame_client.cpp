@@ -28,7 +28,9 @@ void FrameClient::try_connect() {
 
 void FrameClient::disconnect() {
   fd_.reset();
-  decoder_.reset_stream();
+  // Frames that arrived before the hang-up are still delivered (a camera that
+  // sends and goes away loses nothing); a partial one is dropped when the next
+  // connection starts (try_connect resets the decoder).
   ++stats_.disconnects;
   next_attempt_ = Clock::now() + options_.reconnect_interval;
 }

@@ -191,7 +191,8 @@ GnssFix fix_from_nav_pvt(const NavPvt& p) {
   f.latitude_deg = p.lat_1e7_deg * 1e-7;
   f.longitude_deg = p.lon_1e7_deg * 1e-7;
   f.altitude_msl_m = p.h_msl_mm * 1e-3;
-  f.geoid_separation_m = (p.height_mm - p.h_msl_mm) * 1e-3;
+  // In double: the difference of two fuzzed I4 heights overflows an int.
+  f.geoid_separation_m = (static_cast<double>(p.height_mm) - p.h_msl_mm) * 1e-3;
   f.vel_north_m_s = p.vel_n_mm_s * 1e-3;
   f.vel_east_m_s = p.vel_e_mm_s * 1e-3;
   f.vel_down_m_s = p.vel_d_mm_s * 1e-3;
@@ -200,8 +201,11 @@ GnssFix fix_from_nav_pvt(const NavPvt& p) {
   f.horizontal_accuracy_m = p.h_acc_mm * 1e-3;
   f.vertical_accuracy_m = p.v_acc_mm * 1e-3;
   f.speed_accuracy_m_s = p.s_acc_mm_s * 1e-3;
-  f.time_valid = (p.valid & 0x03) == 0x03 && p.month >= 1 && p.month <= 12 && p.day >= 1 &&
-                 p.day <= 31 && p.hour < 24 && p.minute < 60 && p.second <= 60;
+  // Years outside GPS's era would overflow the nanosecond clock; a receiver
+  // never reports them, a corrupt frame might.
+  f.time_valid = (p.valid & 0x03) == 0x03 && p.year >= 1980 && p.year <= 2200 && p.month >= 1 &&
+                 p.month <= 12 && p.day >= 1 && p.day <= 31 && p.hour < 24 && p.minute < 60 &&
+                 p.second <= 60;
   if (f.time_valid) {
     UtcFields u;
     u.year = p.year;
