@@ -1,3 +1,3 @@
 hilrig_module(NAME firmware_bridge_params
-  SOURCES src/parameter_file.cpp
+  SOURCES src/parameter_file.cpp src/structure_check.cpp
   DEPENDS yaml-cpp)

@@ -1,8 +1,11 @@
 #include "firmware_bridge/params/parameter_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+
+#include "structure_check.hpp"
 
 namespace firmware_bridge::params {
 namespace {
@@ -31,15 +34,23 @@ ParameterNode::ParameterNode(YAML::Node node, std::shared_ptr<const std::string>
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 ParameterNode ParameterNode::load_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ParameterError(path.string() + ": cannot open parameter file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_text(text.str(), path.string());
+  // Read at most one byte past the limit: a huge or endless file (a device,
+  // a mistaken path) is refused without reading all of it.
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxFileBytes) {
+    throw ParameterError(path.string() + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
+                         " MiB (not a parameter file?)");
+  }
+  return load_text(text, path.string());
 }
 
 ParameterNode ParameterNode::load_text(const std::string& text, const std::string& origin) {
   try {
+    detail::check_structure(text, origin);
     YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
     return ParameterNode(root, std::make_shared<const std::string>(origin), "");
@@ -119,15 +130,33 @@ double ParameterNode::as_number() const {
   return out;
 }
 
+double ParameterNode::bound(const char* which, double fallback) const {
+  const YAML::Node b = node_[which];
+  if (!b) return fallback;
+  double out = 0.0;
+  if (!b.IsScalar() || !YAML::convert<double>::decode(b, out) || std::isnan(out)) {
+    throw ParameterError(file() + ":" + line_of(b) + ": " + path_ + "." + which +
+                         ": expected a number (the parameter's range), got " + describe(b));
+  }
+  return out;
+}
+
+void ParameterNode::expect_keys(const std::vector<std::string>& allowed) const {
+  for (const auto& key : keys()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw ParameterError(file() + ":" + line_of(node_[key]) + ": " + child_path(key) +
+                         ": unknown key (expected one of " + list + ")");
+  }
+}
+
 double ParameterNode::number(const std::string& key) const {
   ParameterNode c = child(key);
   const double value = c.as_number();
   if (has_metadata(c.node_)) {
-    const YAML::Node& meta = c.node_;
-    double lo = -INFINITY;
-    double hi = INFINITY;
-    if (meta["min"]) lo = meta["min"].as<double>();
-    if (meta["max"]) hi = meta["max"].as<double>();
+    const double lo = c.bound("min", -INFINITY);
+    const double hi = c.bound("max", INFINITY);
     if (value < lo || value > hi) {
       std::ostringstream m;
       m << c.where() << ": " << c.path() << ": value " << value << " outside its range [" << lo

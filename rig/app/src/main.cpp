@@ -2,10 +2,11 @@
 //
 //   rig run SCENARIO [--seed N] [--clock lockstep|realtime|scaled:N] [--out DIR]
 //   rig serve SCENARIO [--out DIR]
+//   rig check SCENARIO [--models DIR]   validate only (what run and serve do first)
 //
 // Exit codes (run): 0 the judge says the goal was met (landed; completed for a
 // survival judge), 1 mission failed,
-// 2 configuration error. serve: 0 after SIGINT, 2 configuration error.
+// 2 configuration error. serve: 0 after SIGINT, 2 configuration error. check: 0 valid, 2 not.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +16,7 @@
 #include "firmware_bridge/program/program.hpp"
 #include "rig/app/run_session.hpp"
 #include "rig/faults/fault_schedule.hpp"
+#include "rig/scenario/physical_checks.hpp"
 
 namespace fs = std::filesystem;
 
@@ -96,6 +98,10 @@ int main(int argc, char** argv) {
   serve->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
   serve->add_option("--camera-scale", camera_scale, "camera resolution factor")
       ->check(CLI::Range(0.05, 1.0));
+  auto* check = cli.add_subcommand(
+      "check", "validate a scenario and the models it names, start nothing (exit 0 or 2)");
+  check->add_option("scenario", scenario_file, "scenario YAML")->required();
+  check->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
   CLI11_PARSE(cli, argc, argv);
 
   const bool serving = serve->parsed();
@@ -103,12 +109,17 @@ int main(int argc, char** argv) {
   try {
     scenario = rig::scenario::Scenario::load(scenario_file);
     rig::faults::FaultSchedule::load(scenario);  // kinds and parameters, before anything starts
+    rig::scenario::check_against_models(scenario, models_dir);  // starts inside the world
     if (seed) scenario.seed = *seed;
     if (!clock_text.empty()) scenario.clock = rig::clock::ClockMode::parse(clock_text);
     if (serving) scenario.clock = rig::clock::ClockMode::parse("realtime");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rig: %s\n", e.what());
     return firmware_bridge::program::kExitBadConfiguration;
+  }
+  if (check->parsed()) {
+    std::printf("%s: valid\n", scenario_file.c_str());
+    return 0;
   }
   if (out_dir.empty()) {
     out_dir = "runs/" + scenario.name + "-" +

@@ -11,6 +11,17 @@ using firmware_bridge::params::ParameterNode;
 
 namespace {
 
+// Names that become file names (models, arenas, folders): no paths, no surprises.
+bool is_name(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
+}
+
+std::string file_name(const ParameterNode& node, const std::string& key, const std::string& what) {
+  std::string v = node.text(key);
+  if (!is_name(v)) node.fail(key, what + " (lower-case letters, digits, '-' and '_')");
+  return v;
+}
+
 bool is_hex(const std::string& s) {
   for (char c : s) {
     if (!std::isxdigit(static_cast<unsigned char>(c))) return false;
@@ -24,6 +35,7 @@ Eigen::Vector3d vector3(const ParameterNode& node, const std::string& key) {
 }
 
 FlightControllerSetup load_flight_controller(const ParameterNode& node) {
+  node.expect_keys({"app_id", "app_key", "rc_mode"});
   FlightControllerSetup fc;
   fc.app_id = static_cast<std::uint32_t>(node.integer("app_id", 0, 0xFFFFFFFF));
   fc.app_key_hex = node.text("app_key");
@@ -36,16 +48,15 @@ FlightControllerSetup load_flight_controller(const ParameterNode& node) {
 }
 
 VehicleSetup load_vehicle(const ParameterNode& node) {
+  if (!node.is_map()) node.fail("", "a vehicle (a map with id, model, role, ...)");
+  node.expect_keys({"id", "model", "role", "start_p_world_m", "start_yaw_rad", "flight_controller",
+                    "mission", "start_autonomy", "payload_bus", "description"});
   VehicleSetup v;
-  v.id = node.text("id");
-  if (v.id.empty() ||
-      v.id.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos) {
-    node.fail("id", "a name of lower-case letters, digits, '-' and '_' (it names a folder)");
-  }
-  v.model = node.text("model");
+  v.id = file_name(node, "id", "a vehicle id that can name a folder");
+  v.model = file_name(node, "model", "a model in models/vehicles");
   v.role = node.choice("role", {"landing", "picking"});
-  v.start_p_world_m = vector3(node, "start_p_world_m");
-  v.start_yaw_rad = node.number_or("start_yaw_rad", 0.0);
+  v.start_p_world_m = vector3(node, "start_p_world_m");  // inside the arena: physical_checks.cpp
+  v.start_yaw_rad = node.has("start_yaw_rad") ? node.number("start_yaw_rad", -2 * M_PI, 2 * M_PI) : 0.0;
   v.flight_controller = load_flight_controller(node.child("flight_controller"));
   v.mission = node.text("mission");
   if (node.has("start_autonomy")) v.start_autonomy = node.boolean("start_autonomy");
@@ -62,11 +73,16 @@ VehicleSetup load_vehicle(const ParameterNode& node) {
 
 Scenario Scenario::load(const std::filesystem::path& file) {
   const auto root = ParameterNode::load_file(file);
+  if (!root.is_map()) root.fail("", "a scenario (a map with name, arena, vehicles, ...)");
+  root.expect_keys({"name", "description", "arena", "seed", "clock", "time_limit_s",
+                    "control_period_s", "reply_timeout_s", "late_threshold_s", "disks",
+                    "basestation", "radio", "sensors", "landing_vehicle", "judge", "wind",
+                    "vehicles", "faults"});
   Scenario s;
   s.file = file;
-  s.name = root.text("name");
+  s.name = file_name(root, "name", "a scenario name that can name a run folder");
   if (root.has("description")) s.description = root.text("description");
-  s.arena = root.text("arena");
+  s.arena = file_name(root, "arena", "an arena in models/arenas");
   s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, std::int64_t{1} << 53));
   try {
     s.clock = clock::ClockMode::parse(root.has("clock") ? root.text("clock") : "lockstep");
@@ -100,6 +116,7 @@ Scenario Scenario::load(const std::filesystem::path& file) {
 
   if (root.has("landing_vehicle")) {
     const auto lv = root.child("landing_vehicle");
+    lv.expect_keys({"enabled", "start_s_m"});
     s.landing_vehicle.enabled = lv.boolean("enabled");
     if (lv.has("start_s_m")) s.landing_vehicle.start_s_m = lv.number("start_s_m", 0.0, 1.0e6);
   }
@@ -108,9 +125,11 @@ Scenario Scenario::load(const std::filesystem::path& file) {
                               : (s.landing_vehicle.enabled ? "landing" : "survival");
   if (root.has("wind")) {
     const auto w = root.child("wind");
+    w.expect_keys({"steady_world_m_s", "gust_std_m_s", "gust_correlation_time_s"});
     s.wind.steady_world_m_s = vector3(w, "steady_world_m_s");
-    s.wind.gust_std_m_s = w.number_or("gust_std_m_s", 0.0);
-    s.wind.gust_correlation_time_s = w.number_or("gust_correlation_time_s", 2.0);
+    if (w.has("gust_std_m_s")) s.wind.gust_std_m_s = w.number("gust_std_m_s", 0.0, 10.0);
+    if (w.has("gust_correlation_time_s"))
+      s.wind.gust_correlation_time_s = w.number("gust_correlation_time_s", 0.1, 3600.0);
     if (s.wind.steady_world_m_s.norm() > 20.0) w.fail("steady_world_m_s", "a wind below 20 m/s");
   }
 

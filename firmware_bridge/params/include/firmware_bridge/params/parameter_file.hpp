@@ -33,6 +33,9 @@ class ParameterError : public std::runtime_error {
 //! A node of a parameter file that remembers where it came from.
 class ParameterNode {
  public:
+  //! Files larger than this are refused before parsing.
+  static constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;
+
   //! Parses a file; throws ParameterError naming the file and line on a syntax error.
   static ParameterNode load_file(const std::filesystem::path& path);
   //! Parses text; `origin` stands for the file name in messages.
@@ -50,6 +53,9 @@ class ParameterNode {
   bool is_sequence() const;
   //! The keys of a map, in file order.
   std::vector<std::string> keys() const;
+  //! Throws naming the first key of this map that is not in `allowed` (a typo
+  //! must not silently leave a default in place).
+  void expect_keys(const std::vector<std::string>& allowed) const;
 
   //! A number; with metadata checked against its range.
   double number(const std::string& key) const;
@@ -83,6 +89,8 @@ class ParameterNode {
   ParameterNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
   std::string child_path(const std::string& key) const;
   YAML::Node value_node(const std::string& key) const;
+  //! The metadata's `min` or `max`, `fallback` when absent.
+  double bound(const char* which, double fallback) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;
