@@ -25,3 +25,12 @@ hilrig_test(NAME rig_payload_bench_test
   LABELS integration
   TIMEOUT 120)
 add_dependencies(rig_payload_bench_test rig)
+
+# `rig check` on the corpus of malformed scenario and model files (tests/rig_app/malformed):
+# exit code 2, file, line and key in the message, no crash, no hang.
+hilrig_test(NAME rig_malformed_files_test
+  SOURCES malformed_files_test.cpp
+  DEPENDS rig_supervisor
+  LABELS integration
+  TIMEOUT 300)
+add_dependencies(rig_malformed_files_test rig)

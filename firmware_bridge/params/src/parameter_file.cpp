@@ -69,9 +69,13 @@ std::string ParameterNode::child_path(const std::string& key) const {
 }
 
 void ParameterNode::fail(const std::string& key, const std::string& expected) const {
-  YAML::Node at = node_.IsMap() && node_[key] ? node_[key] : node_;
-  throw ParameterError(file() + ":" + line_of(at) + ": " + (key.empty() ? path_ : child_path(key)) +
-                       ": expected " + expected + ", got " + describe(node_[key]));
+  // Only a map can be asked for its key: yaml-cpp throws for a scalar.
+  const bool in_map = !key.empty() && node_.IsMap();
+  const YAML::Node value = in_map ? node_[key] : (key.empty() ? node_ : YAML::Node());
+  const YAML::Node& at = value.IsDefined() ? value : node_;
+  const std::string name = key.empty() ? (path_.empty() ? "document" : path_) : child_path(key);
+  throw ParameterError(file() + ":" + line_of(at) + ": " + name + ": expected " + expected +
+                       ", got " + describe(value));
 }
 
 bool ParameterNode::has(const std::string& key) const {

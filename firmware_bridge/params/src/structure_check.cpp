@@ -64,8 +64,8 @@ class StructureCheck final : public YAML::EventHandler {
     if (map.expect_key) {
       const auto [at, fresh] = map.keys.emplace(text, mark.line + 1);
       if (!fresh)
-        fail(mark, "duplicate key '" + text + "' (first at line " + std::to_string(at->second) +
-                       ")");
+        fail(mark,
+             "duplicate key '" + text + "' (first at line " + std::to_string(at->second) + ")");
     }
     map.expect_key = !map.expect_key;
   }

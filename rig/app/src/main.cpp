@@ -17,6 +17,8 @@
 #include "rig/app/run_session.hpp"
 #include "rig/faults/fault_schedule.hpp"
 #include "rig/scenario/physical_checks.hpp"
+#include "rig/vehicle/matrice100_params.hpp"
+#include "rig/world/world_params.hpp"
 
 namespace fs = std::filesystem;
 
@@ -109,7 +111,9 @@ int main(int argc, char** argv) {
   try {
     scenario = rig::scenario::Scenario::load(scenario_file);
     rig::faults::FaultSchedule::load(scenario);  // kinds and parameters, before anything starts
-    rig::scenario::check_against_models(scenario, models_dir);  // starts inside the world
+    rig::scenario::check_against_models(scenario, models_dir);       // starts inside the world
+    (void)rig::vehicle::Matrice100Params::load_default(models_dir);  // the models ODE gets
+    (void)rig::world::WorldParams::load_default(models_dir);
     if (seed) scenario.seed = *seed;
     if (!clock_text.empty()) scenario.clock = rig::clock::ClockMode::parse(clock_text);
     if (serving) scenario.clock = rig::clock::ClockMode::parse("realtime");

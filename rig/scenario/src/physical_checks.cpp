@@ -34,10 +34,13 @@ std::string metres(double v) {
 // Footprint radius of a model: half the motor-to-motor diagonal plus a
 // propeller, which is about half an arm long (13-inch propellers on the
 // Matrice 100's 0.325 m arms).
-double footprint_radius_m(const Scenario& s, std::size_t i, const std::filesystem::path& models_dir) {
+double footprint_radius_m(const Scenario& s, std::size_t i,
+                          const std::filesystem::path& models_dir) {
   const auto file = models_dir / "vehicles" / (s.vehicles[i].model + ".yaml");
   if (!std::filesystem::is_regular_file(file))
-    fail(s, i, "model", "a model in " + (models_dir / "vehicles").string() + ", got no file " + file.string());
+    fail(s, i, "model",
+         "expected a model in " + (models_dir / "vehicles").string() + ", got no file " +
+             file.string());
   const double wheelbase_m = ParameterNode::load_file(file).child("airframe").number("wheelbase_m");
   return 0.75 * wheelbase_m;
 }
@@ -50,8 +53,8 @@ void check_inside_arena(const Scenario& s, std::size_t i, const world::ArenaPara
       p.z() > kMaxStartHeightM) {
     std::ostringstream o;
     o << "expected a start inside the arena '" << s.arena << "' (|x| <= " << half_x
-      << ", |y| <= " << half_y << ", 0 <= z <= " << kMaxStartHeightM << "), got [" << p.x()
-      << ", " << p.y() << ", " << p.z() << "]";
+      << ", |y| <= " << half_y << ", 0 <= z <= " << kMaxStartHeightM << "), got [" << p.x() << ", "
+      << p.y() << ", " << p.z() << "]";
     fail(s, i, "start_p_world_m", o.str());
   }
 }

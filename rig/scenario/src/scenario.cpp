@@ -13,7 +13,8 @@ namespace {
 
 // Names that become file names (models, arenas, folders): no paths, no surprises.
 bool is_name(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
+  return !s.empty() &&
+         s.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") == std::string::npos;
 }
 
 std::string file_name(const ParameterNode& node, const std::string& key, const std::string& what) {
@@ -56,7 +57,8 @@ VehicleSetup load_vehicle(const ParameterNode& node) {
   v.model = file_name(node, "model", "a model in models/vehicles");
   v.role = node.choice("role", {"landing", "picking"});
   v.start_p_world_m = vector3(node, "start_p_world_m");  // inside the arena: physical_checks.cpp
-  v.start_yaw_rad = node.has("start_yaw_rad") ? node.number("start_yaw_rad", -2 * M_PI, 2 * M_PI) : 0.0;
+  v.start_yaw_rad =
+      node.has("start_yaw_rad") ? node.number("start_yaw_rad", -2 * M_PI, 2 * M_PI) : 0.0;
   v.flight_controller = load_flight_controller(node.child("flight_controller"));
   v.mission = node.text("mission");
   if (node.has("start_autonomy")) v.start_autonomy = node.boolean("start_autonomy");

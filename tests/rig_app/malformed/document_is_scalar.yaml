@@ -1,0 +1,2 @@
+# expect: expected a scenario (a map
+just some words

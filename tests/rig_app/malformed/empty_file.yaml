@@ -1,0 +1,1 @@
+# expect: name: missing (required key)
