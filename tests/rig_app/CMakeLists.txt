@@ -34,3 +34,11 @@ hilrig_test(NAME rig_malformed_files_test
   LABELS integration
   TIMEOUT 300)
 add_dependencies(rig_malformed_files_test rig)
+
+# `rig serve`'s listening sockets, from /proc/net: all on loopback.
+hilrig_test(NAME rig_exposure_test
+  SOURCES rig_exposure_test.cpp
+  DEPENDS rig_supervisor
+  LABELS integration
+  TIMEOUT 60)
+add_dependencies(rig_exposure_test rig)
