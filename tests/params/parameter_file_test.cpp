@@ -66,4 +66,38 @@ TEST(ParameterFile, IntegerRejectsFractions) {
   EXPECT_THAT(error_of([&] { root.integer("n", 0, 10); }), HasSubstr("an integer"));
 }
 
+// Found by fuzz_parameter_file: a range that is not a number threw
+// YAML::BadConversion past ParameterError.
+TEST(ParameterFile, ARangeThatIsNotANumberIsAParameterError) {
+  auto root =
+      ParameterNode::load_text("m: {value: 1, unit: kg, min: one, description: m}\n", "r.yaml");
+  const std::string msg = error_of([&] { root.number("m"); });
+  EXPECT_THAT(msg, HasSubstr("r.yaml:1: m.min: expected a number"));
+}
+
+// What YAML allows and a parameter file must not hold, refused with the line.
+TEST(ParameterFile, AliasesDuplicatesAndSecondDocumentsAreRefused) {
+  EXPECT_THAT(error_of([] { ParameterNode::load_text("a: &x 1\nb: *x\n", "f.yaml"); }),
+              HasSubstr("f.yaml:2: an alias"));
+  EXPECT_THAT(error_of([] { ParameterNode::load_text("a: 1\nb: 2\na: 3\n", "f.yaml"); }),
+              HasSubstr("f.yaml:3: duplicate key 'a' (first at line 1)"));
+  EXPECT_THAT(error_of([] { ParameterNode::load_text("a: 1\n---\na: 2\n", "f.yaml"); }),
+              HasSubstr("a second document"));
+  EXPECT_THAT(error_of([] {
+                ParameterNode::load_text(std::string(40, '[') + std::string(40, ']'), "f.yaml");
+              }),
+              HasSubstr("nesting deeper than 32"));
+  EXPECT_THAT(error_of([] { ParameterNode::load_text("? [a]\n: 1\n", "f.yaml"); }),
+              HasSubstr("keys are plain text"));
+}
+
+TEST(ParameterFile, UnknownKeysAreNamed) {
+  auto root = ParameterNode::load_text("a: 1\nbb: 2\n", "k.yaml");
+  EXPECT_NO_THROW(root.expect_keys({"a", "bb"}));
+  EXPECT_THAT(error_of([&] {
+                root.expect_keys({"a", "b"});
+              }),
+              HasSubstr("k.yaml:2: bb: unknown key (expected one of a, b)"));
+}
+
 }  // namespace
