@@ -1,6 +1,7 @@
 #include "firmware_bridge/params/parameter_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -36,11 +37,15 @@ ParameterNode::ParameterNode(YAML::Node node, std::shared_ptr<const std::string>
 ParameterNode ParameterNode::load_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParameterError(path.string() + ": cannot open parameter file");
-  // Read at most one byte past the limit: a huge or endless file (a device,
-  // a mistaken path) is refused without reading all of it.
-  std::string text(kMaxFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
+  // Read in chunks, at most one chunk past the limit: a huge or endless file
+  // (a device, a mistaken path) is refused without reading all of it, and a
+  // small one costs no more than its size.
+  std::string text;
+  std::array<char, 64 * 1024> chunk{};
+  while (in && text.size() <= kMaxFileBytes) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  }
   if (text.size() > kMaxFileBytes) {
     throw ParameterError(path.string() + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
                          " MiB (not a parameter file?)");
