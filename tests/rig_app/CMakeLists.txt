@@ -34,3 +34,20 @@ hilrig_test(NAME rig_field_record_test
   LABELS slow
   TIMEOUT 1500)
 add_dependencies(rig_field_record_test rig autonomy basestation)
+
+# `rig check` on the corpus of malformed scenario and model files (tests/rig_app/malformed):
+# exit code 2, file, line and key in the message, no crash, no hang.
+hilrig_test(NAME rig_malformed_files_test
+  SOURCES malformed_files_test.cpp
+  DEPENDS rig_supervisor
+  LABELS integration
+  TIMEOUT 300)
+add_dependencies(rig_malformed_files_test rig)
+
+# `rig serve`'s listening sockets, from /proc/net: all on loopback.
+hilrig_test(NAME rig_exposure_test
+  SOURCES rig_exposure_test.cpp
+  DEPENDS rig_supervisor
+  LABELS integration
+  TIMEOUT 60)
+add_dependencies(rig_exposure_test rig)
