@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -37,7 +38,33 @@ TargetFilterParams params() {
   p.reinit_after_rejections = 8;
   p.timeout_s = 2.0;
   p.max_measurement_age_s = 0.3;
+  p.constant_turn = true;
+  p.turn_rate_time_constant_s = 1.0;
+  p.turn_rate_baseline_s = 0.5;
+  p.turn_rate_max_rad_s = 0.6;
+  p.turn_min_speed_m_s = 1.0;
   return p;
+}
+
+// Blind prediction, as in the last second of a landing: detections at 40 Hz
+// (0.1 m noise) for `seen_s`, then none; the error of the estimate `blind_s`
+// after the last detection, against the truth.
+double blind_error_m(bool constant_turn, double seen_s, double blind_s,
+                     Eigen::Vector2d (*truth)(double), std::uint64_t seed) {
+  TargetFilterParams p = params();
+  p.constant_turn = constant_turn;
+  TargetFilter f(p);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  for (double t = 0; t <= seen_s; t += 0.025) {
+    f.update({t, 0, truth(t) + Eigen::Vector2d(noise(rng), noise(rng)), 0.1});
+    f.step(t);
+  }
+  return (f.step(seen_s + blind_s).p_world_m - truth(seen_s + blind_s)).norm();
+}
+
+Eigen::Vector2d straight_p(double t) {
+  return {-10.0 + kSpeed * t * 0.8, 3.0 + kSpeed * t * 0.6};
 }
 
 struct RunResult {
@@ -124,6 +151,29 @@ TEST(TargetFilter, ConvergesOnAVehicleDrivingACircleAtFifteenKmH) {
   EXPECT_GT(r.stats.accepted, 2 * 40 * 29);
 }
 
+// The paper's constant-velocity prediction leaves the curve along its tangent:
+// after 1 s blind on the 20 m circle at 15 km/h the vehicle is 0.5 a t^2 = 0.43 m
+// off it, plus the velocity's lag. The turn-rate model follows the curve: at most
+// half that error (10 seeds, median), and no worse on a straight.
+TEST(TargetFilter, ConstantTurnPredictsThroughTheCurveAtHalfTheConstantVelocityError) {
+  std::vector<double> cv, ct, cv_straight, ct_straight;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    cv.push_back(blind_error_m(false, 8.0, 1.0, truth_p, seed));
+    ct.push_back(blind_error_m(true, 8.0, 1.0, truth_p, seed));
+    cv_straight.push_back(blind_error_m(false, 8.0, 1.0, straight_p, seed));
+    ct_straight.push_back(blind_error_m(true, 8.0, 1.0, straight_p, seed));
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return 0.5 * (v[4] + v[5]);
+  };
+  std::printf("blind 1 s: curve cv %.3f ct %.3f m; straight cv %.3f ct %.3f m\n", median(cv),
+              median(ct), median(cv_straight), median(ct_straight));
+  EXPECT_GT(median(cv), 0.3) << "the constant-velocity model's known error in the curves";
+  EXPECT_LE(median(ct), 0.5 * median(cv));
+  EXPECT_LT(median(ct_straight), median(cv_straight) + 0.05);
+}
+
 TEST(TargetFilter, RejectsSpuriousDetections) {
   const RunResult clean = run(5, 0);
   const RunResult dirty = run(5, 7);  // one in seven detections is 2-4 m off
@@ -189,6 +239,11 @@ TEST(EstimationParams, RepositoryFileHoldsTheValuesTheseTestsUse) {
   EXPECT_EQ(file.target.gate_chi2, p.gate_chi2);
   EXPECT_EQ(file.target.reinit_after_rejections, p.reinit_after_rejections);
   EXPECT_EQ(file.target.timeout_s, p.timeout_s);
+  EXPECT_EQ(file.target.constant_turn, p.constant_turn);
+  EXPECT_EQ(file.target.turn_rate_time_constant_s, p.turn_rate_time_constant_s);
+  EXPECT_EQ(file.target.turn_rate_max_rad_s, p.turn_rate_max_rad_s);
+  EXPECT_EQ(file.target.turn_rate_baseline_s, p.turn_rate_baseline_s);
+  EXPECT_EQ(file.target.turn_min_speed_m_s, p.turn_min_speed_m_s);
   EXPECT_EQ(file.height.window, 9);
   EXPECT_EQ(file.height.gate_m, 0.3);
   EXPECT_EQ(file.height.min_height_above_pattern_m, 1.0);

@@ -18,6 +18,12 @@ EstimationParams load_estimation_params(const ParameterNode& root) {
       static_cast<int>(t.integer("reinit_after_rejections", 1, 100000));
   p.target.timeout_s = t.number("timeout_s", 1e-3, 1e4);
   p.target.max_measurement_age_s = t.number("max_measurement_age_s", 0, 100);
+  p.target.constant_turn =
+      t.choice("motion_model", {"constant_velocity", "constant_turn"}) == "constant_turn";
+  p.target.turn_rate_time_constant_s = t.number("turn_rate_time_constant_s", 0.01, 100);
+  p.target.turn_rate_baseline_s = t.number("turn_rate_baseline_s", 0.02, 10);
+  p.target.turn_rate_max_rad_s = t.number("turn_rate_max_rad_s", 0.0, 10);
+  p.target.turn_min_speed_m_s = t.number("turn_min_speed_m_s", 0.0, 100);
   const ParameterNode h = root.child("visual_height");
   p.height.window = static_cast<int>(h.integer("window", 1, 1000));
   p.height.min_samples = static_cast<int>(h.integer("min_samples", 1, p.height.window));

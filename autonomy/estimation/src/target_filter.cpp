@@ -1,5 +1,6 @@
 #include "autonomy/estimation/target_filter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace autonomy::estimation {
@@ -24,6 +25,8 @@ void TargetFilter::initialise(const TargetObservation& obs) {
     axes_[i].reset(obs.p_world_m[i], obs.sigma_m, params_.initial_velocity_sigma_m_s);
   }
   initialised_ = true;
+  turn_rate_rad_s_ = 0;
+  have_heading_ = false;
   t_s_ = obs.stamp_s;
   last_update_s_ = obs.stamp_s;
   consecutive_rejections_ = 0;
@@ -44,9 +47,7 @@ UpdateResult TargetFilter::update(const TargetObservation& obs) {
     ++stats_.stale;
     return UpdateResult::kRejectedStale;
   }
-  const double q = params_.accel_psd_m2_s3;
-  for (auto& a : axes_) a.predict(obs.stamp_s - t_s_, q);
-  if (obs.stamp_s > t_s_) t_s_ = obs.stamp_s;
+  if (obs.stamp_s > t_s_) predict(obs.stamp_s - t_s_);
   // An observation from slightly before the filter time (the other camera's
   // frame finished later) is carried forward with the estimated velocity, and
   // its variance grows by what that velocity is uncertain.
@@ -67,10 +68,63 @@ UpdateResult TargetFilter::update(const TargetObservation& obs) {
     return UpdateResult::kRejectedOutlier;
   }
   for (int i = 0; i < 2; ++i) axes_[i].update(z[i], r[i]);
+  update_turn_rate();
   consecutive_rejections_ = 0;
   last_update_s_ = std::max(last_update_s_, obs.stamp_s);
   ++stats_.accepted;
   return UpdateResult::kAccepted;
+}
+
+// Constant turn rate w over dt: the velocity turns by w dt, the position moves
+// along the arc. The constant-velocity limit for w -> 0.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> TargetFilter::mean_ahead(double dt_s) const {
+  const Eigen::Vector2d p(axes_[0].position_m(), axes_[1].position_m());
+  const Eigen::Vector2d v(axes_[0].velocity_m_s(), axes_[1].velocity_m_s());
+  const double dt = std::max(dt_s, 0.0);
+  const double a = turn_rate_rad_s_ * dt;
+  if (std::abs(a) < 1e-9) return {p + dt * v, v};
+  const double s = std::sin(a), c = std::cos(a);
+  const Eigen::Matrix2d turn{{c, -s}, {s, c}};
+  // Integral of the rotation over the step, divided by dt: [[s, -(1-c)], [1-c, s]] / a.
+  const Eigen::Matrix2d arc = Eigen::Matrix2d{{s, -(1 - c)}, {1 - c, s}} / a;
+  return {p + dt * arc * v, turn * v};
+}
+
+void TargetFilter::predict(double dt_s) {
+  if (dt_s <= 0) return;
+  const auto [p, v] = mean_ahead(dt_s);
+  for (auto& a : axes_) a.predict(dt_s, params_.accel_psd_m2_s3);
+  for (int i = 0; i < 2; ++i) axes_[i].set_mean(p[i], v[i]);
+  t_s_ += dt_s;
+}
+
+// The rate the filtered velocity turns at, smoothed; none while too slow for a
+// heading. Taken over a baseline of turn_rate_baseline_s, so the velocity's noise
+// (a few hundredths of a radian of heading) does not become a turn.
+void TargetFilter::update_turn_rate() {
+  if (!params_.constant_turn) return;
+  const Eigen::Vector2d v(axes_[0].velocity_m_s(), axes_[1].velocity_m_s());
+  if (v.norm() < params_.turn_min_speed_m_s) {
+    have_heading_ = false;
+    turn_rate_rad_s_ = 0;
+    return;
+  }
+  const double heading = std::atan2(v.y(), v.x());
+  if (!have_heading_) {
+    have_heading_ = true;
+    heading_rad_ = heading;
+    heading_stamp_s_ = t_s_;
+    return;
+  }
+  const double dt = t_s_ - heading_stamp_s_;
+  if (dt < params_.turn_rate_baseline_s) return;
+  const double measured = std::remainder(heading - heading_rad_, 2 * M_PI) / dt;
+  const double k = -std::expm1(-dt / params_.turn_rate_time_constant_s);
+  turn_rate_rad_s_ += k * (measured - turn_rate_rad_s_);
+  turn_rate_rad_s_ = std::clamp(turn_rate_rad_s_, -params_.turn_rate_max_rad_s,
+                                params_.turn_rate_max_rad_s);
+  heading_rad_ = heading;
+  heading_stamp_s_ = t_s_;
 }
 
 TargetEstimate TargetFilter::estimate(double t_s) const {
@@ -78,11 +132,12 @@ TargetEstimate TargetFilter::estimate(double t_s) const {
   e.stamp_s = t_s;
   if (!initialised_) return e;
   e.valid = !timed_out(t_s);
+  const auto [p, v] = mean_ahead(t_s - t_s_);
   for (int i = 0; i < 2; ++i) {
-    double p, v, pp, vv;
-    axes_[i].predicted(t_s - t_s_, params_.accel_psd_m2_s3, p, v, pp, vv);
-    e.p_world_m[i] = p;
-    e.v_world_m_s[i] = v;
+    double pi, vi, pp, vv;
+    axes_[i].predicted(t_s - t_s_, params_.accel_psd_m2_s3, pi, vi, pp, vv);
+    e.p_world_m[i] = p[i];
+    e.v_world_m_s[i] = v[i];
     e.p_sigma_m[i] = std::sqrt(pp);
     e.v_sigma_m_s[i] = std::sqrt(vv);
   }
@@ -90,10 +145,7 @@ TargetEstimate TargetFilter::estimate(double t_s) const {
 }
 
 TargetEstimate TargetFilter::step(double t_s) {
-  if (initialised_ && t_s > t_s_) {
-    for (auto& a : axes_) a.predict(t_s - t_s_, params_.accel_psd_m2_s3);
-    t_s_ = t_s;
-  }
+  if (initialised_ && t_s > t_s_) predict(t_s - t_s_);
   return estimate(t_s);
 }
 

@@ -17,6 +17,12 @@ class ConstantVelocityAxis {
   double innovation_variance(double r) const { return p_[0][0] + r; }
   //! Innovation of measurement `z` [m].
   double innovation(double z) const { return z - x_[0]; }
+  //! Replaces the mean (a motion model other than constant velocity predicted it);
+  //! the covariance stays.
+  void set_mean(double position_m, double velocity_m_s) {
+    x_[0] = position_m;
+    x_[1] = velocity_m_s;
+  }
   //! Position update with measurement `z` [m] of variance `r` [m^2].
   void update(double z, double r);
 

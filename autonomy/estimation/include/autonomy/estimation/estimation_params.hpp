@@ -19,6 +19,14 @@ struct TargetFilterParams {
   int reinit_after_rejections = 8;          //!< consecutive rejections that restart the filter [1]
   double timeout_s = 2.0;  //!< without updates for this long the estimate is invalid [s]
   double max_measurement_age_s = 0.3;  //!< older measurements are dropped [s]
+  //! Motion model of the prediction: false, constant velocity (the paper's); true,
+  //! constant turn rate (the vehicle drives circles), the rate estimated from the
+  //! turning of the velocity.
+  bool constant_turn = true;
+  double turn_rate_time_constant_s = 1.0;  //!< smoothing of the turn-rate estimate [s]
+  double turn_rate_baseline_s = 0.5;       //!< heading change measured over this [s]
+  double turn_rate_max_rad_s = 0.6;        //!< bound of the turn-rate estimate [rad/s]
+  double turn_min_speed_m_s = 1.0;         //!< slower, the heading is noise: no turn [m/s]
 };
 
 //! Visual height correction tunables.

@@ -6,9 +6,16 @@
 // innovation; a run of rejections (the target really moved, or the filter went
 // astray) restarts it on the newest detection. The control step reads the
 // estimate at 50 Hz through step().
+//
+// The motion model of the prediction is the paper's constant velocity or, by
+// default, a constant turn rate: the mean's velocity turns at a rate estimated
+// from how the filtered velocity turns (smoothed, bounded, none when slow), so
+// a prediction through the vehicle's curves follows the curve instead of its
+// tangent. The covariance stays that of the constant-velocity model.
 
 #include <Eigen/Core>
 #include <array>
+#include <utility>
 
 #include "autonomy/estimation/constant_velocity.hpp"
 #include "autonomy/estimation/estimation_params.hpp"
@@ -75,10 +82,16 @@ class TargetFilter {
   void reset() { initialised_ = false; }
   //! Counters.
   const TargetFilterStats& stats() const { return stats_; }
+  //! The turn-rate estimate, counter-clockwise positive [rad/s] (0 with constant velocity).
+  double turn_rate_rad_s() const { return turn_rate_rad_s_; }
 
  private:
   void initialise(const TargetObservation& obs);
   bool timed_out(double t_s) const { return t_s - last_update_s_ > params_.timeout_s; }
+  void predict(double dt_s);
+  //! The mean `dt_s` ahead under the motion model: {position, velocity}.
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> mean_ahead(double dt_s) const;
+  void update_turn_rate();
 
   TargetFilterParams params_;
   std::array<ConstantVelocityAxis, 2> axes_;
@@ -87,6 +100,10 @@ class TargetFilter {
   double last_update_s_ = 0;
   int consecutive_rejections_ = 0;
   TargetFilterStats stats_;
+  double turn_rate_rad_s_ = 0;
+  bool have_heading_ = false;
+  double heading_rad_ = 0;
+  double heading_stamp_s_ = 0;
 };
 
 }  // namespace autonomy::estimation
