@@ -380,12 +380,13 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
         break;
       }
       {
-        double z_world_m = in.target->pattern_height_m - p_.final_descent_depth_m;
-        // Flying blind the own height is the only reference, and a barometer that
-        // reads low near the platform would stop the descent short of it: keep the
-        // aim below where the MAV is until the feet touch.
-        if (!target_fresh(in))
-          z_world_m = std::min(z_world_m, in.mav.p_world_m[2] - p_.final_descent_depth_m);
+        // Descend until the feet touch (the paper): the aim stays at least
+        // final_descent_depth_m below where the MAV is, so a height estimate a few
+        // decimetres low near the platform (barometer, the last visual correction a
+        // metre up) does not stop the descent just above it while the vehicle drives
+        // out from under the MAV.
+        const double z_world_m = std::min(in.target->pattern_height_m - p_.final_descent_depth_m,
+                                          in.mav.p_world_m[2] - p_.final_descent_depth_m);
         approach_target(in, out, z_world_m);
       }
       break;
