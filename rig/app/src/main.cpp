@@ -2,10 +2,12 @@
 //
 //   rig run SCENARIO [--seed N] [--clock lockstep|realtime|scaled:N] [--out DIR]
 //   rig serve SCENARIO [--out DIR]
+//   rig campaign run|status|report FILE|DIR ...   (docs/campaigns.md)
 //
 // Exit codes (run): 0 the judge says the goal was met (landed; completed for a
 // survival judge), 1 mission failed,
-// 2 configuration error. serve: 0 after SIGINT, 2 configuration error.
+// 2 configuration error. serve: 0 after SIGINT, 2 configuration error. campaign:
+// rig/campaign/campaign_command.hpp.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@
 
 #include "firmware_bridge/program/program.hpp"
 #include "rig/app/run_session.hpp"
+#include "rig/campaign/campaign_command.hpp"
 #include "rig/faults/fault_schedule.hpp"
 
 namespace fs = std::filesystem;
@@ -22,6 +25,11 @@ namespace {
 
 void on_signal(int) {
   rig::app::RunSession::request_stop();
+}
+
+void on_campaign_signal(int) {
+  rig::campaign::CampaignCommand::stop_requested = 1;
+  rig::campaign::RunFolder::stop_requested = 1;
 }
 
 // The rig lives in BUILD/bin; the sources (models, scripts) are found from the
@@ -96,7 +104,13 @@ int main(int argc, char** argv) {
   serve->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
   serve->add_option("--camera-scale", camera_scale, "camera resolution factor")
       ->check(CLI::Range(0.05, 1.0));
+  rig::campaign::CampaignCommand campaign(cli, {self_dir() / "rig", models_dir, autonomy_binary,
+                                                HILRIG_SOURCE_DIR "/scripts/plot_campaign.py"});
   CLI11_PARSE(cli, argc, argv);
+  if (campaign.parsed()) {
+    firmware_bridge::program::install_stop_signals(on_campaign_signal);
+    return campaign.run();
+  }
 
   const bool serving = serve->parsed();
   rig::scenario::Scenario scenario;
