@@ -309,12 +309,11 @@ nlohmann::json rates_json(const std::vector<GroupRate>& rates) {
 std::string draw_plots(const fs::path& script, const fs::path& report_dir) {
   if (script.empty()) return "no plot script";
   if (!fs::exists(script)) return "plot script " + script.string() + " not found";
+  // Started by its own #! line (Debian's python3 with python3-matplotlib), as rig run does.
+  fs::remove(report_dir / "plot.log");
   try {
-    supervisor::ChildProcess plot({"plot_campaign",
-                                   {"python3", script.string(), report_dir.string()},
-                                   report_dir / "plot.log",
-                                   {},
-                                   {}});
+    supervisor::ChildProcess plot(
+        {"plot_campaign", {script.string(), report_dir.string()}, report_dir / "plot.log", {}, {}});
     const auto status = plot.wait_for(std::chrono::seconds(120));
     if (!status) return "plot script took longer than 120 s";
     if (!status->ok()) return "plot script " + status->describe() + ", see report/plot.log";

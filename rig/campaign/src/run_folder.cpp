@@ -108,7 +108,7 @@ std::string read_file(const fs::path& file) {
 
 void RunFolder::prepare(const RunSpec& spec) const {
   fs::create_directories(dir_);
-  const std::string text = spec.spec_json().dump(2) + "\n";
+  const std::string text = spec.spec_text();
   const fs::path spec_file = dir_ / "spec.json";
   if (fs::exists(spec_file)) {
     const auto present = read_json(spec_file);

@@ -74,23 +74,27 @@ std::string clock_of(const YAML::Node& scenario) {
   static const std::regex prefix(R"(^[^:]*:[0-9?]+: )");
   std::string what =
       std::regex_replace(message, prefix, "", std::regex_constants::format_first_only);
-  std::size_t line = 0;
+  const auto entry_index = static_cast<std::size_t>(c.entry - campaign.entries.data());
+  std::string path = "entries[" + std::to_string(entry_index) + "]";
+  std::string where = c.entry->where;
   std::smatch m;
-  static const std::regex fault_index(R"(faults\[([0-9]+)\])");
+  static const std::regex fault_index(R"(^faults\[([0-9]+)\])");
   const std::size_t own =
       c.base["faults"] && c.base["faults"].IsSequence() ? c.base["faults"].size() : 0;
   if (c.fault_set != nullptr && std::regex_search(what, m, fault_index)) {
     const std::size_t k = std::stoul(m[1].str());
     if (k >= own && k - own < c.fault_set->faults.size()) {
-      line = c.fault_set->faults[k - own].Mark().line + 1;
-      what = "fault_sets." + c.fault_set->name + ".faults[" + std::to_string(k - own) + "]" +
-             m.suffix().str();
+      where = campaign.file.string() + ":" +
+              std::to_string(c.fault_set->faults[k - own].Mark().line + 1);
+      const auto set_index = static_cast<std::size_t>(c.fault_set - c.entry->fault_sets.data());
+      path +=
+          ".fault_sets[" + std::to_string(set_index) + "].faults[" + std::to_string(k - own) + "]";
+      what = m.suffix().str();
     }
   }
-  const std::string where =
-      line > 0 ? campaign.file.string() + ":" + std::to_string(line) : c.entry->where;
-  throw ParameterError(where + ": entries." + c.entry->name + " on scenario " +
-                       c.base["name"].as<std::string>("?") + ": " + what);
+  if (!what.empty() && what.front() != '.' && what.front() != ':') path += ": ";
+  throw ParameterError(where + ": " + path + what + " (in scenario " +
+                       c.base["name"].as<std::string>("?") + ")");
 }
 
 // Loads a composed scenario the way `rig run` will, from a scratch file.
@@ -201,8 +205,12 @@ nlohmann::json RunSpec::spec_json() const {
           {"camera_scale", camera_scale}};
 }
 
+std::string RunSpec::spec_text() const {
+  return spec_json().dump(2) + "\n";
+}
+
 std::string RunSpec::id() const {
-  return sha256_hex(spec_json().dump()).substr(0, 16);
+  return sha256_hex(spec_text()).substr(0, 16);
 }
 
 nlohmann::json RunSpec::index_json() const {

@@ -34,7 +34,10 @@ struct RunSpec {
 
   //! The hashed part, canonical (sorted keys).
   nlohmann::json spec_json() const;
-  //! The run's folder name: the first 16 hex digits of SHA-256(spec_json().dump()).
+  //! spec.json's text: spec_json() indented by 2, with a final newline.
+  std::string spec_text() const;
+  //! The run's folder name: the first 16 hex digits of SHA-256(spec_text()), so
+  //! `sha256sum runs/<id>/spec.json` begins with the folder's name.
   std::string id() const;
   //! The labels and expectations as campaign.json lists them (with "id").
   nlohmann::json index_json() const;
