@@ -6,9 +6,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "campaign_test_support.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 #include "rig/campaign/run_spec.hpp"
+#include "rig/faults/fault_kind.hpp"
 
 namespace {
 
@@ -155,6 +158,36 @@ TEST(CampaignFile, OtherMistakesAreRejected) {
                         "on the sensor error models only with `sensors: realistic`"));
   EXPECT_THAT(error_of(replaced(kGood, "    time_limit_s: 5", "    overrides: {vehicles: []}")),
               HasSubstr("25: entries[1].overrides.vehicles: expected a scenario key other than"));
+}
+
+}  // namespace
+
+namespace {
+
+// The shipped campaigns: the sweep has every kind of the fault table on c1_landing, the goal
+// campaign is 200 half-resolution c1_landing runs with faults.
+TEST(ShippedCampaigns, TheFaultSweepHasEveryFaultKindOnC1Landing) {
+  const auto c = CampaignFile::load(kSource / "models/campaigns/fault_sweep.yaml", kModels);
+  std::set<std::string> kinds;
+  for (const auto& r : rig::campaign::expand(c)) {
+    EXPECT_EQ(r.camera_scale, 0.5);
+    if (r.scenario == "c1_landing") kinds.insert(r.fault_kinds.begin(), r.fault_kinds.end());
+  }
+  for (const auto& k : rig::faults::fault_kinds())
+    EXPECT_EQ(kinds.count(std::string(k.name)), 1u) << k.name << " is not in the sweep";
+}
+
+TEST(ShippedCampaigns, TheGoalCampaignIs200HalfResolutionLandingsWithFaults) {
+  const auto c = CampaignFile::load(kSource / "models/campaigns/c1_landing_200.yaml", kModels);
+  const auto runs = rig::campaign::expand(c);
+  ASSERT_EQ(runs.size(), 200u);
+  for (const auto& r : runs) {
+    EXPECT_EQ(r.camera_scale, 0.5);
+    EXPECT_EQ(r.clock, "lockstep");
+    EXPECT_EQ(r.expect, rig::campaign::Expectation::landed);
+    EXPECT_GE(r.fault_kinds.size(), 5u) << r.entry;
+    EXPECT_THAT(r.scenario, ::testing::StartsWith("c1_landing"));
+  }
 }
 
 }  // namespace

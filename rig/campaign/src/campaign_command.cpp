@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "firmware_bridge/params/parameter_file.hpp"
@@ -38,23 +39,31 @@ class FolderLock {
   int fd_ = -1;
 };
 
+std::string label_of(const RunSpec& r) {
+  std::string label = r.entry + "/" + r.scenario;
+  if (!r.fault_set.empty()) label += "/" + r.fault_set + "#" + std::to_string(r.sample);
+  return label + "/seed " + std::to_string(r.seed);
+}
+
 std::string fault_text(const RunSpec& s) {
   return s.fault_set.empty() ? "-" : s.fault_set + "#" + std::to_string(s.sample);
 }
 
-void print_dry_run(const std::vector<RunSpec>& runs, const CampaignDir& dir, bool retry_failed) {
-  std::printf("%-16s  %-20s  %-24s  %-22s  %6s  %-10s  %5s  %s\n", "run", "entry", "scenario",
+void print_dry_run(const std::vector<RunSpec>& runs, const std::set<std::string>& selected,
+                   const CampaignDir& dir, bool retry_failed) {
+  std::printf("%-16s  %-20s  %-24s  %-26s  %6s  %-10s  %5s  %s\n", "run", "entry", "scenario",
               "fault set", "seed", "clock", "scale", "state");
   int to_run = 0;
   for (const auto& r : runs) {
     IndexedRun indexed{r.id(), r, RunFolder(dir.run_dir(r.id()))};
     const auto s = status_of(indexed);
-    const bool runs_now = s.state != RunState::done || (retry_failed && s.failed());
+    const bool runs_now =
+        selected.count(r.id()) > 0 && (s.state != RunState::done || (retry_failed && s.failed()));
     to_run += runs_now ? 1 : 0;
     const std::string state = s.state != RunState::done ? to_string(s.state)
                               : s.failed()              ? "done, failed"
                                                         : "done, passed";
-    std::printf("%-16s  %-20s  %-24s  %-22s  %6llu  %-10s  %5.2f  %s%s\n", r.id().c_str(),
+    std::printf("%-16s  %-20s  %-24s  %-26s  %6llu  %-10s  %5.2f  %s%s\n", r.id().c_str(),
                 r.entry.c_str(), r.scenario.c_str(), fault_text(r).c_str(),
                 static_cast<unsigned long long>(r.seed), r.clock.c_str(), r.camera_scale,
                 state.c_str(), runs_now ? "" : " (skipped)");
@@ -102,6 +111,8 @@ CampaignCommand::CampaignCommand(CLI::App& parent, CampaignDefaults defaults)
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
   run_->add_flag("--retry-failed", retry_failed_, "run again the runs whose expectations failed");
+  run_->add_option("--filter", filter_,
+                   "only runs whose label (entry/scenario/fault_set#sample/seed N) contains this");
   run_->add_flag("--dry-run", dry_run_, "list the runs and what would run; write nothing");
   run_->add_option("--sshloginfile", backend_.sshloginfile,
                    "parallel: GNU parallel's --sshloginfile (run folders on a shared path)");
@@ -148,9 +159,14 @@ int CampaignCommand::run() {
 int CampaignCommand::run_campaign() {
   const auto campaign = CampaignFile::load(file_, backend_.exec.models_dir);
   const auto runs = expand(campaign);
+  // --filter narrows what runs now; the index keeps every run, so reports see the campaign.
+  std::set<std::string> selected;
+  for (const auto& r : runs)
+    if (label_of(r).find(filter_) != std::string::npos) selected.insert(r.id());
+  if (selected.empty()) throw std::runtime_error("no run's label contains '" + filter_ + "'");
   const CampaignDir dir(dir_.empty() ? "runs/campaign-" + campaign.name : dir_);
   if (dry_run_) {
-    print_dry_run(runs, dir, retry_failed_);
+    print_dry_run(runs, selected, dir, retry_failed_);
     return 0;
   }
   FolderLock lock(dir.dir());

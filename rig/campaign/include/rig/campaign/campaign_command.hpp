@@ -48,6 +48,7 @@ class CampaignCommand {
   std::string file_{};
   std::string dir_{};
   BackendOptions backend_{};
+  std::string filter_{};
   bool retry_failed_ = false;
   bool dry_run_ = false;
   bool no_report_ = false;
