@@ -17,3 +17,7 @@ add_dependencies(rig_campaign_backends_test rig autonomy)
 
 # Overhead figures (not run by ctest): the report of a fabricated 100-run campaign.
 hilrig_benchmark(NAME bench_campaign_report SOURCES bench_campaign_report.cpp DEPENDS rig_campaign)
+if(TARGET bench_campaign_report)
+  target_compile_definitions(bench_campaign_report PRIVATE
+    HILRIG_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HILRIG_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+endif()

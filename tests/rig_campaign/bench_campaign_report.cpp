@@ -16,7 +16,7 @@ void BM_Report100Runs(benchmark::State& state, bool plots) {
   for (auto _ : state) {
     const auto sum = rig::campaign::write_report(dir, {"rig", script});
     benchmark::DoNotOptimize(sum.counts.failed);
-    if (!sum.plot_problem.empty()) state.SkipWithError(sum.plot_problem.c_str());
+    if (plots && !sum.plot_problem.empty()) state.SkipWithError(sum.plot_problem.c_str());
   }
 }
 

@@ -125,6 +125,19 @@ TEST(CampaignBackends, GnuParallelRunsTheCampaign) {
                            *std::make_unique<std::ifstream>(base / "c/parallel.joblog")),
                        std::istreambuf_iterator<char>(), '\n'),
             7);
+  // Again: every run is done and skipped; --retry-failed would run the failed one again.
+  const fs::path c = base / "c";
+  EXPECT_EQ(run_to_end(rig_campaign({"run", file.string(), "--out", c.string(), "--backend",
+                                     "parallel", "--no-report"}),
+                       base / "again.log", 60s),
+            1);
+  EXPECT_THAT(read_text(base / "again.log"), ::testing::HasSubstr("6 runs, 6 done, 0 to run"));
+  EXPECT_EQ(run_to_end(rig_campaign({"run", file.string(), "--out", c.string(), "--retry-failed",
+                                     "--dry-run"}),
+                       base / "retry.log", 60s),
+            0);
+  EXPECT_THAT(read_text(base / "retry.log"), ::testing::HasSubstr("6 runs, 1 to run"));
+  expect_report_matches_runs(c);  // still one end per run
 }
 
 // A free TCP port on loopback (bound, read back, released).
