@@ -103,6 +103,10 @@ void expect_report_matches_runs(const fs::path& dir) {
   EXPECT_THAT(md, ::testing::HasSubstr("expected landed, got completed"));
   EXPECT_THAT(md, ::testing::HasSubstr("/bin/rig run " + (dir / "runs").string()));
   EXPECT_TRUE(fs::exists(dir / "report/pass_rates.png"));
+  // The same, recomputed in Python by scripts/campaign_check (hashes, limits, Wilson too).
+  const std::string check = (kSource / "scripts/campaign_check").string() + " '" + dir.string() +
+                            "' > '" + dir.string() + "/check.log' 2>&1";
+  EXPECT_EQ(std::system(check.c_str()), 0) << read_text(dir / "check.log");
   EXPECT_TRUE(fs::exists(dir / "report/report.html"));
 }
 
