@@ -2,7 +2,7 @@
 // one-node Slurm cluster started here from Debian's munge and slurm-wlm
 // packages (skipped, saying so, where they are not installed), and the local
 // pool killed with SIGKILL midway and resumed. Each checks the report against
-// the runs' own files. The runs are fc_validation cut to 1 s (a few seconds each).
+// the runs' own files. The runs are fc_validation cut to 2 s in lockstep (about 1 s each).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -29,10 +29,14 @@ using rig::supervisor::ChildProcess;
 const std::string kCampaign = R"(name: ci_six
 description: six short runs for the backend tests
 seed: 1
-slurm: {cpus_per_task: 1, mem_mb: 256, time_limit_min: 5, array_throttle: 2}
+slurm: {cpus_per_task: 1, mem_mb: 256, time_limit_min: 5, array_throttle: 3}
 defaults:
+  # No autonomy, 2 s in lockstep, tiny cameras: about a second each.
   scenario: fc_validation
-  time_limit_s: 1
+  clock: lockstep
+  camera_scale: 0.1
+  time_limit_s: 2
+  overrides: {reply_timeout_s: 0.01}
   expect: completed
 entries:
   - name: bench
@@ -227,7 +231,8 @@ class OneNodeSlurm {
            "cons_tres\nSelectTypeParameters=CR_Core\n"
         << "JobAcctGatherType=jobacct_gather/none\nAccountingStorageType=accounting_storage/none\n"
         << "MpiDefault=none\nReturnToService=2\nSlurmdParameters=config_overrides\n"
-        << "NodeName=localhost NodeAddr=127.0.0.1 CPUs=2 RealMemory=2000 State=UNKNOWN\n"
+        // Six CPUs on a 2-core machine (config_overrides): the runs mostly wait on each other.
+        << "NodeName=localhost NodeAddr=127.0.0.1 CPUs=6 RealMemory=2000 State=UNKNOWN\n"
         << "PartitionName=hilrig Nodes=localhost Default=YES MaxTime=INFINITE State=UP\n";
   }
 
@@ -248,24 +253,30 @@ TEST(CampaignBackends, ASlurmJobArrayRunsTheCampaign) {
   const std::string problem = cluster.start();
   ASSERT_EQ(problem, "");
   const fs::path file = write_text(base / "ci_six.yaml", kCampaign);
-  const int code = run_to_end(rig_campaign({"run", file.string(), "--out", (base / "c").string(),
-                                            "--backend", "slurm", "--wait"}),
-                              base / "campaign.log", 300s);
-  EXPECT_EQ(code, 1) << "one expectation fails; " << read_text(base / "campaign.log");
+  ChildProcess campaign({"rig campaign",
+                         rig_campaign({"run", file.string(), "--out", (base / "c").string(),
+                                       "--backend", "slurm", "--wait"}),
+                         base / "campaign.log",
+                         {},
+                         {}});
+  // `status` while the array runs reads the same folders.
+  for (int i = 0; i < 200 && !fs::exists(base / "c/slurm/jobs.txt"); ++i)
+    std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(run_to_end(rig_campaign({"status", (base / "c").string()}), base / "status.log", 30s),
+            0);
+  EXPECT_THAT(read_text(base / "status.log"), ::testing::HasSubstr("  all "));
+  const auto status = campaign.wait_for(300s);
+  ASSERT_TRUE(status) << read_text(base / "campaign.log");
+  EXPECT_EQ(status->code, 1) << "one expectation fails; " << read_text(base / "campaign.log");
   expect_report_matches_runs(base / "c");
-  // One array job of six tasks, throttled to two at once, each with its output file.
+  // One array job of six tasks, throttled to three at once, each with its output file.
   const std::string script = read_text(base / "c/slurm/campaign-0.sbatch");
-  EXPECT_THAT(script, ::testing::HasSubstr("#SBATCH --array=0-5%2\n"));
+  EXPECT_THAT(script, ::testing::HasSubstr("#SBATCH --array=0-5%3\n"));
   EXPECT_THAT(script, ::testing::HasSubstr("#SBATCH --mem=256\n"));
   int outputs = 0;
   for (const auto& e : fs::directory_iterator(base / "c/slurm"))
     outputs += e.path().filename().string().rfind("task-", 0) == 0 ? 1 : 0;
   EXPECT_EQ(outputs, 6);
-  // `status` reads the same folders.
-  const int status =
-      run_to_end(rig_campaign({"status", (base / "c").string()}), base / "status.log", 30s);
-  EXPECT_EQ(status, 0);
-  EXPECT_THAT(read_text(base / "status.log"), ::testing::HasSubstr("all"));
   cluster.stop();
   fs::remove_all(base);
 }

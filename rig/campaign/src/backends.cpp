@@ -125,7 +125,7 @@ int watch(ChildProcess* process, const std::vector<const IndexedRun*>& todo, Pro
       folders.poll(progress);
       return 0;
     }
-    std::this_thread::sleep_for(process != nullptr ? 250ms : 2s);
+    std::this_thread::sleep_for(process != nullptr ? 250ms : 500ms);
   }
 }
 

@@ -176,10 +176,11 @@ int CampaignCommand::run_campaign() {
   int done = 0;
   for (const auto& r : indexed) {
     const auto s = status_of(r);
-    if (s.state == RunState::done && !(retry_failed_ && s.failed()))
-      ++done;
-    else if (selected.count(r.id) > 0)
+    const bool wanted = s.state != RunState::done || (retry_failed_ && s.failed());
+    if (wanted && selected.count(r.id) > 0)
       todo.push_back(&r);
+    else if (s.state == RunState::done)
+      ++done;
   }
   backend_.slurm = campaign.slurm;
   std::printf("campaign %s: %zu runs, %d done, %zu to run (%s backend, %d jobs) in %s\n",

@@ -182,7 +182,7 @@ std::string markdown(const std::string& title, const std::vector<Section>& secti
       md += "|";
       for (const auto& h : t.header) md.append(" ").append(md_cell(h)).append(" |");
       md += "\n|";
-      for (std::size_t i = 0; i < t.header.size(); ++i) md += i == 0 ? "---|" : "---:|";
+      for (std::size_t i = 0; i < t.header.size(); ++i) md += "---|";
       md += "\n";
       for (const auto& row : t.rows) {
         md += "|";
@@ -307,7 +307,7 @@ nlohmann::json rates_json(const std::vector<GroupRate>& rates) {
 
 // Runs the plot script on the report folder; returns what went wrong, or "".
 std::string draw_plots(const fs::path& script, const fs::path& report_dir) {
-  if (script.empty()) return "no plot script";
+  if (script.empty()) return "not asked for";
   if (!fs::exists(script)) return "plot script " + script.string() + " not found";
   // Started by its own #! line (Debian's python3 with python3-matplotlib), as rig run does.
   fs::remove(report_dir / "plot.log");
