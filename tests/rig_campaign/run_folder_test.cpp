@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "campaign_test_support.hpp"
+#include "rig/campaign/backends.hpp"
 #include "rig/campaign/campaign_dir.hpp"
 
 namespace {
@@ -141,6 +142,42 @@ TEST(CampaignDir, ARewriteKeepsTheRunsDoneAndTheResumeRunsTheRest) {
   EXPECT_EQ(c.failed, 1);  // timeout, expected landed
   EXPECT_EQ(c.pending, 1);
   EXPECT_EQ(runs[0].folder.starts(), 1) << "a rewrite does not touch the runs";
+}
+
+}  // namespace
+
+namespace {
+
+// The array task's script, run by bash as Slurm would run it (SLURM_ARRAY_TASK_ID set), with
+// a stand-in rig that records its arguments; paths with spaces and quotes survive.
+TEST(SbatchScript, EachArrayTaskRunsItsLineOfTheRunList) {
+  const fs::path base = fresh_dir("sbatch it's");
+  write_text(base / "todo.txt",
+             (base / "runs/a b").string() + "\n" + (base / "runs/c'd").string() + "\n");
+  const fs::path rig = write_text(
+      base / "fake rig", "#!/bin/bash\nprintf '%s\\n' \"$@\" > \"$(dirname \"$0\")/args.txt\"\n");
+  fs::permissions(rig, fs::perms::owner_all);
+  rig::campaign::SlurmResources r;
+  r.max_array_size = 2;
+  r.array_throttle = 4;
+  r.partition = "short";
+  r.extra_options = {"--account=hilrig"};
+  const std::string script = rig::campaign::sbatch_script(
+      "campaign-x", r, base / "todo.txt", base / "slurm", {rig, base / "models", {}});
+  EXPECT_THAT(script, ::testing::HasSubstr("#SBATCH --array=0-1%4\n"));
+  EXPECT_THAT(script, ::testing::HasSubstr(
+                          "#SBATCH --cpus-per-task=2\n#SBATCH --mem=2048\n#SBATCH --time=30\n"));
+  EXPECT_THAT(script,
+              ::testing::HasSubstr("#SBATCH --partition=short\n#SBATCH --account=hilrig\n"));
+  write_text(base / "task.sbatch", script);
+  const std::string run = "SLURM_ARRAY_TASK_ID=1 bash '" + (base / "task.sbatch").string() + "'";
+  // The test's own folder name has a quote: the command above would break on it, so go there.
+  ASSERT_EQ(std::system(
+                ("cd \"" + base.string() + "\" && SLURM_ARRAY_TASK_ID=1 bash task.sbatch").c_str()),
+            0)
+      << run;
+  EXPECT_EQ(read_text(base / "args.txt"), "campaign\nrun-one\n" + (base / "runs/c'd").string() +
+                                              "\n--models\n" + (base / "models").string() + "\n");
 }
 
 }  // namespace
