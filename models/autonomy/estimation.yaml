@@ -9,7 +9,7 @@ target_filter:
   gate_chi2: {value: 13.8, unit: "1", min: 0.1, max: 1000000, description: Mahalanobis gate on the 2D innovation (chi-square 2 dof 99.9 %)}
   reinit_after_rejections: {value: 8, unit: "1", min: 1, max: 100000, description: consecutive gated-out detections after which the filter restarts on the newest}
   timeout_s: {value: 2.0, unit: s, min: 0.001, max: 10000, description: without an accepted detection for this long the estimate is invalid and the next detection restarts it}
-  motion_model: {value: constant_turn, unit: "-", description: "constant_velocity (the paper's filter: it landed on the outer part of the platform in the curves) or constant_turn (the velocity turns at an estimated rate; the vehicle drives circles of the figure eight)"}
+  motion_model: {value: constant_velocity, unit: "-", description: "constant_velocity (the paper's filter: it landed on the outer part of the platform in the curves) or constant_turn (the velocity turns at an estimated rate; predicts 1 s through a curve at a quarter of the error, but landed worse in closed loop, where the MPC's interception assumes a constant velocity: docs/field-record.md)"}
   turn_rate_time_constant_s: {value: 1.0, unit: s, min: 0.01, max: 100, description: smoothing of the turn-rate estimate (the figure eight changes its turn direction every half lap)}
   turn_rate_baseline_s: {value: 0.5, unit: s, min: 0.02, max: 10, description: "the heading change is measured over this long: the filtered velocity's heading carries a few hundredths of a radian of noise"}
   turn_rate_max_rad_s: {value: 0.6, unit: rad/s, min: 0.0, max: 10, description: bound of the turn-rate estimate (the track's 20 m curves at 4.17 m/s turn at 0.21 rad/s)}

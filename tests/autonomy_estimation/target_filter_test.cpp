@@ -38,7 +38,7 @@ TargetFilterParams params() {
   p.reinit_after_rejections = 8;
   p.timeout_s = 2.0;
   p.max_measurement_age_s = 0.3;
-  p.constant_turn = true;
+  p.constant_turn = false;
   p.turn_rate_time_constant_s = 1.0;
   p.turn_rate_baseline_s = 0.5;
   p.turn_rate_max_rad_s = 0.6;

@@ -22,7 +22,7 @@ struct TargetFilterParams {
   //! Motion model of the prediction: false, constant velocity (the paper's); true,
   //! constant turn rate (the vehicle drives circles), the rate estimated from the
   //! turning of the velocity.
-  bool constant_turn = true;
+  bool constant_turn = false;
   double turn_rate_time_constant_s = 1.0;  //!< smoothing of the turn-rate estimate [s]
   double turn_rate_baseline_s = 0.5;       //!< heading change measured over this [s]
   double turn_rate_max_rad_s = 0.6;        //!< bound of the turn-rate estimate [rad/s]

@@ -7,8 +7,8 @@
 // astray) restarts it on the newest detection. The control step reads the
 // estimate at 50 Hz through step().
 //
-// The motion model of the prediction is the paper's constant velocity or, by
-// default, a constant turn rate: the mean's velocity turns at a rate estimated
+// The motion model of the prediction is the paper's constant velocity (the
+// default) or a constant turn rate: the mean's velocity turns at a rate estimated
 // from how the filtered velocity turns (smoothed, bounded, none when slow), so
 // a prediction through the vehicle's curves follows the curve instead of its
 // tangent. The covariance stays that of the constant-velocity model.
