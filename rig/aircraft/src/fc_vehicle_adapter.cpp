@@ -118,8 +118,12 @@ devices::FcVehicleState FcVehicleAdapter::state() const {
     out.gps_health = static_cast<std::uint8_t>(e.gps_health);
   }
   out.battery_pct = 100.0 * mav_.battery().state_of_charge();
-  const auto& switches = mav_.foot_switches();
-  out.on_ground = std::any_of(switches.begin(), switches.end(), [](bool b) { return b; });
+  // The N1 has no foot switches (they are wired to the onboard computer): it
+  // judges "on the ground" by its own landing detection, as the vehicle's inner
+  // loop models it (standby, or finishing a landing it detected).
+  const vehicle::FlightStatus status = mav_.flight_controller().status();
+  out.on_ground = status == vehicle::FlightStatus::kStandby ||
+                  status == vehicle::FlightStatus::kFinishingLanding;
   out.motors_on = mav_.flight_controller().motors_are_on();
   out.takeoff_task_done = mav_.flight_controller().status() == vehicle::FlightStatus::kInAir;
   out.rc.mode = rc_mode_;

@@ -17,6 +17,10 @@
 // it to the vehicle (Matrice100::set_state_estimate) as the estimate's errors
 // applied to the truth of each control step. The gyro rates stay truth.
 //
+// "On the ground" is the N1's own landing detection (the vehicle's inner loop:
+// standby, or a landing it detected), never the foot switches, which only the
+// onboard computer reads.
+//
 // The N1's magnetometer (use_magnetometer) runs in either mode: its field goes
 // into the broadcast's item 6 and its disturbance flag is what the emulator's
 // compass failsafe debounces (a disturbance field is the compass_failsafe fault).
