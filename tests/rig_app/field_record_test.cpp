@@ -139,6 +139,47 @@ TEST(FieldRecord, GnssOutageDuringTheApproachDelaysTheDecisionAndTheMavLands) {
   fs::remove_all(r.out);
 }
 
+// The log line of the first `event` at or after `from` in the autonomy's log.
+std::size_t event_at(const std::string& log, const std::string& event, std::size_t from = 0) {
+  return log.find("] " + event, from);
+}
+
+TEST(FieldRecord, CameraDisconnectInTheApproachAbortsToTheSearchAndTheMavLandsAfterItsReturn) {
+  const auto r = run_scenario(kSource / "models/scenarios/field_camera_disconnect.yaml", "camera");
+  ASSERT_EQ(r.result.value("as_expected", false), true) << r.result.dump(2);
+  double gone_s = -1, back_s = -1;
+  for (const auto& e : r.result["fault_events"]) {
+    if (e["kind"] != "camera_disconnect") continue;
+    (e["phase"] == "start" ? gone_s : back_s) = e["t_s"].get<double>();
+  }
+  ASSERT_GE(gone_s, 0) << r.result["fault_events"].dump(2);
+  EXPECT_NEAR(back_s - gone_s, 3.0, 0.002);
+  // Both cameras fell off the bus once, made no exposure while gone (3 s at 40 Hz),
+  // their readers came back, and the rig never waited for a frame of a gone camera.
+  for (const std::string camera : {"bottom", "front"}) {
+    const auto& c = r.result["vehicles"]["mav1"]["cameras"][camera];
+    EXPECT_EQ(c["disconnects"], 1) << camera;
+    EXPECT_NEAR(c["frames_not_exposed_while_gone"].get<double>(), 120, 1) << camera;
+    EXPECT_EQ(c["readers_accepted"], 2) << camera << ": the first connection and the reconnect";
+    EXPECT_EQ(c["lockstep_timeouts"], 0) << camera;
+  }
+  // The approach is given up, the MAV flies back to the search point, finds the
+  // pattern again and lands: in this order in the mission's log.
+  const std::size_t lost = event_at(r.autonomy_log, "target_lost");
+  ASSERT_NE(lost, std::string::npos) << r.autonomy_log;
+  const std::size_t t_at = r.autonomy_log.rfind("t=", lost);
+  EXPECT_GT(std::stod(r.autonomy_log.substr(t_at + 2)), gone_s) << "lost after the hang-up";
+  const std::size_t search = event_at(r.autonomy_log, "enter_fly_to_search", lost);
+  ASSERT_NE(search, std::string::npos) << r.autonomy_log;
+  const std::size_t again = event_at(r.autonomy_log, "enter_approach", search);
+  ASSERT_NE(again, std::string::npos) << "the pattern found again; " << r.autonomy_log;
+  EXPECT_NE(event_at(r.autonomy_log, "landing_decision", again), std::string::npos);
+  ASSERT_TRUE(r.result["t_touchdown_s"].is_number());
+  EXPECT_GT(r.result["t_touchdown_s"].get<double>(), back_s);
+  expect_on_platform_at_the_end(r);
+  fs::remove_all(r.out);
+}
+
 // ---- c1_landing_faults: each fault alone, and all together ----------------------------
 
 // The scenario's text with only fault entry `keep` (-1: all of them).

@@ -222,7 +222,31 @@ TEST(RigRun, ABadFaultIsAConfigurationErrorNamingTheLineAndTheValidKinds) {
   const std::string log = read_text(out / "rig.log");
   EXPECT_THAT(log, HasSubstr("badfault.yaml:"));
   EXPECT_THAT(log, HasSubstr("faults[3].kind: expected one of the fault kinds gnss_drift_scale"));
-  EXPECT_THAT(log, HasSubstr("radio_partition, got 'serial_hiccup'"));
+  EXPECT_THAT(log, HasSubstr("camera_disconnect, got 'serial_hiccup'"));
+  EXPECT_FALSE(fs::exists(out / "run")) << "nothing may start before the schedule is valid";
+  fs::remove_all(out);
+}
+
+// camera_disconnect names a camera of the MAV's role (models/cameras/roles.yaml): the
+// landing MAV carries bottom and front, so "rear" ends `rig run` with exit 2 and the line.
+TEST(RigRun, ACameraFaultOnACameraTheMavDoesNotCarryIsAConfigurationError) {
+  const fs::path out = fresh_dir("badcamera");
+  const fs::path scenario = out / "badcamera.yaml";
+  std::string text = read_text(kSource / "models/scenarios/field_camera_disconnect.yaml");
+  const std::string camera = "camera: bottom";
+  ASSERT_NE(text.find(camera), std::string::npos);
+  text.replace(text.find(camera), camera.size(), "camera: rear");
+  std::ofstream(scenario) << text;
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(), "--out",
+                             (out / "run").string()},
+                    .log_path = out / "rig.log"});
+  const auto status = rig.wait_for(30s);
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->code, 2);
+  const std::string log = read_text(out / "rig.log");
+  EXPECT_THAT(log, HasSubstr("badcamera.yaml:"));
+  EXPECT_THAT(log, HasSubstr(".camera: expected a camera of mav1: bottom, front, got 'rear'"));
   EXPECT_FALSE(fs::exists(out / "run")) << "nothing may start before the schedule is valid";
   fs::remove_all(out);
 }

@@ -83,7 +83,9 @@ TEST(FaultSchedule, EveryKindLoadsWithItsParameters) {
       "duration_s: 5, gust_world_m_s: [6, 0, 0], rise_time_s: 1.5}\n"
       "  - {device: mav1/radio, kind: radio_loss, at_s: 1, probability: 0.2}\n"
       "  - {device: world/radio, kind: radio_latency, at_s: 1, latency_s: 0.3}\n"
-      "  - {device: world/basestation_radio, kind: radio_partition, at_s: 2, duration_s: 5}\n");
+      "  - {device: world/basestation_radio, kind: radio_partition, at_s: 2, duration_s: 5}\n"
+      "  - {device: mav1/cameras, kind: camera_disconnect, at_s: 3, duration_s: 3, camera: "
+      "bottom}\n");
   ASSERT_EQ(s.faults().size(), fault_kinds().size());
   for (std::size_t i = 0; i < fault_kinds().size(); ++i) {
     EXPECT_EQ(s.faults()[i].kind, fault_kinds()[i].kind) << i;
@@ -108,6 +110,8 @@ TEST(FaultSchedule, EveryKindLoadsWithItsParameters) {
   EXPECT_DOUBLE_EQ(f[14].parameters.field_gauss, FaultParameters::kDefaultCompassDisturbanceGauss);
   EXPECT_EQ(f[15].parameters.rotor, 2);
   EXPECT_EQ(f[16].parameters.gust_world_m_s, Eigen::Vector3d(6, 0, 0));
+  EXPECT_EQ(f[20].parameters.camera, "bottom");
+  EXPECT_EQ(f[20].device_name, "cameras");
   EXPECT_THAT(f[2].where, HasSubstr(".yaml:16"));  // the third entry's line
 }
 
@@ -174,6 +178,33 @@ TEST(FaultSchedule, DevicesAndStartsAreChecked) {
               HasSubstr("a world device has none of its own"));
   EXPECT_THAT(error_of("  - {device: mav1/fc, kind: compass_failsafe, at_s: 1, duration_s: 0}\n"),
               HasSubstr("faults[0].duration_s"));
+}
+
+// The camera is named at load time and checked against the MAV's cameras where the
+// schedule is bound (the role's cameras come from models/cameras/roles.yaml).
+TEST(FaultSchedule, CameraDisconnectNamesACameraTheMavCarries) {
+  EXPECT_THAT(error_of("  - {device: mav1/cameras, kind: camera_disconnect, at_s: 1}\n"),
+              HasSubstr(".yaml:14: faults[0].camera: missing"));
+  EXPECT_THAT(error_of("  - {device: mav1/camera, kind: camera_disconnect, at_s: 1, camera: "
+                       "bottom}\n"),
+              HasSubstr("a device camera_disconnect acts on: mav1/cameras"));
+  const auto s = load(
+      "  - {device: mav1/cameras, kind: camera_disconnect, at_s: 1, camera: front}\n"
+      "  - device: mav1/cameras\n"
+      "    kind: camera_disconnect\n"
+      "    at_s: 2\n"
+      "    camera: left\n");
+  std::string e = "no error";
+  try {
+    s.check_cameras("mav1/cameras", {"bottom", "front"});
+  } catch (const ParameterError& error) {
+    e = error.what();
+  }
+  EXPECT_THAT(e, HasSubstr("hilrig-faults-"));
+  EXPECT_THAT(e, HasSubstr(".yaml:18: faults[1].camera: expected a camera of mav1: bottom, front, "
+                           "got 'left'"));
+  EXPECT_NO_THROW(s.check_cameras("mav1/cameras", {"left", "front"}));
+  EXPECT_NO_THROW(s.check_cameras("mav2/cameras", {"bottom"})) << "another MAV's device";
 }
 
 TEST(FaultSchedule, SensorFaultsNeedRealisticSensors) {

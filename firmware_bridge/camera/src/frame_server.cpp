@@ -23,19 +23,37 @@ void FrameServer::start() {
   address_ = bound_address(listener_.get(), requested_);
   // Keep the port for a restart, so readers reconnect to the same address.
   if (requested_.scheme == transport::UriScheme::tcp) requested_.port = address_.port;
-  if (loop_) loop_->add_fd(listener_.get(), EPOLLIN, [this](std::uint32_t) { service(); });
+  if (loop_ && plugged_in_)
+    loop_->add_fd(listener_.get(), EPOLLIN, [this](std::uint32_t) { service(); });
 }
 
 void FrameServer::stop() {
   while (!readers_.empty()) close_reader(readers_.size() - 1);
-  if (listener_ && loop_) loop_->remove_fd(listener_.get());
+  if (listener_ && loop_ && plugged_in_) loop_->remove_fd(listener_.get());
   listener_.reset();
+}
+
+// The listener leaves the event loop while unplugged: a reader waiting in its
+// backlog would keep it readable and the loop spinning.
+void FrameServer::unplug() {
+  while (!readers_.empty()) close_reader(readers_.size() - 1);
+  if (plugged_in_ && listener_ && loop_) loop_->remove_fd(listener_.get());
+  plugged_in_ = false;
+}
+
+void FrameServer::plug_in() {
+  if (plugged_in_) return;
+  plugged_in_ = true;
+  if (listener_ && loop_)
+    loop_->add_fd(listener_.get(), EPOLLIN, [this](std::uint32_t) { service(); });
+  accept_readers();
 }
 
 void FrameServer::attach(transport::EventLoop& loop) {
   detach();
   loop_ = &loop;
-  if (listener_) loop_->add_fd(listener_.get(), EPOLLIN, [this](std::uint32_t) { service(); });
+  if (listener_ && plugged_in_)
+    loop_->add_fd(listener_.get(), EPOLLIN, [this](std::uint32_t) { service(); });
   for (auto& r : readers_) {
     r->watching_out = false;
     loop_->add_fd(r->fd.get(), EPOLLIN, [this](std::uint32_t) { service(); });
@@ -45,7 +63,7 @@ void FrameServer::attach(transport::EventLoop& loop) {
 
 void FrameServer::detach() {
   if (!loop_) return;
-  if (listener_) loop_->remove_fd(listener_.get());
+  if (listener_ && plugged_in_) loop_->remove_fd(listener_.get());
   for (auto& r : readers_) loop_->remove_fd(r->fd.get());
   loop_ = nullptr;
 }
@@ -57,7 +75,7 @@ std::size_t FrameServer::queued_frames() const {
 }
 
 void FrameServer::accept_readers() {
-  if (!listener_) return;
+  if (!listener_ || !plugged_in_) return;
   for (;;) {
     FileDescriptor fd = accept_stream(listener_.get());
     if (!fd) return;
@@ -138,7 +156,7 @@ void FrameServer::service() {
 
 void FrameServer::poll(std::chrono::milliseconds timeout) {
   std::vector<pollfd> fds;
-  if (listener_) fds.push_back({listener_.get(), POLLIN, 0});
+  if (listener_ && plugged_in_) fds.push_back({listener_.get(), POLLIN, 0});
   for (const auto& r : readers_) {
     fds.push_back({r->fd.get(), static_cast<short>(POLLIN | (r->queue.empty() ? 0 : POLLOUT)), 0});
   }

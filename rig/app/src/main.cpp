@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "firmware_bridge/program/program.hpp"
+#include "rig/app/mav_cameras.hpp"
 #include "rig/app/run_session.hpp"
 #include "rig/faults/fault_schedule.hpp"
 #include "rig/scenario/physical_checks.hpp"
@@ -37,6 +38,17 @@ fs::path self_dir() {
 }
 
 // What a person reads at the end of a run: the outcome, the times, where the files are.
+// camera_disconnect names a camera its MAV's role carries (models/cameras/roles.yaml);
+// a MAV without cameras has no such device and the run reports the fault as unbound.
+void check_camera_faults(const rig::scenario::Scenario& scenario,
+                         const rig::faults::FaultSchedule& faults, const fs::path& models_dir) {
+  for (const auto& v : scenario.vehicles) {
+    std::vector<std::string> names;
+    for (const auto& c : rig::app::cameras_of_role(models_dir, v.role)) names.push_back(c.name);
+    if (!names.empty()) faults.check_cameras(v.id + "/cameras", names);
+  }
+}
+
 void print_outcome(const rig::scenario::Scenario& scenario, const rig::app::RunResult& result,
                    const std::string& out_dir) {
   std::printf("\n%s (seed %llu, %s): %s\n  %s\n", scenario.name.c_str(),
@@ -110,7 +122,9 @@ int main(int argc, char** argv) {
   rig::scenario::Scenario scenario;
   try {
     scenario = rig::scenario::Scenario::load(scenario_file);
-    rig::faults::FaultSchedule::load(scenario);  // kinds and parameters, before anything starts
+    // Kinds and parameters, and the cameras camera_disconnect names, before anything starts.
+    const auto faults = rig::faults::FaultSchedule::load(scenario);
+    check_camera_faults(scenario, faults, models_dir);
     rig::scenario::check_against_models(scenario, models_dir);       // starts inside the world
     (void)rig::vehicle::Matrice100Params::load_default(models_dir);  // the models ODE gets
     (void)rig::world::WorldParams::load_default(models_dir);

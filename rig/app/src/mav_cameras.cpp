@@ -70,6 +70,11 @@ void MavCameras::capture_due(std::int64_t t_ns, const render::Scene& scene,
                              const render::Pose& vehicle, bool skip) {
   for (auto& c : cameras_) {
     while (c.next_ns <= t_ns) {
+      if (c.gone) {
+        ++c.not_exposed_while_gone;
+        c.next_ns += c.period_ns;
+        continue;
+      }
       if (skip) {
         ++c.skipped_late;
         c.next_ns += c.period_ns;
@@ -88,6 +93,27 @@ void MavCameras::service() {
   for (auto& c : cameras_) c.device->server().service();
 }
 
+bool MavCameras::set_gone(const std::string& name, bool gone) {
+  for (auto& c : cameras_) {
+    if (c.name != name) continue;
+    if (gone && !c.gone) {
+      ++c.disconnects;
+      c.device->unplug();
+    } else if (!gone && c.gone) {
+      c.device->plug_in();
+    }
+    c.gone = gone;
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::string> MavCameras::names() const {
+  std::vector<std::string> out;
+  for (const auto& c : cameras_) out.push_back(c.name);
+  return out;
+}
+
 std::vector<std::pair<std::string, std::string>> MavCameras::streams() const {
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& c : cameras_) out.emplace_back(c.name, "stream://" + c.uri);
@@ -97,7 +123,8 @@ std::vector<std::pair<std::string, std::string>> MavCameras::streams() const {
 std::vector<CameraCounters> MavCameras::counters() const {
   std::vector<CameraCounters> out;
   for (const auto& c : cameras_)
-    out.push_back({c.name, c.exposures, c.published, c.skipped_late, c.device->server().stats()});
+    out.push_back({c.name, c.exposures, c.published, c.skipped_late, c.disconnects,
+                   c.not_exposed_while_gone, c.device->server().stats()});
   return out;
 }
 

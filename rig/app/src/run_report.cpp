@@ -45,7 +45,11 @@ nlohmann::json cameras_json(const MavCameras& cameras) {
                      {"frames_sent", cam.stream.frames_sent},
                      {"frames_dropped", cam.stream.frames_dropped},
                      {"frames_unread", cam.stream.frames_unread},
-                     {"lockstep_timeouts", cam.stream.lockstep_timeouts}};
+                     {"lockstep_timeouts", cam.stream.lockstep_timeouts},
+                     {"disconnects", cam.disconnects},
+                     {"frames_not_exposed_while_gone", cam.frames_not_exposed_while_gone},
+                     {"readers_accepted", cam.stream.readers_accepted},
+                     {"readers_closed", cam.stream.readers_closed}};
   }
   return out;
 }

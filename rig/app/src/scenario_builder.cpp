@@ -237,6 +237,17 @@ void ScenarioBuilder::add_payload(RunWorld& w, Mav& m) const {
   m.devices.payload = std::make_unique<PayloadDevice>(std::move(payload), w.step_ns * 1e-9);
 }
 
+// camera_disconnect: each camera the MAV carries, by its name; a fault naming
+// another ends the run at load time (exit 2, file and line).
+void ScenarioBuilder::add_camera_faults(faults::FaultInjector& injector, Mav& m) const {
+  MavCameras& cameras = m.devices.cameras->cameras();
+  std::vector<faults::CameraHook> hooks;
+  for (const auto& name : cameras.names()) {
+    hooks.push_back({name, [&cameras, name](bool gone) { cameras.set_gone(name, gone); }});
+  }
+  injector.add_cameras(m.setup.id + "/cameras", std::move(hooks));
+}
+
 std::unique_ptr<faults::FaultInjector> ScenarioBuilder::build_faults(
     RunWorld& w, RadioNetwork& radio, const std::vector<std::unique_ptr<Mav>>& mavs) const {
   auto injector = std::make_unique<faults::FaultInjector>(faults::FaultSchedule::load(scenario_));
@@ -262,6 +273,7 @@ std::unique_ptr<faults::FaultInjector> ScenarioBuilder::build_faults(
       injector->add_gripper(m->setup.id + "/gripper", p.gripper());
       injector->add_payload_node(m->setup.id + "/payload", p.node());
     }
+    if (m->devices.cameras) add_camera_faults(*injector, *m);
   }
   for (const auto* f : injector->unbound()) {
     std::fprintf(stderr,

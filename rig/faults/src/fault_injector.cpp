@@ -1,5 +1,6 @@
 #include "rig/faults/fault_injector.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -73,6 +74,15 @@ void FaultInjector::add_radio(devices::RadioRelay& relay, const std::vector<std:
   if (!basestation_node.empty()) radio_nodes_["world/basestation_radio"] = basestation_node;
 }
 
+void FaultInjector::add_cameras(const std::string& device, std::vector<CameraHook> cameras) {
+  std::vector<std::string> names;
+  for (const auto& c : cameras) names.push_back(c.name);
+  schedule_.check_cameras(device, names);
+  auto& bound = cameras_[device];
+  bound.clear();
+  for (auto& c : cameras) bound.push_back({std::move(c), false});
+}
+
 bool FaultInjector::bound(const Fault& f) const {
   const std::string& d = f.device;
   switch (f.kind) {
@@ -109,6 +119,8 @@ bool FaultInjector::bound(const Fault& f) const {
     case FaultKind::radio_latency:
     case FaultKind::radio_partition:
       return radio_ != nullptr && radio_nodes_.contains(d);
+    case FaultKind::camera_disconnect:
+      return cameras_.contains(d);
   }
   return false;
 }
@@ -140,9 +152,28 @@ const std::vector<FaultEvent>& FaultInjector::step(double t_s,
   return events;
 }
 
+// A camera is gone while any camera_disconnect on its device names it; its hook
+// hears only the changes, so overlapping faults unplug it once.
+void FaultInjector::apply_cameras(const std::string& device,
+                                  const std::vector<std::size_t>& active) {
+  const auto it = cameras_.find(device);
+  if (it == cameras_.end()) return;
+  const auto& faults = schedule_.faults();
+  for (auto& c : it->second) {
+    const bool gone = std::any_of(active.begin(), active.end(), [&](std::size_t i) {
+      return faults[i].kind == FaultKind::camera_disconnect &&
+             faults[i].parameters.camera == c.hook.name;
+    });
+    if (gone == c.gone) continue;
+    c.gone = gone;
+    if (c.hook.set_gone) c.hook.set_gone(gone);
+  }
+}
+
 void FaultInjector::apply(const std::string& device, double t_s) {
   const auto& faults = schedule_.faults();
   const auto active = active_on(device);
+  apply_cameras(device, active);
   auto any = [&](FaultKind k) {
     for (auto i : active) {
       if (faults[i].kind == k) return true;

@@ -8,8 +8,8 @@ namespace {
 
 // Device names: "<vehicle id>/<device>" for the names without a slash here,
 // the name itself for world devices.
-const std::array<FaultKindInfo, 20>& table() {
-  static const std::array<FaultKindInfo, 20> kinds{{
+const std::array<FaultKindInfo, 21>& table() {
+  static const std::array<FaultKindInfo, 21> kinds{{
       {FaultKind::gnss_drift_scale, "gnss_drift_scale", {"world/gnss_atmosphere"}, {"scale"}, true},
       {FaultKind::gnss_jump, "gnss_jump", {"gnss"}, {"offset_ned_m"}, true},
       {FaultKind::gnss_outage, "gnss_outage", {"gnss"}, {}, true},
@@ -55,6 +55,8 @@ const std::array<FaultKindInfo, 20>& table() {
        {"radio", "world/radio", "world/basestation_radio"},
        {},
        false},
+      // One camera of the MAV's (by the autonomy's name) off the USB bus.
+      {FaultKind::camera_disconnect, "camera_disconnect", {"cameras"}, {"camera"}, false},
   }};
   return kinds;
 }

@@ -108,6 +108,11 @@ FaultParameters load_parameters(FaultKind kind, const ParameterNode& n) {
     case FaultKind::compass_failsafe:
       if (n.has("field_gauss")) p.field_gauss = n.number("field_gauss", 0.0, 10.0);
       break;
+    case FaultKind::camera_disconnect:
+      p.camera = n.text("camera");
+      if (p.camera.empty())
+        n.fail("camera", "the name of a camera the MAV carries (models/cameras/roles.yaml)");
+      break;
     case FaultKind::gnss_outage:
     case FaultKind::lidar_sunlight:
     case FaultKind::lidar_no_return:
@@ -124,6 +129,7 @@ Fault load_fault(const scenario::FaultEntry& entry, const scenario::Scenario& sc
   const ParameterNode& n = entry.node;
   Fault f;
   f.where = n.where();
+  f.node = n;
   f.device = entry.device;
   const auto kind = kind_from_string(entry.kind);
   if (!kind) n.fail("kind", "one of the fault kinds " + valid_kinds_text());
@@ -216,6 +222,15 @@ FaultSchedule FaultSchedule::load(const scenario::Scenario& scenario) {
     s.faults_.push_back(load_fault(entry, scenario, vehicles));
   s.states_.resize(s.faults_.size());
   return s;
+}
+
+void FaultSchedule::check_cameras(const std::string& device,
+                                  const std::vector<std::string>& cameras) const {
+  for (const auto& f : faults_) {
+    if (f.kind != FaultKind::camera_disconnect || f.device != device || !f.node) continue;
+    if (std::find(cameras.begin(), cameras.end(), f.parameters.camera) == cameras.end())
+      f.node->fail("camera", "a camera of " + f.vehicle + ": " + join(cameras));
+  }
 }
 
 void FaultSchedule::emit(double t_s, std::size_t index, FaultPhase phase) {

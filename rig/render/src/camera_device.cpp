@@ -14,6 +14,12 @@ CameraDevice::CameraDevice(const CameraConfig& camera, const GroundAppearance& g
       sensor_(camera_, seed),
       server_(address, options) {}
 
+void CameraDevice::plug_in() {
+  if (server_.plugged_in()) return;
+  server_.plug_in();
+  sequence_ = 0;
+}
+
 CaptureResult CameraDevice::capture(const Scene& scene, const Pose& vehicle_pose,
                                     std::uint64_t timestamp_us, const CameraDeviceFaults& faults) {
   CaptureResult result;

@@ -12,6 +12,10 @@
 //
 // Faults: stop() closes the listener and every connection (the camera dropping
 // off the bus) and start() listens again, as a camera that comes back.
+// unplug() closes every connection too but keeps the address bound without
+// accepting: a reader that reconnects meanwhile waits in the listen backlog and
+// is accepted by plug_in(), so when it gets frames again is decided by the
+// server's clock, not by the reader's retry timer (lockstep runs stay identical).
 
 #include <chrono>
 #include <cstdint>
@@ -73,6 +77,11 @@ class FrameServer {
   //! Listens again on the same address after stop().
   void start();
   bool listening() const { return listener_.valid(); }
+  //! Closes every reader and accepts none until plug_in() (the address stays bound).
+  void unplug();
+  //! Accepts readers again, those waiting since unplug() first.
+  void plug_in();
+  bool plugged_in() const { return plugged_in_; }
 
   //! The bound address (with the real port).
   const DeviceUri& address() const { return address_; }
@@ -108,6 +117,7 @@ class FrameServer {
   std::vector<std::unique_ptr<Reader>> readers_;
   FrameServerStats stats_;
   transport::EventLoop* loop_ = nullptr;
+  bool plugged_in_ = true;
 };
 
 }  // namespace firmware_bridge::camera

@@ -34,6 +34,8 @@ struct CameraCounters {
   std::uint64_t exposures = 0;
   std::uint64_t published = 0;
   std::uint64_t skipped_late = 0;  //!< exposures dropped because the rig ran late
+  std::uint64_t disconnects = 0;   //!< times it fell off the bus (camera_disconnect)
+  std::uint64_t frames_not_exposed_while_gone = 0;  //!< exposures due while off the bus
   firmware_bridge::camera::FrameServerStats stream;
 };
 
@@ -55,6 +57,11 @@ class MavCameras {
                    bool skip = false);
   //! Accepts readers and moves queued bytes (realtime delivery).
   void service();
+  //! Takes camera `name` off the bus (its reader's connection closes, its exposures
+  //! are not made) or plugs it back in; false if the MAV has no such camera.
+  bool set_gone(const std::string& name, bool gone);
+  //! The cameras' names, as the autonomy knows them.
+  std::vector<std::string> names() const;
 
   //! (name, stream URI) of each camera, for the autonomy's configuration.
   std::vector<std::pair<std::string, std::string>> streams() const;
@@ -70,6 +77,9 @@ class MavCameras {
     std::uint64_t exposures = 0;
     std::uint64_t published = 0;
     std::uint64_t skipped_late = 0;
+    bool gone = false;
+    std::uint64_t disconnects = 0;
+    std::uint64_t not_exposed_while_gone = 0;
   };
   std::vector<Camera> cameras_;
 };

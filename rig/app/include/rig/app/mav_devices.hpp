@@ -105,6 +105,7 @@ class CameraDevice final : public Device {
   void write_outputs(std::int64_t) override { cameras_->service(); }
   void receive(std::int64_t) override {}
   const MavCameras& cameras() const { return *cameras_; }
+  MavCameras& cameras() { return *cameras_; }
 
  private:
   std::unique_ptr<MavCameras> cameras_;

@@ -100,6 +100,7 @@ class ScenarioBuilder {
   void add_foot_switches(const RunWorld& world, Mav& mav) const;
   void add_cameras(RunWorld& world, Mav& mav, SceneCache& scenes, const bool& late) const;
   void add_payload(RunWorld& world, Mav& mav) const;
+  void add_camera_faults(faults::FaultInjector& injector, Mav& mav) const;
   std::filesystem::path device_dir(const Mav& mav) const;
   bool lockstep_lines() const;
 

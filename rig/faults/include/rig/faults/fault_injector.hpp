@@ -13,6 +13,7 @@
 //   ...
 //   for each step: injector.step(t_s, heights);
 
+#include <functional>
 #include <map>
 #include <span>
 #include <string>
@@ -33,6 +34,13 @@
 #include "rig/world/wind.hpp"
 
 namespace rig::faults {
+
+//! One camera of a MAV as camera_disconnect sees it: its name on the MAV and
+//! the switch that takes it off the bus (true) or plugs it back in (false).
+struct CameraHook {
+  std::string name{};                       //!< the autonomy's name for it, e.g. "bottom"
+  std::function<void(bool gone)> set_gone;  //!< called on every change only
+};
 
 //! The 1-cos gust profile: 0 at the start, `peak` after `rise_time_s`, held.
 Eigen::Vector3d gust_profile_m_s(const Eigen::Vector3d& peak, double rise_time_s,
@@ -72,6 +80,9 @@ class FaultInjector {
   //! The vehicle `id`: "id/motors" (motor failure) and "id/feet" (weak foot magnets).
   void add_vehicle(const std::string& id, vehicle::Matrice100& mav);
   void add_wind(world::WindModel& wind);
+  //! The cameras of one MAV ("id/cameras"). Throws firmware_bridge::params::ParameterError
+  //! (file, line, key) for a camera_disconnect on that device naming a camera not among them.
+  void add_cameras(const std::string& device, std::vector<CameraHook> cameras);
   //! The radio relay: "<id>/radio" for each MAV node in `mav_nodes`, "world/radio"
   //! (every link) and, if `basestation_node` is not empty, "world/basestation_radio".
   void add_radio(devices::RadioRelay& relay, const std::vector<std::string>& mav_nodes,
@@ -88,6 +99,7 @@ class FaultInjector {
  private:
   bool bound(const Fault& f) const;
   void apply(const std::string& device, double t_s);
+  void apply_cameras(const std::string& device, const std::vector<std::size_t>& active);
   std::vector<std::size_t> active_on(const std::string& device) const;
 
   FaultSchedule schedule_;
@@ -105,6 +117,11 @@ class FaultInjector {
   devices::RadioRelay* radio_ = nullptr;
   std::map<std::string, std::string> radio_nodes_;  // device -> relay node ("" = every link)
   bool gust_active_ = false;
+  struct BoundCamera {
+    CameraHook hook;
+    bool gone = false;
+  };
+  std::map<std::string, std::vector<BoundCamera>> cameras_;  // by device "id/cameras"
 };
 
 }  // namespace rig::faults

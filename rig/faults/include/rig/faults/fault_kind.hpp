@@ -32,6 +32,7 @@ enum class FaultKind : std::uint8_t {
   radio_loss,
   radio_latency,
   radio_partition,
+  camera_disconnect,
 };
 
 //! What a kind needs to know about itself for validation.

@@ -45,6 +45,8 @@ struct FaultParameters {
   //! compass_failsafe: disturbance field along the body's down axis [G]; the
   //! default is well beyond the magnetometer's threshold (0.15 x 0.43 G).
   double field_gauss = kDefaultCompassDisturbanceGauss;
+  //! camera_disconnect: the camera's name on its MAV ("bottom"), checked where it is bound.
+  std::string camera{};
   static constexpr double kDefaultCompassDisturbanceGauss = 0.5;
 };
 
@@ -65,6 +67,9 @@ struct Fault {
   std::optional<double> duration_s{};  //!< none: to the end of the run
   FaultParameters parameters{};
   std::string where{};  //!< "FILE:LINE" of the entry
+  //! The entry itself, for checks that need the run (a camera the MAV carries):
+  //! their messages name file, line and key like the load's.
+  std::optional<firmware_bridge::params::ParameterNode> node{};
 };
 
 enum class FaultPhase : std::uint8_t { start, end };
@@ -93,6 +98,9 @@ class FaultSchedule {
   static FaultSchedule load(const scenario::Scenario& scenario);
 
   const std::vector<Fault>& faults() const { return faults_; }
+  //! Checks every camera_disconnect on `device` ("mav1/cameras") against the cameras
+  //! it carries; throws ParameterError (file, line, `camera`) naming them.
+  void check_cameras(const std::string& device, const std::vector<std::string>& cameras) const;
   bool empty() const { return faults_.empty(); }
 
   //! Evaluates the schedule at `t_s` (monotonic); returns the events of this step

@@ -41,6 +41,12 @@ class CameraDevice {
   CaptureResult capture(const Scene& scene, const Pose& vehicle_pose, std::uint64_t timestamp_us,
                         const CameraDeviceFaults& faults = {});
 
+  //! Off the USB bus until plug_in(): its reader's connection closes and no reader is
+  //! accepted (FrameServer::unplug); the caller exposes no frames meanwhile.
+  void unplug() { server_.unplug(); }
+  //! Back on the bus: accepts readers again and, re-enumerated, counts from sequence 0.
+  void plug_in();
+
   firmware_bridge::camera::FrameServer& server() { return server_; }
   const Renderer& renderer() const { return renderer_; }
 
