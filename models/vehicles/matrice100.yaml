@@ -63,6 +63,7 @@ flight_controller:
   touchdown_speed_m_s: {value: 0.15, unit: m/s, min: 0.01, max: 1.0, description: landing counts as touched down when descending slower than this while commanding descent}
   touchdown_time_s: {value: 0.5, unit: s, min: 0.05, max: 5.0, description: for this long}
   ground_detect_descent_m_s: {value: 1.0, unit: m/s, min: 0.1, max: 5.0, description: "under SDK control, a commanded descent at least this fast that does not descend (slower than touchdown_speed_m_s) for ground_detect_time_s is a landing: the N1 spins the motors down as after its landing task (assumed; the stick-down motor stop of DJI flight controllers)"}
+  ground_detect_speed_m_s: {value: 0.4, unit: m/s, min: 0.01, max: 2.0, description: "the SDK ground detection's 'not descending': the N1's estimated descent slower than this (wider than touchdown_speed_m_s because its own velocity estimate errs by about 0.1 m/s, 0.2 at 2 sigma; assumed)"}
   ground_detect_time_s: {value: 1.0, unit: s, min: 0.1, max: 10.0, description: see ground_detect_descent_m_s}
   finishing_landing_time_s: {value: 1.0, unit: s, min: 0.1, max: 10.0, description: time spent spinning down after touchdown before the motors stop}
   go_home_height_m: {value: 10.0, unit: m, min: 1.0, max: 100.0, description: go-home climbs to at least this height above home before flying back}

@@ -94,6 +94,9 @@ struct FlyOptions {
   // The first touchdown slides off the platform's edge 0.2 s after the feet touch
   // (the N1 still has the rotors on: it refuses to disarm on the moving platform).
   bool slide_off_first_touchdown = false;
+  // The first touchdown is on the platform's edge: the MAV tips over it (tilt grows
+  // at 1 rad/s) while the N1 still has the rotors on.
+  bool tips_over_the_edge = false;
   // One motor gives no thrust: armed and commanded to climb, the MAV tips over.
   bool dead_motor = false;
   // No GNSS fix (GPS health 0) from the first detection on for this long.
@@ -166,6 +169,11 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
     if (mission.first_detection_s() && result.t_first_detection < 0)
       result.t_first_detection = *mission.first_detection_s();
     if (out.state == "touchdown") ++touchdown_steps;
+    if (options.tips_over_the_edge && !slid) {
+      mav.tilt = out.state == "touchdown" ? mav.tilt + 1.0 * dt : 0.0;
+      result.max_tilt_rad = std::max(result.max_tilt_rad, mav.tilt);
+      if (out.state == "fly_to_search" && touchdown_steps > 0) slid = true;  // it climbed away
+    }
     if (options.slide_off_first_touchdown && !slid && touchdown_steps == 10) {
       slid = true;
       mav.p[0] = target[0] + 1.5;  // off the side, at the platform's height
@@ -319,6 +327,16 @@ TEST(LandingMission, FeetLeavingThePlatformBeforeTheRotorsAreOffMeanClimbingAway
   ASSERT_TRUE(r.landed) << "ended in " << r.final_state << " outcome " << r.outcome;
   EXPECT_LT(r.offset_m, 0.75);
   EXPECT_GT(r.lowest_off_platform_m - 1.7, -1.0) << "fell most of the way to the ground";
+}
+
+// Feet on the edge of the moving platform, tipping over it before the N1 has the
+// rotors off: the mission climbs away at 20 deg of tilt instead of pressing on.
+TEST(LandingMission, TippingOverThePlatformsEdgeMeansClimbingAway) {
+  const auto r = fly(15.0, 4.1667, 180.0,
+                     {.refuse_motors_off = true, .refused_steps = 200, .tips_over_the_edge = true});
+  EXPECT_TRUE(has_event(r, "touchdown_tipping"));
+  EXPECT_LT(r.max_tilt_rad, 0.35 + 0.05);
+  ASSERT_TRUE(r.landed) << "ended in " << r.final_state << " outcome " << r.outcome;
 }
 
 // The compass failsafe takes authority away in flight: the mission stops flying its

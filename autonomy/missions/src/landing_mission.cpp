@@ -130,9 +130,10 @@ void LandingMission::press_on_platform(const MissionInputs& in, MissionOutputs& 
     return;
   }
   if (trusted_closed_switches(in) >= p_.touchdown_switches) touchdown_contact_s_ = in.t_s;
-  if (in.fc_status == FcStatus::in_air &&
-      in.t_s - touchdown_contact_s_ > p_.touchdown_contact_loss_s) {
-    out.events.push_back("touchdown_lost");
+  const bool feet_off = in.t_s - touchdown_contact_s_ > p_.touchdown_contact_loss_s;
+  const bool tipping = in.tilt_rad > p_.touchdown_tip_tilt_rad;
+  if (in.fc_status == FcStatus::in_air && (feet_off || tipping)) {
+    out.events.push_back(tipping ? "touchdown_tipping" : "touchdown_lost");
     enter(State::fly_to_search, in.t_s, out);
     search_point_target(in, out);
     return;

@@ -35,6 +35,7 @@ LandingMissionParams LandingMissionParams::load(
   p.touchdown_max_offset_m = m.number("touchdown_max_offset_m", 0.1, 5.0);
   p.suspect_switch_height_m = m.number("suspect_switch_height_m", 0.2, 20.0);
   p.touchdown_contact_loss_s = m.number("touchdown_contact_loss_s", 0.02, 10.0);
+  p.touchdown_tip_tilt_rad = m.number("touchdown_tip_tilt_rad", 0.05, 1.5);
   p.touchdown_press_rate_m_s = m.number("touchdown_press_rate_m_s", 0.1, 10.0);
   p.home_arrival_radius_m = m.number("home_arrival_radius_m");
   p.decision_min_gps_health = static_cast<int>(m.integer("decision_min_gps_health", 0, 5));

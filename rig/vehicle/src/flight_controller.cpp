@@ -258,7 +258,7 @@ bool FlightController::ground_detected(const Command& c, const VehicleState& s, 
   const bool pressing = status_ == FlightStatus::kInAir && task_ == FlightTask::kNone &&
                         !hovering_ && c.vertical == VerticalMode::kClimbRate &&
                         c.z <= -p_.ground_detect_descent_m_s &&
-                        s.v_world_m_s.z() > -p_.touchdown_speed_m_s;
+                        s.v_world_m_s.z() > -p_.ground_detect_speed_m_s;
   if (!pressing) {
     ground_since_s_ = -1.0;
     return false;

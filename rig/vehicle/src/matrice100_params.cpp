@@ -106,6 +106,7 @@ FlightControllerParams load_fc(const ParameterNode& n) {
   c.touchdown_speed_m_s = n.number("touchdown_speed_m_s");
   c.ground_detect_descent_m_s = n.number("ground_detect_descent_m_s");
   c.ground_detect_time_s = n.number("ground_detect_time_s");
+  c.ground_detect_speed_m_s = n.number("ground_detect_speed_m_s");
   c.touchdown_time_s = n.number("touchdown_time_s");
   c.finishing_landing_time_s = n.number("finishing_landing_time_s");
   c.go_home_height_m = n.number("go_home_height_m");

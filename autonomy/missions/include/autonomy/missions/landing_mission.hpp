@@ -28,7 +28,8 @@
 //   pattern's without a contact (event platform_missed);
 // - after touchdown, while the N1 still has the rotors on (it refuses to disarm
 //   on a moving platform and stops them by its own landing detection), feet that
-//   leave the platform (sliding off its edge) mean climbing away, not pressing on;
+//   leave the platform (sliding off its edge) or a tilt past touchdown_tip_tilt_rad
+//   (tipping over it) mean climbing away, not pressing on;
 // - a pattern lost for longer than lost_timeout_s aborts back to the search
 //   point; foot switches firing before the decision (premature touchdown)
 //   also switch the rotors off;
@@ -81,6 +82,7 @@ struct LandingMissionParams {
   double suspect_switch_height_m =
       1.0;  //!< a switch closed this high above everything is suspect [m]
   double touchdown_contact_loss_s = 0.3;   //!< after touchdown, feet off this long: climb away [s]
+  double touchdown_tip_tilt_rad = 0.35;    //!< after touchdown, tipping past this: climb away [rad]
   double touchdown_press_rate_m_s = 2.0;   //!< descent commanded after touchdown until rotors off
   double home_arrival_radius_m = 1.0;      //!< home reached within [m]
   int decision_min_gps_health = 1;         //!< landing decision: GPS health at least this

@@ -85,13 +85,15 @@ struct FlightControllerParams {
   double touchdown_time_s = 0.0;              //!< ... held this long [s]
   double ground_detect_descent_m_s = 0.0;     //!< SDK descent command that detects ground [m/s]
   double ground_detect_time_s = 0.0;          //!< ... not descending for this long [s]
-  double finishing_landing_time_s = 0.0;      //!< spin-down time [s]
-  double go_home_height_m = 0.0;              //!< go-home minimum height [m]
-  double go_home_speed_m_s = 0.0;             //!< go-home speed [m/s]
-  double go_home_arrival_radius_m = 0.0;      //!< landing starts within [m]
-  double task_height_tolerance_m = 0.0;       //!< take-off/go-home climb done within [m]
-  double min_thrust_tilt_cos = 0.0;           //!< floor of cos(tilt) in thrust compensation
-  double in_air_height_m = 0.0;               //!< counts as in the air above [m]
+  double ground_detect_speed_m_s =
+      0.0;  //!< ... "not descending": slower than this, estimated [m/s]
+  double finishing_landing_time_s = 0.0;  //!< spin-down time [s]
+  double go_home_height_m = 0.0;          //!< go-home minimum height [m]
+  double go_home_speed_m_s = 0.0;         //!< go-home speed [m/s]
+  double go_home_arrival_radius_m = 0.0;  //!< landing starts within [m]
+  double task_height_tolerance_m = 0.0;   //!< take-off/go-home climb done within [m]
+  double min_thrust_tilt_cos = 0.0;       //!< floor of cos(tilt) in thrust compensation
+  double in_air_height_m = 0.0;           //!< counts as in the air above [m]
 };
 
 //! The whole vehicle file.
