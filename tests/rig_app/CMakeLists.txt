@@ -51,3 +51,14 @@ hilrig_test(NAME rig_exposure_test
   LABELS integration
   TIMEOUT 60)
 add_dependencies(rig_exposure_test rig)
+
+# Crash and restart with real processes: a folder holding a run refused without
+# --force; `rig serve` killed with SIGKILL (hang-ups seen, devices gone) and
+# restarted on the same folder (the same device map, the bench reconnects).
+hilrig_test(NAME rig_restart_test
+  SOURCES rig_restart_test.cpp
+  DEPENDS rig_supervisor firmware_bridge_camera firmware_bridge_payload firmware_bridge_transport
+          nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 180)
+add_dependencies(rig_restart_test rig autonomy)

@@ -1,7 +1,7 @@
 // rig: the hardware-in-the-loop rig (world, devices, clock, scenarios, scoring).
 //
-//   rig run SCENARIO [--seed N] [--clock lockstep|realtime|scaled:N] [--out DIR]
-//   rig serve SCENARIO [--out DIR]
+//   rig run SCENARIO [--seed N] [--clock lockstep|realtime|scaled:N] [--out DIR] [--force]
+//   rig serve SCENARIO [--out DIR]   (restarted on DIR: the same device paths and ports)
 //   rig check SCENARIO [--models DIR]   validate only (what run and serve do first)
 //
 // Exit codes (run): 0 the judge says the goal was met (landed; completed for a
@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "firmware_bridge/program/program.hpp"
+#include "rig/app/run_folder.hpp"
 #include "rig/app/run_session.hpp"
 #include "rig/faults/fault_schedule.hpp"
 #include "rig/scenario/physical_checks.hpp"
@@ -86,6 +87,9 @@ int main(int argc, char** argv) {
                   "the basestation program (scenarios with basestation: true)")
       ->check(CLI::ExistingFile);
   run->add_option("--plot-script", plot_script, "picture script (empty: no pictures)");
+  bool force = false;
+  run->add_flag("--force", force,
+                "replace the run already in the run folder (refused without: exit 2)");
   double camera_scale = 1.0;
   run->add_option("--camera-scale", camera_scale,
                   "camera resolution factor (1 = the camera files'; 0.5 for quick runs)")
@@ -129,6 +133,10 @@ int main(int argc, char** argv) {
     out_dir = "runs/" + scenario.name + "-" +
               (serving ? std::string("serve") : std::to_string(scenario.seed));
   }
+  if (const auto why = rig::app::refuse_reuse(out_dir, force || serving)) {
+    std::fprintf(stderr, "rig: %s\n", why->c_str());
+    return firmware_bridge::program::kExitBadConfiguration;
+  }
   rig::app::RunOptions options;
   options.models_dir = models_dir;
   options.out_dir = out_dir;
@@ -140,6 +148,11 @@ int main(int argc, char** argv) {
 
   firmware_bridge::program::install_stop_signals(on_signal);
   return firmware_bridge::program::run_reporting_errors("rig", [&] {
+    if (serving) {
+      options.preferred_udp_ports = rig::app::keep_serve_session(out_dir);
+    } else if (force) {
+      rig::app::clear_previous_run(out_dir);
+    }
     fs::create_directories(out_dir);
     rig::app::RunSession session(scenario, options);
     const auto result = session.run();

@@ -1,6 +1,7 @@
 #include "rig/app/radio_network.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <numbers>
@@ -110,7 +111,18 @@ void RadioNetwork::add_mav(const std::string& id) {
     port = free_udp_port();
     listen = transport::UdpAddress{"127.0.0.1", port};
   }
-  relay_->add_endpoint(id, listen);
+  const auto wanted = setup_.preferred_udp_ports.find(id + "/downlink");
+  bool added = false;
+  if (wanted != setup_.preferred_udp_ports.end()) {
+    try {
+      relay_->add_endpoint(id, listen, wanted->second);
+      added = true;
+    } catch (const std::system_error& e) {
+      std::fprintf(stderr, "[rig] %s's downlink port %u is taken (%s); using another\n", id.c_str(),
+                   unsigned{wanted->second}, e.what());
+    }
+  }
+  if (!added) relay_->add_endpoint(id, listen);
   relay_->add_route(id, kGroundNode);
   if (basestation_) relay_->add_route(kBasestationNode, id);
   mavs_.push_back(id);

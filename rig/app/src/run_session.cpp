@@ -74,7 +74,8 @@ RunSession::Impl::Impl(scenario::Scenario s, RunOptions o)
       options(std::move(o)),
       builder(scenario, {.models_dir = options.models_dir,
                          .out_dir = options.out_dir,
-                         .camera_scale = options.camera_scale}),
+                         .camera_scale = options.camera_scale,
+                         .preferred_udp_ports = options.preferred_udp_ports}),
       world(builder.build_world()) {
   radio = builder.build_radio(world);
   build_mavs();

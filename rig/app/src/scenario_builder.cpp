@@ -26,9 +26,26 @@ devices::RcMode rc_mode(scenario::RcSwitch s) {
   return devices::RcMode::f;
 }
 
-// A loopback port nobody uses now, for the payload node's CAN-over-UDP hub.
-std::uint16_t free_loopback_udp_port() {
+// A loopback port nobody uses now, for the payload node's CAN-over-UDP hub:
+// `wanted` if it is free, else any.
+std::uint16_t free_loopback_udp_port(std::uint16_t wanted) {
+  if (wanted != 0) {
+    try {
+      return transport::UdpEndpoint(transport::UdpAddress{"127.0.0.1", wanted})
+          .local_address()
+          .port;
+    } catch (const std::system_error& e) {
+      std::fprintf(stderr, "[rig] payload bus port %u is taken (%s); using another\n",
+                   unsigned{wanted}, e.what());
+    }
+  }
   return transport::UdpEndpoint(transport::UdpAddress{"127.0.0.1", 0}).local_address().port;
+}
+
+std::uint16_t port_or_zero(const std::map<std::string, std::uint16_t>& ports,
+                           const std::string& key) {
+  const auto it = ports.find(key);
+  return it == ports.end() ? 0 : it->second;
 }
 
 FieldOrigin field_origin(const ParameterNode& arena) {
@@ -110,7 +127,8 @@ std::unique_ptr<RadioNetwork> ScenarioBuilder::build_radio(const RunWorld& w) co
       .period_ns = w.period_ns(),
       .radio_override = scenario_.radio,
       .basestation = scenario_.basestation,
-      .atmosphere = w.atmosphere.get()};
+      .atmosphere = w.atmosphere.get(),
+      .preferred_udp_ports = options_.preferred_udp_ports};
   return std::make_unique<RadioNetwork>(setup, w.field);
 }
 
@@ -223,9 +241,12 @@ void ScenarioBuilder::add_cameras(RunWorld& w, Mav& m, SceneCache& scenes, const
 }
 
 void ScenarioBuilder::add_payload(RunWorld& w, Mav& m) const {
-  const std::string bus = m.setup.payload_bus.empty()
-                              ? "udp-hub:127.0.0.1:" + std::to_string(free_loopback_udp_port())
-                              : m.setup.payload_bus;
+  const std::uint16_t wanted =
+      port_or_zero(options_.preferred_udp_ports, m.setup.id + "/payload_bus");
+  const std::string bus =
+      m.setup.payload_bus.empty()
+          ? "udp-hub:127.0.0.1:" + std::to_string(free_loopback_udp_port(wanted))
+          : m.setup.payload_bus;
   auto payload = std::make_unique<MavPayload>(
       *w.world, m.body->ode_body(),
       MavPayloadSetup{.models_dir = options_.models_dir,

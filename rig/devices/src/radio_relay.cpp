@@ -82,11 +82,11 @@ std::size_t RadioRelay::index_of(const std::string& name) const {
   throw std::invalid_argument("RadioRelay: no node '" + name + "'");
 }
 
-void RadioRelay::add_endpoint(const std::string& name,
-                              std::optional<transport::UdpAddress> listen) {
+void RadioRelay::add_endpoint(const std::string& name, std::optional<transport::UdpAddress> listen,
+                              std::uint16_t port) {
   auto e = std::make_unique<Endpoint>();
   e->name = name;
-  e->socket = std::make_unique<transport::UdpEndpoint>(transport::UdpAddress{"127.0.0.1", 0});
+  e->socket = std::make_unique<transport::UdpEndpoint>(transport::UdpAddress{"127.0.0.1", port});
   e->listen = std::move(listen);
   e->counters.name = name;
   endpoints_.push_back(std::move(e));

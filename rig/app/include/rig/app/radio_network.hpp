@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -57,6 +58,9 @@ struct RadioNetworkSetup {
   bool basestation = false;  //!< scenario `basestation: true`
   //! The arena's shared atmosphere (realistic sensors), or none: the receiver reports truth.
   sensors::GnssAtmosphericError* atmosphere = nullptr;
+  //! Relay ports to bind where free, by "<mav>/downlink" (a restarted `rig serve` keeps
+  //! the ports of its devices.json); the others get a free port.
+  std::map<std::string, std::uint16_t> preferred_udp_ports{};
 };
 
 struct BasestationCounters {

@@ -13,6 +13,7 @@
 // scaled modes the loop sleeps to follow the wall clock instead of waiting.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,8 @@ struct RunOptions {
   bool serve = false;                          //!< `rig serve`: no autonomy, run until SIGINT
   bool progress = true;                        //!< progress lines on stderr
   double camera_scale = 1.0;                   //!< camera resolution factor (1 = the camera files')
+  //! UDP ports to keep where free (run_folder.hpp: a restarted `rig serve`).
+  std::map<std::string, std::uint16_t> preferred_udp_ports{};
 };
 
 class RunSession {

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -75,6 +76,9 @@ struct BuilderOptions {
   std::filesystem::path models_dir{};  //!< models/
   std::filesystem::path out_dir{};     //!< the run folder (devices/<id>/ holds the links)
   double camera_scale = 1.0;           //!< camera resolution factor
+  //! UDP ports to use where free, by "<mav>/downlink" and "<mav>/payload_bus" (a restarted
+  //! `rig serve` keeps those of its devices.json); the others get a free port.
+  std::map<std::string, std::uint16_t> preferred_udp_ports{};
 };
 
 class ScenarioBuilder {

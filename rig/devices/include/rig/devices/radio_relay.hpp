@@ -88,10 +88,12 @@ class RadioRelay {
   RadioRelay(const RadioRelay&) = delete;
   RadioRelay& operator=(const RadioRelay&) = delete;
 
-  //! A program on the radio: binds its port at the relay (loopback, a free port);
-  //! deliveries go to `listen` (none: the node only sends). Throws std::system_error.
+  //! A program on the radio: binds its port at the relay (loopback, `port`, 0 for a
+  //! free one); deliveries go to `listen` (none: the node only sends). Throws
+  //! std::system_error (e.g. `port` in use) and then adds nothing.
   void add_endpoint(const std::string& name,
-                    std::optional<firmware_bridge::transport::UdpAddress> listen);
+                    std::optional<firmware_bridge::transport::UdpAddress> listen,
+                    std::uint16_t port = 0);
   //! A node inside the rig (the ground station's scoring and recording).
   void add_local_endpoint(const std::string& name, LocalSink sink);
   //! What `from` sends reaches `to` (both added before).
