@@ -153,7 +153,10 @@ TEST(ThreadedParts, TheTrackersDetectorThreadsOnTwoLiveCameraStreams) {
 
   EXPECT_GE(published.load(), 150);
   const auto& stats = tracker.stats();
-  EXPECT_GE(stats.frames, published.load() / 2) << summary;
+  // A realtime camera drops frames for a slow reader (queue of 2): a loaded machine or
+  // a sanitizer build reads fewer than were published, but never few.
+  EXPECT_GE(stats.frames, published.load() / 4) << summary;
+  EXPECT_LE(stats.frames, published.load()) << summary;
   EXPECT_EQ(stats.frames_bad, 0) << summary;
   EXPECT_GT(stats.accepted, 20) << summary;
   EXPECT_EQ(cameras_fused.size(), 2u) << "both detector threads delivered; " << summary;
