@@ -1,6 +1,7 @@
 #include "rig/app/run_folder.hpp"
 
 #include <fstream>
+#include <vector>
 
 namespace rig::app {
 
@@ -50,9 +51,11 @@ std::optional<std::string> refuse_reuse(const fs::path& out, bool force) {
 void clear_previous_run(const fs::path& out) {
   std::error_code ec;
   if (!fs::is_directory(out, ec)) return;
+  std::vector<fs::path> doomed;  // collected first: removing while iterating is unspecified
   for (const auto& entry : fs::directory_iterator(out)) {
-    if (written_by_a_run(entry.path())) fs::remove_all(entry.path());
+    if (written_by_a_run(entry.path())) doomed.push_back(entry.path());
   }
+  for (const auto& path : doomed) fs::remove_all(path);
 }
 
 std::map<std::string, std::uint16_t> udp_ports_of_device_map(const nlohmann::json& map) {
