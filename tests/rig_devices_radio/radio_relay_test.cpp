@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <map>
+#include <system_error>
 
 namespace rig::devices {
 namespace {
@@ -220,6 +221,19 @@ TEST(RadioRelay, ParametersLoadFromTheModelsAndRejectUnknownKeys) {
         std::string::npos)
         << e.what();
   }
+}
+
+// A restarted `rig serve` asks for the ports of its earlier device map.
+TEST(RadioRelay, AnEndpointBindsTheRequestedPortAndATakenOneThrowsAddingNothing) {
+  RadioRelay relay(RadioParams{}, 1, kPeriodNs);
+  const std::uint16_t free_port = transport::UdpEndpoint().local_address().port;
+  relay.add_endpoint("mav1", std::nullopt, free_port);
+  EXPECT_EQ(relay.port_of("mav1").port, free_port);
+  EXPECT_EQ(relay.port_of("mav1").host, "127.0.0.1");
+  EXPECT_THROW(relay.add_endpoint("mav2", std::nullopt, free_port), std::system_error);
+  EXPECT_THROW((void)relay.port_of("mav2"), std::invalid_argument) << "a half-added node";
+  relay.add_endpoint("mav2", std::nullopt);  // a free one instead
+  EXPECT_NE(relay.port_of("mav2").port, free_port);
 }
 
 }  // namespace
