@@ -64,6 +64,9 @@ entries:
       - name: serial_disconnect_feet
         faults:
           - {device: mav1/feet, kind: serial_disconnect, at_s: 15, duration_s: 2}
+      - name: camera_disconnect
+        faults:
+          - {device: mav1/cameras, kind: camera_disconnect, when: {height_below_m: 6}, duration_s: 3, camera: bottom}
       - name: wind_gust
         faults:
           - {device: world/wind, kind: wind_gust, at_s: 30, duration_s: 8, gust_world_m_s: [0, {uniform: [3, 6]}, 0], rise_time_s: 2}

@@ -148,12 +148,14 @@ TEST(CampaignFile, OtherMistakesAreRejected) {
               HasSubstr("27: entries[1].limits.offset_m: expected one of the keys"));
   EXPECT_THAT(error_of(replaced(kGood, "  - name: plain", "  - name: matrix")),
               HasSubstr("22: entries[1].name: expected an entry name not used before"));
-  // GNSS faults need the realistic sensors of the scenario.
-  EXPECT_THAT(error_of(replaced(kGood,
-                                "{device: world/wind, kind: wind_gust, at_s: {uniform: [1, "
-                                "3]}, duration_s: 2, gust_world_m_s: [0, 3, 0], "
-                                "rise_time_s: 1}",
-                                "{device: mav1/gnss, kind: gnss_outage, at_s: 1}")),
+  // GNSS faults need the realistic sensors of the scenario (c1_landing_ideal has ideal ones).
+  EXPECT_THAT(error_of(replaced(replaced(kGood,
+                                         "{device: world/wind, kind: wind_gust, at_s: {uniform: "
+                                         "[1, 3]}, duration_s: 2, gust_world_m_s: [0, 3, 0], "
+                                         "rise_time_s: 1}",
+                                         "{device: mav1/gnss, kind: gnss_outage, at_s: 1}"),
+                                "scenarios: [c1_landing, c1_landing_faults]",
+                                "scenarios: [c1_landing_ideal, c1_landing_faults]")),
               HasSubstr("12: entries[0].fault_sets[0].faults[0].kind: expected a kind that acts "
                         "on the sensor error models only with `sensors: realistic`"));
   EXPECT_THAT(error_of(replaced(kGood, "    time_limit_s: 5", "    overrides: {vehicles: []}")),
