@@ -320,7 +320,8 @@ TEST(RigServe, ExposesTheDevicesForAnExternalDriver) {
                              (out / "run").string()},
                     .log_path = out / "serve.log"});
   const fs::path map_file = out / "run/devices.json";
-  for (int i = 0; i < 200 && !fs::exists(map_file); ++i) std::this_thread::sleep_for(25ms);
+  // 10 s: a sanitized rig on a loaded machine takes more than 5 s to open its devices.
+  for (int i = 0; i < 400 && !fs::exists(map_file); ++i) std::this_thread::sleep_for(25ms);
   ASSERT_TRUE(fs::exists(map_file)) << read_text(out / "serve.log");
   const auto map = read_json(map_file);
   // The same map is printed as one JSON line on stdout.

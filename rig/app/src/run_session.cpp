@@ -45,6 +45,7 @@ struct RunSession::Impl final : PeriodWorld {
   std::unique_ptr<GroundStation> ground;
   std::unique_ptr<RunRecords> records;  // RUN/run.mcap, RUN/series/
   std::unique_ptr<PeriodPump> pump;
+  nlohmann::json radio_at_end;  // the relay's counters when the run ended, before the shutdown
 
   Impl(scenario::Scenario s, RunOptions o);
   void build_mavs();
@@ -213,7 +214,11 @@ void RunSession::Impl::write_result(const RunResult& r) const {
   auto j = result_json(scenario, r, reports());
   j["recording"] = nlohmann::json::parse(records->summary_json());
   j["fault_events"] = fault_events_json(faults->schedule().history());
-  j["radio"] = radio->summary();
+  // Counted over the run, as the recording: the world keeps stepping while the
+  // processes stop (longer on a slow or sanitized build), which is not the run.
+  j["radio"] = radio_at_end;
+  if (const auto now = radio->summary(); now.contains("basestation"))
+    j["radio"]["basestation"]["exit"] = now["basestation"]["exit"];
   j["ground_station"] = {{"malformed", ground->malformed()},
                          {"unknown_vehicle", ground->unknown_vehicle()}};
   write_json_atomically(options.out_dir / "result.json", j);
@@ -273,6 +278,7 @@ RunResult RunSession::run() {
   }
   result.sim_time_s = s.now_ns() * 1e-9;
   s.records->finish(s.now_ns());  // the shutdown that follows is not part of the run
+  s.radio_at_end = s.radio->summary();
   s.stop_processes();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   result.missed_deadlines = s.pump->missed_deadlines();
