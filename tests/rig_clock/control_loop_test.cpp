@@ -47,7 +47,7 @@ class FakeAutonomy {
       if (stop_) return;
       done = latest_;
       l.unlock();
-      if (done == slow_period_) std::this_thread::sleep_for(80ms);  // longer than the timeout
+      if (done == slow_period_) std::this_thread::sleep_for(400ms);  // longer than the timeout
       barrier_.mark_reply(id_, done);
     }
   }
@@ -72,7 +72,7 @@ TEST(ControlLoop, LockstepWritesInOrderWaitsForRepliesAndCountsMisses) {
   const int b = barrier.add_participant("mav2");
   FakeAutonomy mav1(barrier, a, -1);
   FakeAutonomy mav2(barrier, b, 3);  // slow in period 3
-  ControlLoop loop(clock, schedule, &barrier, {20 * kMs, 40ms});
+  ControlLoop loop(clock, schedule, &barrier, {20 * kMs, 200ms});
   std::int64_t physics_steps = 0;
   std::int64_t last_stamp = -1;
   int camera_frames = 0;
@@ -111,7 +111,7 @@ TEST(ControlLoop, RealtimeMeasuresOutputJitterOnTheWallClock) {
   SimClock clock(ClockMode::parse("realtime"), kMs, wall);
   OutputSchedule schedule;
   const int fc = schedule.add_device("fc_broadcast", 10 * kMs, 0, 100);
-  ControlLoop loop(clock, schedule, nullptr, {20 * kMs, 40ms});
+  ControlLoop loop(clock, schedule, nullptr, {20 * kMs, 200ms});
   std::int64_t steps = 0;
   // Each step takes a tenth of a step of work, except step 508 that takes 8 ms.
   loop.step_physics = [&] { wall.advance_ns(++steps == 508 ? 8 * kMs : kMs / 10); };
@@ -132,7 +132,7 @@ TEST(ControlLoop, RealtimeOnTheSteadyClockKeepsPeriods) {
   SimClock clock(ClockMode::parse("realtime"), kMs, wall);
   OutputSchedule schedule;
   const int fc = schedule.add_device("fc_broadcast", 10 * kMs, 0, 100);
-  ControlLoop loop(clock, schedule, nullptr, {20 * kMs, 40ms});
+  ControlLoop loop(clock, schedule, nullptr, {20 * kMs, 200ms});
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 10; ++i) loop.run_period();  // 200 ms
   const auto elapsed = std::chrono::steady_clock::now() - start;
@@ -146,7 +146,7 @@ TEST(ControlLoop, PeriodMustBeAMultipleOfTheStep) {
   ManualWallClock wall;
   SimClock clock(ClockMode::parse("lockstep"), 3 * kMs, wall);
   OutputSchedule schedule;
-  EXPECT_THROW(ControlLoop(clock, schedule, nullptr, {20 * kMs, 40ms}), std::invalid_argument);
+  EXPECT_THROW(ControlLoop(clock, schedule, nullptr, {20 * kMs, 200ms}), std::invalid_argument);
 }
 
 }  // namespace
