@@ -19,6 +19,9 @@ std::string describe(const YAML::Node& node) {
 }
 
 std::string line_of(const YAML::Node& node) {
+  // A key that does not look itself up again (found by fuzz_scenario) gives an invalid
+  // node, whose Mark() throws: no line then, never an escaping exception.
+  if (!node.IsDefined()) return "?";
   const YAML::Mark mark = node.Mark();
   return mark.is_null() ? std::string("?") : std::to_string(mark.line + 1);
 }
