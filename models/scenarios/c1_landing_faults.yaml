@@ -3,7 +3,8 @@
 # height with drift), the barometer drifts during the search, GNSS jumps once
 # the MAV is above 6 m, the FC line loses and delays bytes for a while, one
 # foot switch sticks closed in flight (touchdown needs two), and a side gust
-# hits during the search. Same world, vehicle and seed as c1_landing.
+# hits during the search. Same world, vehicle, seed, base station and breeze
+# as c1_landing: the difference between the two is the faults.
 name: c1_landing_faults
 description: Challenge 1 landing with realistic sensors and scheduled faults
 arena: mbzirc2017
@@ -13,6 +14,14 @@ time_limit_s: {value: 60, unit: s, min: 1, max: 1200, description: the run ends 
 control_period_s: {value: 0.02, unit: s, min: 0.005, max: 0.1, description: lockstep period (the autonomy's 50 Hz control step)}
 reply_timeout_s: {value: 0.25, unit: s, min: 0.01, max: 30, description: lockstep wait for each autonomy's reply per period (wall clock) before a missed deadline is counted; shorter than c1_landing's because a late or lost closing broadcast (serial latency and loss below) makes the autonomy skip a period and the rig wait this long for it}
 sensors: realistic
+basestation: true
+radio:
+  latency_s: {value: 0.05, unit: s, min: 0.0, max: 10.0, description: one-way radio latency (WiFi under load; three 20 ms periods)}
+  loss_probability: {value: 0.0, unit: '1', min: 0.0, max: 1.0, description: "datagram loss on every link; 0 here because the rig scores mission events (first_detection) from the downlink, which sends each event once; the corrections ride out loss through the autonomy's 3 s stale timeout"}
+wind:
+  steady_world_m_s: {value: [2.3, 0.9, 0.0], unit: m/s, description: "a light breeze (2.5 m/s, Beaufort 2) towards the east-north-east, as c1_landing_wind's direction"}
+  gust_std_m_s: {value: 0.7, unit: m/s, min: 0.0, max: 10.0, description: standard deviation of the horizontal gusts}
+  gust_correlation_time_s: {value: 3.0, unit: s, min: 0.1, max: 600.0, description: correlation time of the gusts}
 landing_vehicle: {enabled: true}
 vehicles:
   - id: mav1
