@@ -62,6 +62,7 @@ struct Outcome {
   double t_motors_on = -1, t_motors_off = -1;       // first motors-on, last motors-off request
   double max_tilt_rad = 0;
   double lowest_off_platform_m = 99;     // lowest true height off the platform after a touchdown
+  double lowest_beside_m = 99;           // lowest true height more than 1 m beside the pattern
   std::vector<double> decision_times_s;  // times of the landing decisions
 };
 
@@ -87,6 +88,8 @@ struct FlyOptions {
   bool edge_contact = false;
   // At the start of the final descent a gust throws the MAV 3 m aside onto the ground.
   bool knocked_to_ground_in_final_descent = false;
+  // At the start of the final descent a gust pushes the MAV 1.5 m aside, in the air.
+  bool pushed_aside_in_final_descent = false;
   // The N1 takes control authority away at this time (compass failsafe) and refuses
   // it back until `authority_back_s` (negative: never).
   double authority_lost_s = -1.0;
@@ -116,6 +119,7 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
   std::optional<double> last_seen_s;
   bool stuck_5 = false;
   bool knocked = false;
+  bool pushed = false;
   int touchdown_steps = 0;
   bool slid = false;
   for (double t = 0; t < time_limit_s; t += dt) {
@@ -185,6 +189,13 @@ Outcome fly(double detection_range_m, double target_speed_m_s, double time_limit
       mav.v = {0, 0, 0};
       continue;
     }
+    if (options.pushed_aside_in_final_descent && !pushed && out.state == "final_descent") {
+      pushed = true;
+      mav.p[0] = target[0] + 1.5;
+      mav.p[1] = target[1];
+    }
+    if (dist > 1.0 && mav.status == FcStatus::in_air && !result.decision_times_s.empty())
+      result.lowest_beside_m = std::min(result.lowest_beside_m, mav.p[2]);
     for (const auto& e : out.events) {
       if (e != "landing_decision") continue;
       result.decision_times_s.push_back(t);
@@ -279,6 +290,18 @@ TEST(LandingMission, FinalDescentGoesOnWhenTheCameraIsTooCloseToSeeThePattern) {
 // The landing decision needs the relative orientation: heading along the vehicle's
 // travel. A MAV that cannot turn decides only while the circling vehicle happens
 // to drive its way.
+// Campaign c1_landing_200, seed 7: the vehicle turned away in the final descent
+// and the MAV went on down 3 m beside it. Off the platform, it goes back to the
+// approach (up to the glide path) and decides again.
+TEST(LandingMission, AFinalDescentPushedOffThePlatformGoesBackToTheApproach) {
+  const auto r = fly(15.0, 4.1667, 180.0, {.pushed_aside_in_final_descent = true});
+  EXPECT_TRUE(has_event(r, "descent_off_platform"));
+  EXPECT_GE(r.decision_times_s.size(), 2u) << "a second landing decision";
+  EXPECT_TRUE(r.landed) << r.outcome << " in " << r.final_state;
+  EXPECT_LT(r.offset_m, 0.75) << "on the platform";
+  EXPECT_GT(r.lowest_beside_m, 1.7 + 0.3) << "never down at the platform's height beside it";
+}
+
 TEST(LandingMission, DecidesToLandOnlyWhenHeadingAlongTheVehiclesTravel) {
   const auto params = LandingMissionParams::load_file(models() / "autonomy/landing_mission.yaml");
   for (const bool frozen : {false, true}) {

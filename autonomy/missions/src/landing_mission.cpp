@@ -380,6 +380,15 @@ MissionOutputs LandingMission::step(const MissionInputs& in) {
         search_point_target(in, out);
         break;
       }
+      if (horizontal_distance(in.mav.p_world_m, in.target->p_world_m) >
+          p_.final_descent_max_offset_m) {
+        // Not over the platform any more (the vehicle turned away, a gust): going
+        // on down would put the feet beside it. Back to the glide path, decide again.
+        out.events.push_back("descent_off_platform");
+        enter(State::approach, in.t_s, out);
+        approach_target(in, out, glide_height_m(in));
+        break;
+      }
       {
         // Descend until the feet touch (the paper): the aim stays at least
         // final_descent_depth_m below where the MAV is, so a height estimate a few

@@ -27,6 +27,7 @@ LandingMissionParams LandingMissionParams::load(
   p.decision_relative_speed_m_s = m.number("decision_relative_speed_m_s");
   p.decision_yaw_error_rad = m.number("decision_yaw_error_rad");
   p.final_descent_depth_m = m.number("final_descent_depth_m");
+  p.final_descent_max_offset_m = m.number("final_descent_max_offset_m", 0.1, 5.0);
   p.lost_timeout_s = m.number("lost_timeout_s");
   p.final_descent_blind_height_m = m.number("final_descent_blind_height_m");
   p.final_descent_blind_s = m.number("final_descent_blind_s");
