@@ -3,6 +3,7 @@ hilrig_module(NAME rig_record
   SOURCES
     src/csv_series_writer.cpp
     src/foxglove_image.cpp
+    src/foxglove_view.cpp
     src/json_text.cpp
     src/mcap_format.cpp
     src/mcap_reader.cpp
@@ -13,4 +14,6 @@ hilrig_module(NAME rig_record
     src/run_series.cpp
   DEPENDS firmware_bridge_bytes firmware_bridge_params firmware_bridge_dji firmware_bridge_telemetry
     firmware_bridge_transport rig_devices rig_vehicle rig_world
-  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json ${OpenCV_LIBS})
+# OpenCV encodes the recorded camera images (JPEG).
+target_include_directories(rig_record SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -3,7 +3,9 @@
 // @mcap/core reader counts what result.json says was written and finds every
 // message conforming to its channel's schema, two runs with the same seed write
 // identical bytes, and a run killed with SIGKILL leaves a file the streaming
-// readers open with at most the last second missing.
+// readers open with at most the last second missing. The Foxglove channels
+// (/tf, /scene, /paths, /log and the camera images at 5 Hz) are checked
+// against the schemas Foxglove publishes (@foxglove/schemas) and the truth.
 //
 //   ctest --test-dir build -R RigRecording --output-on-failure
 #include <gtest/gtest.h>
@@ -58,7 +60,9 @@ std::vector<std::string> rig_argv(const fs::path& out) {
           "--plot-script",
           "",
           "--camera-scale",
-          "0.25"};  // the cameras are not what these tests are about
+          "0.25",  // small frames: the images are checked, not their detail
+          "--record-cameras",
+          "5"};
 }
 
 // Where two recordings first differ, as a sentence: the message (topic, sequence,
@@ -139,7 +143,7 @@ TEST_F(RigRecording, EveryChannelAtItsRateAndTheCountsInResultJson) {
   EXPECT_EQ(counts, rec["messages"]) << "our own reader agrees with the rig";
 
   const auto& m = rec["messages"];
-  EXPECT_EQ(m.size(), 9u);
+  EXPECT_EQ(m.size(), 15u) << "9 rig channels, /tf, /scene, /log, /paths/mav1, two cameras";
   // 15 s: truth at 50 Hz from the end of the first period (20 ms .. 15 s), counters at
   // every whole second (the first period, then 1 s .. 15 s).
   EXPECT_EQ(m["/truth/mav1"], 750);
@@ -162,6 +166,16 @@ TEST_F(RigRecording, EveryChannelAtItsRateAndTheCountsInResultJson) {
   EXPECT_GT(m["/mission/mav1/downlink"].get<int>(), 60);  // 5 Hz once the mission runs
   EXPECT_GE(m["/mission/mav1/events"].get<int>(), 2);     // at least the first states
   EXPECT_EQ(m["/faults"], 0) << "no fault schedule in this scenario";
+  // The Foxglove channels: a transform message per truth sample of each body,
+  // the scene once, a path every 2 s from the first period (0.02 .. 14.02 s), a
+  // log line per mission event, an image per camera every 0.2 s (0, 0.2 .. 15 s).
+  EXPECT_EQ(m["/tf"], 1500);
+  EXPECT_EQ(m["/scene"], 1);
+  EXPECT_EQ(m["/paths/mav1"], 8);
+  EXPECT_EQ(m["/log"], m["/mission/mav1/events"]);
+  EXPECT_EQ(m["/cameras/mav1/bottom"], 76);
+  EXPECT_EQ(m["/cameras/mav1/front"], 76);
+  EXPECT_EQ(rec["camera_images_failed"], 0);
   EXPECT_EQ(rec["chunks"], 16) << "one chunk per simulated second, and the one at 15 s";
 }
 
@@ -194,6 +208,33 @@ TEST_F(RigRecording, McapCoreCountsWhatTheRigSaysItWroteAndEveryMessageFitsItsSc
   ASSERT_EQ(stream.exit_code, 0) << stream.json.dump();
   EXPECT_TRUE(stream.json["done"]);
   EXPECT_EQ(stream.json["countsByTopic"], expected);
+}
+
+// What nobody here wrote: Foxglove's own JSON schemas for its message names
+// (@foxglove/schemas, checked with Ajv), and the rig's truth channels for the
+// transforms of the 3D scene.
+TEST_F(RigRecording, FoxgloveChannelsFitFoxglovesPublishedSchemasAndShowTheTruth) {
+  const auto reader = rig::record::testing::install_node_reader();
+  ASSERT_FALSE(HasFailure()) << "the independent reader is not installed";
+  const auto r = rig::record::testing::run_node_script(reader, "foxglove_check.mjs",
+                                                       {(runs_[0] / "run.mcap").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.json.dump();
+  const json m = result(0)["recording"]["messages"];
+  for (const char* topic :
+       {"/tf", "/scene", "/log", "/paths/mav1", "/cameras/mav1/bottom", "/cameras/mav1/front"}) {
+    EXPECT_EQ(r.json["messages"][topic], m[topic]) << topic << " validated";
+  }
+  EXPECT_EQ(r.json["violationCount"], 0) << r.json["violations"].dump(2);
+  EXPECT_EQ(r.json["tfCompared"], 1500) << "every body transform has its truth message";
+  EXPECT_EQ(r.json["tfMismatches"], 0);
+  EXPECT_EQ(r.json["frames"], json({"field->landing_platform", "field->mav1", "mav1->mav1/bottom",
+                                    "mav1->mav1/front"}));
+  EXPECT_EQ(r.json["sceneEntities"],
+            json({"field:arena", "mav1:mav1", "landing_platform:landing_platform"}));
+  EXPECT_EQ(r.json["images"], 152);
+  EXPECT_EQ(r.json["jpeg"], 152) << "every image is a whole JPEG";
+  ASSERT_FALSE(r.json["logMessages"].empty());
+  EXPECT_EQ(r.json["logMessages"][0], "mav1/mission: state take_off") << r.json["logMessages"];
 }
 
 TEST_F(RigRecording, TwoLockstepRunsWithTheSameSeedWriteIdenticalBytes) {
@@ -265,7 +306,7 @@ TEST(RigRecordingKilled, ARunKilledMidWayLeavesAReadableFileMissingAtMostTheLast
 
   const auto r = rig::record::read_mcap_stream(read_file_bytes(file));
   EXPECT_FALSE(r.complete);
-  EXPECT_EQ(r.channels.size(), 9u) << "every channel is declared";
+  EXPECT_EQ(r.channels.size(), 15u) << "every channel is declared (9 of the rig, 6 Foxglove)";
   ASSERT_GE(r.chunk_count, before.chunk_count);
   // The last truth message on file, and the gap-free sequence up to it.
   std::uint64_t last_truth_ns = 0;

@@ -1,8 +1,10 @@
 hilrig_test(NAME rig_record_unit_test
   SOURCES recorder_test.cpp mcap_reader_test.cpp csv_series_writer_test.cpp
-    run_series_test.cpp recover_test.cpp foxglove_image_test.cpp run_recording_test.cpp
-  DEPENDS rig_record nlohmann_json::nlohmann_json
+    run_series_test.cpp recover_test.cpp foxglove_image_test.cpp foxglove_view_test.cpp
+    run_recording_test.cpp
+  DEPENDS rig_record nlohmann_json::nlohmann_json ${OpenCV_LIBS}
   LABELS unit)
+target_include_directories(rig_record_unit_test SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 # Writes the synthetic recording; the integration tests run it as a child process.
 add_executable(mcap_test_writer mcap_test_writer.cpp)

@@ -47,17 +47,24 @@ struct NodeResult {
   int exit_code;
   nlohmann::json json;
 };
-inline NodeResult run_node_reader(const std::filesystem::path& dir,
+//! Runs `node script args...` in the reader's folder; its exit code and parsed JSON output.
+inline NodeResult run_node_script(const std::filesystem::path& dir, const std::string& script,
                                   const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {"node", "check.mjs"};
+  std::vector<std::string> argv = {"node", script};
   argv.insert(argv.end(), args.begin(), args.end());
   const auto r = run(argv, dir);
   NodeResult out{r.exit_code, nlohmann::json::parse(r.output, nullptr, false)};
   if (out.json.is_discarded()) {
-    ADD_FAILURE() << "node check.mjs printed no JSON (exit " << r.exit_code << "):\n" << r.output;
+    ADD_FAILURE() << "node " << script << " printed no JSON (exit " << r.exit_code << "):\n"
+                  << r.output;
     out.json = nlohmann::json::object();
   }
   return out;
+}
+
+inline NodeResult run_node_reader(const std::filesystem::path& dir,
+                                  const std::vector<std::string>& args) {
+  return run_node_script(dir, "check.mjs", args);
 }
 
 }  // namespace rig::record::testing

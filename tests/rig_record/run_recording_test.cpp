@@ -94,7 +94,7 @@ TEST(RunRecording, DeclaresEveryChannelWithItsSchemaUpFront) {
     RunRecording rec(file, options(), {"mav1", "mav2"}, true);
     // A killed run keeps the declarations: they are on disk before any message.
     const auto early = read_mcap_stream(read_file_bytes(file));
-    EXPECT_EQ(early.channels.size(), 16u);
+    EXPECT_EQ(early.channels.size(), 21u);
     rec.finish(0);
   }
   const auto r = read_mcap_indexed(read_file_bytes(file));
@@ -115,8 +115,10 @@ TEST(RunRecording, DeclaresEveryChannelWithItsSchemaUpFront) {
           "/truth/mav1", "/truth/mav2", "/truth/landing_platform", "/fc/mav1/broadcast",
           "/fc/mav2/broadcast", "/fc/mav1/movement", "/fc/mav2/movement", "/devices/mav1/fc",
           "/devices/mav1/feet", "/devices/mav2/fc", "/devices/mav2/feet", "/mission/mav1/downlink",
-          "/mission/mav2/downlink", "/mission/mav1/events", "/mission/mav2/events", "/faults"}));
-  EXPECT_EQ(r.schemas.size(), 8u) << "the device channels share one schema";
+          "/mission/mav2/downlink", "/mission/mav1/events", "/mission/mav2/events", "/faults",
+          // Foxglove's schemas after the rig's own (rig/record/foxglove_view.hpp)
+          "/tf", "/scene", "/log", "/paths/mav1", "/paths/mav2"}));
+  EXPECT_EQ(r.schemas.size(), 12u) << "the device channels share one schema, the paths another";
 }
 
 dji::FlightData full_broadcast() {
@@ -279,8 +281,13 @@ TEST(RunRecording, FaultEventsAndNothingAfterFinish) {
   const auto f = payloads(r, "/faults");
   ASSERT_EQ(f.size(), 2u);
   EXPECT_EQ(f[0], json::parse(R"({"device":"mav1/lidar","kind":"low_range","phase":"begin"})"));
-  EXPECT_EQ(r.messages.size(), 2u) << "calls after finish() are ignored";
-  EXPECT_EQ(json::parse(rec.summary_json())["message_count"], 2);
+  const auto log = payloads(r, "/log");
+  ASSERT_EQ(log.size(), 2u) << "each fault event is a line in Foxglove's log too";
+  EXPECT_EQ(log[0], json::parse(R"({"timestamp":{"sec":2,"nsec":0},"level":3,
+    "message":"low_range on mav1/lidar: begin","name":"faults","file":"","line":0})"));
+  EXPECT_EQ(log[1]["level"], 2) << "the end of a fault is INFO";
+  EXPECT_EQ(r.messages.size(), 4u) << "calls after finish() are ignored";
+  EXPECT_EQ(json::parse(rec.summary_json())["message_count"], 4);
 }
 
 }  // namespace

@@ -114,6 +114,12 @@ int main(int argc, char** argv) {
   run->add_option("--camera-scale", camera_scale,
                   "camera resolution factor (1 = the camera files'; 0.5 for quick runs)")
       ->check(CLI::Range(0.05, 1.0));
+  double record_cameras_hz = 0.0;
+  const char* record_cameras_help =
+      "record the camera images at this rate [Hz] into run.mcap as foxglove.CompressedImage "
+      "(JPEG, quarter size: models/record/recorder.yaml); 0 = off";
+  run->add_option("--record-cameras", record_cameras_hz, record_cameras_help)
+      ->check(CLI::Range(0.0, 100.0));
 
   auto* serve = cli.add_subcommand(
       "serve", "real time, no autonomy: expose the devices for an external onboard PC");
@@ -124,6 +130,8 @@ int main(int argc, char** argv) {
   serve->add_option("--models", models_dir, "models/ folder")->check(CLI::ExistingDirectory);
   serve->add_option("--camera-scale", camera_scale, "camera resolution factor")
       ->check(CLI::Range(0.05, 1.0));
+  serve->add_option("--record-cameras", record_cameras_hz, record_cameras_help)
+      ->check(CLI::Range(0.0, 100.0));
   auto* check = cli.add_subcommand(
       "check", "validate a scenario and the models it names, start nothing (exit 0 or 2)");
   check->add_option("scenario", scenario_file, "scenario YAML")->required();
@@ -173,6 +181,7 @@ int main(int argc, char** argv) {
   options.plot_script = serving ? "" : plot_script;
   options.serve = serving;
   options.camera_scale = camera_scale;
+  options.record_cameras_hz = record_cameras_hz;
 
   firmware_bridge::program::install_stop_signals(on_signal);
   return firmware_bridge::program::run_reporting_errors("rig", [&] {

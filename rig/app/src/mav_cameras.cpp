@@ -49,6 +49,7 @@ MavCameras::MavCameras(const std::vector<RoleCamera>& cameras, double scale,
     Camera c;
     c.name = cameras[i].name;
     c.uri = "unix:" + socket.string();
+    c.mount = config.mount;
     firmware_bridge::camera::FrameServerOptions options;
     options.mode = mode;
     c.device = std::make_unique<render::CameraDevice>(
@@ -84,6 +85,9 @@ void MavCameras::capture_due(std::int64_t t_ns, const render::Scene& scene,
           c.device->capture(scene, vehicle, static_cast<std::uint64_t>(c.next_ns / 1000));
       ++c.exposures;
       if (r.published) ++c.published;
+      if (r.published && observer_ && r.image) {
+        observer_(static_cast<std::size_t>(&c - cameras_.data()), c.next_ns, *r.image);
+      }
       c.next_ns += c.period_ns;
     }
   }
@@ -91,6 +95,16 @@ void MavCameras::capture_due(std::int64_t t_ns, const render::Scene& scene,
 
 void MavCameras::service() {
   for (auto& c : cameras_) c.device->server().service();
+}
+
+std::vector<record::CameraView> MavCameras::views() const {
+  std::vector<record::CameraView> out;
+  for (const auto& c : cameras_) {
+    out.push_back({.name = c.name,
+                   .p_body_camera_m = c.mount.p_body_camera_m,
+                   .q_body_camera = Eigen::Quaterniond(c.mount.R_body_camera).normalized()});
+  }
+  return out;
 }
 
 bool MavCameras::set_gone(const std::string& name, bool gone) {

@@ -4,29 +4,81 @@
 
 namespace rig::app {
 
+namespace {
+
+//! The figure eight as a closed line (400 points draw it smoothly).
+std::vector<Eigen::Vector2d> track_points(const world::LandingVehicle& vehicle) {
+  std::vector<Eigen::Vector2d> out;
+  const auto& t = vehicle.track();
+  for (int i = 0; i < 400; ++i) {
+    const auto pose = t.pose_at(t.length_m() * i / 400.0);
+    out.emplace_back(pose.p_world_m.x(), pose.p_world_m.y());
+  }
+  return out;
+}
+
+}  // namespace
+
 RunRecords::RunRecords(const std::filesystem::path& models_dir,
                        const std::filesystem::path& out_dir, const RunWorld& world,
-                       const std::vector<std::unique_ptr<Mav>>& mavs)
+                       const std::vector<std::unique_ptr<Mav>>& mavs, double record_cameras_hz)
     : world_(world), mavs_(mavs) {
   std::vector<std::string> ids;
   for (const auto& m : mavs) ids.push_back(m->setup.id);
-  recording_ = std::make_unique<record::RunRecording>(
-      out_dir / record::kRunRecordingFile, record::load_run_recording_options(models_dir), ids,
-      world.landing_vehicle != nullptr);
-  for (const auto& m : mavs)
+  auto options = record::load_run_recording_options(models_dir);
+  if (record_cameras_hz > 0)
+    options.foxglove.camera_period_ns =
+        static_cast<std::uint64_t>(std::llround(1e9 / record_cameras_hz));
+  recording_ = std::make_unique<record::RunRecording>(out_dir / record::kRunRecordingFile, options,
+                                                      ids, world.landing_vehicle != nullptr,
+                                                      views(record_cameras_hz > 0));
+  for (const auto& m : mavs) {
     m->devices.fc->emulator().set_observer(recording_->fc_observer(m->setup.id));
+    if (record_cameras_hz > 0 && m->devices.cameras) {
+      const std::string id = m->setup.id;
+      m->devices.cameras->cameras().set_frame_observer(
+          [this, id](std::size_t camera, std::int64_t t_ns, const render::Image& image) {
+            recording_->camera_frame(t_ns, id, camera,
+                                     {.width = image.width,
+                                      .height = image.height,
+                                      .channels = render::bytes_per_pixel(image.format),
+                                      .stride = image.stride,
+                                      .data = image.data});
+          });
+    }
+  }
+  draw_scene();
   series_ = std::make_unique<record::RunSeriesWriter>(out_dir);
   const double hx = world.arena.length_x_m / 2, hy = world.arena.width_y_m / 2;
   series_->shape("arena", {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}, true);
   if (world.landing_vehicle) {
     std::vector<std::pair<double, double>> track;
-    const auto& t = world.landing_vehicle->track();
-    for (int i = 0; i <= 400; ++i) {  // 400 points draw the figure eight smoothly
-      const auto pose = t.pose_at(t.length_m() * i / 400.0);
-      track.emplace_back(pose.p_world_m.x(), pose.p_world_m.y());
-    }
+    for (const auto& p : track_points(*world.landing_vehicle)) track.emplace_back(p.x(), p.y());
+    track.push_back(track.front());
     series_->shape("track", track, true);
   }
+}
+
+std::vector<record::MavView> RunRecords::views(bool record_images) const {
+  std::vector<record::MavView> out;
+  for (const auto& m : mavs_) {
+    record::MavView v{.id = m->setup.id};
+    if (m->devices.cameras) v.cameras = m->devices.cameras->cameras().views();
+    for (auto& c : v.cameras) c.record_images = record_images;
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+void RunRecords::draw_scene() {
+  record::SceneGeometry g;
+  g.arena_half_x_m = world_.arena.length_x_m / 2;
+  g.arena_half_y_m = world_.arena.width_y_m / 2;
+  if (world_.landing_vehicle) {
+    g.track_world_m = track_points(*world_.landing_vehicle);
+    g.platform_size_m = world_.landing_vehicle->params().platform_box_m;
+  }
+  recording_->scene(g);
 }
 
 void RunRecords::period(std::int64_t t_ns, std::int64_t period, const GroundStation& ground) {

@@ -80,7 +80,8 @@ RunSession::Impl::Impl(scenario::Scenario s, RunOptions o)
       world(builder.build_world()) {
   radio = builder.build_radio(world);
   build_mavs();
-  records = std::make_unique<RunRecords>(options.models_dir, options.out_dir, world, mavs);
+  records = std::make_unique<RunRecords>(options.models_dir, options.out_dir, world, mavs,
+                                         options.record_cameras_hz);
   faults = builder.build_faults(world, *radio, mavs);
   faults->schedule().add_event_listener([this](const faults::FaultEvent& e) {
     std::fprintf(stderr, "[rig] t=%.3f s fault %s %s on %s\n", e.t_s,

@@ -25,11 +25,19 @@ RunRecordingOptions load_run_recording_options(const std::filesystem::path& mode
   o.counters_period_ns = period_ns(run.number("counters_rate_hz", 0.01, 100.0));
   o.downlink_hold_ns =
       static_cast<std::uint64_t>(std::llround(run.number("downlink_hold_s", 0.0, 1.0) * 1e9));
+  const auto fox = root.child("foxglove");
+  auto ns = [](double s) { return static_cast<std::uint64_t>(std::llround(s * 1e9)); };
+  o.foxglove.path_sample_period_ns = ns(fox.number("path_sample_period_s", 0.02, 60.0));
+  o.foxglove.path_publish_period_ns = ns(fox.number("path_publish_period_s", 0.02, 600.0));
+  o.foxglove.path_max_poses = static_cast<std::size_t>(fox.integer("path_max_poses", 2, 100000));
+  o.foxglove.camera_scale = fox.number("camera_scale", 0.01, 1.0);
+  o.foxglove.jpeg_quality = static_cast<int>(fox.integer("jpeg_quality", 1, 100));
   return o;
 }
 
 RunRecording::RunRecording(const std::filesystem::path& file, const RunRecordingOptions& options,
-                           const std::vector<std::string>& mavs, bool landing_platform)
+                           const std::vector<std::string>& mavs, bool landing_platform,
+                           std::vector<MavView> views)
     : file_(file), options_(options), recorder_(file, options.recorder) {
   topics_.emplace_back();  // channel ids count from 1
   auto add = [&](const std::string& topic, std::string_view name, std::string_view schema) {
@@ -62,6 +70,10 @@ RunRecording::RunRecording(const std::filesystem::path& file, const RunRecording
         add("/mission/" + m.id + "/events", schemas::kMissionEvent, schemas::mission_event());
   }
   faults_ = add("/faults", schemas::kFaultEvent, schemas::fault_event());
+  views.resize(mavs.size());
+  for (std::size_t i = 0; i < mavs.size(); ++i) views[i].id = mavs[i];
+  foxglove_ = std::make_unique<FoxgloveView>(recorder_, topics_, std::move(views), landing_platform,
+                                             options.foxglove);
 }
 
 RunRecording::~RunRecording() = default;
@@ -119,6 +131,8 @@ void RunRecording::mav_truth(std::int64_t t_ns, std::string_view mav,
       .field("battery_soc", body.battery().state_of_charge())
       .end_object();
   write(m->truth, static_cast<std::uint64_t>(t_ns));
+  foxglove_->mav_pose(static_cast<std::uint64_t>(t_ns), static_cast<std::size_t>(m - mavs_.data()),
+                      s.p_world_m, s.q_world_body);
 }
 
 void RunRecording::platform_truth(std::int64_t t_ns, const world::LandingVehicle& vehicle) {
@@ -133,6 +147,7 @@ void RunRecording::platform_truth(std::int64_t t_ns, const world::LandingVehicle
       .field("track_s_m", vehicle.track_s_m(t_s))
       .end_object();
   write(platform_, static_cast<std::uint64_t>(t_ns));
+  foxglove_->platform_pose(static_cast<std::uint64_t>(t_ns), p, vehicle.pose_at(t_s).heading_rad);
 }
 
 devices::FlightControllerObserver RunRecording::fc_observer(std::string_view mav) {
@@ -451,6 +466,9 @@ void RunRecording::write_downlink(Mav& m, std::uint64_t t_ns, const telemetry::D
         .field("downlink_seq", d.seq)
         .end_object();
     write(m.events, t_ns);
+    foxglove_->log(t_ns, LogLevel::info, m.id + "/mission",
+                   "state " + d.mission_state +
+                       (m.mission_state.empty() ? "" : " (from " + m.mission_state + ")"));
     m.mission_state = d.mission_state;
   }
   for (const auto& e : d.events) {
@@ -461,6 +479,7 @@ void RunRecording::write_downlink(Mav& m, std::uint64_t t_ns, const telemetry::D
         .field("downlink_seq", d.seq)
         .end_object();
     write(m.events, t_ns);
+    foxglove_->log(t_ns, LogLevel::info, m.id + "/mission", "event " + e);
   }
 }
 
@@ -473,7 +492,22 @@ void RunRecording::fault_event(std::int64_t t_ns, std::string_view device, std::
       .field("kind", kind)
       .field("phase", phase)
       .end_object();
-  write(faults_, static_cast<std::uint64_t>(std::max<std::int64_t>(t_ns, 0)));
+  const auto t = static_cast<std::uint64_t>(std::max<std::int64_t>(t_ns, 0));
+  write(faults_, t);
+  foxglove_->log(t, phase == "end" ? LogLevel::info : LogLevel::warning, "faults",
+                 std::string(kind) + " on " + std::string(device) + ": " + std::string(phase));
+}
+
+void RunRecording::scene(const SceneGeometry& geometry) {
+  if (!finished_) foxglove_->scene(0, geometry);
+}
+
+void RunRecording::camera_frame(std::int64_t t_ns, std::string_view mav, std::size_t camera,
+                                const ImageView& image) {
+  Mav* m = find(mav);
+  if (finished_ || !m || t_ns < 0) return;
+  foxglove_->camera_frame(static_cast<std::uint64_t>(t_ns),
+                          static_cast<std::size_t>(m - mavs_.data()), camera, image);
 }
 
 void RunRecording::advance_to(std::int64_t t_ns) {
@@ -505,7 +539,8 @@ std::string RunRecording::summary_json() const {
                                     {"bytes", s.bytes_written},
                                     {"write_errors", s.write_errors},
                                     {"downlink_dropped_at_end", downlink_dropped_at_end_},
-                                    {"downlink_unknown_vehicle", downlink_unknown_vehicle_}};
+                                    {"downlink_unknown_vehicle", downlink_unknown_vehicle_},
+                                    {"camera_images_failed", foxglove_->images_failed()}};
   return j.dump();
 }
 

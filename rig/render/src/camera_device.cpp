@@ -55,6 +55,7 @@ CaptureResult CameraDevice::capture(const Scene& scene, const Pose& vehicle_pose
   h.gain_milli = static_cast<std::uint32_t>(std::lround(result.truth.gain * 1000));
   server_.publish(h, out->data);
   result.published = true;
+  result.image = out;
   return result;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "firmware_bridge/camera/frame_server.hpp"
+#include "rig/record/foxglove_view.hpp"
 #include "rig/render/camera_device.hpp"
 
 namespace rig::app {
@@ -62,6 +63,12 @@ class MavCameras {
   bool set_gone(const std::string& name, bool gone);
   //! The cameras' names, as the autonomy knows them.
   std::vector<std::string> names() const;
+  //! Name and mounting pose of each camera (in order), for the recording's frames.
+  std::vector<record::CameraView> views() const;
+  //! Called with each camera's index, exposure time and image after it was published.
+  using FrameObserver =
+      std::function<void(std::size_t camera, std::int64_t t_ns, const render::Image& image)>;
+  void set_frame_observer(FrameObserver observer) { observer_ = std::move(observer); }
 
   //! (name, stream URI) of each camera, for the autonomy's configuration.
   std::vector<std::pair<std::string, std::string>> streams() const;
@@ -71,6 +78,7 @@ class MavCameras {
   struct Camera {
     std::string name;
     std::string uri;
+    render::CameraMount mount;
     std::unique_ptr<render::CameraDevice> device;
     std::int64_t period_ns = 0;
     std::int64_t next_ns = 0;
@@ -82,6 +90,7 @@ class MavCameras {
     std::uint64_t not_exposed_while_gone = 0;
   };
   std::vector<Camera> cameras_;
+  FrameObserver observer_;
 };
 
 }  // namespace rig::app

@@ -19,9 +19,11 @@ namespace rig::app {
 
 class RunRecords {
  public:
-  //! Opens both in `out_dir` and hooks the recording to each MAV's N1.
+  //! Opens both in `out_dir` and hooks the recording to each MAV's N1 and, with
+  //! `record_cameras_hz` > 0, to its cameras (images at that rate, 0: none).
   RunRecords(const std::filesystem::path& models_dir, const std::filesystem::path& out_dir,
-             const RunWorld& world, const std::vector<std::unique_ptr<Mav>>& mavs);
+             const RunWorld& world, const std::vector<std::unique_ptr<Mav>>& mavs,
+             double record_cameras_hz = 0);
 
   //! After period `period` ended at `t_ns`.
   void period(std::int64_t t_ns, std::int64_t period, const GroundStation& ground);
@@ -36,6 +38,8 @@ class RunRecords {
 
  private:
   void series(double t_s, const GroundStation& ground);
+  std::vector<record::MavView> views(bool record_images) const;
+  void draw_scene();
 
   const RunWorld& world_;
   const std::vector<std::unique_ptr<Mav>>& mavs_;

@@ -34,6 +34,7 @@ struct RunOptions {
   bool serve = false;                          //!< `rig serve`: no autonomy, run until SIGINT
   bool progress = true;                        //!< progress lines on stderr
   double camera_scale = 1.0;                   //!< camera resolution factor (1 = the camera files')
+  double record_cameras_hz = 0.0;              //!< camera images into run.mcap [Hz] (0: none)
   //! UDP ports to keep where free (run_folder.hpp: a restarted `rig serve`).
   std::map<std::string, std::uint16_t> preferred_udp_ports{};
 };

@@ -13,6 +13,9 @@
 // | /mission/<mav>/events          | rig.MissionEvent      | state changes and events    |
 // | /faults                        | rig.FaultEvent        | as the schedule fires       |
 //
+// and, after those, the same run in Foxglove's schemas (rig/record/foxglove_view.hpp:
+// /tf, /scene, /paths/<mav>, /log, and /cameras/<mav>/<camera> when asked for).
+//
 // Every channel is declared when the recording is opened, so a killed run's
 // file declares them all. Times are simulated (log time = publish time);
 // nothing from the wall clock goes in, so two lockstep runs that see the same
@@ -41,6 +44,7 @@
 #include "firmware_bridge/transport/virtual_serial_device.hpp"
 #include "rig/devices/flight_controller_emulator.hpp"
 #include "rig/devices/foot_switch_emulator.hpp"
+#include "rig/record/foxglove_view.hpp"
 #include "rig/record/json_text.hpp"
 #include "rig/record/recorder.hpp"
 #include "rig/vehicle/matrice100.hpp"
@@ -57,6 +61,7 @@ struct RunRecordingOptions {
   std::uint64_t truth_period_ns = 20'000'000;        //!< truth sample period [ns]
   std::uint64_t counters_period_ns = 1'000'000'000;  //!< device counter period [ns]
   std::uint64_t downlink_hold_ns = 100'000'000;      //!< hold of downlink messages [ns]
+  FoxgloveViewOptions foxglove;                      //!< the Foxglove channels
 };
 
 //! Reads models_dir/record/recorder.yaml; throws firmware_bridge::params::ParameterError.
@@ -66,9 +71,12 @@ RunRecordingOptions load_run_recording_options(const std::filesystem::path& mode
 class RunRecording {
  public:
   //! Creates `file` and declares every channel for `mavs` (vehicle ids, in
-  //! scenario order) and, if `landing_platform`, the platform. Throws std::system_error.
+  //! scenario order) and, if `landing_platform`, the platform. `views` gives the
+  //! MAVs' cameras for the Foxglove channels (same order; empty: no cameras).
+  //! Throws std::system_error.
   RunRecording(const std::filesystem::path& file, const RunRecordingOptions& options,
-               const std::vector<std::string>& mavs, bool landing_platform);
+               const std::vector<std::string>& mavs, bool landing_platform,
+               std::vector<MavView> views = {});
   ~RunRecording();
   RunRecording(const RunRecording&) = delete;
   RunRecording& operator=(const RunRecording&) = delete;
@@ -106,6 +114,13 @@ class RunRecording {
   void fault_event(std::int64_t t_ns, std::string_view device, std::string_view kind,
                    std::string_view phase);
 
+  //! The scene's static shapes for Foxglove's 3D panel (once, at the start).
+  void scene(const SceneGeometry& geometry);
+  //! A frame camera `camera` (index in its MavView) of `mav` exposed at `t_ns`;
+  //! recorded when camera images are on and one is due.
+  void camera_frame(std::int64_t t_ns, std::string_view mav, std::size_t camera,
+                    const ImageView& image);
+
   //! Simulated time reached `t_ns`: releases held downlink messages and lets
   //! the writer close the chunk of the past second. Call once per period.
   void advance_to(std::int64_t t_ns);
@@ -117,7 +132,8 @@ class RunRecording {
 
   //! What was written, as a JSON object for result.json's "recording":
   //! {"file", "messages": {topic: n}, "message_count", "chunks", "bytes",
-  //!  "write_errors", "downlink_dropped_at_end", "downlink_unknown_vehicle"}.
+  //!  "write_errors", "downlink_dropped_at_end", "downlink_unknown_vehicle",
+  //!  "camera_images_failed"}.
   std::string summary_json() const;
   //! The writer's counters.
   const RecorderStats& stats() const { return recorder_.stats(); }
@@ -154,6 +170,7 @@ class RunRecording {
   std::uint64_t downlink_dropped_at_end_ = 0, downlink_unknown_vehicle_ = 0;
   bool finished_ = false;
   JsonText json_;
+  std::unique_ptr<FoxgloveView> foxglove_;  // after every rig channel
 };
 
 }  // namespace rig::record

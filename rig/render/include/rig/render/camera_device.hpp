@@ -28,6 +28,7 @@ struct CaptureResult {
   std::uint32_t sequence = 0;  //!< this exposure's sequence number
   FrameTruth truth;            //!< the true imperfections of this frame
   RenderStats render;
+  const Image* image = nullptr;  //!< the published image, valid until the next capture
 };
 
 class CameraDevice {
