@@ -1,15 +1,20 @@
 // Recorder throughput: JSON messages of a lockstep run (200 bytes) into an
 // MCAP file in the build folder, CRC-32 over a 1 MiB chunk, and RunRecording's
-// most frequent message (a full FC broadcast, 100 Hz per MAV) formatted and written.
+// most frequent message (a full FC broadcast, 100 Hz per MAV) formatted and written,
+// and a recorded camera image (--record-cameras): a 1920 x 1200 mono frame scaled
+// to a quarter, JPEG-encoded, base64 in its JSON message and written.
 //   build/bench/rig_record_benchmark
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "firmware_bridge/bytes/crc32.hpp"
+#include "rig/record/foxglove_view.hpp"
 #include "rig/record/recorder.hpp"
 #include "rig/record/run_recording.hpp"
 
@@ -70,5 +75,49 @@ void BM_Crc32OneMiB(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(bytes.size()));
 }
 BENCHMARK(BM_Crc32OneMiB);
+
+// A landing camera's frame: smooth shading plus sensor noise (about 3 DN), so the
+// JPEG is as large as a rendered field's, not a flat image's.
+std::vector<std::uint8_t> camera_like_frame(int w, int h) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 3.0);
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double v = 110 + 50 * std::sin(x / 37.0) + 40 * std::cos(y / 23.0) + noise(rng);
+      px[static_cast<std::size_t>(y) * w + x] =
+          static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0));
+    }
+  }
+  return px;
+}
+
+void BM_RecordCameraImageQuarterSize(benchmark::State& state) {
+  const auto path = std::filesystem::temp_directory_path() / "rig_record_benchmark_camera.mcap";
+  constexpr int w = 1920, h = 1200;
+  const auto pixels = camera_like_frame(w, h);
+  FoxgloveViewOptions options;  // quarter size, JPEG quality 80 as in models/record
+  options.camera_period_ns = 1;
+  std::uint64_t t_ns = 0;
+  {
+    Recorder rec(path);
+    std::vector<std::string> topics(1);
+    FoxgloveView view(
+        rec, topics,
+        {MavView{.id = "mav1", .cameras = {CameraView{.name = "bottom", .record_images = true}}}},
+        false, options);
+    const ImageView image{.width = w, .height = h, .channels = 1, .stride = w, .data = pixels};
+    for (auto _ : state) {
+      view.camera_frame(t_ns, 0, 0, image);
+      t_ns += 200'000'000;  // 5 Hz
+    }
+    rec.close();
+    state.counters["bytes_per_image"] = static_cast<double>(std::filesystem::file_size(path)) /
+                                        static_cast<double>(state.iterations());
+  }
+  std::filesystem::remove(path);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RecordCameraImageQuarterSize)->Unit(benchmark::kMillisecond);
 
 }  // namespace
