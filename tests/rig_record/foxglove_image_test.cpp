@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "base64_decode.hpp"
 #include "rig/record/mcap_reader.hpp"
 #include "rig/record/recorder.hpp"
 #include "test_files.hpp"
@@ -30,23 +31,7 @@ TEST(Base64, Rfc4648TestVectors) {
   EXPECT_EQ(base64_encode(high), "//79");
 }
 
-// Independent decoder for the round trip.
-std::vector<std::uint8_t> base64_decode(const std::string& s) {
-  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::vector<std::uint8_t> out;
-  std::uint32_t acc = 0;
-  int bits = 0;
-  for (char c : s) {
-    if (c == '=') break;
-    acc = (acc << 6) | static_cast<std::uint32_t>(alphabet.find(c));
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(static_cast<std::uint8_t>((acc >> bits) & 0xFF));
-    }
-  }
-  return out;
-}
+using testing::base64_decode;
 
 TEST(CompressedImage, FrameRoundTripsThroughARecording) {
   std::mt19937_64 rng(3);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "base64_decode.hpp"
 #include "rig/record/mcap_reader.hpp"
 #include "rig/record/recorder.hpp"
 #include "test_files.hpp"
@@ -20,22 +21,7 @@ namespace {
 
 using nlohmann::json;
 
-std::vector<std::uint8_t> base64_decode(const std::string& s) {
-  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::vector<std::uint8_t> out;
-  std::uint32_t acc = 0;
-  int bits = 0;
-  for (char c : s) {
-    if (c == '=') break;
-    acc = (acc << 6) | static_cast<std::uint32_t>(alphabet.find(c));
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(static_cast<std::uint8_t>((acc >> bits) & 0xFF));
-    }
-  }
-  return out;
-}
+using testing::base64_decode;
 
 std::vector<json> messages_on(const McapReadResult& file, const std::string& topic) {
   std::vector<json> out;
