@@ -2,6 +2,7 @@
 //
 //   rig run SCENARIO [--seed N] [--clock lockstep|realtime|scaled:N] [--out DIR] [--force]
 //   rig serve SCENARIO [--out DIR]   (restarted on DIR: the same device paths and ports)
+//   --live [ADDR] on run and serve: the run over the Foxglove WebSocket protocol (docs/live.md)
 //   rig check SCENARIO [--models DIR]   validate only (what run and serve do first)
 //   rig campaign run|status|report FILE|DIR ...   (docs/campaigns.md)
 //
@@ -21,6 +22,7 @@
 #include "rig/app/run_session.hpp"
 #include "rig/campaign/campaign_command.hpp"
 #include "rig/faults/fault_schedule.hpp"
+#include "rig/live/live_server.hpp"
 #include "rig/scenario/physical_checks.hpp"
 #include "rig/vehicle/matrice100_params.hpp"
 #include "rig/world/world_params.hpp"
@@ -120,6 +122,14 @@ int main(int argc, char** argv) {
       "(JPEG, quarter size: models/record/recorder.yaml); 0 = off";
   run->add_option("--record-cameras", record_cameras_hz, record_cameras_help)
       ->check(CLI::Range(0.0, 100.0));
+  std::string live_text;
+  const std::string live_help =
+      "publish the recording's channels live over the Foxglove WebSocket protocol on ADDR "
+      "(HOST:PORT, default " +
+      std::string(rig::live::kDefaultLiveAddress) +
+      ", loopback; port 0 picks a free one). The URL goes to RUN/live.json and stderr; in "
+      "Foxglove: Open connection, Foxglove WebSocket, that URL (docs/live.md)";
+  auto* live_on_run = run->add_option("--live", live_text, live_help)->expected(0, 1);
 
   auto* serve = cli.add_subcommand(
       "serve", "real time, no autonomy: expose the devices for an external onboard PC");
@@ -132,6 +142,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05, 1.0));
   serve->add_option("--record-cameras", record_cameras_hz, record_cameras_help)
       ->check(CLI::Range(0.0, 100.0));
+  auto* live_on_serve = serve->add_option("--live", live_text, live_help)->expected(0, 1);
   auto* check = cli.add_subcommand(
       "check", "validate a scenario and the models it names, start nothing (exit 0 or 2)");
   check->add_option("scenario", scenario_file, "scenario YAML")->required();
@@ -146,6 +157,7 @@ int main(int argc, char** argv) {
 
   const bool serving = serve->parsed();
   rig::scenario::Scenario scenario;
+  std::optional<rig::live::ListenAddress> live;
   try {
     scenario = rig::scenario::Scenario::load(scenario_file);
     // Kinds and parameters, and the cameras camera_disconnect names, before anything starts.
@@ -157,6 +169,10 @@ int main(int argc, char** argv) {
     if (seed) scenario.seed = *seed;
     if (!clock_text.empty()) scenario.clock = rig::clock::ClockMode::parse(clock_text);
     if (serving) scenario.clock = rig::clock::ClockMode::parse("realtime");
+    if (live_on_run->count() > 0 || live_on_serve->count() > 0) {
+      live = rig::live::parse_listen_address(live_text.empty() ? rig::live::kDefaultLiveAddress
+                                                               : std::string_view(live_text));
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rig: %s\n", e.what());
     return firmware_bridge::program::kExitBadConfiguration;
@@ -182,6 +198,7 @@ int main(int argc, char** argv) {
   options.serve = serving;
   options.camera_scale = camera_scale;
   options.record_cameras_hz = record_cameras_hz;
+  options.live = live;
 
   firmware_bridge::program::install_stop_signals(on_signal);
   return firmware_bridge::program::run_reporting_errors("rig", [&] {

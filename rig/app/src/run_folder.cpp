@@ -29,9 +29,9 @@ bool written_by_a_run(const fs::path& entry) {
            name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
   };
   return name == "result.json" || name == "run.mcap" || name == "series" || name == "logs" ||
-         name == "devices" || name == "devices.json" || name == "basestation.yaml" ||
-         name == "top_view.png" || (name.rfind("height_", 0) == 0 && ends_with(".png")) ||
-         ends_with("-autonomy.yaml");
+         name == "devices" || name == "devices.json" || name == "live.json" ||
+         name == "basestation.yaml" || name == "top_view.png" ||
+         (name.rfind("height_", 0) == 0 && ends_with(".png")) || ends_with("-autonomy.yaml");
 }
 
 }  // namespace
@@ -91,7 +91,8 @@ std::map<std::string, std::uint16_t> keep_serve_session(const fs::path& out) {
   const fs::path previous = out / "previous";
   fs::remove_all(previous);
   fs::create_directories(previous);
-  for (const std::string name : {"result.json", "run.mcap", "series", "logs", "devices.json"}) {
+  for (const std::string name :
+       {"result.json", "run.mcap", "series", "logs", "devices.json", "live.json"}) {
     std::error_code ec;
     if (fs::exists(out / name, ec)) fs::rename(out / name, previous / name);
   }

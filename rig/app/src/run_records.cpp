@@ -21,7 +21,8 @@ std::vector<Eigen::Vector2d> track_points(const world::LandingVehicle& vehicle) 
 
 RunRecords::RunRecords(const std::filesystem::path& models_dir,
                        const std::filesystem::path& out_dir, const RunWorld& world,
-                       const std::vector<std::unique_ptr<Mav>>& mavs, double record_cameras_hz)
+                       const std::vector<std::unique_ptr<Mav>>& mavs, double record_cameras_hz,
+                       record::RecorderTap* tap)
     : world_(world), mavs_(mavs) {
   std::vector<std::string> ids;
   for (const auto& m : mavs) ids.push_back(m->setup.id);
@@ -32,6 +33,7 @@ RunRecords::RunRecords(const std::filesystem::path& models_dir,
   recording_ = std::make_unique<record::RunRecording>(out_dir / record::kRunRecordingFile, options,
                                                       ids, world.landing_vehicle != nullptr,
                                                       views(record_cameras_hz > 0));
+  recording_->set_tap(tap);  // before the first message (the scene)
   for (const auto& m : mavs) {
     m->devices.fc->emulator().set_observer(recording_->fc_observer(m->setup.id));
     if (record_cameras_hz > 0 && m->devices.cameras) {

@@ -43,12 +43,14 @@ struct RunSession::Impl final : PeriodWorld {
   std::vector<faults::VehicleHeight> heights;  // the truth the fault conditions read
   std::unique_ptr<Judge> judge;
   std::unique_ptr<GroundStation> ground;
-  std::unique_ptr<RunRecords> records;  // RUN/run.mcap, RUN/series/
+  std::unique_ptr<live::LiveServer> live;  // --live; outlives the recording that feeds it
+  std::unique_ptr<RunRecords> records;     // RUN/run.mcap, RUN/series/
   std::unique_ptr<PeriodPump> pump;
   nlohmann::json radio_at_end;  // the relay's counters when the run ended, before the shutdown
 
   Impl(scenario::Scenario s, RunOptions o);
   void build_mavs();
+  void open_live();
   void open_pump();
 
   // PeriodWorld
@@ -80,8 +82,9 @@ RunSession::Impl::Impl(scenario::Scenario s, RunOptions o)
       world(builder.build_world()) {
   radio = builder.build_radio(world);
   build_mavs();
+  if (options.live) open_live();
   records = std::make_unique<RunRecords>(options.models_dir, options.out_dir, world, mavs,
-                                         options.record_cameras_hz);
+                                         options.record_cameras_hz, live.get());
   faults = builder.build_faults(world, *radio, mavs);
   faults->schedule().add_event_listener([this](const faults::FaultEvent& e) {
     std::fprintf(stderr, "[rig] t=%.3f s fault %s %s on %s\n", e.t_s,
@@ -109,6 +112,17 @@ void RunSession::Impl::build_mavs() {
   }
   devices.add(*radio);
   ground = std::make_unique<GroundStation>(ids);
+}
+
+// The live view listens before the recording declares its channels; RUN/live.json
+// says where (the port actually bound, for --live :0).
+void RunSession::Impl::open_live() {
+  live = std::make_unique<live::LiveServer>(
+      live::load_live_server_options(options.models_dir, *options.live));
+  write_json_atomically(options.out_dir / "live.json", {{"url", live->url()}});
+  std::fprintf(stderr,
+               "[rig] live view on %s (Foxglove: Open connection, Foxglove WebSocket, this URL)\n",
+               live->url().c_str());
 }
 
 void RunSession::Impl::open_pump() {
@@ -214,6 +228,10 @@ void RunSession::Impl::write_device_map() const {
 void RunSession::Impl::write_result(const RunResult& r) const {
   auto j = result_json(scenario, r, reports());
   j["recording"] = nlohmann::json::parse(records->summary_json());
+  if (live) {
+    live->stop();  // the counters are final once its connections are closed
+    j["live"] = nlohmann::json::parse(live->stats_json());
+  }
   j["fault_events"] = fault_events_json(faults->schedule().history());
   // Counted over the run, as the recording: the world keeps stepping while the
   // processes stop (longer on a slow or sanitized build), which is not the run.

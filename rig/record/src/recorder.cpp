@@ -119,7 +119,18 @@ ChannelId Recorder::add_channel(std::string_view topic, std::string_view schema_
   // Straight into the data section (before any chunk that uses it), so a
   // killed run still declares every channel.
   write_bytes(out, true);
+  if (tap_) tap_->channel_added(id, topic, schema_name, json_schema);
   return id;
+}
+
+void Recorder::set_tap(RecorderTap* tap) {
+  tap_ = tap;
+  if (!tap_) return;
+  for (std::size_t i = 0; i < channels_.size(); ++i) {
+    const SchemaInfo& schema = schemas_[channels_[i].schema_id - 1];
+    tap_->channel_added(static_cast<ChannelId>(i + 1), channels_[i].topic, schema.name,
+                        schema.data);
+  }
 }
 
 void Recorder::write(ChannelId channel, std::uint64_t log_time_ns, std::uint64_t publish_time_ns,
@@ -152,6 +163,7 @@ void Recorder::write(ChannelId channel, std::uint64_t log_time_ns, std::uint64_t
   file_end_ns_ = std::max(file_end_ns_, log_time_ns);
   ++stats_.message_count;
   ++stats_.messages_by_channel[channel];
+  if (tap_) tap_->message_written(channel, log_time_ns, json_payload);
   if (chunk_records_.size() >= options_.chunk_size_bytes) flush_chunk();
 }
 

@@ -21,9 +21,10 @@ class RunRecords {
  public:
   //! Opens both in `out_dir` and hooks the recording to each MAV's N1 and, with
   //! `record_cameras_hz` > 0, to its cameras (images at that rate, 0: none).
+  //! `tap` (the live view; may be null) sees every channel and message from the first.
   RunRecords(const std::filesystem::path& models_dir, const std::filesystem::path& out_dir,
              const RunWorld& world, const std::vector<std::unique_ptr<Mav>>& mavs,
-             double record_cameras_hz = 0);
+             double record_cameras_hz = 0, record::RecorderTap* tap = nullptr);
 
   //! After period `period` ended at `t_ns`.
   void period(std::int64_t t_ns, std::int64_t period, const GroundStation& ground);

@@ -21,6 +21,7 @@
 
 #include "rig/app/run_report.hpp"
 #include "rig/clock/clock_mode.hpp"
+#include "rig/live/live_server.hpp"
 #include "rig/scenario/scenario.hpp"
 
 namespace rig::app {
@@ -35,6 +36,8 @@ struct RunOptions {
   bool progress = true;                        //!< progress lines on stderr
   double camera_scale = 1.0;                   //!< camera resolution factor (1 = the camera files')
   double record_cameras_hz = 0.0;              //!< camera images into run.mcap [Hz] (0: none)
+  //! --live: publish the recording's channels over the Foxglove WebSocket protocol here.
+  std::optional<live::ListenAddress> live{};
   //! UDP ports to keep where free (run_folder.hpp: a restarted `rig serve`).
   std::map<std::string, std::uint16_t> preferred_udp_ports{};
 };

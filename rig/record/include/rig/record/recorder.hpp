@@ -57,6 +57,20 @@ struct RecorderStats {
   std::uint64_t write_errors = 0;                          //!< failed writes (recording stopped)
 };
 
+//! Sees what a Recorder declares and writes, as it does (rig/live publishes
+//! it). Called on the recorder's thread inside add_channel() and write(): an
+//! implementation must return quickly and never block (copy, queue, return).
+class RecorderTap {
+ public:
+  virtual ~RecorderTap() = default;
+  //! Channel `id` was declared (or, from set_tap(), had been).
+  virtual void channel_added(ChannelId id, std::string_view topic, std::string_view schema_name,
+                             std::string_view json_schema) = 0;
+  //! A message was written to `channel` (log time [ns], the JSON payload as stored).
+  virtual void message_written(ChannelId channel, std::uint64_t log_time_ns,
+                               std::string_view json_payload) = 0;
+};
+
 //! MCAP writer with JSON channels; one per output file. Not thread-safe.
 class Recorder {
  public:
@@ -87,6 +101,11 @@ class Recorder {
 
   //! Writes the last chunk, DataEnd, the summary and the footer; idempotent.
   void close();
+
+  //! Lets `tap` see every channel (those declared so far at once, in id order)
+  //! and every later message; nullptr: none. The tap must outlive its use here.
+  //! It changes nothing in the file.
+  void set_tap(RecorderTap* tap);
 
   //! Counters so far.
   const RecorderStats& stats() const { return stats_; }
@@ -128,6 +147,7 @@ class Recorder {
   bool have_file_times_ = false;
   std::uint64_t file_start_ns_ = 0, file_end_ns_ = 0;
   RecorderStats stats_;
+  RecorderTap* tap_ = nullptr;
 };
 
 }  // namespace rig::record

@@ -137,6 +137,8 @@ class RunRecording {
   std::string summary_json() const;
   //! The writer's counters.
   const RecorderStats& stats() const { return recorder_.stats(); }
+  //! Lets `tap` see every channel and message as it is written (Recorder::set_tap).
+  void set_tap(RecorderTap* tap) { recorder_.set_tap(tap); }
 
  private:
   struct Mav {

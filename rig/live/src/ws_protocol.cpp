@@ -1,0 +1,113 @@
+#include "rig/live/ws_protocol.hpp"
+
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+namespace rig::live {
+
+using nlohmann::json;
+
+namespace {
+
+void append_le(std::string& out, std::uint64_t value, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+}
+
+// A JSON number that is a whole uint32, else nothing.
+std::optional<std::uint32_t> as_uint32(const json& j) {
+  if (j.is_number_unsigned() && j.get<std::uint64_t>() <= std::numeric_limits<std::uint32_t>::max())
+    return static_cast<std::uint32_t>(j.get<std::uint64_t>());
+  if (j.is_number_float()) {  // JavaScript clients send every number as a double
+    const double d = j.get<double>();
+    if (d >= 0 && d <= std::numeric_limits<std::uint32_t>::max() &&
+        d == static_cast<double>(static_cast<std::uint32_t>(d)))
+      return static_cast<std::uint32_t>(d);
+  }
+  return std::nullopt;
+}
+
+ClientRequest parse_subscribe(const json& j) {
+  const auto it = j.find("subscriptions");
+  if (it == j.end() || !it->is_array())
+    return BadRequest{"subscribe without a subscriptions array"};
+  SubscribeRequest r;
+  for (const auto& s : *it) {
+    if (!s.is_object() || !s.contains("id") || !s.contains("channelId"))
+      return BadRequest{"subscribe: each subscription needs id and channelId"};
+    const auto id = as_uint32(s["id"]), channel = as_uint32(s["channelId"]);
+    if (!id || !channel)
+      return BadRequest{"subscribe: id and channelId must be whole numbers in 0..2^32-1"};
+    r.subscriptions.push_back({*id, *channel});
+  }
+  return r;
+}
+
+ClientRequest parse_unsubscribe(const json& j) {
+  const auto it = j.find("subscriptionIds");
+  if (it == j.end() || !it->is_array())
+    return BadRequest{"unsubscribe without a subscriptionIds array"};
+  UnsubscribeRequest r;
+  for (const auto& s : *it) {
+    const auto id = as_uint32(s);
+    if (!id) return BadRequest{"unsubscribe: subscription ids must be whole numbers in 0..2^32-1"};
+    r.subscription_ids.push_back(*id);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string message_data_frame(std::uint32_t subscription_id, std::uint64_t timestamp_ns,
+                               std::string_view payload) {
+  std::string out;
+  out.reserve(kMessageDataHeaderBytes + payload.size());
+  out.push_back(static_cast<char>(kMessageDataOpcode));
+  append_le(out, subscription_id, 4);
+  append_le(out, timestamp_ns, 8);
+  out.append(payload);
+  return out;
+}
+
+std::string server_info_json(std::string_view name, std::string_view session_id) {
+  return json{{"op", "serverInfo"},
+              {"name", name},
+              {"capabilities", json::array()},
+              {"supportedEncodings", json::array()},
+              {"metadata", json::object()},
+              {"sessionId", session_id}}
+      .dump();
+}
+
+std::string advertise_json(const std::vector<ChannelInfo>& channels) {
+  json list = json::array();
+  for (const auto& c : channels) {
+    list.push_back({{"id", c.id},
+                    {"topic", c.topic},
+                    {"encoding", "json"},
+                    {"schemaName", c.schema_name},
+                    {"schema", c.schema},
+                    {"schemaEncoding", "jsonschema"}});
+  }
+  return json{{"op", "advertise"}, {"channels", list}}.dump();
+}
+
+std::string status_json(StatusLevel level, std::string_view message) {
+  // The message may quote what a client sent: bytes that are not UTF-8 are replaced, not thrown.
+  return json{{"op", "status"}, {"level", static_cast<int>(level)}, {"message", message}}.dump(
+      -1, ' ', false, json::error_handler_t::replace);
+}
+
+ClientRequest parse_client_text(std::string_view text) {
+  const json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return BadRequest{"not JSON"};
+  if (!j.is_object()) return BadRequest{"not a JSON object"};
+  const auto op = j.find("op");
+  if (op == j.end() || !op->is_string()) return BadRequest{"no op"};
+  const auto& name = op->get_ref<const std::string&>();
+  if (name == "subscribe") return parse_subscribe(j);
+  if (name == "unsubscribe") return parse_unsubscribe(j);
+  return BadRequest{"unsupported op '" + name + "' (this server has no optional capability)"};
+}
+
+}  // namespace rig::live
