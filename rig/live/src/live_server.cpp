@@ -353,6 +353,8 @@ void LiveServer::Impl::accept_next() {
   acceptor.async_accept(ioc, [this](beast::error_code ec, tcp::socket socket) {
     if (ec == asio::error::operation_aborted || !acceptor.is_open()) return;
     if (!ec) {
+      beast::error_code ignored;  // small messages (status, truth) go out at once
+      socket.set_option(tcp::no_delay(true), ignored);
       auto session = std::make_shared<Session>(*this, std::move(socket));
       sessions.insert(session);
       session->start();

@@ -42,7 +42,7 @@ ListenAddress parse_listen_address(std::string_view text);
 struct LiveServerOptions {
   ListenAddress listen{};
   std::size_t queue_messages = 1000;             //!< per client: messages waiting at most
-  std::size_t queue_bytes = 8u << 20;            //!< per client: bytes waiting at most
+  std::size_t queue_bytes = 16u << 20;           //!< per client: bytes waiting at most
   std::size_t max_client_message_bytes = 65536;  //!< a longer client message closes it
   std::string server_name = "hilrig rig";        //!< serverInfo's name
 };

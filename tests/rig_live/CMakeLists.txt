@@ -1,0 +1,21 @@
+find_package(Boost 1.74 REQUIRED)
+
+# The protocol's messages against the spec's layout, and the server in-process
+# on loopback with a Boost.Beast client: handshake, subscriptions, bad
+# requests, a stalled client. Seconds.
+hilrig_test(NAME rig_live_unit_test
+  SOURCES ws_protocol_test.cpp live_server_test.cpp
+  DEPENDS rig_live Boost::headers nlohmann_json::nlohmann_json
+  LABELS unit
+  TIMEOUT 60)
+
+# `rig run --live` with real processes: the Foxglove client of
+# @foxglove/ws-protocol (ws_client/, npm ci by scripts/setup) gets the recorded
+# bytes, run.mcap is the same with and without a client, and a stalled client
+# costs the lockstep run nothing. Three short runs.
+hilrig_test(NAME rig_live_integration_test
+  SOURCES rig_live_test.cpp
+  DEPENDS rig_record rig_supervisor Boost::headers nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 300)
+add_dependencies(rig_live_integration_test rig autonomy)
