@@ -15,7 +15,7 @@ hilrig_test(NAME rig_live_unit_test
 # costs the lockstep run nothing. Three short runs.
 hilrig_test(NAME rig_live_integration_test
   SOURCES rig_live_test.cpp
-  DEPENDS rig_record rig_supervisor Boost::headers nlohmann_json::nlohmann_json
+  DEPENDS rig_live rig_record rig_supervisor Boost::headers nlohmann_json::nlohmann_json
   LABELS integration
   TIMEOUT 300)
 add_dependencies(rig_live_integration_test rig autonomy)

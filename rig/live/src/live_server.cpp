@@ -70,6 +70,8 @@ LiveServerOptions load_live_server_options(const std::filesystem::path& models_d
   o.listen = std::move(listen);
   o.queue_messages = static_cast<std::size_t>(node.integer("queue_messages", 1, 1'000'000));
   o.queue_bytes = static_cast<std::size_t>(node.integer("queue_bytes", 1024, 1ll << 32));
+  o.socket_send_buffer_bytes =
+      static_cast<std::size_t>(node.integer("socket_send_buffer_bytes", 4096, 1 << 26));
   o.max_client_message_bytes =
       static_cast<std::size_t>(node.integer("max_client_message_bytes", 256, 1 << 24));
   return o;
@@ -355,6 +357,11 @@ void LiveServer::Impl::accept_next() {
     if (!ec) {
       beast::error_code ignored;  // small messages (status, truth) go out at once
       socket.set_option(tcp::no_delay(true), ignored);
+      // A fixed send buffer (no autotuning to megabytes): a slow client's data
+      // waits in its bounded queue, where it is counted, not in the kernel.
+      socket.set_option(
+          asio::socket_base::send_buffer_size(static_cast<int>(options.socket_send_buffer_bytes)),
+          ignored);
       auto session = std::make_shared<Session>(*this, std::move(socket));
       sessions.insert(session);
       session->start();

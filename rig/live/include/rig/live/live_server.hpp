@@ -41,10 +41,11 @@ ListenAddress parse_listen_address(std::string_view text);
 //! Tunables (models/live/live_server.yaml).
 struct LiveServerOptions {
   ListenAddress listen{};
-  std::size_t queue_messages = 1000;             //!< per client: messages waiting at most
-  std::size_t queue_bytes = 16u << 20;           //!< per client: bytes waiting at most
-  std::size_t max_client_message_bytes = 65536;  //!< a longer client message closes it
-  std::string server_name = "hilrig rig";        //!< serverInfo's name
+  std::size_t queue_messages = 1000;              //!< per client: messages waiting at most
+  std::size_t queue_bytes = 16u << 20;            //!< per client: bytes waiting at most
+  std::size_t socket_send_buffer_bytes = 262144;  //!< SO_SNDBUF of a client's socket
+  std::size_t max_client_message_bytes = 65536;   //!< a longer client message closes it
+  std::string server_name = "hilrig rig";         //!< serverInfo's name
 };
 //! Reads the queue and message limits from models_dir/live/live_server.yaml
 //! (throws firmware_bridge::params::ParameterError); `listen` is left as given.
