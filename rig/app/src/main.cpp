@@ -129,7 +129,8 @@ int main(int argc, char** argv) {
       std::string(rig::live::kDefaultLiveAddress) +
       ", loopback; port 0 picks a free one). The URL goes to RUN/live.json and stderr; in "
       "Foxglove: Open connection, Foxglove WebSocket, that URL (docs/live.md)";
-  auto* live_on_run = run->add_option("--live", live_text, live_help)->expected(0, 1);
+  auto* live_on_run =
+      run->add_option("--live", live_text, live_help)->expected(0, 1)->type_name("[ADDR]");
 
   auto* serve = cli.add_subcommand(
       "serve", "real time, no autonomy: expose the devices for an external onboard PC");
@@ -142,7 +143,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05, 1.0));
   serve->add_option("--record-cameras", record_cameras_hz, record_cameras_help)
       ->check(CLI::Range(0.0, 100.0));
-  auto* live_on_serve = serve->add_option("--live", live_text, live_help)->expected(0, 1);
+  auto* live_on_serve =
+      serve->add_option("--live", live_text, live_help)->expected(0, 1)->type_name("[ADDR]");
   auto* check = cli.add_subcommand(
       "check", "validate a scenario and the models it names, start nothing (exit 0 or 2)");
   check->add_option("scenario", scenario_file, "scenario YAML")->required();
