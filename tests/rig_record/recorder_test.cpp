@@ -286,6 +286,45 @@ TEST(Recorder, SameCallsGiveIdenticalBytes) {
   EXPECT_FALSE(a == run("c.mcap", 123)) << "one extra message must change the file";
 }
 
+// What a tap (the live view) sees: the channels declared before set_tap at
+// once and later ones as they come, each message as stored; the file is the
+// same as without it.
+TEST(Recorder, ATapSeesEveryChannelAndMessageAndChangesNothing) {
+  struct Seen : RecorderTap {
+    std::vector<std::string> channels, messages;
+    void channel_added(ChannelId id, std::string_view topic, std::string_view schema_name,
+                       std::string_view json_schema) override {
+      channels.push_back(std::to_string(id) + " " + std::string(topic) + " " +
+                         std::string(schema_name) + " " + std::string(json_schema));
+    }
+    void message_written(ChannelId channel, std::uint64_t log_time_ns,
+                         std::string_view json_payload) override {
+      messages.push_back(std::to_string(channel) + "@" + std::to_string(log_time_ns) + " " +
+                         std::string(json_payload));
+    }
+  };
+  const auto dir = testing::scratch_dir();
+  auto run = [&](const std::string& name, RecorderTap* tap) {
+    Recorder rec(dir / name);
+    const auto a = rec.add_channel("/a", "A", R"({"type":"object"})");
+    const auto b = rec.add_channel("/b", "A", R"({"type":"object"})");  // shares the schema
+    rec.set_tap(tap);
+    const auto c = rec.add_channel("/c", "C", "{}");
+    rec.write(a, 5, 5, R"({"x":1})");
+    rec.write(c, 7, 7, R"({"y":2})");
+    rec.write(b, 2'000'000'000, 2'000'000'000, R"({"z":3})");
+    rec.close();
+    return read_file_bytes(dir / name);
+  };
+  Seen seen;
+  const Bytes tapped = run("tapped.mcap", &seen);
+  EXPECT_TRUE(tapped == run("plain.mcap", nullptr)) << "the tap changed the file";
+  EXPECT_EQ(seen.channels, (std::vector<std::string>{R"(1 /a A {"type":"object"})",
+                                                     R"(2 /b A {"type":"object"})", "3 /c C {}"}));
+  EXPECT_EQ(seen.messages, (std::vector<std::string>{R"(1@5 {"x":1})", R"(3@7 {"y":2})",
+                                                     R"(2@2000000000 {"z":3})"}));
+}
+
 TEST(Recorder, MisuseIsRejected) {
   Recorder rec(testing::scratch_dir() / "misuse.mcap");
   const auto ch = rec.add_channel("/x", "X", "{}");
