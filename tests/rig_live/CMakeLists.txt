@@ -19,3 +19,7 @@ hilrig_test(NAME rig_live_integration_test
   LABELS integration
   TIMEOUT 300)
 add_dependencies(rig_live_integration_test rig autonomy)
+if(HILRIG_TSAN)  # Asio's fences (rig/live/CMakeLists.txt)
+  target_compile_options(rig_live_unit_test PRIVATE -Wno-tsan)
+  target_compile_options(rig_live_integration_test PRIVATE -Wno-tsan)
+endif()

@@ -141,7 +141,7 @@ struct LiveServer::Impl {
   bool stopped = false;
 
   void accept_next();
-  void register_outbox(const std::shared_ptr<Outbox>& box);
+  void register_outbox_locked(const std::shared_ptr<Outbox>& box);  // registry_mutex held
   void unregister_outbox(const std::shared_ptr<Outbox>& box);
   bool channel_known(std::uint32_t id);
   void enqueue(Outbox& box, std::uint32_t subscription, std::uint64_t t_ns,
@@ -161,10 +161,15 @@ class Session : public std::enable_shared_from_this<Session> {
         [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_request(ec); });
   }
 
-  //! A control message (advertise of a new channel) to this client.
-  void send_text(std::string text) {
+  //! Advertises the channels declared since this client was last told.
+  void advertise_new_channels() {
     if (!open_ || closed_) return;
-    texts_.push_back(std::move(text));
+    std::lock_guard lock(server_.registry_mutex);
+    const auto& all = server_.channels;
+    if (advertised_ >= all.size()) return;
+    texts_.push_back(
+        advertise_json({all.begin() + static_cast<std::ptrdiff_t>(advertised_), all.end()}));
+    advertised_ = all.size();
     pump();
   }
 
@@ -227,10 +232,13 @@ class Session : public std::enable_shared_from_this<Session> {
     };
     texts_.push_back(server_info_json(server_.options.server_name, server_.session_id));
     {
+      // Advertised and registered at once: a channel declared meanwhile is in
+      // this advertise or in a later one (channel_added), never in neither.
       std::lock_guard lock(server_.registry_mutex);
       texts_.push_back(advertise_json(server_.channels));
+      advertised_ = server_.channels.size();
+      server_.register_outbox_locked(outbox_);
     }
-    server_.register_outbox(outbox_);
     pump();
     read_next();
   }
@@ -347,6 +355,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::shared_ptr<Outbox> outbox_;
   std::map<std::uint32_t, ChannelId> channel_by_subscription_;
   std::deque<std::string> texts_;  // serverInfo, advertise, status: before any frame
+  std::size_t advertised_ = 0;     // channels [0, advertised_) were advertised to it
   std::string out_;                // what is being written
   bool out_binary_ = false, writing_ = false, open_ = false, closed_ = false;
 };
@@ -370,8 +379,7 @@ void LiveServer::Impl::accept_next() {
   });
 }
 
-void LiveServer::Impl::register_outbox(const std::shared_ptr<Outbox>& box) {
-  std::lock_guard lock(registry_mutex);
+void LiveServer::Impl::register_outbox_locked(const std::shared_ptr<Outbox>& box) {
   outboxes.push_back(box);
   outbox_count = outboxes.size();
 }
@@ -508,13 +516,13 @@ void LiveServer::channel_added(ChannelId id, std::string_view topic, std::string
   auto& s = *impl_;
   if (s.latched_channel.size() <= id) s.latched_channel.resize(id + 1, false);
   s.latched_channel[id] = schema_name == record::kSceneUpdateSchemaName;
-  ChannelInfo info{id, std::string(topic), std::string(schema_name), std::string(json_schema)};
   std::lock_guard lock(s.registry_mutex);
-  s.channels.push_back(info);
+  s.channels.push_back(
+      {id, std::string(topic), std::string(schema_name), std::string(json_schema)});
   if (s.outboxes.empty()) return;
   // A channel declared while clients are connected: tell them.
-  asio::post(s.ioc, [&s, text = advertise_json({info})] {
-    for (const auto& session : s.sessions) session->send_text(text);
+  asio::post(s.ioc, [&s] {
+    for (const auto& session : s.sessions) session->advertise_new_channels();
   });
 }
 
