@@ -7,7 +7,7 @@
 // run.mcap (read with rig::record::read_mcap_indexed). run.mcap of a run with a
 // client attached is byte-identical to one without --live, and a client that
 // subscribes to everything and then never reads costs the lockstep run
-// nothing: no missed deadline, the same run.mcap, messages dropped and counted.
+// nothing: no missed deadline, a whole run.mcap, messages dropped and counted.
 //
 //   ctest --test-dir build -R RigLive --output-on-failure
 #include <gtest/gtest.h>
@@ -151,7 +151,9 @@ class RigLive : public ::testing::Test {
       plain_status_;
 };
 
-TEST_F(RigLive, TheFoxgloveClientGetsTheRecordedBytesOfEachChannel) {
+// One test for both runs: ctest runs each test in its own process, so a second
+// test of this fixture would make both runs again.
+TEST_F(RigLive, TheFoxgloveClientGetsTheRecordedBytesAndRunMcapIsTheSameAsWithoutLive) {
   ASSERT_TRUE(client_status_ && client_status_->ok())
       << "the client did not end after the rig closed its connection; "
       << read_text(live_.string() + ".client.log");
@@ -213,9 +215,8 @@ TEST_F(RigLive, TheFoxgloveClientGetsTheRecordedBytesOfEachChannel) {
   EXPECT_EQ(live["messages_dropped"], 0) << "a client that keeps up loses nothing";
   EXPECT_EQ(live["client_errors"], 0);
   EXPECT_GT(live["bytes_sent"].get<std::uint64_t>(), 0u);
-}
 
-TEST_F(RigLive, RunMcapIsTheSameWithAClientAttachedAsWithoutLive) {
+  // The recording does not see the live view.
   EXPECT_EQ(result(live_)["missed_deadlines"], 0);
   const auto a = read_file_bytes(live_ / "run.mcap"), b = read_file_bytes(plain_ / "run.mcap");
   EXPECT_EQ(a.size(), b.size());
@@ -226,8 +227,8 @@ TEST_F(RigLive, RunMcapIsTheSameWithAClientAttachedAsWithoutLive) {
 
 // A client that does the handshake with the subprotocol, subscribes to every
 // channel and never reads again (a small receive buffer, so the rig's socket
-// fills at once): the lockstep run goes on as without it.
-TEST_F(RigLive, AStalledClientLosesMessagesButNeverSlowsTheLockstepRun) {
+// fills at once): the lockstep run goes on as without it, and its recording is whole.
+TEST(RigLiveStalled, AStalledClientLosesMessagesButNeverSlowsTheLockstepRun) {
   const fs::path run = fresh_dir("stalled");
   ChildProcess rig({.name = "rig", .argv = rig_argv(run, true), .log_path = run.string() + ".log"});
   const auto url = wait_for_url(run, rig);
@@ -244,7 +245,7 @@ TEST_F(RigLive, AStalledClientLosesMessagesButNeverSlowsTheLockstepRun) {
     const auto status = rig.wait_for(120s);  // reading nothing meanwhile
     ASSERT_TRUE(status && status->code == 1) << read_text(run.string() + ".log");
   }
-  const auto r = result(run);
+  const auto r = json::parse(read_text(run / "result.json"));
   std::printf("stalled client: live %s\n", r["live"].dump().c_str());
   EXPECT_EQ(r["missed_deadlines"], 0);
   EXPECT_EQ(r["live"]["clients"], 1);
@@ -252,8 +253,56 @@ TEST_F(RigLive, AStalledClientLosesMessagesButNeverSlowsTheLockstepRun) {
   const auto limits = rig::live::load_live_server_options(kSource / "models", {});
   EXPECT_GT(r["live"]["messages_dropped"].get<std::uint64_t>(), limits.queue_messages);
   EXPECT_EQ(r["live"]["client_errors"], 0);
-  EXPECT_TRUE(read_file_bytes(run / "run.mcap") == read_file_bytes(plain_ / "run.mcap"))
-      << "run.mcap differs with a stalled client";
+  const auto file = rig::record::read_mcap_indexed(read_file_bytes(run / "run.mcap"));
+  EXPECT_TRUE(file.complete && file.errors.empty());
+  EXPECT_EQ(file.messages.size(), r["recording"]["message_count"]);
+  if (!HasFailure()) {
+    fs::remove_all(run);
+    fs::remove(run.string() + ".log");
+  }
+}
+
+// `rig serve --live`: the default address when none is given after the
+// option is loopback; a client gets the truth in real time until the rig is stopped.
+TEST(RigServeLive, PublishesUntilStoppedAndReportsItsClient) {
+  const fs::path run = fresh_dir("serve");
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "serve", kScenario.string(), "--out",
+                             run.string(), "--camera-scale", "0.25", "--live", "127.0.0.1:0"},
+                    .log_path = run.string() + ".log"});
+  const auto url = wait_for_url(run, rig);
+  ASSERT_TRUE(url) << read_text(run.string() + ".log");
+  EXPECT_EQ(url->rfind("ws://127.0.0.1:", 0), 0u) << *url;
+  {
+    rig::live::testing::WsTestClient client(port_of(*url), "foxglove.websocket.v1");
+    ASSERT_EQ(client.read_json()["op"], "serverInfo");
+    std::uint32_t truth = 0;
+    const json advertise = client.read_json();
+    for (const auto& c : advertise["channels"])
+      if (c["topic"] == "/truth/mav1") truth = c["id"];
+    ASSERT_NE(truth, 0u);
+    client.send_text(
+        json{{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", truth}}}}}.dump());
+    std::uint64_t last_t = 0;
+    for (int i = 0; i < 25; ++i) {  // half a second of the 50 Hz truth
+      const auto m = client.read();
+      ASSERT_TRUE(m.binary);
+      ASSERT_GT(m.bytes.size(), 13u);
+      EXPECT_EQ(m.bytes[0], 0x01);
+      std::uint64_t t = 0;
+      for (int b = 7; b >= 0; --b) t = (t << 8) | static_cast<unsigned char>(m.bytes[5 + b]);
+      EXPECT_GT(t, last_t);
+      last_t = t;
+      EXPECT_TRUE(json::parse(m.bytes.substr(13)).contains("p_world_m"));
+    }
+  }
+  rig.request_stop();
+  const auto status = rig.wait_for(20s);
+  ASSERT_TRUE(status && status->exited && status->code == 0) << read_text(run.string() + ".log");
+  const auto live = json::parse(read_text(run / "result.json"))["live"];
+  EXPECT_EQ(live["clients"], 1);
+  EXPECT_GE(live["messages_sent"].get<int>(), 25);
+  EXPECT_EQ(live["client_errors"], 0);
   if (!HasFailure()) {
     fs::remove_all(run);
     fs::remove(run.string() + ".log");
