@@ -1,5 +1,5 @@
 hilrig_test(NAME rig_faults_test
-  SOURCES fault_schedule_test.cpp fault_effects_test.cpp n1_estimate_test.cpp
+  SOURCES fault_schedule_test.cpp fault_effects_test.cpp n1_estimate_test.cpp fault_inject_test.cpp
   DEPENDS rig_faults rig_aircraft rig_devices rig_sensors rig_vehicle rig_world
           firmware_bridge_dji firmware_bridge_footswitch firmware_bridge_gnss
           firmware_bridge_payload

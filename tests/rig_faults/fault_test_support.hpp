@@ -23,8 +23,8 @@ inline firmware_bridge::params::ParameterNode load_model(const std::string& rela
   return firmware_bridge::params::ParameterNode::load_file(source_dir() / "models" / relative);
 }
 
-//! A schedule from `faults` (the YAML lines of the list) for vehicle mav1.
-inline FaultSchedule schedule_of(const std::string& faults) {
+//! A scenario with vehicle mav1 (realistic sensors) and `faults` (the YAML lines of the list).
+inline scenario::Scenario scenario_of(const std::string& faults) {
   static int n = 0;
   const fs::path file =
       fs::temp_directory_path() /
@@ -33,11 +33,16 @@ inline FaultSchedule schedule_of(const std::string& faults) {
                          "sensors: realistic\nvehicles:\n"
                          "  - {id: mav1, model: matrice100, role: picking, start_p_world_m: [0, 0, "
                          "0], mission: landing, flight_controller: {app_id: 1, app_key: "
-                      << std::string(64, 'a') << "}}\nfaults:\n"
-                      << faults;
-  auto s = FaultSchedule::load(scenario::Scenario::load(file));
+                      << std::string(64, 'a') << "}}\n"
+                      << (faults.empty() ? "" : "faults:\n" + faults);
+  auto s = scenario::Scenario::load(file);
   fs::remove(file);
   return s;
+}
+
+//! A schedule from `faults` (the YAML lines of the list) for vehicle mav1.
+inline FaultSchedule schedule_of(const std::string& faults) {
+  return FaultSchedule::load(scenario_of(faults));
 }
 
 inline const std::vector<VehicleHeight>& no_heights() {

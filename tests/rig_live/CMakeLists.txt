@@ -19,6 +19,16 @@ hilrig_test(NAME rig_live_integration_test
   LABELS integration
   TIMEOUT 300)
 add_dependencies(rig_live_integration_test rig autonomy)
+
+# The page the rig serves, in Debian's headless Chromium through playwright-core
+# (page_check/, npm ci by scripts/setup), and rig.inject_fault called by
+# @foxglove/ws-protocol's client in a real-time run. Two 15 s runs.
+hilrig_test(NAME rig_viewer_integration_test
+  SOURCES rig_viewer_test.cpp
+  DEPENDS rig_record rig_supervisor nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 300)
+add_dependencies(rig_viewer_integration_test rig autonomy)
 if(HILRIG_TSAN)  # Asio's fences (rig/live/CMakeLists.txt)
   target_compile_options(rig_live_unit_test PRIVATE -Wno-tsan)
   target_compile_options(rig_live_integration_test PRIVATE -Wno-tsan)

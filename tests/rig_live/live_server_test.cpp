@@ -9,9 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/asio.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 
+#include "rig/live/web_assets.hpp"
 #include "rig/live/ws_protocol.hpp"
 #include "ws_test_client.hpp"
 
@@ -21,6 +24,29 @@ using namespace rig::live;
 using nlohmann::json;
 using rig::live::testing::handshake_status;
 using rig::live::testing::WsTestClient;
+
+// One HTTP request on its own connection; the whole answer (the server closes).
+std::string http_get(std::uint16_t port, const std::string& method, const std::string& target) {
+  boost::asio::io_context ioc;
+  boost::asio::ip::tcp::socket socket(ioc);
+  socket.connect({boost::asio::ip::make_address("127.0.0.1"), port});
+  const std::string request = method + " " + target + " HTTP/1.1\r\nHost: x\r\n\r\n";
+  boost::asio::write(socket, boost::asio::buffer(request));
+  std::string reply;
+  boost::system::error_code ec;
+  boost::asio::read(socket, boost::asio::dynamic_buffer(reply), ec);  // to the close
+  return reply;
+}
+
+// A client's Service Call Request as the spec lays it out (opcode 0x02, LE ids,
+// LE encoding length, the encoding, the payload), written out here byte by byte.
+std::string service_call_request(std::uint32_t service, std::uint32_t call,
+                                 const std::string& encoding, const std::string& payload) {
+  std::string out(1, '\x02');
+  for (const std::uint32_t v : {service, call, static_cast<std::uint32_t>(encoding.size())})
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+  return out + encoding + payload;
+}
 
 LiveServerOptions loopback_any_port() {
   LiveServerOptions o;
@@ -112,19 +138,90 @@ TEST_F(LiveServerTest, RefusesAClientThatDoesNotOfferTheSubprotocol) {
   EXPECT_EQ(handshake_status(server_->port(), std::nullopt), 400u);
   EXPECT_EQ(handshake_status(server_->port(), std::string("foxglove.websocket.v2, json")), 400u);
   EXPECT_EQ(handshake_status(server_->port(), std::string("json, foxglove.websocket.v1")), 101u);
-  // Not a WebSocket at all: a plain HTTP request.
-  boost::asio::io_context ioc;
-  boost::asio::ip::tcp::socket socket(ioc);
-  socket.connect({boost::asio::ip::make_address("127.0.0.1"), server_->port()});
-  const std::string get = "GET / HTTP/1.1\r\nHost: x\r\n\r\n";
-  boost::asio::write(socket, boost::asio::buffer(get));
-  char reply[12] = {};
-  boost::asio::read(socket, boost::asio::buffer(reply));
-  EXPECT_EQ(std::string(reply, 12), "HTTP/1.1 400");
+  // Not a WebSocket upgrade: a POST is refused.
+  EXPECT_EQ(http_get(server_->port(), "POST", "/").substr(0, 12), "HTTP/1.1 400");
   // Still serving.
   auto c = connect_and_sync(1);
   server_->stop();
-  EXPECT_EQ(server_->stats().client_errors, 3u);  // the two refused handshakes and the GET
+  EXPECT_EQ(server_->stats().client_errors, 3u);  // the two refused handshakes and the POST
+}
+
+// A GET that is not an upgrade gets the viewer page's files (rig/live/web/), or 404.
+TEST_F(LiveServerTest, ServesTheViewerPageOverPlainHttp) {
+  const std::string index = http_get(server_->port(), "GET", "/");
+  EXPECT_EQ(index.substr(0, 12), "HTTP/1.1 200");
+  EXPECT_NE(index.find("Content-Type: text/html"), std::string::npos) << index.substr(0, 300);
+  EXPECT_NE(index.find("<script src=\"view.js\">"), std::string::npos);
+  const std::string script = http_get(server_->port(), "GET", "/view.js?v=1");
+  EXPECT_EQ(script.substr(0, 12), "HTTP/1.1 200");
+  EXPECT_NE(script.find("text/javascript"), std::string::npos);
+  EXPECT_NE(script.find("foxglove.websocket.v1"), std::string::npos);
+  EXPECT_EQ(http_get(server_->port(), "GET", "/favicon.ico").substr(0, 12), "HTTP/1.1 404");
+  for (const auto& asset : web_assets()) {
+    EXPECT_EQ(find_web_asset(asset.path), &asset);
+    EXPECT_FALSE(asset.body.empty()) << asset.path;
+  }
+  server_->stop();
+  EXPECT_EQ(server_->stats().pages_served, 2u);
+  EXPECT_EQ(server_->stats().client_errors, 0u);  // a missing file is not the client's fault
+}
+
+// Services (spec: advertiseServices, Service Call Request/Response,
+// serviceCallFailure): the handler gets the request's payload on the I/O
+// thread and answers from another thread; what is not a call of a service it
+// has is refused with serviceCallFailure.
+TEST_F(LiveServerTest, CallsAServiceAndSendsItsResponseOrFailure) {
+  server_->add_service({"rig.echo", "test/Echo", R"({"type":"object"})", R"({"type":"object"})"},
+                       [](std::string request, ServiceResponder reply) {
+                         std::thread([request, reply] {
+                           if (request == "\"fail\"") return reply({false, "asked to fail"});
+                           reply({true, R"({"echo":)" + request + "}"});
+                           reply({true, "a second reply is ignored"});
+                         }).detach();
+                       });
+  WsTestClient c(server_->port(), std::string(kSubprotocol));
+  const json info = c.read_json();
+  EXPECT_EQ(info["capabilities"], json::array({"services"}));
+  EXPECT_EQ(info["supportedEncodings"], json::array({"json"}));
+  const json services = c.read_json();
+  ASSERT_EQ(services["op"], "advertiseServices");
+  ASSERT_EQ(services["services"].size(), 1u);
+  const std::uint32_t id = services["services"][0]["id"];
+  EXPECT_EQ(services["services"][0]["name"], "rig.echo");
+  EXPECT_EQ(c.read_json()["op"], "advertise");
+
+  c.send_binary(service_call_request(id, 7, "json", "[1,2]"));
+  const auto response = c.read();
+  ASSERT_TRUE(response.binary);
+  EXPECT_EQ(response.bytes, service_call_response_frame(id, 7, "json", R"({"echo":[1,2]})"));
+
+  c.send_binary(service_call_request(id, 8, "json", "\"fail\""));
+  json failure = c.read_json();
+  EXPECT_EQ(failure["op"], "serviceCallFailure");
+  EXPECT_EQ(failure["serviceId"], id);
+  EXPECT_EQ(failure["callId"], 8);
+  EXPECT_EQ(failure["message"], "asked to fail");
+
+  c.send_binary(service_call_request(id + 5, 9, "json", "{}"));  // no such service
+  failure = c.read_json();
+  EXPECT_EQ(failure["callId"], 9);
+  EXPECT_NE(failure["message"].get<std::string>().find("no service"), std::string::npos);
+  c.send_binary(service_call_request(id, 10, "cbor", "{}"));  // not our encoding
+  EXPECT_NE(c.read_json()["message"].get<std::string>().find("cbor"), std::string::npos);
+  c.send_binary(std::string("\x02\x01\x00", 3));  // shorter than the header
+  EXPECT_EQ(expect_error_status(c).find("shorter") != std::string::npos, true);
+  server_->stop();
+  const auto s = server_->stats();
+  EXPECT_EQ(s.service_calls, 2u);
+  EXPECT_EQ(s.service_failures, 1u);
+  EXPECT_EQ(s.client_errors, 3u);  // the unknown service, the encoding, the short frame
+}
+
+TEST_F(LiveServerTest, WaitsForASubscriberOrGivesUp) {
+  EXPECT_FALSE(server_->wait_for_subscriber(std::chrono::milliseconds(50)));
+  std::thread viewer([this] { auto c = connect_and_sync(1); });
+  EXPECT_TRUE(server_->wait_for_subscriber(std::chrono::seconds(10)));
+  viewer.join();
 }
 
 TEST_F(LiveServerTest, AnswersEveryBadRequestWithAStatusAndCountsIt) {

@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "live_run_support.hpp"
 #include "rig/live/live_server.hpp"
 #include "rig/record/mcap_reader.hpp"
 #include "rig/supervisor/child_process.hpp"
@@ -27,6 +28,7 @@
 
 namespace {
 
+using namespace rig::live::testing;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using nlohmann::json;
@@ -37,21 +39,6 @@ const fs::path kSource = HILRIG_TEST_SOURCE_DIR;
 const fs::path kBinary = HILRIG_TEST_BINARY_DIR;
 const fs::path kScenario = kSource / "tests/rig_app/data/c1_landing_short.yaml";
 const fs::path kClientDir = kSource / "tests/rig_live/ws_client";
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("hilrig-live-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::vector<std::string> rig_argv(const fs::path& out, bool live) {
   std::vector<std::string> argv = {(kBinary / "bin/rig").string(),
@@ -69,16 +56,6 @@ std::vector<std::string> rig_argv(const fs::path& out, bool live) {
   return argv;
 }
 
-// The URL in RUN/live.json once the rig wrote it (renamed into place, so whole).
-std::optional<std::string> wait_for_url(const fs::path& run, ChildProcess& rig) {
-  for (auto until = std::chrono::steady_clock::now() + 20s;
-       std::chrono::steady_clock::now() < until; std::this_thread::sleep_for(20ms)) {
-    if (fs::exists(run / "live.json")) return json::parse(read_text(run / "live.json"))["url"];
-    if (!rig.running()) return std::nullopt;
-  }
-  return std::nullopt;
-}
-
 std::uint16_t port_of(const std::string& url) {
   return static_cast<std::uint16_t>(std::stoi(url.substr(url.rfind(':') + 1)));
 }
@@ -91,16 +68,6 @@ std::string hex(const std::string& bytes) {
     out.push_back(digits[b & 15]);
   }
   return out;
-}
-
-// The client's summary: the last line of its output that is a JSON object.
-json client_summary(const fs::path& log) {
-  std::istringstream lines(read_text(log));
-  json last = json::object();
-  for (std::string line; std::getline(lines, line);) {
-    if (!line.empty() && line.front() == '{') last = json::parse(line, nullptr, false);
-  }
-  return last;
 }
 
 // Run A: --live with the Foxglove client attached; run B: no --live. Once for all tests.

@@ -57,6 +57,68 @@ TEST(ServerMessages, ServerInfoHasTheSpecsFields) {
   EXPECT_EQ(j["sessionId"], "42");
 }
 
+TEST(ServerMessages, ServerInfoWithServicesOffersTheCapabilityAndJson) {
+  const json j = json::parse(server_info_json("hilrig rig", "42", true));
+  EXPECT_EQ(j["capabilities"], json::array({"services"}));
+  EXPECT_EQ(j["supportedEncodings"], json::array({"json"}));
+}
+
+// Spec, "Service Call Response": opcode 0x03, uint32 LE service id, uint32 LE
+// call id, uint32 LE encoding length, the encoding, the payload.
+TEST(ServiceMessages, ResponseHasTheSpecsByteLayout) {
+  const std::string frame = service_call_response_frame(0x04030201u, 0x08070605u, "json", "{}");
+  const std::vector<unsigned> expected = {0x03,                    // opcode
+                                          0x01, 0x02, 0x03, 0x04,  // service id, LE
+                                          0x05, 0x06, 0x07, 0x08,  // call id, LE
+                                          0x04, 0x00, 0x00, 0x00,  // encoding length, LE
+                                          'j',  's',  'o',  'n',  '{', '}'};
+  EXPECT_EQ(unsigned_bytes(frame), expected);
+}
+
+// Spec, "Service Call Request": the same layout with opcode 0x02.
+TEST(ServiceMessages, ParsesARequestLaidOutAsTheSpecSays) {
+  const std::string bytes("\x02\x0a\x00\x00\x00\xff\xff\xff\xff\x04\x00\x00\x00json{\"a\":1}", 24);
+  const auto parsed = parse_client_binary(bytes);
+  ASSERT_TRUE(std::holds_alternative<ServiceCallRequest>(parsed));
+  const auto& r = std::get<ServiceCallRequest>(parsed);
+  EXPECT_EQ(r.service_id, 10u);
+  EXPECT_EQ(r.call_id, 0xFFFFFFFFu);
+  EXPECT_EQ(r.encoding, "json");
+  EXPECT_EQ(r.payload, R"({"a":1})");
+}
+
+TEST(ServiceMessages, RefusesEveryMalformedBinaryMessage) {
+  for (const std::string& bad :
+       {std::string(), std::string("\x01\x00\x00\x00\x00{}", 7),
+        std::string("\x02\x01\x00\x00\x00", 5),
+        std::string("\x02\x01\x00\x00\x00\x01\x00\x00\x00\x05\x00\x00\x00js", 15),
+        std::string("\x02\x01\x00\x00\x00\x01\x00\x00\x00\xff\xff\xff\xff", 13)}) {
+    const auto parsed = parse_client_binary(bad);
+    ASSERT_TRUE(std::holds_alternative<BadRequest>(parsed)) << bad.size();
+    EXPECT_FALSE(std::get<BadRequest>(parsed).why.empty());
+  }
+}
+
+TEST(ServiceMessages, AdvertisesAndFailsWithTheSpecsFields) {
+  const json a = json::parse(advertise_services_json(
+      {{3, "rig.inject_fault", "hilrig/InjectFault", R"({"type":"object"})", R"({"x":1})"}}));
+  EXPECT_EQ(a["op"], "advertiseServices");
+  const json& s = a["services"][0];
+  EXPECT_EQ(s["id"], 3);
+  EXPECT_EQ(s["name"], "rig.inject_fault");
+  EXPECT_EQ(s["type"], "hilrig/InjectFault");
+  EXPECT_EQ(s["request"]["encoding"], "json");
+  EXPECT_EQ(s["request"]["schemaEncoding"], "jsonschema");
+  EXPECT_EQ(s["request"]["schema"], R"({"type":"object"})");
+  EXPECT_EQ(s["response"]["schema"], R"({"x":1})");
+  EXPECT_EQ(s["requestSchema"], R"({"type":"object"})");  // the older fields, for older clients
+  const json f = json::parse(service_call_failure_json(3, 9, "no such kind"));
+  EXPECT_EQ(f, json({{"op", "serviceCallFailure"},
+                     {"serviceId", 3},
+                     {"callId", 9},
+                     {"message", "no such kind"}}));
+}
+
 TEST(ServerMessages, AdvertiseListsJsonChannelsWithTheirJsonSchemas) {
   const json j =
       json::parse(advertise_json({{1, "/truth/mav1", "rig.MavTruth", "{\"type\":\"object\"}"},

@@ -131,6 +131,11 @@ int main(int argc, char** argv) {
       "Foxglove: Open connection, Foxglove WebSocket, that URL (docs/live.md)";
   auto* live_on_run =
       run->add_option("--live", live_text, live_help)->expected(0, 1)->type_name("[ADDR]");
+  double live_wait_s = 0.0;
+  run->add_option("--live-wait", live_wait_s,
+                  "with --live: wait up to this many seconds (wall) for a viewer to subscribe "
+                  "before the clock starts, so it sees the run from its start")
+      ->check(CLI::Range(0.0, 3600.0));
 
   auto* serve = cli.add_subcommand(
       "serve", "real time, no autonomy: expose the devices for an external onboard PC");
@@ -175,6 +180,7 @@ int main(int argc, char** argv) {
       live = rig::live::parse_listen_address(live_text.empty() ? rig::live::kDefaultLiveAddress
                                                                : std::string_view(live_text));
     }
+    if (live_wait_s > 0 && !live) throw std::invalid_argument("--live-wait needs --live");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rig: %s\n", e.what());
     return firmware_bridge::program::kExitBadConfiguration;
@@ -201,6 +207,7 @@ int main(int argc, char** argv) {
   options.camera_scale = camera_scale;
   options.record_cameras_hz = record_cameras_hz;
   options.live = live;
+  options.live_wait_s = live_wait_s;
 
   firmware_bridge::program::install_stop_signals(on_signal);
   return firmware_bridge::program::run_reporting_errors("rig", [&] {

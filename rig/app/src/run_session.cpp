@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 
 #include "rig/app/autonomy_process.hpp"
 #include "rig/app/ground_station.hpp"
@@ -47,10 +48,22 @@ struct RunSession::Impl final : PeriodWorld {
   std::unique_ptr<RunRecords> records;     // RUN/run.mcap, RUN/series/
   std::unique_ptr<PeriodPump> pump;
   nlohmann::json radio_at_end;  // the relay's counters when the run ended, before the shutdown
+  // rig.inject_fault calls from the live view's I/O thread, taken by step().
+  struct Injection {
+    std::string request;
+    live::ServiceResponder reply;
+  };
+  std::mutex injections_mutex;
+  std::vector<Injection> injections;
+  std::atomic<bool> injection_waiting{false};
+  nlohmann::json injected = nlohmann::json::array();  // result.json's injected_faults
 
   Impl(scenario::Scenario s, RunOptions o);
   void build_mavs();
   void open_live();
+  void offer_inject_fault();
+  void wait_for_viewer();
+  void take_injections(double t_s);
   void open_pump();
 
   // PeriodWorld
@@ -123,6 +136,68 @@ void RunSession::Impl::open_live() {
   std::fprintf(stderr,
                "[rig] live view on %s (Foxglove: Open connection, Foxglove WebSocket, this URL)\n",
                live->url().c_str());
+  // A fault started at a wall-clock moment would make a lockstep run irreproducible.
+  if (scenario.clock.kind != clock::ClockKind::kLockstep) offer_inject_fault();
+}
+
+// --live-wait: the clock starts when a viewer has subscribed (or the wait is over).
+void RunSession::Impl::wait_for_viewer() {
+  std::fprintf(stderr, "[rig] waiting up to %.0f s for a viewer to subscribe on %s\n",
+               options.live_wait_s, live->url().c_str());
+  const auto wait = std::chrono::milliseconds(std::llround(options.live_wait_s * 1e3));
+  if (!live->wait_for_subscriber(wait))
+    std::fprintf(stderr, "[rig] no viewer subscribed; the run starts without one\n");
+}
+
+// rig.inject_fault: a fault entry as in a scenario's faults: list, as JSON.
+void RunSession::Impl::offer_inject_fault() {
+  const live::ServiceDefinition definition{
+      .name = "rig.inject_fault",
+      .type = "hilrig/InjectFault",
+      .request_schema =
+          R"({"type":"object","title":"a fault entry as in a scenario's faults: list )"
+          R"((docs/faults.md); without at_s or when it starts now",)"
+          R"("properties":{"device":{"type":"string"},"kind":{"type":"string"},)"
+          R"("at_s":{"type":"number"},"duration_s":{"type":"number"}},)"
+          R"("required":["device","kind"]})",
+      .response_schema = R"({"type":"object","properties":{"index":{"type":"integer"},)"
+                         R"("device":{"type":"string"},"kind":{"type":"string"},)"
+                         R"("requested_at_s":{"type":"number"}},)"
+                         R"("required":["index","device","kind","requested_at_s"]})"};
+  live->add_service(definition, [this](std::string request, live::ServiceResponder reply) {
+    std::lock_guard lock(injections_mutex);
+    injections.push_back({std::move(request), std::move(reply)});
+    injection_waiting = true;
+  });
+}
+
+// On the pump's thread, before the schedule is evaluated: validated as the
+// scenario's entries, answered, and kept for result.json.
+void RunSession::Impl::take_injections(double t_s) {
+  std::vector<Injection> taken;
+  {
+    std::lock_guard lock(injections_mutex);
+    taken.swap(injections);
+    injection_waiting = false;
+  }
+  for (auto& call : taken) {
+    try {
+      const auto index = faults->inject(call.request, "rig.inject_fault request", scenario, t_s);
+      const auto& f = faults->schedule().faults()[index];
+      const auto kind = std::string(faults::to_string(f.kind));
+      injected.push_back({{"requested_at_s", t_s}, {"index", index}, {"request", call.request}});
+      std::fprintf(stderr, "[rig] t=%.3f s rig.inject_fault: %s on %s accepted\n", t_s,
+                   kind.c_str(), f.device.c_str());
+      call.reply(
+          {true,
+           nlohmann::json{
+               {"index", index}, {"device", f.device}, {"kind", kind}, {"requested_at_s", t_s}}
+               .dump()});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "[rig] t=%.3f s rig.inject_fault refused: %s\n", t_s, e.what());
+      call.reply({false, e.what()});
+    }
+  }
 }
 
 void RunSession::Impl::open_pump() {
@@ -140,6 +215,7 @@ void RunSession::Impl::step() {
   world.world->step();
   const StepTime t{.t_ns = world.now_ns(), .t_s = world.world->time_s()};
   for (std::size_t i = 0; i < mavs.size(); ++i) heights[i].height_m = mavs[i]->feet_height_m();
+  if (injection_waiting.load(std::memory_order_relaxed)) take_injections(t.t_s);
   faults->step(t.t_s, heights);
   devices.step(t);
   judge->observe(sample(t.t_s));
@@ -231,6 +307,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
   if (live) {
     live->stop();  // the counters are final once its connections are closed
     j["live"] = nlohmann::json::parse(live->stats_json());
+    j["live"]["injected_faults"] = injected;
   }
   j["fault_events"] = fault_events_json(faults->schedule().history());
   // Counted over the run, as the recording: the world keeps stepping while the
@@ -258,6 +335,7 @@ RunSession::~RunSession() = default;
 
 RunResult RunSession::run() {
   auto& s = *impl_;
+  if (s.live && s.options.live_wait_s > 0) s.wait_for_viewer();
   const auto wall_start = Clock::now();
   s.pump->start_clock();
   if (s.options.serve) {

@@ -1,5 +1,7 @@
 #include "rig/faults/fault_injector.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -81,6 +83,35 @@ void FaultInjector::add_cameras(const std::string& device, std::vector<CameraHoo
   auto& bound = cameras_[device];
   bound.clear();
   for (auto& c : cameras) bound.push_back({std::move(c), false});
+}
+
+std::size_t FaultInjector::inject(const std::string& entry_text, const std::string& origin,
+                                  const scenario::Scenario& scenario, double now_s) {
+  using firmware_bridge::params::ParameterNode;
+  const auto node = ParameterNode::load_text(entry_text, origin);
+  if (!node.is_map())
+    throw firmware_bridge::params::ParameterError(
+        origin +
+        ": expected one fault entry, a map such as {device: mav1/gnss, kind: "
+        "gnss_outage, duration_s: 5}");
+  if (!node.has("at_s") && !node.has("when")) {
+    YAML::Node shared = node.yaml();  // yaml-cpp nodes share their data: this sets node's
+    shared["at_s"] = now_s;
+  }
+  const scenario::FaultEntry entry{node.has("device") ? node.text("device") : "",
+                                   node.has("kind") ? node.text("kind") : "", node};
+  if (!node.has("device")) node.fail("device", "the device the fault acts on, e.g. mav1/gnss");
+  if (!node.has("kind")) node.fail("kind", "a fault kind, e.g. gnss_outage");
+  Fault fault = FaultSchedule::validate(entry, scenario);
+  if (!bound(fault))
+    node.fail("device", "a device this run has (" + fault.device + " is not emulated in it)");
+  if (fault.kind == FaultKind::camera_disconnect) {
+    std::vector<std::string> names;
+    for (const auto& c : cameras_[fault.device]) names.push_back(c.hook.name);
+    if (std::find(names.begin(), names.end(), fault.parameters.camera) == names.end())
+      node.fail("camera", "a camera of " + fault.vehicle + " in this run");
+  }
+  return schedule_.add(std::move(fault));
 }
 
 bool FaultInjector::bound(const Fault& f) const {

@@ -224,6 +224,19 @@ FaultSchedule FaultSchedule::load(const scenario::Scenario& scenario) {
   return s;
 }
 
+Fault FaultSchedule::validate(const scenario::FaultEntry& entry,
+                              const scenario::Scenario& scenario) {
+  std::vector<std::string> vehicles;
+  for (const auto& v : scenario.vehicles) vehicles.push_back(v.id);
+  return load_fault(entry, scenario, vehicles);
+}
+
+std::size_t FaultSchedule::add(Fault fault) {
+  faults_.push_back(std::move(fault));
+  states_.emplace_back();
+  return faults_.size() - 1;
+}
+
 void FaultSchedule::check_cameras(const std::string& device,
                                   const std::vector<std::string>& cameras) const {
   for (const auto& f : faults_) {

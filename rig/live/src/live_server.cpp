@@ -5,6 +5,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <charconv>
+#include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <functional>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "firmware_bridge/params/parameter_file.hpp"
+#include "rig/live/web_assets.hpp"
 #include "rig/live/ws_protocol.hpp"
 #include "rig/record/foxglove_view.hpp"
 
@@ -81,6 +83,7 @@ namespace {
 
 struct Counters {
   std::atomic<std::uint64_t> clients{0}, sent{0}, dropped{0}, bytes{0}, errors{0};
+  std::atomic<std::uint64_t> pages{0}, calls{0}, call_failures{0};
 };
 
 // What the recorder's thread and the I/O thread share about one client: its
@@ -132,6 +135,9 @@ struct LiveServer::Impl {
   std::map<ChannelId, std::pair<std::uint64_t, std::string>> latched;  // last (t_ns, message)
   std::vector<std::shared_ptr<Outbox>> outboxes;
   std::atomic<std::size_t> outbox_count{0};
+  std::vector<std::pair<ServiceInfo, ServiceHandler>> services;
+  bool any_subscription = false;  // for wait_for_subscriber
+  std::condition_variable subscribed;
   // The recorder's thread only.
   std::vector<bool> latched_channel;  // by channel id
   // The I/O thread only.
@@ -189,6 +195,8 @@ class Session : public std::enable_shared_from_this<Session> {
       if (is_client_fault(ec) || ec == beast::error::timeout) ++server_.counters.errors;
       return close();
     }
+    if (!websocket::is_upgrade(request_) && request_.method() == http::verb::get)
+      return serve_page();
     if (!websocket::is_upgrade(request_) ||
         !offers_subprotocol(std::string(request_[http::field::sec_websocket_protocol]))) {
       return refuse();
@@ -217,6 +225,25 @@ class Session : public std::enable_shared_from_this<Session> {
         [self = shared_from_this()](beast::error_code, std::size_t) { self->close(); });
   }
 
+  // A GET that is not an upgrade: a file of the viewer page, or 404; then close.
+  void serve_page() {
+    std::string_view target(request_.target().data(), request_.target().size());
+    target = target.substr(0, target.find('?'));
+    const WebAsset* asset = find_web_asset(target);
+    response_ = {asset ? http::status::ok : http::status::not_found, request_.version()};
+    response_.set(http::field::server, "hilrig rig live");
+    response_.set(http::field::cache_control, "no-cache");
+    response_.set(http::field::content_type,
+                  std::string(asset ? asset->content_type : std::string_view("text/plain")));
+    response_.body() = asset ? std::string(asset->body) : "no such file: the page is at /\n";
+    response_.keep_alive(false);
+    response_.prepare_payload();
+    if (asset) ++server_.counters.pages;
+    http::async_write(
+        ws_.next_layer(), response_,
+        [self = shared_from_this()](beast::error_code, std::size_t) { self->close(); });
+  }
+
   void on_accept(beast::error_code ec) {
     if (ec) {
       ++server_.counters.errors;
@@ -230,11 +257,15 @@ class Session : public std::enable_shared_from_this<Session> {
         if (auto self = weak.lock()) self->pump();
       });
     };
-    texts_.push_back(server_info_json(server_.options.server_name, server_.session_id));
     {
       // Advertised and registered at once: a channel declared meanwhile is in
       // this advertise or in a later one (channel_added), never in neither.
       std::lock_guard lock(server_.registry_mutex);
+      std::vector<ServiceInfo> services;
+      for (const auto& s : server_.services) services.push_back(s.first);
+      texts_.push_back(
+          server_info_json(server_.options.server_name, server_.session_id, !services.empty()));
+      if (!services.empty()) texts_.push_back(advertise_services_json(services));
       texts_.push_back(advertise_json(server_.channels));
       advertised_ = server_.channels.size();
       server_.register_outbox_locked(outbox_);
@@ -256,7 +287,7 @@ class Session : public std::enable_shared_from_this<Session> {
       return close();
     }
     if (!ws_.got_text()) {
-      bad_request("binary messages are not accepted (no clientPublish capability)");
+      handle_binary(beast::buffers_to_string(buffer_.data()));
     } else {
       handle(beast::buffers_to_string(buffer_.data()));
     }
@@ -272,6 +303,51 @@ class Session : public std::enable_shared_from_this<Session> {
     } else {
       bad_request(std::get<BadRequest>(request).why);
     }
+  }
+
+  void handle_binary(const std::string& bytes) {
+    const auto parsed = parse_client_binary(bytes);
+    if (const auto* bad = std::get_if<BadRequest>(&parsed)) return bad_request(bad->why);
+    const auto& call = std::get<ServiceCallRequest>(parsed);
+    ServiceHandler handler;
+    {
+      std::lock_guard lock(server_.registry_mutex);
+      for (const auto& [info, h] : server_.services) {
+        if (info.id == call.service_id) handler = h;
+      }
+    }
+    const auto refuse_call = [&](const std::string& why) {
+      ++server_.counters.errors;
+      texts_.push_back(service_call_failure_json(call.service_id, call.call_id, why));
+      pump();
+    };
+    if (!handler) return refuse_call("no service " + std::to_string(call.service_id));
+    if (call.encoding != "json")
+      return refuse_call("encoding '" + call.encoding + "': this server's services speak json");
+    ++server_.counters.calls;
+    handler(call.payload, responder(call.service_id, call.call_id));
+  }
+
+  // Where a call's reply goes: posted to the I/O thread, to this session if it is still open.
+  ServiceResponder responder(std::uint32_t service_id, std::uint32_t call_id) {
+    auto answered = std::make_shared<std::atomic<bool>>(false);
+    asio::io_context& ioc = server_.ioc;
+    return [&ioc, &counters = server_.counters, weak = weak_from_this(), answered, service_id,
+            call_id](ServiceReply reply) {
+      if (answered->exchange(true)) return;
+      if (!reply.ok) ++counters.call_failures;
+      asio::post(ioc, [weak, service_id, call_id, reply = std::move(reply)] {
+        auto self = weak.lock();
+        if (!self || self->closed_) return;
+        if (reply.ok) {
+          self->replies_.push_back(
+              service_call_response_frame(service_id, call_id, "json", reply.text));
+        } else {
+          self->texts_.push_back(service_call_failure_json(service_id, call_id, reply.text));
+        }
+        self->pump();
+      });
+    };
   }
 
   void subscribe(const Subscription& sub) {
@@ -290,6 +366,8 @@ class Session : public std::enable_shared_from_this<Session> {
     outbox_->subscription_by_channel[channel] = sub.id;
     channel_by_subscription_[sub.id] = channel;
     lock.unlock();
+    server_.any_subscription = true;
+    server_.subscribed.notify_all();
     if (const auto it = server_.latched.find(channel); it != server_.latched.end())
       server_.enqueue(*outbox_, sub.id, it->second.first, it->second.second, false);
   }
@@ -309,13 +387,19 @@ class Session : public std::enable_shared_from_this<Session> {
     pump();
   }
 
-  // Writes the next control message, else the next queued frame; one write at a time.
+  // Writes the next control message, else the next service reply, else the
+  // next queued frame; one write at a time.
   void pump() {
     if (writing_ || closed_) return;
+    out_message_ = false;
     if (!texts_.empty()) {
       out_ = std::move(texts_.front());
       texts_.pop_front();
       out_binary_ = false;
+    } else if (!replies_.empty()) {
+      out_ = std::move(replies_.front());
+      replies_.pop_front();
+      out_binary_ = true;
     } else {
       std::lock_guard lock(outbox_->mutex);
       if (outbox_->frames.empty()) {
@@ -326,6 +410,7 @@ class Session : public std::enable_shared_from_this<Session> {
       outbox_->frames.pop_front();
       outbox_->bytes -= out_.size();
       out_binary_ = true;
+      out_message_ = true;
     }
     writing_ = true;
     ws_.binary(out_binary_);
@@ -338,12 +423,12 @@ class Session : public std::enable_shared_from_this<Session> {
   void on_write(beast::error_code ec, std::size_t n) {
     writing_ = false;
     if (ec) {
-      if (out_binary_) ++server_.counters.dropped;
+      if (out_message_) ++server_.counters.dropped;
       if (is_client_fault(ec)) ++server_.counters.errors;
       return close();
     }
     server_.counters.bytes += n;
-    if (out_binary_) ++server_.counters.sent;
+    if (out_message_) ++server_.counters.sent;
     pump();
   }
 
@@ -354,10 +439,12 @@ class Session : public std::enable_shared_from_this<Session> {
   http::response<http::string_body> response_;
   std::shared_ptr<Outbox> outbox_;
   std::map<std::uint32_t, ChannelId> channel_by_subscription_;
-  std::deque<std::string> texts_;  // serverInfo, advertise, status: before any frame
-  std::size_t advertised_ = 0;     // channels [0, advertised_) were advertised to it
-  std::string out_;                // what is being written
+  std::deque<std::string> texts_;    // serverInfo, advertise, status: before any frame
+  std::deque<std::string> replies_;  // Service Call Responses: before any message frame
+  std::size_t advertised_ = 0;       // channels [0, advertised_) were advertised to it
+  std::string out_;                  // what is being written
   bool out_binary_ = false, writing_ = false, open_ = false, closed_ = false;
+  bool out_message_ = false;  // out_ is a Message Data frame (counted sent or dropped)
 };
 
 void LiveServer::Impl::accept_next() {
@@ -491,13 +578,32 @@ void LiveServer::stop() {
   s.outbox_count = 0;
 }
 
+void LiveServer::add_service(ServiceDefinition definition, ServiceHandler handler) {
+  auto& s = *impl_;
+  std::lock_guard lock(s.registry_mutex);
+  const auto id = static_cast<std::uint32_t>(s.services.size() + 1);
+  s.services.push_back(
+      {{id, std::move(definition.name), std::move(definition.type),
+        std::move(definition.request_schema), std::move(definition.response_schema)},
+       std::move(handler)});
+}
+
+bool LiveServer::wait_for_subscriber(std::chrono::milliseconds timeout) {
+  auto& s = *impl_;
+  std::unique_lock lock(s.registry_mutex);
+  return s.subscribed.wait_for(lock, timeout, [&s] { return s.any_subscription; });
+}
+
 LiveStats LiveServer::stats() const {
   const auto& c = impl_->counters;
   return {.clients = c.clients,
           .messages_sent = c.sent,
           .messages_dropped = c.dropped,
           .bytes_sent = c.bytes,
-          .client_errors = c.errors};
+          .client_errors = c.errors,
+          .pages_served = c.pages,
+          .service_calls = c.calls,
+          .service_failures = c.call_failures};
 }
 
 std::string LiveServer::stats_json() const {
@@ -507,7 +613,10 @@ std::string LiveServer::stats_json() const {
                         {"messages_sent", s.messages_sent},
                         {"messages_dropped", s.messages_dropped},
                         {"bytes_sent", s.bytes_sent},
-                        {"client_errors", s.client_errors}}
+                        {"client_errors", s.client_errors},
+                        {"pages_served", s.pages_served},
+                        {"service_calls", s.service_calls},
+                        {"service_failures", s.service_failures}}
       .dump();
 }
 

@@ -14,6 +14,13 @@ void append_le(std::string& out, std::uint64_t value, int bytes) {
   for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
 }
 
+std::uint64_t read_le(std::string_view bytes) {
+  std::uint64_t value = 0;
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    value |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(bytes[i])) << (8 * i);
+  return value;
+}
+
 // A JSON number that is a whole uint32, else nothing.
 std::optional<std::uint32_t> as_uint32(const json& j) {
   if (j.is_number_unsigned() && j.get<std::uint64_t>() <= std::numeric_limits<std::uint32_t>::max())
@@ -69,13 +76,12 @@ std::string message_data_frame(std::uint32_t subscription_id, std::uint64_t time
   return out;
 }
 
-std::string server_info_json(std::string_view name, std::string_view session_id) {
-  return json{{"op", "serverInfo"},
-              {"name", name},
-              {"capabilities", json::array()},
-              {"supportedEncodings", json::array()},
-              {"metadata", json::object()},
-              {"sessionId", session_id}}
+std::string server_info_json(std::string_view name, std::string_view session_id, bool services) {
+  const json capabilities = services ? json::array({kServicesCapability}) : json::array();
+  const json encodings = services ? json::array({"json"}) : json::array();
+  return json{{"op", "serverInfo"},           {"name", name},
+              {"capabilities", capabilities}, {"supportedEncodings", encodings},
+              {"metadata", json::object()},   {"sessionId", session_id}}
       .dump();
 }
 
@@ -98,6 +104,67 @@ std::string status_json(StatusLevel level, std::string_view message) {
       -1, ' ', false, json::error_handler_t::replace);
 }
 
+std::string advertise_services_json(const std::vector<ServiceInfo>& services) {
+  json list = json::array();
+  for (const auto& s : services) {
+    const auto definition = [&](const std::string& suffix, const std::string& schema) {
+      return json{{"encoding", "json"},
+                  {"schemaName", s.type + suffix},
+                  {"schemaEncoding", "jsonschema"},
+                  {"schema", schema}};
+    };
+    list.push_back({{"id", s.id},
+                    {"name", s.name},
+                    {"type", s.type},
+                    {"request", definition("_Request", s.request_schema)},
+                    {"response", definition("_Response", s.response_schema)},
+                    {"requestSchema", s.request_schema},
+                    {"responseSchema", s.response_schema}});
+  }
+  return json{{"op", "advertiseServices"}, {"services", list}}.dump();
+}
+
+std::string service_call_failure_json(std::uint32_t service_id, std::uint32_t call_id,
+                                      std::string_view message) {
+  return json{{"op", "serviceCallFailure"},
+              {"serviceId", service_id},
+              {"callId", call_id},
+              {"message", message}}
+      .dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string service_call_response_frame(std::uint32_t service_id, std::uint32_t call_id,
+                                        std::string_view encoding, std::string_view payload) {
+  std::string out;
+  out.reserve(1 + 12 + encoding.size() + payload.size());
+  out.push_back(static_cast<char>(kServiceCallResponseOpcode));
+  append_le(out, service_id, 4);
+  append_le(out, call_id, 4);
+  append_le(out, encoding.size(), 4);
+  out.append(encoding);
+  out.append(payload);
+  return out;
+}
+
+std::variant<ServiceCallRequest, BadRequest> parse_client_binary(std::string_view bytes) {
+  if (bytes.empty()) return BadRequest{"an empty binary message"};
+  if (static_cast<std::uint8_t>(bytes[0]) != kServiceCallRequestOpcode)
+    return BadRequest{"binary opcode " + std::to_string(static_cast<std::uint8_t>(bytes[0])) +
+                      " is not accepted (only 2, Service Call Request; no clientPublish)"};
+  constexpr std::size_t kHeader = 1 + 4 + 4 + 4;
+  if (bytes.size() < kHeader)
+    return BadRequest{"a Service Call Request shorter than its 13-byte header"};
+  ServiceCallRequest r;
+  r.service_id = static_cast<std::uint32_t>(read_le(bytes.substr(1, 4)));
+  r.call_id = static_cast<std::uint32_t>(read_le(bytes.substr(5, 4)));
+  const std::uint64_t encoding_length = read_le(bytes.substr(9, 4));
+  if (encoding_length > bytes.size() - kHeader)
+    return BadRequest{"a Service Call Request whose encoding length runs past its end"};
+  r.encoding = std::string(bytes.substr(kHeader, encoding_length));
+  r.payload = std::string(bytes.substr(kHeader + encoding_length));
+  return r;
+}
+
 ClientRequest parse_client_text(std::string_view text) {
   const json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return BadRequest{"not JSON"};
@@ -107,7 +174,8 @@ ClientRequest parse_client_text(std::string_view text) {
   const auto& name = op->get_ref<const std::string&>();
   if (name == "subscribe") return parse_subscribe(j);
   if (name == "unsubscribe") return parse_unsubscribe(j);
-  return BadRequest{"unsupported op '" + name + "' (this server has no optional capability)"};
+  return BadRequest{"unsupported op '" + name +
+                    "' (this server's only optional capability is services)"};
 }
 
 }  // namespace rig::live

@@ -38,6 +38,8 @@ struct RunOptions {
   double record_cameras_hz = 0.0;              //!< camera images into run.mcap [Hz] (0: none)
   //! --live: publish the recording's channels over the Foxglove WebSocket protocol here.
   std::optional<live::ListenAddress> live{};
+  //! --live-wait: wait this long [s, wall] for a viewer to subscribe before the clock starts.
+  double live_wait_s = 0.0;
   //! UDP ports to keep where free (run_folder.hpp: a restarted `rig serve`).
   std::map<std::string, std::uint16_t> preferred_udp_ports{};
 };

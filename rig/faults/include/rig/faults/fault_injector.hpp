@@ -88,6 +88,15 @@ class FaultInjector {
   void add_radio(devices::RadioRelay& relay, const std::vector<std::string>& mav_nodes,
                  const std::string& basestation_node);
 
+  //! A fault asked for while the run goes on (the live view's rig.inject_fault):
+  //! `entry_text` is one entry of a scenario's `faults:` list (JSON, or YAML),
+  //! validated exactly as the scenario's are, `origin` standing for the file in
+  //! messages; without `at_s` or `when` it starts at `now_s`. Its device must be
+  //! in this run (and a camera_disconnect's camera on that MAV). Throws
+  //! firmware_bridge::params::ParameterError saying what is wrong; returns its index.
+  std::size_t inject(const std::string& entry_text, const std::string& origin,
+                     const scenario::Scenario& scenario, double now_s);
+
   //! Faults with no registered target for their kind (device not in this run).
   std::vector<const Fault*> unbound() const;
   //! Evaluates the schedule at `t_s`, applies what changed; returns this step's events.

@@ -97,6 +97,12 @@ class FaultSchedule {
   //! mode; throws firmware_bridge::params::ParameterError naming file and line.
   static FaultSchedule load(const scenario::Scenario& scenario);
 
+  //! Validates one entry as load() does (kind, keys, device, start, parameters)
+  //! against the scenario's vehicles and sensor mode; throws ParameterError.
+  static Fault validate(const scenario::FaultEntry& entry, const scenario::Scenario& scenario);
+  //! Appends a fault during a run (pending until its start); returns its index.
+  std::size_t add(Fault fault);
+
   const std::vector<Fault>& faults() const { return faults_; }
   //! Checks every camera_disconnect on `device` ("mav1/cameras") against the cameras
   //! it carries; throws ParameterError (file, line, `camera`) naming them.

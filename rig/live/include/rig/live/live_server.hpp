@@ -12,13 +12,22 @@
 // WebSocket framing). A client that does not offer the subprotocol is refused
 // (HTTP 400); a bad request is answered with a status message and counted.
 //
+// Services (docs/live.md): add_service() offers one to every client; a Service
+// Call Request is handed to its handler on the I/O thread, whose reply (from
+// any thread, once) goes back as a Service Call Response or serviceCallFailure.
+//
+// The page: a GET that is not a WebSocket upgrade is answered with the
+// viewer page that ships with the rig (web_assets.hpp, rig/live/web/).
+//
 // Latched: a channel of schema foxglove.SceneUpdate (/scene, written once at
 // the start) keeps its last message and sends it to each new subscriber, so a
 // viewer that connects late still gets the scene.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -59,6 +68,24 @@ struct LiveStats {
   std::uint64_t messages_dropped = 0;  //!< not sent: queue full, or still queued at stop()
   std::uint64_t bytes_sent = 0;        //!< WebSocket payload bytes written (text and binary)
   std::uint64_t client_errors = 0;     //!< refused handshakes, bad requests, broken connections
+  std::uint64_t pages_served = 0;      //!< HTTP GETs answered with a file of the page
+  std::uint64_t service_calls = 0;     //!< Service Call Requests handed to a service
+  std::uint64_t service_failures = 0;  //!< of those, answered with serviceCallFailure
+};
+
+//! A service's answer: `ok` with a JSON response, else a failure saying why.
+struct ServiceReply {
+  bool ok = false;
+  std::string text{};  //!< the response JSON, or the failure's message
+};
+//! Sends a call's reply; callable from any thread, once (later calls do nothing).
+using ServiceResponder = std::function<void(ServiceReply)>;
+//! Handles a call on the I/O thread: the request's JSON text, and where the reply goes.
+using ServiceHandler = std::function<void(std::string request_json, ServiceResponder reply)>;
+
+//! A service to offer (advertiseServices): its name, type and JSON schemas.
+struct ServiceDefinition {
+  std::string name{}, type{}, request_schema{}, response_schema{};
 };
 
 class LiveServer final : public record::RecorderTap {
@@ -79,6 +106,14 @@ class LiveServer final : public record::RecorderTap {
   //! Closes every connection and ends the I/O thread; what was still queued
   //! counts as dropped. Idempotent.
   void stop();
+
+  //! Offers a service to every client that connects from now on (call it
+  //! before the run starts; a client already connected is not told).
+  void add_service(ServiceDefinition definition, ServiceHandler handler);
+
+  //! Waits until some client has subscribed to a channel, or `timeout` passed;
+  //! true if one has (`rig run --live-wait`).
+  bool wait_for_subscriber(std::chrono::milliseconds timeout);
 
   //! Counters so far (consistent after stop()).
   LiveStats stats() const;
