@@ -242,9 +242,16 @@ TEST(RigServeLive, PublishesUntilStoppedAndReportsItsClient) {
   EXPECT_EQ(url->rfind("ws://127.0.0.1:", 0), 0u) << *url;
   {
     rig::live::testing::WsTestClient client(port_of(*url), "foxglove.websocket.v1");
-    ASSERT_EQ(client.read_json()["op"], "serverInfo");
+    const json info = client.read_json();
+    ASSERT_EQ(info["op"], "serverInfo");
+    // rig serve runs in real time: it offers rig.inject_fault, advertised before the channels.
+    EXPECT_EQ(info["capabilities"], json::array({"services"}));
+    const json services = client.read_json();
+    ASSERT_EQ(services["op"], "advertiseServices");
+    EXPECT_EQ(services["services"][0]["name"], "rig.inject_fault");
     std::uint32_t truth = 0;
     const json advertise = client.read_json();
+    ASSERT_EQ(advertise["op"], "advertise");
     for (const auto& c : advertise["channels"])
       if (c["topic"] == "/truth/mav1") truth = c["id"];
     ASSERT_NE(truth, 0u);
