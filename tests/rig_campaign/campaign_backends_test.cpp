@@ -338,6 +338,16 @@ TEST(CampaignBackends, ACampaignKilledMidwayResumesWithNoRunLostOrDoneTwice) {
   EXPECT_GE(interrupted, 1) << "the kill came between runs; the test did not test a kill midway";
   EXPECT_LT(starts_before.size(), 6u);
 
+  // A kill after the rig opened its recording leaves run.mcap behind (how soon
+  // depends on the moment): make sure every interrupted folder holds one.
+  const fs::path done_mcap = dir / "runs" / starts_before.begin()->first / "run.mcap";
+  for (const auto& e : fs::directory_iterator(dir / "runs")) {
+    const bool interrupted_here = !fs::exists(e.path() / "run.json") &&
+                                  lines_starting(e.path() / "attempts.log", "start") > 0;
+    if (interrupted_here && !fs::exists(e.path() / "run.mcap"))
+      fs::copy_file(done_mcap, e.path() / "run.mcap");
+  }
+
   const int code =
       run_to_end(rig_campaign({"run", file.string(), "--out", dir.string(), "--jobs", "2"}),
                  base / "resume.log", 240s);
@@ -346,6 +356,12 @@ TEST(CampaignBackends, ACampaignKilledMidwayResumesWithNoRunLostOrDoneTwice) {
   for (const auto& [id, starts] : starts_before)
     EXPECT_EQ(lines_starting(dir / "runs" / id / "attempts.log", "start"), starts)
         << id << " was done before the kill and must not run again";
+  // The resumed attempt replaces what the interrupted one left and ends with a
+  // result: the run is not lost to `rig run` refusing a folder that holds a run.
+  for (const auto& e : fs::directory_iterator(dir / "runs")) {
+    EXPECT_TRUE(fs::exists(e.path() / "result.json"))
+        << e.path().filename() << ": " << read_text(e.path() / "rig.log");
+  }
 }
 
 }  // namespace

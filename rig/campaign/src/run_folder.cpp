@@ -182,8 +182,11 @@ int RunFolder::execute(const ExecOptions& options) const {
   fs::remove(dir_ / "run.json");
   fs::remove(dir_ / "result.json");
   const auto t0 = std::chrono::steady_clock::now();
-  supervisor::ChildProcess rig(
-      {"rig", rig_run_argv(dir_, *spec, options), dir_ / "rig.log", {}, {}});
+  // The folder is the campaign's: an attempt replaces what an interrupted one left
+  // (run.mcap, series, logs), which `rig run` refuses to overwrite without --force.
+  auto argv = rig_run_argv(dir_, *spec, options);
+  argv.emplace_back("--force");
+  supervisor::ChildProcess rig({"rig", std::move(argv), dir_ / "rig.log", {}, {}});
   std::optional<supervisor::ExitStatus> status;
   while (!(status = rig.wait_for(100ms))) {
     if (stop_requested) status = rig.terminate(5000ms);
