@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "rig/supervisor/child_process.hpp"
 
@@ -33,6 +34,16 @@ inline fs::path fresh_dir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
+}
+
+//! `rig run SCENARIO --out OUT` without pictures, cameras at quarter resolution, then `extra`.
+inline std::vector<std::string> quick_run_argv(const fs::path& rig, const fs::path& scenario,
+                                               const fs::path& out,
+                                               const std::vector<std::string>& extra) {
+  std::vector<std::string> argv = {rig.string(),    "run", scenario.string(), "--out", out.string(),
+                                   "--plot-script", "",    "--camera-scale",  "0.25"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
 }
 
 // The URL in RUN/live.json once the rig wrote it (renamed into place, so whole).

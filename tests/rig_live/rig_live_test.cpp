@@ -41,19 +41,9 @@ const fs::path kScenario = kSource / "tests/rig_app/data/c1_landing_short.yaml";
 const fs::path kClientDir = kSource / "tests/rig_live/ws_client";
 
 std::vector<std::string> rig_argv(const fs::path& out, bool live) {
-  std::vector<std::string> argv = {(kBinary / "bin/rig").string(),
-                                   "run",
-                                   kScenario.string(),
-                                   "--out",
-                                   out.string(),
-                                   "--plot-script",
-                                   "",
-                                   "--camera-scale",
-                                   "0.25",
-                                   "--record-cameras",
-                                   "5"};
-  if (live) argv.insert(argv.end(), {"--live", "127.0.0.1:0"});
-  return argv;
+  std::vector<std::string> extra = {"--record-cameras", "5"};
+  if (live) extra.insert(extra.end(), {"--live", "127.0.0.1:0"});
+  return quick_run_argv(kBinary / "bin/rig", kScenario, out, extra);
 }
 
 std::uint16_t port_of(const std::string& url) {

@@ -34,19 +34,8 @@ const fs::path kBinary = HILRIG_TEST_BINARY_DIR;
 const fs::path kScenario = kSource / "tests/rig_app/data/c1_landing_short.yaml";
 
 std::vector<std::string> rig_run(const fs::path& out, std::vector<std::string> extra) {
-  std::vector<std::string> argv = {(kBinary / "bin/rig").string(),
-                                   "run",
-                                   kScenario.string(),
-                                   "--out",
-                                   out.string(),
-                                   "--plot-script",
-                                   "",
-                                   "--camera-scale",
-                                   "0.25",
-                                   "--live",
-                                   "127.0.0.1:0"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return argv;
+  extra.insert(extra.begin(), {"--live", "127.0.0.1:0"});
+  return quick_run_argv(kBinary / "bin/rig", kScenario, out, extra);
 }
 
 // (t [s], x, y) of every /truth/mav1 message of run.mcap.
