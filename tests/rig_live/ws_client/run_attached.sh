@@ -9,6 +9,8 @@
 # RUN/live.json (the run folder is --out's, which must be given), attaches
 # live_client.mjs (its messages go to RUN.live-messages.jsonl, its summary to
 # RUN.live-client.json) and exits with the rig's exit code. Needs scripts/setup.
+# CLIENT_NICE=N runs the client at that niceness: with 19 it takes only the CPU
+# the rig and the autonomy leave idle, as a viewer on another machine would.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../.." && pwd)"
@@ -30,7 +32,7 @@ for _ in $(seq 600); do
   sleep 0.05
 done
 url=$(sed -n 's/.*"url": *"\([^"]*\)".*/\1/p' "$out/live.json")
-node "$here/live_client.mjs" "$url" "$out.live-messages.jsonl" '/*' >"$out.live-client.json" &
+nice -n "${CLIENT_NICE:-0}" node "$here/live_client.mjs" "$url" "$out.live-messages.jsonl" '/*' >"$out.live-client.json" &
 client=$!
 code=0
 wait "$rig" || code=$?
