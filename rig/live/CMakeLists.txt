@@ -13,7 +13,7 @@ add_custom_command(
   COMMENT "Embedding the live view's page")
 hilrig_module(NAME rig_live
   SOURCES src/ws_protocol.cpp src/live_server.cpp ${web_source}
-  DEPENDS rig_record firmware_bridge_params Threads::Threads
+  DEPENDS rig_record firmware_bridge_bytes firmware_bridge_params Threads::Threads
   PRIVATE_DEPENDS Boost::headers nlohmann_json::nlohmann_json)
 # Asio's handler recycling uses std::atomic_thread_fence, which GCC warns is
 # invisible to ThreadSanitizer (-Wtsan); the warning is Asio's, not ours.

@@ -1,8 +1,11 @@
 #include "rig/live/ws_protocol.hpp"
 
+#include <concepts>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
+
+#include "firmware_bridge/bytes/little_endian.hpp"
 
 namespace rig::live {
 
@@ -10,15 +13,17 @@ using nlohmann::json;
 
 namespace {
 
-void append_le(std::string& out, std::uint64_t value, int bytes) {
-  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xFF));
+// The project's little-endian codec (firmware_bridge/bytes) on std::string bytes.
+template <std::integral T>
+void append_le(std::string& out, T value) {
+  std::uint8_t bytes[sizeof(T)];
+  firmware_bridge::bytes::store_le(bytes, value);
+  out.append(reinterpret_cast<const char*>(bytes), sizeof(T));
 }
 
-std::uint64_t read_le(std::string_view bytes) {
-  std::uint64_t value = 0;
-  for (std::size_t i = 0; i < bytes.size(); ++i)
-    value |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(bytes[i])) << (8 * i);
-  return value;
+std::uint32_t load_u32_le(std::string_view bytes, std::size_t at) {
+  return firmware_bridge::bytes::load_le<std::uint32_t>(
+      reinterpret_cast<const std::uint8_t*>(bytes.data() + at));
 }
 
 // A JSON number that is a whole uint32, else nothing.
@@ -70,8 +75,8 @@ std::string message_data_frame(std::uint32_t subscription_id, std::uint64_t time
   std::string out;
   out.reserve(kMessageDataHeaderBytes + payload.size());
   out.push_back(static_cast<char>(kMessageDataOpcode));
-  append_le(out, subscription_id, 4);
-  append_le(out, timestamp_ns, 8);
+  append_le(out, subscription_id);
+  append_le(out, timestamp_ns);
   out.append(payload);
   return out;
 }
@@ -138,9 +143,9 @@ std::string service_call_response_frame(std::uint32_t service_id, std::uint32_t 
   std::string out;
   out.reserve(1 + 12 + encoding.size() + payload.size());
   out.push_back(static_cast<char>(kServiceCallResponseOpcode));
-  append_le(out, service_id, 4);
-  append_le(out, call_id, 4);
-  append_le(out, encoding.size(), 4);
+  append_le(out, service_id);
+  append_le(out, call_id);
+  append_le(out, static_cast<std::uint32_t>(encoding.size()));
   out.append(encoding);
   out.append(payload);
   return out;
@@ -155,9 +160,9 @@ std::variant<ServiceCallRequest, BadRequest> parse_client_binary(std::string_vie
   if (bytes.size() < kHeader)
     return BadRequest{"a Service Call Request shorter than its 13-byte header"};
   ServiceCallRequest r;
-  r.service_id = static_cast<std::uint32_t>(read_le(bytes.substr(1, 4)));
-  r.call_id = static_cast<std::uint32_t>(read_le(bytes.substr(5, 4)));
-  const std::uint64_t encoding_length = read_le(bytes.substr(9, 4));
+  r.service_id = load_u32_le(bytes, 1);
+  r.call_id = load_u32_le(bytes, 5);
+  const std::uint64_t encoding_length = load_u32_le(bytes, 9);
   if (encoding_length > bytes.size() - kHeader)
     return BadRequest{"a Service Call Request whose encoding length runs past its end"};
   r.encoding = std::string(bytes.substr(kHeader, encoding_length));
