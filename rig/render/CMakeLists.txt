@@ -6,6 +6,7 @@ hilrig_module(NAME rig_render
     src/camera_config.cpp
     src/appearance.cpp
     src/scene.cpp
+    src/treasure_hunt.cpp
     src/renderer.cpp
     src/sensor_effects.cpp
     src/camera_faults.cpp

@@ -1,6 +1,7 @@
 hilrig_test(NAME rig_render_test
   SOURCES projection_test.cpp pattern_visibility_test.cpp sensor_effects_test.cpp
           appearance_test.cpp camera_faults_test.cpp render_paths_test.cpp render_golden_test.cpp
+          shadow_test.cpp held_disk_test.cpp treasure_hunt_test.cpp
   DEPENDS rig_render test_support ${OpenCV_LIBS} opencv_calib3d
   LABELS unit)
 # cv::fisheye and cv::projectPoints (calib3d) are the independent truth for the lens models;

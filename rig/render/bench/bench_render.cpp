@@ -8,15 +8,22 @@
 // "frame" adds the sensor (exposure, vignetting, noise, quantisation), fused into
 // the ray casting pass as CameraDevice runs it; "frame_landing_pair" is one bottom and
 // one front frame (its fps counts both). picking_colour is the RGB camera.
+// "frame_picking_colour_treasure_hunt" is the picking camera searching a Challenge 3 scene
+// at 4 m (tools/treasure_hunt_example.hpp: 13 disks, three of them on moving bases, two
+// orange objects, the drop box, the start zone's corner, two other MAVs; the shadows of all
+// three MAVs), "_held" the same carrying a disk under the gripper (a sixth of the image).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
+#include "../tools/treasure_hunt_example.hpp"
 #include "rig/render/renderer.hpp"
 #include "rig/render/sensor_effects.hpp"
+#include "rig/render/treasure_hunt.hpp"
 
 namespace {
 
@@ -110,6 +117,64 @@ void BM_frame_landing_pair_mono(benchmark::State& state) {
                                              benchmark::Counter::kIsRate);
 }
 
+// A Challenge 3 scene around `kC3Centre` over the tangent of the figure eight, next to the
+// start zone's corner, with the arena's sun (60 deg elevation).
+const Eigen::Vector2d kC3Centre(-6.0, -9.0);
+
+struct TreasureHuntFixture {
+  GroundAppearance ground = load_ground_appearance(models() / "render" / "arena_appearance.yaml");
+  TreasureHuntLook look = load_treasure_hunt_look(models() / "render" / "treasure_hunt_scene.yaml");
+  Scene scene;
+  TreasureHuntFixture() { example::add_treasure_hunt_example(scene, ground, look, kC3Centre, 4.0); }
+};
+
+// Searching at 4 m, sweeping 3 m to and fro across the layout at 0.6 m/s (a frame every
+// 25 ms), turning slowly, tilted a few degrees.
+Pose treasure_hunt_pose_at(int frame) {
+  const double t = frame * 0.025;
+  const double phase = std::fmod(t, 10.0);
+  const double across = 0.6 * (phase < 5.0 ? phase - 2.5 : 7.5 - phase);
+  Pose p;
+  p.p_world_m = Eigen::Vector3d(kC3Centre.x() + 0.3 * std::sin(0.5 * t), kC3Centre.y() + across,
+                                4.0 + 0.1 * std::sin(t));
+  p.q_world_body = Eigen::AngleAxisd(0.2 + 0.03 * t, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(0.06 * std::cos(0.7 * t), Eigen::Vector3d::UnitY()) *
+                   Eigen::AngleAxisd(0.04 * std::sin(0.9 * t), Eigen::Vector3d::UnitX());
+  return p;
+}
+
+void run_treasure_hunt(benchmark::State& state, bool held) {
+  static TreasureHuntFixture fixture;
+  const auto camera = load_camera_config(models() / "cameras" / "picking_colour.yaml");
+  Renderer renderer(camera, fixture.ground);
+  SensorSimulator sensor(camera, 1);
+  Image image;
+  FrameTruth truth;
+  Scene scene;
+  int frame = 0;
+  for (auto _ : state) {
+    const Pose pose = treasure_hunt_pose_at(frame++ % 400);
+    scene = fixture.scene;  // the own MAV's shadow and held disk move with it
+    add_mav_shadow(scene, pose.p_world_m, fixture.look.mav_diameter_m);
+    if (held) add_treasure_held_disk(scene, fixture.look, DiskColour::blue, pose);
+    sensor.advance(0.025);
+    const FrameExposure exposure =
+        sensor.begin_frame(renderer.width(), renderer.height(), renderer.channels(), image, truth);
+    renderer.render(scene, pose, exposure, image);
+    benchmark::DoNotOptimize(image.data.data());
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["primitives"] = static_cast<double>(scene.patches.size() + scene.walls.size());
+}
+
+void BM_frame_picking_colour_treasure_hunt(benchmark::State& s) {
+  run_treasure_hunt(s, false);
+}
+void BM_frame_picking_colour_treasure_hunt_held(benchmark::State& s) {
+  run_treasure_hunt(s, true);
+}
+
 // With --benchmark_repetitions the fastest repetition is reported too: on a shared
 // machine it is the figure least disturbed by other processes.
 double min_of(const std::vector<double>& v) {
@@ -160,6 +225,15 @@ BENCHMARK(BM_frame_picking_colour_rgb)
     ->UseRealTime()
     ->ComputeStatistics("min", min_of);
 BENCHMARK(BM_frame_landing_pair_mono)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+
+BENCHMARK(BM_frame_picking_colour_treasure_hunt)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_frame_picking_colour_treasure_hunt_held)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->ComputeStatistics("min", min_of);

@@ -190,8 +190,10 @@ void ground_pass_portable(int m, const float* __restrict rx, const float* __rest
 
 // The ground pass for `channels` with or without the marking texels.
 GroundPassFunction ground_pass_for(int channels, bool marks, bool avx2) {
-  if (channels == 3)
+  if (channels == 3 && marks)
     return avx2 ? ground_pass_avx2<false, true> : ground_pass_portable<false, true>;
+  if (channels == 3)
+    return avx2 ? ground_pass_avx2<false, false> : ground_pass_portable<false, false>;
   if (marks) return avx2 ? ground_pass_avx2<true, true> : ground_pass_portable<true, true>;
   return avx2 ? ground_pass_avx2<true, false> : ground_pass_portable<true, false>;
 }
@@ -483,27 +485,156 @@ __attribute__((target("avx2"), always_inline)) inline int shade_unobstructed_row
   return glints;
 }
 
-// shade_unobstructed_row_mono_avx2 for a row whose lanes `open` says (primitives cover
+// Colour radiance of each lane's paint index (one byte per lane), channel c.
+__attribute__((target("avx2"))) __m256i palette_channel_avx2(const GroundShading& s,
+                                                             std::uint64_t paint_bytes, int c) {
+  alignas(32) std::int32_t radiance[8];
+  for (int j = 0; j < 8; ++j) radiance[j] = s.palette[(paint_bytes >> (8 * j)) & 0xffu][c];
+  return _mm256_load_si256(reinterpret_cast<const __m256i*>(radiance));
+}
+
+// The pshufb masks that interleave three vectors of eight 16-bit channels (red, green,
+// blue) into 24 words r0 g0 b0 r1 ...: kInterleave[o][c] moves channel c's words into
+// output vector o (words 8 o .. 8 o + 7), zeroing the others.
+struct InterleaveMasks {
+  alignas(16) std::uint8_t bytes[3][3][16];
+};
+constexpr InterleaveMasks make_interleave_masks() {
+  InterleaveMasks m{};
+  for (int o = 0; o < 3; ++o) {
+    for (int c = 0; c < 3; ++c) {
+      for (int word = 0; word < 8; ++word) {
+        const int n = 8 * o + word, pixel = n / 3;
+        const bool mine = n % 3 == c;
+        m.bytes[o][c][2 * word] = mine ? static_cast<std::uint8_t>(2 * pixel) : 0x80;
+        m.bytes[o][c][2 * word + 1] = mine ? static_cast<std::uint8_t>(2 * pixel + 1) : 0x80;
+      }
+    }
+  }
+  return m;
+}
+constexpr InterleaveMasks kInterleave = make_interleave_masks();
+
+// A colour row no primitive can reach, eight lanes at a time with AVX2: outside the lens,
+// sky, paint and sand per channel, interleaved into RGB words, then the glints of facet
+// lanes one by one; a row's tail goes through shade_unobstructed. The bytes are those of
+// the portable path (integer arithmetic, as shade_ground's). Returns the glint count.
+template <bool kPaint>
+__attribute__((target("avx2"), always_inline)) inline int shade_unobstructed_row_rgb_avx2(
+    int m, const GroundShading& s, const GroundPassRow& g, const std::uint8_t* valid,
+    std::uint16_t* dst, Label* labels) {
+  const __m256i zero = _mm256_setzero_si256();
+  const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+  const __m256i sand_scale = _mm256_set1_epi32(static_cast<int>(s.sand_scale));
+  const __m256i byte_mask = _mm256_set1_epi32(0xff), word_mask = _mm256_set1_epi32(0xffff);
+  const __m256i sky[3] = {_mm256_set1_epi32(s.sky[0]), _mm256_set1_epi32(s.sky[1]),
+                          _mm256_set1_epi32(s.sky[2])};
+  int glints = 0;
+  int k = 0;
+  for (; k + 8 <= m; k += 8) {
+    std::uint64_t valid_bytes;
+    std::memcpy(&valid_bytes, valid + k, sizeof valid_bytes);
+    const __m256i lane_valid = _mm256_cmpgt_epi32(
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(valid_bytes))), zero);
+    const __m256i hit_ground = _mm256_and_si256(
+        lane_valid, _mm256_castps_si256(_mm256_cmp_ps(_mm256_loadu_ps(g.t + k), inf, _CMP_LT_OQ)));
+    const std::uint64_t paint_bytes = kPaint ? group_paint_avx2(s, g, k, hit_ground) : 0;
+    const __m256i has_paint = _mm256_cmpgt_epi32(
+        _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(paint_bytes))), zero);
+    // Scalar loads, as for mono (every index is within the texture).
+    const int* index = g.sand + k;
+    const std::uint32_t* rgb = s.sand_rgb;
+    const __m256i texel =
+        _mm256_setr_epi32(static_cast<int>(rgb[index[0]]), static_cast<int>(rgb[index[1]]),
+                          static_cast<int>(rgb[index[2]]), static_cast<int>(rgb[index[3]]),
+                          static_cast<int>(rgb[index[4]]), static_cast<int>(rgb[index[5]]),
+                          static_cast<int>(rgb[index[6]]), static_cast<int>(rgb[index[7]]));
+    // Paint covers a facet, as in shade_ground.
+    const __m256i facet = _mm256_andnot_si256(
+        has_paint,
+        _mm256_and_si256(_mm256_cmpgt_epi32(_mm256_srli_epi32(texel, 24), zero), hit_ground));
+    __m128i words[3];
+    for (int c = 0; c < 3; ++c) {
+      const __m256i channel = _mm256_and_si256(_mm256_srli_epi32(texel, 8 * c), byte_mask);
+      // Truncated to 16 bits as the scalar cast does, then packed without saturating.
+      const __m256i sand = _mm256_and_si256(
+          _mm256_srli_epi32(_mm256_mullo_epi32(channel, sand_scale), 8), word_mask);
+      const __m256i ground =
+          paint_bytes ? _mm256_blendv_epi8(sand, palette_channel_avx2(s, paint_bytes, c), has_paint)
+                      : sand;
+      const __m256i value =
+          _mm256_and_si256(lane_valid, _mm256_blendv_epi8(sky[c], ground, hit_ground));
+      words[c] =
+          _mm256_castsi256_si128(_mm256_permute4x64_epi64(_mm256_packus_epi32(value, value), 0x08));
+    }
+    for (int o = 0; o < 3; ++o) {
+      auto mask = [&](int c) {
+        return _mm_load_si128(reinterpret_cast<const __m128i*>(kInterleave.bytes[o][c]));
+      };
+      const __m128i out = _mm_or_si128(
+          _mm_or_si128(_mm_shuffle_epi8(words[0], mask(0)), _mm_shuffle_epi8(words[1], mask(1))),
+          _mm_shuffle_epi8(words[2], mask(2)));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + 3 * k + 8 * o), out);
+    }
+    // Facet lanes add their glint over the sand, as shade_ground does.
+    const int facet_bits = _mm256_movemask_ps(_mm256_castsi256_ps(facet));
+    for (int bits = facet_bits; bits; bits &= bits - 1) {
+      const int j = k + std::countr_zero(static_cast<unsigned>(bits));
+      glints += shade_glint<3>(s.facet_normals[s.sand_rgb[g.sand[j]] >> 24], s.sun, g.dx[j],
+                               g.dy[j], g.dz[j], s.cos_glint, s.glint_radiance, dst + 3 * j);
+    }
+    if (labels) {
+      const int valid_bits = _mm256_movemask_ps(_mm256_castsi256_ps(lane_valid));
+      const int ground_bits = _mm256_movemask_ps(_mm256_castsi256_ps(hit_ground));
+      const int paint_bits = _mm256_movemask_ps(_mm256_castsi256_ps(has_paint));
+      for (int j = 0; j < 8; ++j) {
+        labels[k + j] = !(valid_bits >> j & 1)   ? Label::outside_lens
+                        : (paint_bits >> j & 1)  ? Label::marking
+                        : (ground_bits >> j & 1) ? Label::ground
+                                                 : Label::sky;
+      }
+    }
+  }
+  for (; k < m; ++k) {
+    const Label label = shade_unobstructed<3>(s, g, valid, k, dst + 3 * k, glints);
+    if (labels) labels[k] = label;
+  }
+  return glints;
+}
+
+// The unobstructed row of kChannels (1: mono, 3: colour) with or without paint lookups.
+template <int kChannels, bool kPaint>
+__attribute__((target("avx2"), always_inline)) inline int shade_unobstructed_row_avx2(
+    int m, const GroundShading& s, const GroundPassRow& g, const std::uint8_t* valid,
+    std::uint16_t* dst, Label* labels) {
+  if constexpr (kChannels == 1) {
+    return shade_unobstructed_row_mono_avx2<kPaint>(m, s, g, valid, dst, labels);
+  } else {
+    return shade_unobstructed_row_rgb_avx2<kPaint>(m, s, g, valid, dst, labels);
+  }
+}
+
+// shade_unobstructed_row_avx2 for a row whose lanes `open` says (primitives cover
 // the others). Returns the glint count.
-__attribute__((target("avx2"))) int shade_open_row_mono_avx2(bool paint, int m,
-                                                             const GroundShading& s,
-                                                             const GroundPassRow& g,
-                                                             const std::uint8_t* open,
-                                                             std::uint16_t* dst, Label* labels) {
-  return paint ? shade_unobstructed_row_mono_avx2<true>(m, s, g, open, dst, labels)
-               : shade_unobstructed_row_mono_avx2<false>(m, s, g, open, dst, labels);
+template <int kChannels>
+__attribute__((target("avx2"))) int shade_open_row_avx2(bool paint, int m, const GroundShading& s,
+                                                        const GroundPassRow& g,
+                                                        const std::uint8_t* open,
+                                                        std::uint16_t* dst, Label* labels) {
+  return paint ? shade_unobstructed_row_avx2<kChannels, true>(m, s, g, open, dst, labels)
+               : shade_unobstructed_row_avx2<kChannels, false>(m, s, g, open, dst, labels);
 }
 
 // Every row of a tile no primitive can reach, one call per tile: `dst` and `labels` (null:
 // none) point at the tile's first pixel, rows `stride` pixels apart. Returns the glint count.
-template <bool kPaint>
-__attribute__((target("avx2"))) int shade_unobstructed_tile_mono_avx2(
+template <int kChannels, bool kPaint>
+__attribute__((target("avx2"))) int shade_unobstructed_tile_avx2(
     int rows, int m, const GroundShading& s, const GroundPassTile& g, const std::uint8_t* valid,
     std::uint16_t* dst, Label* labels, std::size_t stride) {
   int glints = 0;
   for (int y = 0; y < rows; ++y) {
-    glints += shade_unobstructed_row_mono_avx2<kPaint>(
-        m, s, g.row(y), valid + y * Renderer::kTileWidth, dst + y * stride,
+    glints += shade_unobstructed_row_avx2<kChannels, kPaint>(
+        m, s, g.row(y), valid + y * Renderer::kTileWidth, dst + y * stride * kChannels,
         labels ? labels + y * stride : nullptr);
   }
   return glints;
@@ -695,12 +826,90 @@ __attribute__((target("avx2"))) int nearest_hits_avx2(const PrimitiveList& p,
   return hit_bits;
 }
 
-// A mono row that primitives may reach, with AVX2: each lane's nearest hit, the open lanes
+// What the shadow pass needs: the frame's shadow casters, the sun's slope and the
+// ground's shading in and out of the shadows.
+struct ShadowPass {
+  const detail::ShadowDisk* disks;
+  float kx, ky;  // sun x / sun z, sun y / sun z: towards the sun, x and y per metre of height
+  const GroundShading* lit;     // the tile's ground shading (what the row was shaded with)
+  const GroundShading* shaded;  // the same under the sky alone, without glints
+};
+
+// Whether field point (x, y, z) is in the shadow of one of the casters in `mask`: its ray
+// towards the sun meets the caster's height within the caster's disk.
+bool in_shadow(const ShadowPass& sp, std::uint32_t mask, float x, float y, float z) {
+  for (std::uint32_t bits = mask; bits; bits &= bits - 1) {
+    const detail::ShadowDisk& d = sp.disks[std::countr_zero(bits)];
+    const float rise = d.z - z;
+    if (!(rise > 0.f)) continue;
+    const float ex = x + rise * sp.kx - d.cx, ey = y + rise * sp.ky - d.cy;
+    if (ex * ex + ey * ey <= d.r2) return true;
+  }
+  return false;
+}
+
+// Darkens the shaded row's pixels that lie in a shadow of the casters in `mask` to what the
+// sky alone lights: a primitive takes its shadow radiance, the ground is shaded again
+// without the sun (a glint there goes out, and leaves the count) and labelled shadow.
+// Scalar and the same for every kernel, after the row is complete; returns the change of
+// the glint count (zero or negative).
+template <int kChannels>
+__attribute__((noinline)) int shade_shadows(const ShadowPass& sp, std::uint32_t mask,
+                                            const PrimitiveList& prims, const GroundPassRow& g,
+                                            int m, const int* hits, const bool* backs,
+                                            const std::uint8_t* valid, std::uint16_t* dst,
+                                            Label* labels) {
+  int glints = 0;
+  for (int k = 0; k < m; ++k) {
+    if (!valid[k]) continue;
+    std::uint16_t* px = dst + k * kChannels;
+    if (hits[k] >= 0) {
+      const detail::RenderPrimitive& q = prims.primitives[hits[k]];
+      const std::uint32_t q_mask = mask & q.shadow_bits;
+      if (!q_mask) continue;
+      float t;
+      if (q.wall) {
+        t = (q.nx * (q.cx - prims.ox) + q.ny * (q.cy - prims.oy)) /
+            (q.nx * g.dx[k] + q.ny * g.dy[k]);
+      } else {
+        t = (q.z - prims.oz) / g.dz[k];
+      }
+      if (!in_shadow(sp, q_mask, prims.ox + t * g.dx[k], prims.oy + t * g.dy[k],
+                     prims.oz + t * g.dz[k])) {
+        continue;
+      }
+      const std::uint16_t* r = backs[k] ? q.shadow_radiance_back : q.shadow_radiance;
+      for (int c = 0; c < kChannels; ++c) px[c] = r[c];
+      continue;
+    }
+    const float t = g.t[k];
+    if (!(t < std::numeric_limits<float>::infinity())) continue;  // sky
+    if (!in_shadow(sp, mask, prims.ox + t * g.dx[k], prims.oy + t * g.dy[k], 0.f)) continue;
+    const GroundShading& lit = *sp.lit;
+    const bool facet = kChannels == 1 ? (lit.sand_mono[g.sand[k]] & 1u) != 0
+                                      : (lit.sand_rgb[g.sand[k]] >> 24) != 0;
+    if (facet) {  // the glint this pixel may have counted when it was lit
+      std::uint16_t lit_px[kChannels];
+      int counted = 0;
+      shade_ground<kChannels>(lit, g, k, lit_px, counted);
+      glints -= counted;
+    }
+    int none = 0;
+    shade_ground<kChannels>(*sp.shaded, g, k, px, none);
+    if (labels) labels[k] = Label::shadow;
+  }
+  return glints;
+}
+
+// A row that primitives may reach, with AVX2: each lane's nearest hit, the open lanes
 // shaded as an unobstructed row (covered lanes count as outside the lens there), then the
-// primitives painted over. Adds the ray-primitive tests to `tests`; returns the glint count.
-__attribute__((target("avx2"))) int shade_row_with_primitives_mono_avx2(
+// primitives painted over, then the shadows of the casters in `shadow_mask`. Adds the
+// ray-primitive tests to `tests`; returns the glint count.
+template <int kChannels>
+__attribute__((target("avx2"))) int shade_row_with_primitives_avx2(
     bool paint, int m, const GroundShading& s, const PrimitiveList& prims, const GroundPassRow& g,
-    const std::uint8_t* valid, std::uint16_t* dst, Label* labels, int& tests) {
+    const std::uint8_t* valid, std::uint16_t* dst, Label* labels, int& tests,
+    const ShadowPass& shadows, std::uint32_t shadow_mask) {
   int hits[Renderer::kTileWidth];
   bool backs[Renderer::kTileWidth];
   std::uint32_t hit_bits = 0;  // bit k: lane k hits a primitive
@@ -719,13 +928,18 @@ __attribute__((target("avx2"))) int shade_row_with_primitives_mono_avx2(
     valid_lanes += valid[k];
   }
   tests += prims.count * valid_lanes;
-  const int glints = shade_open_row_mono_avx2(paint, m, s, g, open, dst, labels);
+  const int glints = shade_open_row_avx2<kChannels>(paint, m, s, g, open, dst, labels);
   for (std::uint32_t bits = hit_bits; bits; bits &= bits - 1) {
     const int k = std::countr_zero(bits);
     if (!valid[k]) continue;
     const detail::RenderPrimitive& q = prims.primitives[hits[k]];
-    dst[k] = backs[k] ? q.radiance_back[0] : q.radiance[0];
+    const std::uint16_t* r = backs[k] ? q.radiance_back : q.radiance;
+    for (int c = 0; c < kChannels; ++c) dst[k * kChannels + c] = r[c];
     if (labels) labels[k] = q.label;
+  }
+  if (shadow_mask) {
+    return glints + shade_shadows<kChannels>(shadows, shadow_mask, prims, g, m, hits, backs, valid,
+                                             dst, labels);
   }
   return glints;
 }
@@ -880,45 +1094,175 @@ struct PrimitiveReach {
   }
 };
 
+namespace {
+// The reach of primitive q from the camera (field frame; Rt: optical <- world).
+PrimitiveReach reach_of(const detail::RenderPrimitive& q, const Eigen::Matrix3f& Rt,
+                        const Eigen::Matrix3d& Rt_d, const Eigen::Vector3f& camera) {
+  const Eigen::Vector3f v = Rt * (Eigen::Vector3f(q.bound_x, q.bound_y, q.bound_z) - camera);
+  const float dist = v.norm();
+  PrimitiveReach p;
+  p.everywhere = dist <= q.bound_radius * 1.001f + 1e-4f;
+  p.sin_b = p.everywhere ? 1.f : q.bound_radius / dist;
+  p.cos_b = std::sqrt(std::max(0.f, 1.f - p.sin_b * p.sin_b));
+  p.half_b = std::asin(std::min(1.f, p.sin_b));
+  p.dir = p.everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
+  p.outline = outline_planes(q, Rt_d, camera.cast<double>());
+  return p;
+}
+}  // namespace
+
+template <typename Reach, typename F>
+void Renderer::for_each_reached_tile(const Reach& reach, F&& f) const {
+  // Groups of tiles first: most primitives reach few of them.
+  for (int gy = 0; gy < groups_y_; ++gy) {
+    for (int gx = 0; gx < groups_x_; ++gx) {
+      const TileCone& group = tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx];
+      if (group.empty || !reach.reaches(group)) continue;
+      const int ty1 = std::min(tiles_y_, (gy + 1) * kGroupTiles);
+      const int tx1 = std::min(tiles_x_, (gx + 1) * kGroupTiles);
+      for (int ty = gy * kGroupTiles; ty < ty1; ++ty) {
+        for (int tx = gx * kGroupTiles; tx < tx1; ++tx) {
+          const std::size_t t = static_cast<std::size_t>(ty) * tiles_x_ + tx;
+          if (!tiles_[t].empty && reach.reaches(tiles_[t])) f(t);
+        }
+      }
+    }
+  }
+}
+
 void Renderer::cull_tiles(const Eigen::Matrix3f& R, const Eigen::Vector3f& camera,
                           std::size_t prim_count) {
   std::fill(tile_counts_.begin(), tile_counts_.end(), std::uint8_t{0});
   const Eigen::Matrix3f Rt = R.transpose();
   const Eigen::Matrix3d Rt_d = Rt.cast<double>();
   for (std::size_t k = 0; k < prim_count; ++k) {
-    const Primitive& q = primitives_[k];
-    const Eigen::Vector3f v = Rt * (Eigen::Vector3f(q.bound_x, q.bound_y, q.bound_z) - camera);
-    const float dist = v.norm();
-    PrimitiveReach p;
-    p.everywhere = dist <= q.bound_radius * 1.001f + 1e-4f;
-    p.sin_b = p.everywhere ? 1.f : q.bound_radius / dist;
-    p.cos_b = std::sqrt(std::max(0.f, 1.f - p.sin_b * p.sin_b));
-    p.half_b = std::asin(std::min(1.f, p.sin_b));
-    p.dir = p.everywhere ? Eigen::Vector3f(0, 0, 1) : Eigen::Vector3f(v / dist);
-    p.outline = outline_planes(q, Rt_d, camera.cast<double>());
-    // Groups of tiles first: most primitives reach few of them.
-    for (int gy = 0; gy < groups_y_; ++gy) {
-      for (int gx = 0; gx < groups_x_; ++gx) {
-        const TileCone& group = tile_groups_[static_cast<std::size_t>(gy) * groups_x_ + gx];
-        if (group.empty || !p.reaches(group)) continue;
-        const int ty1 = std::min(tiles_y_, (gy + 1) * kGroupTiles);
-        const int tx1 = std::min(tiles_x_, (gx + 1) * kGroupTiles);
-        for (int ty = gy * kGroupTiles; ty < ty1; ++ty) {
-          for (int tx = gx * kGroupTiles; tx < tx1; ++tx) {
-            const std::size_t t = static_cast<std::size_t>(ty) * tiles_x_ + tx;
-            if (tiles_[t].empty || tile_counts_[t] == kAllPrimitives || !p.reaches(tiles_[t])) {
-              continue;
-            }
-            if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
-              tile_counts_[t] = kAllPrimitives;
-            } else {
-              tile_lists_[t * kMaxPrimitivesPerTile + tile_counts_[t]++] =
-                  static_cast<std::uint16_t>(k);
-            }
-          }
-        }
+    for_each_reached_tile(reach_of(primitives_[k], Rt, Rt_d, camera), [&](std::size_t t) {
+      if (tile_counts_[t] == kAllPrimitives) return;
+      if (tile_counts_[t] >= kMaxPrimitivesPerTile) {
+        tile_counts_[t] = kAllPrimitives;
+      } else {
+        tile_lists_[t * kMaxPrimitivesPerTile + tile_counts_[t]++] = static_cast<std::uint16_t>(k);
+      }
+    });
+  }
+}
+
+namespace {
+constexpr float kMinShadowSunZ = 1e-3f;  // a lower sun casts no shadow the renderer draws
+constexpr float kShadowSlack_m = 1e-3f;  // over the float error of the per-pixel test
+
+// Whether the points (x, y, z) all lie well inside the shadow of disk d (the shadow volume
+// is convex: the corners of a flat primitive decide for all of it).
+bool wholly_in_shadow(const detail::ShadowDisk& d, float kx, float ky, const float (*points)[3],
+                      int count, float extra_radius) {
+  const float r = std::sqrt(d.r2) - extra_radius - kShadowSlack_m;
+  if (!(r > 0.f)) return false;
+  for (int i = 0; i < count; ++i) {
+    const float rise = d.z - points[i][2];
+    if (!(rise > kShadowSlack_m)) return false;
+    const float ex = points[i][0] + rise * kx - d.cx, ey = points[i][1] + rise * ky - d.cy;
+    if (ex * ex + ey * ey > r * r) return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool Renderer::prepare_shadows(const Scene& scene, const Eigen::Vector3f& sun) {
+  shadows_.clear();
+  if (scene.shadow_casters.empty() || !(sun.z() > kMinShadowSunZ)) return false;
+  for (const ShadowCaster& c : scene.shadow_casters) {
+    if (shadows_.size() == kMaxShadowCasters) break;
+    if (!(c.radius_m > 0.0)) continue;
+    const float r = static_cast<float>(c.radius_m);
+    shadows_.push_back({static_cast<float>(c.centre_world_m.x()),
+                        static_cast<float>(c.centre_world_m.y()),
+                        static_cast<float>(c.centre_world_m.z()), r * r});
+  }
+  if (shadows_.empty()) return false;
+  const float kx = sun.x() / sun.z(), ky = sun.y() / sun.z();
+  // A sphere of radius R casts a shadow of half axes R and R / sun_z = R sqrt(1 + kx^2 + ky^2).
+  const float stretch = std::sqrt(1.f + kx * kx + ky * ky);
+  for (Primitive& q : primitives_) {
+    float corners[4][3];
+    int count = 4;
+    float extra = 0.f;  // a disk: its radius around its centre
+    if (q.wall) {
+      const float bx = q.cx + q.half_x * q.c, by = q.cy + q.half_x * q.s;
+      const float w[4][3] = {
+          {q.cx, q.cy, q.z}, {q.cx, q.cy, q.z_top}, {bx, by, q.z}, {bx, by, q.z_top}};
+      std::memcpy(corners, w, sizeof corners);
+    } else if (q.disk) {
+      corners[0][0] = q.cx;
+      corners[0][1] = q.cy;
+      corners[0][2] = q.z;
+      count = 1;
+      extra = q.half_x;
+    } else {
+      const float sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+      for (int i = 0; i < 4; ++i) {
+        corners[i][0] = q.cx + sx[i] * q.half_x * q.c - sy[i] * q.half_y * q.s;
+        corners[i][1] = q.cy + sx[i] * q.half_x * q.s + sy[i] * q.half_y * q.c;
+        corners[i][2] = q.z;
       }
     }
+    std::uint32_t bits = 0;
+    bool whole = false;
+    for (std::size_t i = 0; i < shadows_.size(); ++i) {
+      const detail::ShadowDisk& d = shadows_[i];
+      if (!(q.bound_z - q.bound_radius < d.z + kShadowSlack_m)) continue;  // above the caster
+      const float rise = d.z - q.bound_z;
+      const float ex = q.bound_x + rise * kx - d.cx, ey = q.bound_y + rise * ky - d.cy;
+      const float reach = std::sqrt(d.r2) + q.bound_radius * stretch + kShadowSlack_m;
+      if (ex * ex + ey * ey > reach * reach) continue;
+      bits |= 1u << i;
+      whole = whole || wholly_in_shadow(d, kx, ky, corners, count, extra);
+    }
+    if (whole) {  // no pixel of it needs the test
+      std::copy(q.shadow_radiance, q.shadow_radiance + 3, q.radiance);
+      std::copy(q.shadow_radiance_back, q.shadow_radiance_back + 3, q.radiance_back);
+      bits = 0;
+    }
+    q.shadow_bits = bits;
+  }
+  return true;
+}
+
+void Renderer::cull_shadows(const Eigen::Matrix3f& R, const Eigen::Vector3f& camera,
+                            const Eigen::Vector3f& sun, std::size_t prim_count) {
+  tile_shadow_.assign(tiles_.size(), 0);
+  const Eigen::Matrix3f Rt = R.transpose();
+  const Eigen::Matrix3d Rt_d = Rt.cast<double>();
+  const float kx = sun.x() / sun.z(), ky = sun.y() / sun.z();
+  for (std::size_t i = 0; i < shadows_.size(); ++i) {
+    const detail::ShadowDisk& d = shadows_[i];
+    if (!(d.z > 0.f)) continue;  // no shadow on the ground
+    // The shadow on the ground is the caster's disk moved along the sun: a disk primitive.
+    Primitive g;
+    g.disk = true;
+    g.cx = d.cx - d.z * kx;
+    g.cy = d.cy - d.z * ky;
+    g.z = 0.f;
+    g.half_x = std::sqrt(d.r2) + kShadowSlack_m;
+    g.half_y = g.half_x * g.half_x;
+    g.bound_x = g.cx;
+    g.bound_y = g.cy;
+    g.bound_z = 0.f;
+    g.bound_radius = g.half_x;
+    const std::uint32_t bit = 1u << i;
+    for_each_reached_tile(reach_of(g, Rt, Rt_d, camera),
+                          [&](std::size_t t) { tile_shadow_[t] |= bit; });
+  }
+  // Shadows on the primitives a tile lists.
+  std::uint32_t any = 0;
+  for (std::size_t k = 0; k < prim_count; ++k) any |= primitives_[k].shadow_bits;
+  if (!any) return;
+  for (std::size_t t = 0; t < tiles_.size(); ++t) {
+    if (tile_counts_[t] == kAllPrimitives) {
+      tile_shadow_[t] |= any;
+      continue;
+    }
+    const std::uint16_t* list = &tile_lists_[t * kMaxPrimitivesPerTile];
+    for (int j = 0; j < tile_counts_[t]; ++j) tile_shadow_[t] |= primitives_[list[j]].shadow_bits;
   }
 }
 
@@ -972,6 +1316,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const Eigen::Vector3f sun = light.sun_direction_world.normalized().cast<float>();
   const float horizontal_light =
       static_cast<float>(light.ambient + light.sun * std::max(0.0f, sun.z()));
+  const float sky_light = static_cast<float>(light.ambient);  // in a shadow: the sky alone
 
   auto radiance_of = [&](const Colour& albedo, float lighting, std::uint16_t* dst) {
     if constexpr (kChannels == 3) {
@@ -996,6 +1341,8 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
     q.half_y = static_cast<float>(q.disk ? p.half_x_m * p.half_x_m : p.half_y_m);
     radiance_of(q.pattern ? scene.pattern->white : p.albedo, horizontal_light, q.radiance);
     if (q.pattern) radiance_of(scene.pattern->black, horizontal_light, q.radiance_back);
+    radiance_of(q.pattern ? scene.pattern->white : p.albedo, sky_light, q.shadow_radiance);
+    if (q.pattern) radiance_of(scene.pattern->black, sky_light, q.shadow_radiance_back);
     q.label = p.label;
     q.bound_x = q.cx;
     q.bound_y = q.cy;
@@ -1024,6 +1371,8 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
     const float sky = static_cast<float>(light.ambient) * kVerticalSkyShare;
     radiance_of(wall.albedo, sky + static_cast<float>(light.sun) * sun_front, q.radiance);
     radiance_of(wall.albedo, sky + static_cast<float>(light.sun) * sun_back, q.radiance_back);
+    radiance_of(wall.albedo, sky, q.shadow_radiance);
+    radiance_of(wall.albedo, sky, q.shadow_radiance_back);
     q.label = wall.label;
     const Eigen::Vector2d mid = (wall.a_world_m + wall.b_world_m) / 2;
     q.bound_x = static_cast<float>(mid.x());
@@ -1035,7 +1384,9 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   }
 
   const std::size_t prim_count = std::min<std::size_t>(primitives_.size(), 65535);
+  const bool shadows = prepare_shadows(scene, sun);
   cull_tiles(R, Eigen::Vector3f(ox, oy, oz), prim_count);
+  if (shadows) cull_shadows(R, Eigen::Vector3f(ox, oy, oz), sun, prim_count);
   const Eigen::Matrix3d R_d = R.cast<double>();
 
   // Ground constants.
@@ -1070,7 +1421,7 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   shading.sun = sun;
   shading.cos_glint = cos_glint;
   shading.glint_radiance = glint_rad;
-  const bool vector_rows = kChannels == 1 && use_avx2_;
+  const bool vector_rows = use_avx2_;
 
   GroundPassInput in{};
   for (int r = 0; r < 3; ++r) {
@@ -1097,6 +1448,24 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
   const GroundPassFunction ground_pass_bare = ground_pass_for(kChannels, false, use_avx2_);
   GroundShading bare_shading = shading;  // the marking grid as if empty: no paint, no lookups
   bare_shading.mark_tiles_x = bare_shading.mark_tiles_y = 0;
+  // The ground in a shadow: the sky's light alone, no glints.
+  std::uint16_t shadow_palette[256][3] = {};
+  if (shadows) {
+    for (std::size_t i = 1; i < marks.palette().size(); ++i) {
+      radiance_of(marks.palette()[i], sky_light, shadow_palette[i]);
+    }
+  }
+  GroundShading shadow_shading = shading, bare_shadow_shading = bare_shading;
+  for (GroundShading* dark : {&shadow_shading, &bare_shadow_shading}) {
+    dark->palette = shadow_palette;
+    dark->sand_scale = static_cast<std::uint32_t>(
+        std::lround(sky_light * RadianceImage::kRadianceOne * 256.0 / 255.0));
+    dark->glint_radiance = 0.f;
+  }
+  const float sun_kx = shadows ? sun.x() / sun.z() : 0.f;
+  const float sun_ky = shadows ? sun.y() / sun.z() : 0.f;
+  const ShadowPass lit_pass{shadows_.data(), sun_kx, sun_ky, &shading, &shadow_shading};
+  const ShadowPass bare_pass{shadows_.data(), sun_kx, sun_ky, &bare_shading, &bare_shadow_shading};
 
   const std::uint8_t* const valid = valid_.data();
 
@@ -1117,29 +1486,30 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
       const PrimitiveList prims{primitives_.data(), list, all, count, ox, oy, oz, scene.pattern};
       in.footprint_scale = cone.pixel_angle_rad * sand.inv_texel;
       const std::size_t rays = tile * kTilePixels;
-      // Mono tiles where no paint can show skip the marking texels and their lookups.
+      // Tiles where no paint can show skip the marking texels and their lookups.
       const bool paint =
           !cone.empty &&
-          (kChannels == 3 ||
-           may_show_paint(shading, in, R_d * Eigen::Vector3d(cone.ax, cone.ay, cone.az),
-                          cone.sin_half));
+          may_show_paint(shading, in, R_d * Eigen::Vector3d(cone.ax, cone.ay, cone.az),
+                         cone.sin_half);
       const GroundShading& tile_shading = paint ? shading : bare_shading;
+      const std::uint32_t shadow_mask = shadows ? tile_shadow_[tile] : 0u;
+      const ShadowPass& shadow_pass = paint ? lit_pass : bare_pass;
       if (!cone.empty) {
         (paint ? ground_pass_marks : ground_pass_bare)((y1 - y0) * kTileWidth, &ray_x_[rays],
                                                        &ray_y_[rays], &ray_z_[rays], in, ground);
       }
-      if (vector_rows && count == 0 && !cone.empty) {
-        std::uint16_t* dst = out.radiance
-                                 ? &out.radiance->data[static_cast<std::size_t>(y0) * w + x0]
-                                 : &band_[static_cast<std::size_t>(x0)];
+      if (vector_rows && count == 0 && shadow_mask == 0 && !cone.empty) {
+        std::uint16_t* dst =
+            out.radiance ? &out.radiance->data[(static_cast<std::size_t>(y0) * w + x0) * kChannels]
+                         : &band_[static_cast<std::size_t>(x0) * kChannels];
         Label* tile_labels =
             labels ? labels->data() + static_cast<std::size_t>(y0) * w + x0 : nullptr;
         const std::uint8_t* tile_valid = valid + rays;
         stats.glint_pixels +=
-            paint ? shade_unobstructed_tile_mono_avx2<true>(y1 - y0, x1 - x0, tile_shading, ground,
-                                                            tile_valid, dst, tile_labels, w)
-                  : shade_unobstructed_tile_mono_avx2<false>(y1 - y0, x1 - x0, tile_shading, ground,
-                                                             tile_valid, dst, tile_labels, w);
+            paint ? shade_unobstructed_tile_avx2<kChannels, true>(
+                        y1 - y0, x1 - x0, tile_shading, ground, tile_valid, dst, tile_labels, w)
+                  : shade_unobstructed_tile_avx2<kChannels, false>(
+                        y1 - y0, x1 - x0, tile_shading, ground, tile_valid, dst, tile_labels, w);
         continue;
       }
       for (int y = y0; y < y1; ++y) {
@@ -1158,9 +1528,10 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
         const std::uint8_t* row_valid =
             valid + rays + static_cast<std::size_t>(y - y0) * kTileWidth;
         if (vector_rows) {
-          stats.glint_pixels += shade_row_with_primitives_mono_avx2(
+          stats.glint_pixels += shade_row_with_primitives_avx2<kChannels>(
               paint, m, tile_shading, prims, g, row_valid, dst,
-              labels ? labels->data() + row + x0 : nullptr, stats.primitive_tests);
+              labels ? labels->data() + row + x0 : nullptr, stats.primitive_tests, shadow_pass,
+              shadow_mask);
           continue;
         }
         int hits[kTileWidth];
@@ -1199,6 +1570,11 @@ RenderStats Renderer::render_impl(const Scene& scene, const Pose& vehicle_pose, 
           }
           const Label label = shade_ground<kChannels>(tile_shading, g, k, px, stats.glint_pixels);
           if (labels) (*labels)[i] = label;
+        }
+        if (shadow_mask) {
+          stats.glint_pixels += shade_shadows<kChannels>(
+              shadow_pass, shadow_mask, prims, g, m, hits, backs, row_valid, dst,
+              labels ? labels->data() + row + x0 : nullptr);
         }
       }
     }

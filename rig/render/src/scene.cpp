@@ -1,6 +1,7 @@
 #include "rig/render/scene.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace rig::render {
 
@@ -88,6 +89,67 @@ void add_mav(Scene& scene, const Eigen::Vector3d& p_world_m, double diameter_m,
   m.albedo = albedo;
   m.label = Label::mav;
   scene.patches.push_back(m);
+}
+
+void add_mav_shadow(Scene& scene, const Eigen::Vector3d& p_mav_world_m, double diameter_m) {
+  scene.shadow_casters.push_back({p_mav_world_m, diameter_m / 2});
+}
+
+std::optional<Eigen::Vector2d> shadow_on_ground(const Lighting& lighting,
+                                                const Eigen::Vector3d& p_world_m) {
+  const Eigen::Vector3d sun = lighting.sun_direction_world.normalized();
+  if (!(sun.z() > 0.0)) return std::nullopt;
+  return Eigen::Vector2d(p_world_m.head<2>() - p_world_m.z() / sun.z() * sun.head<2>());
+}
+
+void add_drop_box(Scene& scene, const Eigen::Vector2d& p_world_m, double yaw_rad, double size_x_m,
+                  double size_y_m, double wall_height_m, const Colour& wall_albedo,
+                  const Colour& floor_albedo) {
+  add_box_walls(scene, p_world_m, yaw_rad, size_x_m / 2, size_y_m / 2, 0.0, wall_height_m,
+                wall_albedo, Label::drop_box);
+  // The floor, slightly above the ground so it wins over the sand.
+  add_flat_object(scene, Eigen::Vector3d(p_world_m.x(), p_world_m.y(), 0.005), yaw_rad, size_x_m,
+                  size_y_m, floor_albedo, Label::drop_box);
+}
+
+void add_disk_on_base(Scene& scene, const Eigen::Vector3d& p_world_m, double base_size_m,
+                      double base_height_m, double disk_diameter_m, const Colour& disk_albedo,
+                      const Colour& base_albedo, double yaw_rad, double disk_thickness_m) {
+  const double half = base_size_m / 2;
+  const double top = p_world_m.z() + base_height_m;
+  add_flat_object(scene, Eigen::Vector3d(p_world_m.x(), p_world_m.y(), top), yaw_rad, base_size_m,
+                  base_size_m, base_albedo, Label::disk_base);
+  add_box_walls(scene, p_world_m.head<2>(), yaw_rad, half, half, p_world_m.z(), top, base_albedo,
+                Label::disk_base);
+  add_disk(scene, Eigen::Vector3d(p_world_m.x(), p_world_m.y(), top + disk_thickness_m),
+           disk_diameter_m, disk_albedo);
+}
+
+void add_held_disk(Scene& scene, const Pose& mav_pose, const Eigen::Vector3d& p_magnet_body_m,
+                   double diameter_m, const Colour& albedo, const GripperLook* gripper) {
+  const Eigen::Vector3d magnet = mav_pose.p_world_m + mav_pose.q_world_body * p_magnet_body_m;
+  add_disk(scene, magnet, diameter_m, albedo);  // its top touches the magnet's face
+  scene.shadow_casters.push_back({magnet, diameter_m / 2});
+  if (!gripper) return;
+  // The gripper hangs on a ball joint: the magnet sits level, the rod straight up from it.
+  // Both turn with the MAV's heading, so the rod's broad side faces the camera ahead of it.
+  const Eigen::Vector3d forward = mav_pose.q_world_body * Eigen::Vector3d::UnitX();
+  const double yaw = std::atan2(forward.y(), forward.x());
+  const double magnet_top = magnet.z() + gripper->magnet_thickness_m;
+  add_flat_object(scene, Eigen::Vector3d(magnet.x(), magnet.y(), magnet_top), yaw,
+                  gripper->magnet_face_m, gripper->magnet_face_m, gripper->albedo, Label::gripper);
+  add_box_walls(scene, magnet.head<2>(), yaw, gripper->magnet_face_m / 2,
+                gripper->magnet_face_m / 2, magnet.z(), magnet_top, gripper->albedo,
+                Label::gripper);
+  // The rod as two crossed vertical strips (a flat primitive for a cylinder: its width
+  // seen from any side is between rod_width/sqrt(2) and rod_width).
+  const double rod_top = magnet.z() + gripper->rod_length_m;
+  for (const double angle : {yaw, yaw + std::numbers::pi / 2}) {
+    const Eigen::Vector2d across =
+        gripper->rod_width_m / 2 * Eigen::Vector2d(-std::sin(angle), std::cos(angle));
+    scene.walls.push_back({magnet.head<2>() - across, magnet.head<2>() + across, magnet_top,
+                           rod_top, gripper->albedo, Label::gripper});
+  }
 }
 
 }  // namespace rig::render

@@ -6,8 +6,10 @@
 // and every ray is intersected exactly with the ground plane z = 0 and with the
 // few raised primitives of the Scene (planes at their own heights), nearest hit
 // wins. Primitives are culled per 32 x 16 pixel tile with a cone that bounds the
-// tile's rays, so a pixel only tests primitives that can be on it. See
-// docs/rendering.md for why this is exact where geometry matters.
+// tile's rays, so a pixel only tests primitives that can be on it. Shadow casters
+// (MAVs) darken what lies under them along the sun to its sky-lit radiance, in the
+// tiles that may show their shadow only. See docs/rendering.md for why this is exact
+// where geometry matters.
 
 #include <cstdint>
 #include <vector>
@@ -34,8 +36,17 @@ struct RenderPrimitive {
   float nx = 0, ny = 0;          //!< wall normal
   std::uint16_t radiance[3] = {0, 0, 0};  //!< lit radiance (walls: per side below)
   std::uint16_t radiance_back[3] = {0, 0, 0};
+  std::uint16_t shadow_radiance[3] = {0, 0, 0};  //!< radiance under the sky only (in a shadow)
+  std::uint16_t shadow_radiance_back[3] = {0, 0, 0};
+  std::uint32_t shadow_bits = 0;  //!< shadow casters whose shadow may fall on part of it
   Label label = Label::marker;
   float bound_x = 0, bound_y = 0, bound_z = 0, bound_radius = 0;  //!< bounding sphere
+};
+
+//! A shadow caster flattened for the renderer (field frame, floats).
+struct ShadowDisk {
+  float cx = 0, cy = 0, z = 0;  //!< centre [m]
+  float r2 = 0;                 //!< radius squared [m^2]
 };
 }  // namespace detail
 
@@ -122,6 +133,17 @@ class Renderer {
   //! Lists in tile_lists_ the primitives each tile's rays may reach (camera: field frame).
   void cull_tiles(const Eigen::Matrix3f& R_world_optical, const Eigen::Vector3f& camera,
                   std::size_t prim_count);
+  //! Flattens the scene's shadow casters into shadows_ and marks the primitives they may
+  //! fall on (those wholly in a shadow take their shadow radiance instead); false if no
+  //! shadow can show (none, or the sun below the horizon).
+  bool prepare_shadows(const Scene& scene, const Eigen::Vector3f& sun);
+  //! Sets in tile_shadow_ the casters whose shadow a tile's rays may see: on the ground
+  //! or on a primitive the tile lists (after cull_tiles).
+  void cull_shadows(const Eigen::Matrix3f& R_world_optical, const Eigen::Vector3f& camera,
+                    const Eigen::Vector3f& sun, std::size_t prim_count);
+  //! Calls f(tile index) for every non-empty tile whose cone may reach `reach`.
+  template <typename Reach, typename F>
+  void for_each_reached_tile(const Reach& reach, F&& f) const;
 
   CameraConfig camera_;
   const GroundAppearance& ground_;
@@ -142,7 +164,9 @@ class Renderer {
   std::vector<std::int32_t> mark_painted_before_;  //!< summed-area table of painted tiles
   std::vector<std::uint16_t> tile_lists_;
   std::vector<std::uint8_t> tile_counts_;
-  std::vector<std::uint16_t> band_;  //!< one band of tile rows' radiance (fused sensor)
+  std::vector<std::uint16_t> band_;          //!< one band of tile rows' radiance (fused sensor)
+  std::vector<detail::ShadowDisk> shadows_;  //!< this frame's shadow casters
+  std::vector<std::uint32_t> tile_shadow_;   //!< per tile: bit i, shadows_[i] may show there
 };
 
 }  // namespace rig::render
