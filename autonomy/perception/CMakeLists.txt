@@ -16,4 +16,10 @@ hilrig_module(NAME autonomy_perception
     src/overlay.cpp
     src/pattern_detector.cpp
     src/perception_runner.cpp
+    src/colour_model.cpp
+    src/scaled_birds_eye.cpp
+    src/object_detector.cpp
+    src/object_config.cpp
+    src/drop_box_detector.cpp
+    src/drop_box_finder.cpp
   DEPENDS firmware_bridge_camera_model firmware_bridge_params Eigen3::Eigen ${OpenCV_LIBS} Threads::Threads)

@@ -23,3 +23,20 @@ hilrig_test(NAME autonomy_perception_test
 hilrig_benchmark(NAME bench_perception
   SOURCES bench_perception.cpp
   DEPENDS perception_synthetic)
+
+# Challenge 3 drop-box detector (paper Sec. "Drop Box Detection").
+hilrig_test(NAME autonomy_drop_box_test
+  SOURCES drop_box_finder_test.cpp
+  DEPENDS autonomy_perception firmware_bridge_params ${OpenCV_LIBS}
+  LABELS unit
+  TIMEOUT 300)
+
+hilrig_benchmark(NAME bench_drop_box
+  SOURCES bench_drop_box.cpp
+  DEPENDS autonomy_perception ${OpenCV_LIBS})
+
+hilrig_test(NAME autonomy_object_perception_test
+  SOURCES colour_model_test.cpp object_detector_test.cpp
+  DEPENDS autonomy_perception autonomy_perception_tool firmware_bridge_params ${OpenCV_LIBS}
+  LABELS unit
+  TIMEOUT 300)

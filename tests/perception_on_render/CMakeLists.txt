@@ -19,3 +19,23 @@ hilrig_test(NAME perception_evaluation_process_test
   LABELS integration
   TIMEOUT 600)
 add_dependencies(perception_evaluation_process_test perception_evaluation)
+
+# c3_perception_evaluation: the Challenge 3 object and drop-box detectors on seeded
+# rendered frames (docs/perception.md, "Challenge 3 evaluation").
+hilrig_program(NAME c3_perception_evaluation SOURCES c3_perception_evaluation.cpp
+  DEPENDS autonomy_perception autonomy_perception_tool rig_render firmware_bridge_params
+    ${OpenCV_LIBS} CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(c3_perception_evaluation PRIVATE HILRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+hilrig_test(NAME c3_detect_process_test
+  SOURCES c3_detect_process_test.cpp
+  DEPENDS nlohmann_json::nlohmann_json
+  LABELS integration
+  TIMEOUT 600)
+add_dependencies(c3_detect_process_test c3_perception_evaluation detect train_colours)
+
+hilrig_benchmark(NAME bench_c3_perception SOURCES bench_c3_perception.cpp
+  DEPENDS autonomy_perception autonomy_perception_tool rig_render ${OpenCV_LIBS})
+if(TARGET bench_c3_perception)
+  target_compile_definitions(bench_c3_perception PRIVATE HILRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -46,6 +46,29 @@ void fill_outside(int u0, int v0, int w, int h, cv::Mat& map_xy, cv::Mat& map_fr
 
 }  // namespace
 
+void fill_remap_from_nodes(const std::vector<cv::Point2f>& nodes,
+                           const std::vector<unsigned char>& ok, int nu, int nv, int s, int width,
+                           int height, cv::Mat& map_xy, cv::Mat& map_frac) {
+  map_xy.create(height, width, CV_16SC2);
+  map_frac.create(height, width, CV_16UC1);
+  for (int j = 0; j + 1 < nv; ++j) {
+    const int v0 = j * s;
+    const int h = std::min(s, height - v0);
+    if (h <= 0) break;
+    for (int i = 0; i + 1 < nu; ++i) {
+      const int u0 = i * s;
+      const int w = std::min(s, width - u0);
+      if (w <= 0) break;
+      const int a = j * nu + i, b = a + 1, c = a + nu, d = c + 1;
+      if (ok[a] && ok[b] && ok[c] && ok[d]) {
+        fill_cell(nodes[a], nodes[b], nodes[c], nodes[d], u0, v0, w, h, s, map_xy, map_frac);
+      } else {
+        fill_outside(u0, v0, w, h, map_xy, map_frac);
+      }
+    }
+  }
+}
+
 void render_birds_eye(const cv::Mat& source, const CameraModel& camera,
                       const GroundAlignedFrame& frame, const PlaneRect& rect, double scale_px_per_m,
                       int node_stride_px, BirdsEyeView& out, unsigned char fill) {
@@ -80,25 +103,7 @@ void render_birds_eye(const cv::Mat& source, const CameraModel& camera,
     nodes[n] = cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y));
   }
 
-  out.map_xy.create(height, width, CV_16SC2);
-  out.map_frac.create(height, width, CV_16UC1);
-  for (int j = 0; j + 1 < nv; ++j) {
-    const int v0 = j * s;
-    const int h = std::min(s, height - v0);
-    if (h <= 0) break;
-    for (int i = 0; i + 1 < nu; ++i) {
-      const int u0 = i * s;
-      const int w = std::min(s, width - u0);
-      if (w <= 0) break;
-      const int a = j * nu + i, b = a + 1, c = a + nu, d = c + 1;
-      if (ok[a] && ok[b] && ok[c] && ok[d]) {
-        fill_cell(nodes[a], nodes[b], nodes[c], nodes[d], u0, v0, w, h, s, out.map_xy,
-                  out.map_frac);
-      } else {
-        fill_outside(u0, v0, w, h, out.map_xy, out.map_frac);
-      }
-    }
-  }
+  fill_remap_from_nodes(nodes, ok, nu, nv, s, width, height, out.map_xy, out.map_frac);
   cv::remap(source, out.image, out.map_xy, out.map_frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
             cv::Scalar(fill));
 }

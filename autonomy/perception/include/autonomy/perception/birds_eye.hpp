@@ -7,6 +7,7 @@
 // rectangle is ever computed.
 
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "autonomy/perception/ground_frame.hpp"
 #include "autonomy/perception/region.hpp"
@@ -38,6 +39,13 @@ struct BirdsEyeView {
     return p[0] >= 0 && p[1] >= 0 && p[0] < source_size.width - 1 && p[1] < source_size.height - 1;
   }
 };
+
+//! Fills cv::remap's fixed-point maps (CV_16SC2 and CV_16UC1, width x height) from the
+//! source positions at nodes every `stride_px` pixels (nu x nv, row-major, covering the
+//! image); cells with a node not `ok` get no source (they read the border).
+void fill_remap_from_nodes(const std::vector<cv::Point2f>& nodes,
+                           const std::vector<unsigned char>& ok, int nu, int nv, int stride_px,
+                           int width, int height, cv::Mat& map_xy, cv::Mat& map_frac);
 
 //! Builds the view of `rect` at `scale_px_per_m`; reuses the buffers of `out`.
 //! Pixels without a source pixel are filled with `fill` (mid grey, no edge pairs).
