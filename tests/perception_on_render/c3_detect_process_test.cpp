@@ -104,7 +104,7 @@ TEST(C3DetectProcess, BadLinesAreAnsweredWithTheFieldAndTheNextLineIsRead) {
       {"{\"id\":6,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\",\"quaternion_wxyz\":[1,0,0],\"height_m\":4}", "quaternion_wxyz"},
       {"{\"id\":7,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\",\"quaternion_wxyz\":[2,0,0,0],\"height_m\":4}", "quaternion_wxyz"},
       {"{\"id\":8,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":\"high\"}", "height_m"},
-      {"{\"id\":9,\"image\":\"" + img + "\",\"camera\":\"landing_front\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "image"},
+      {"{\"id\":9,\"image\":\"" + img + "\",\"camera\":\"landing_front\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "camera"},
       {"{\"id\":10,\"image\":\"" + (dir / "t/marks.yaml").string() + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "image"},
       {"{\"id\":11,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"landing_pattern\"," + q + ",\"height_m\":4,\"pattern_height_m\":9}", "pattern_height_m"},
       {"{\"id\":12,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", ""},
@@ -163,6 +163,34 @@ TEST(C3DetectProcess, TrainColoursLearnsFromMarkedFramesAndRefusesBadMarks) {
     EXPECT_NE(err.find("bad.yaml"), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(dir / "q.yaml"));
   }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// The goals on a seeded set the evaluation renders at full resolution (smaller
+// than the documented run: docs/perception.md, "Challenge 3 evaluation"). The height
+// given to the detectors is the true one, so the position error is the detector's own.
+TEST(C3PerceptionGoals, ColoursDetectedWithoutConfusionOrFalsePositives) {
+  const fs::path dir = temp_dir();
+  const std::string eval = kBin + "c3_perception_evaluation --samples-per-height 8 --free-frames 150 "
+                           "--box-frames 30 --height-sigma 0 --jobs 2 --seed 11 --out " +
+                           (dir / "eval").string() + " > " + (dir / "eval.txt").string() + " 2>&1";
+  ASSERT_EQ(shell(eval), 0) << slurp(dir / "eval.txt");
+  const json report = json::parse(slurp(dir / "eval/report.json"));
+  for (const char* colour : {"red", "green", "blue", "yellow", "orange"})
+    EXPECT_GE(report["rate"][colour]["all"].get<double>(), 0.95) << colour << "\n" << slurp(dir / "eval.txt");
+  EXPECT_TRUE(report["confusions"].empty()) << report["confusions"].dump();
+  EXPECT_EQ(report["false_positives_free"].get<int>(), 0) << slurp(dir / "eval.txt");
+  EXPECT_EQ(report["false_positives_object_frames"].get<int>(), 0) << slurp(dir / "eval.txt");
+  EXPECT_LE(report["position_error_4m_m"]["max"].get<double>(), 0.05) << slurp(dir / "eval.txt");
+  const json& box = report["drop_box"];
+  ASSERT_GT(box["in_view"].get<int>(), 20);
+  EXPECT_GE(box["detected"].get<double>() / box["in_view"].get<double>(), 0.9) << slurp(dir / "eval.txt");
+  EXPECT_LE(box["corner_error_median_m"].get<double>(), 0.1) << slurp(dir / "eval.txt");
+  EXPECT_EQ(box["false"].get<int>(), 0);
   fs::remove_all(dir);
 }
 

@@ -146,6 +146,9 @@ json DetectService::answer(const json& request) {
   const std::string detector = detector_field.is_string() ? detector_field.get<std::string>() : "";
   if (detector != "landing_pattern" && detector != "objects" && detector != "drop_box")
     bad("detector", "\"landing_pattern\", \"objects\" or \"drop_box\"");
+  if (detector != "landing_pattern" && camera.format != firmware_bridge::camera_model::PixelFormat::rgb8)
+    bad("camera", "a colour camera for the " + detector + " detector (" + camera_name +
+                      " delivers grey images)");
   const Eigen::Quaterniond q = attitude(request);
   const double height_m = finite_number(request, "height_m");
   if (height_m <= 0 || height_m > 1000) bad("height_m", "a height above the ground in (0, 1000] m");
