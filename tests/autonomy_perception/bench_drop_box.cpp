@@ -86,6 +86,7 @@ void run(benchmark::State& state, bool with_box) {
   state.counters["segments"] = finder.stats().segments;
   state.counters["pairs"] = finder.stats().pairs;
   state.counters["hypotheses"] = finder.stats().hypotheses;
+  state.counters["verified"] = finder.stats().verified;
   state.counters["px_per_m"] = v.px_per_m;
   state.counters["width_px"] = v.image.cols;
 }

@@ -1,5 +1,7 @@
 // The colour likelihood of the Challenge 3 object detector: the tabulated
 // mixture against the formula, hue on the circle, the prototype file.
+#include "autonomy/perception/colour_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 
-#include "autonomy/perception/colour_model.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 
 namespace ap = autonomy::perception;
@@ -38,7 +39,7 @@ TEST(ColourModel, LikelihoodIsOneAtAPrototypeAndWrapsInHue) {
   // 0.015 from 0.995 across the wrap: exp(-0.5 (0.02/0.04)^2) with the other channels equal.
   EXPECT_NEAR(ap::mixture_likelihood(m.classes[0], m.sigma_hsv, {0.015, 0.9, 0.7}),
               std::max(std::exp(-0.5 * 0.25), std::exp(-0.5 * ((0.005 / 0.04) * (0.005 / 0.04) +
-                                                                 0.25 + (0.2 / 0.3) * (0.2 / 0.3)))),
+                                                               0.25 + (0.2 / 0.3) * (0.2 / 0.3)))),
               1e-9);
   EXPECT_LT(ap::mixture_likelihood(m.classes[0], m.sigma_hsv, {0.5, 0.9, 0.7}), 1e-6);
 }
@@ -66,10 +67,10 @@ TEST(ColourModel, ImagesGetOneLikelihoodPlanePerClass) {
   const ap::ColourModel m = two_colours();
   const ap::ColourLikelihoodTable table(m);
   cv::Mat rgb(2, 2, CV_8UC3);
-  rgb.at<cv::Vec3b>(0, 0) = {200, 20, 25};   // red
-  rgb.at<cv::Vec3b>(0, 1) = {240, 120, 15};  // orange
+  rgb.at<cv::Vec3b>(0, 0) = {200, 20, 25};    // red
+  rgb.at<cv::Vec3b>(0, 1) = {240, 120, 15};   // orange
   rgb.at<cv::Vec3b>(1, 0) = {190, 160, 115};  // sand
-  rgb.at<cv::Vec3b>(1, 1) = {20, 40, 200};   // blue
+  rgb.at<cv::Vec3b>(1, 1) = {20, 40, 200};    // blue
   cv::Mat hsv;
   cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
   std::vector<cv::Mat> out;

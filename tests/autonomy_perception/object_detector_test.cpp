@@ -2,6 +2,8 @@
 // on the ground and projected by OpenCV (project_points: cv::projectPoints with
 // the camera file's distortion) are the truth the bird's-eye transform, the
 // blob filters and the position output are checked against.
+#include "autonomy/perception/object_detector.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "autonomy/perception/object_detector.hpp"
 #include "autonomy/perception_tool/camera_catalogue.hpp"
 
 namespace ap = autonomy::perception;
@@ -28,8 +29,8 @@ struct Paint {
 };
 
 // Sand with grain, then each object sampled every 1.5 mm and projected.
-cv::Mat draw(const ap::CameraModel& cam, const Eigen::Quaterniond& q, const std::vector<Paint>& paint,
-             std::uint64_t seed = 1) {
+cv::Mat draw(const ap::CameraModel& cam, const Eigen::Quaterniond& q,
+             const std::vector<Paint>& paint, std::uint64_t seed = 1) {
   cv::Mat img(cam.height_px(), cam.width_px(), CV_8UC3, cv::Scalar(190, 160, 117));
   cv::Mat noise(img.size(), CV_8UC3);
   cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(6));
@@ -40,14 +41,16 @@ cv::Mat draw(const ap::CameraModel& cam, const Eigen::Quaterniond& q, const std:
   for (const Paint& p : paint) {
     std::vector<cv::Point3d> pts;
     // Samples closer than a pixel apart, wherever the object is.
-    const double depth = std::max(0.05, (R_ground_camera.transpose() * (p.p_rel_ground_m - p_camera)).z());
+    const double depth =
+        std::max(0.05, (R_ground_camera.transpose() * (p.p_rel_ground_m - p_camera)).z());
     const double step = std::min(0.0015, 0.4 * depth / cam.K()(0, 0));
     for (double a = -p.length_m / 2; a <= p.length_m / 2; a += step)
       for (double b = -p.width_m / 2; b <= p.width_m / 2; b += step) {
         if (p.shape == Paint::Shape::disk && a * a + b * b > p.length_m * p.length_m / 4) continue;
         const Eigen::Vector3d local(a * std::cos(p.yaw_rad) - b * std::sin(p.yaw_rad),
                                     a * std::sin(p.yaw_rad) + b * std::cos(p.yaw_rad), 0);
-        const Eigen::Vector3d v = R_ground_camera.transpose() * (p.p_rel_ground_m + local - p_camera);
+        const Eigen::Vector3d v =
+            R_ground_camera.transpose() * (p.p_rel_ground_m + local - p_camera);
         pts.emplace_back(v.x(), v.y(), v.z());
       }
     std::vector<cv::Point2d> px;
@@ -119,8 +122,9 @@ TEST_F(ObjectDetectorTest, FindsEachColourWhereOpenCvProjectedIt) {
   ASSERT_EQ(r.detections.size(), paint.size());
   const char* names[] = {"red", "green", "blue", "yellow", "orange"};
   for (std::size_t i = 0; i < paint.size(); ++i) {
-    const auto it = std::find_if(r.detections.begin(), r.detections.end(),
-                                 [&](const ap::ObjectDetection& d) { return d.colour == names[i]; });
+    const auto it =
+        std::find_if(r.detections.begin(), r.detections.end(),
+                     [&](const ap::ObjectDetection& d) { return d.colour == names[i]; });
     ASSERT_NE(it, r.detections.end()) << names[i];
     EXPECT_EQ(it->kind, i < 4 ? ap::ObjectKind::disk : ap::ObjectKind::orange_object);
     EXPECT_LT((it->p_rel_ground_m.head<2>() - paint[i].p_rel_ground_m.head<2>()).norm(), 0.02)
@@ -146,7 +150,8 @@ TEST_F(ObjectDetectorTest, RejectsWrongShapesOfTheRightColour) {
   ap::ObjectDetector det(camera_, config_);
   const ap::ObjectFrameResult r = det.detect(draw(camera_, q, paint), q, h);
   ASSERT_TRUE(r.searched);
-  for (const auto& d : r.detections) ADD_FAILURE() << d.colour << " at " << d.p_rel_ground_m.transpose();
+  for (const auto& d : r.detections)
+    ADD_FAILURE() << d.colour << " at " << d.p_rel_ground_m.transpose();
   EXPECT_GT(r.rejected, 0);
 }
 
@@ -163,7 +168,8 @@ TEST_F(ObjectDetectorTest, TrackingSearchesOneColourNearTheLastPosition) {
   EXPECT_TRUE(r.tracking);
   ASSERT_EQ(r.detections.size(), 1u);  // not the red disk, not the far blue one
   EXPECT_EQ(r.detections[0].colour, "blue");
-  EXPECT_LT((r.detections[0].p_rel_ground_m.head<2>() - paint[0].p_rel_ground_m.head<2>()).norm(), 0.02);
+  EXPECT_LT((r.detections[0].p_rel_ground_m.head<2>() - paint[0].p_rel_ground_m.head<2>()).norm(),
+            0.02);
   EXPECT_TRUE(det.tracking());
   // Lost for more than track_max_misses frames: back to searching everything.
   const cv::Mat empty = draw(camera_, q, {});
@@ -210,7 +216,9 @@ TEST_F(ObjectDetectorTest, BadInputIsRefusedOrSkippedNeverCrashes) {
   EXPECT_FALSE(det.detect(img, q, NAN).searched);
   EXPECT_FALSE(det.detect(img, q, 0.1).searched);
   EXPECT_FALSE(det.detect(img, Eigen::Quaterniond(0, 0, 0, 0), 4).searched);
-  EXPECT_FALSE(det.detect(img, Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX())), 4).searched);
+  EXPECT_FALSE(
+      det.detect(img, Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX())), 4)
+          .searched);
   EXPECT_THROW(det.track(99, Eigen::Vector3d::Zero()), std::invalid_argument);
   EXPECT_THROW(det.attached(cv::Mat(), 0), std::invalid_argument);
 }

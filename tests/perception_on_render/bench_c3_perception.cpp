@@ -3,7 +3,8 @@
 // and at 2 m and 8 m, in tracking mode (one colour, a window around the disk),
 // the attached-object check, and the drop box from 8 m. Goals (issue 17): >= 40
 // frames/s full frame and >= 200 frames/s tracking at 1920 x 1200.
-//   build/bench/bench_c3_perception --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/bench/bench_c3_perception --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -35,8 +36,10 @@ struct Frame {
 };
 
 Frame render(double height_m) {
-  rr::GroundAppearance ground = rr::load_ground_appearance(kModels + "/render/arena_appearance.yaml");
-  const rr::TreasureHuntLook look = rr::load_treasure_hunt_look(kModels + "/render/treasure_hunt_scene.yaml");
+  rr::GroundAppearance ground =
+      rr::load_ground_appearance(kModels + "/render/arena_appearance.yaml");
+  const rr::TreasureHuntLook look =
+      rr::load_treasure_hunt_look(kModels + "/render/treasure_hunt_scene.yaml");
   const rr::CameraConfig camera = rr::load_camera_config(kModels + "/cameras/picking_colour.yaml");
   rr::Renderer renderer(camera, ground);
   rr::Pose mav;
@@ -55,13 +58,18 @@ Frame render(double height_m) {
   rr::SensorSimulator sensor(camera, 7);
   rr::Image image;
   rr::FrameTruth truth;
-  const auto exposure = sensor.begin_frame(camera.lens.width_px, camera.lens.height_px, 3, image, truth);
+  const auto exposure =
+      sensor.begin_frame(camera.lens.width_px, camera.lens.height_px, 3, image, truth);
   renderer.render(scene, mav, exposure, image);
   Frame f;
-  f.rgb = cv::Mat(image.height, image.width, CV_8UC3, image.data.data(), static_cast<std::size_t>(image.stride)).clone();
-  f.q_ground_body = Eigen::Quaterniond(kGroundFromWorld * mav.q_world_body.toRotationMatrix() * kFluFromFrd);
+  f.rgb = cv::Mat(image.height, image.width, CV_8UC3, image.data.data(),
+                  static_cast<std::size_t>(image.stride))
+              .clone();
+  f.q_ground_body =
+      Eigen::Quaterniond(kGroundFromWorld * mav.q_world_body.toRotationMatrix() * kFluFromFrd);
   f.height_m = height_m;
-  f.p_red_rel_ground_m = kGroundFromWorld * Eigen::Vector3d(0.8 * k, 0.5 * k, look.disk_thickness_m - height_m);
+  f.p_red_rel_ground_m =
+      kGroundFromWorld * Eigen::Vector3d(0.8 * k, 0.5 * k, look.disk_thickness_m - height_m);
   return f;
 }
 
@@ -72,8 +80,8 @@ ap::CameraModel picking_camera() {
 
 void objects_full_frame(benchmark::State& state, double height_m) {
   const Frame f = render(height_m);
-  ap::ObjectDetector det(picking_camera(),
-                         ap::load_object_perception_config(kModels + "/autonomy/object_perception.yaml"));
+  ap::ObjectDetector det(picking_camera(), ap::load_object_perception_config(
+                                               kModels + "/autonomy/object_perception.yaml"));
   ap::ObjectFrameResult r;
   for (auto _ : state) {
     r = det.detect(f.rgb, f.q_ground_body, f.height_m);
@@ -86,12 +94,19 @@ void objects_full_frame(benchmark::State& state, double height_m) {
   state.counters["blobs_ms"] = r.blobs_ms;
   state.counters["roi_kpx"] = r.roi_pixels / 1e3;
   state.counters["mser_regions"] = r.mser_regions;
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void BM_objects_full_frame_2m(benchmark::State& s) { objects_full_frame(s, 2.0); }
-void BM_objects_full_frame_4m(benchmark::State& s) { objects_full_frame(s, 4.0); }
-void BM_objects_full_frame_8m(benchmark::State& s) { objects_full_frame(s, 8.0); }
+void BM_objects_full_frame_2m(benchmark::State& s) {
+  objects_full_frame(s, 2.0);
+}
+void BM_objects_full_frame_4m(benchmark::State& s) {
+  objects_full_frame(s, 4.0);
+}
+void BM_objects_full_frame_8m(benchmark::State& s) {
+  objects_full_frame(s, 8.0);
+}
 
 void BM_objects_tracking_4m(benchmark::State& state) {
   const Frame f = render(4.0);
@@ -105,7 +120,8 @@ void BM_objects_tracking_4m(benchmark::State& state) {
     benchmark::DoNotOptimize(found);
   }
   state.counters["objects"] = static_cast<double>(found);
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_attached_check(benchmark::State& state) {
@@ -117,14 +133,16 @@ void BM_attached_check(benchmark::State& state) {
 
 void BM_drop_box_8m(benchmark::State& state) {
   const Frame f = render(8.0);
-  ap::DropBoxDetector det(picking_camera(), ap::load_drop_box_config(kModels + "/autonomy/drop_box.yaml"));
+  ap::DropBoxDetector det(picking_camera(),
+                          ap::load_drop_box_config(kModels + "/autonomy/drop_box.yaml"));
   bool found = false;
   for (auto _ : state) {
     found = det.detect(f.rgb, f.q_ground_body, f.height_m).has_value();
     benchmark::DoNotOptimize(found);
   }
   state.counters["found"] = found;
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 }  // namespace

@@ -50,13 +50,15 @@ fs::path temp_dir() {
 
 TEST(C3DetectProcess, DetectAnswersTheEvaluationFramesAsTheEvaluationDid) {
   const fs::path dir = temp_dir();
-  const std::string eval = kBin + "c3_perception_evaluation --camera-scale 0.5 --samples-per-height 2 "
+  const std::string eval = kBin +
+                           "c3_perception_evaluation --camera-scale 0.5 --samples-per-height 2 "
                            "--free-frames 6 --box-frames 4 --jobs 2 --seed 5 --dataset --out " +
                            (dir / "eval").string() + " > " + (dir / "eval.txt").string() + " 2>&1";
   ASSERT_EQ(shell(eval), 0) << slurp(dir / "eval.txt");
   // detect resolves image paths against its working directory.
-  const std::string det = "cd " + (dir / "eval").string() + " && " + kBin + "detect --input requests.jsonl > " +
-                          (dir / "answers.jsonl").string() + " 2> " + (dir / "detect_err.txt").string();
+  const std::string det = "cd " + (dir / "eval").string() + " && " + kBin +
+                          "detect --input requests.jsonl > " + (dir / "answers.jsonl").string() +
+                          " 2> " + (dir / "detect_err.txt").string();
   ASSERT_EQ(shell(det), 0) << slurp(dir / "detect_err.txt");
   const auto want = lines(dir / "eval/answers_in_process.jsonl");
   const auto got = lines(dir / "answers.jsonl");
@@ -73,7 +75,8 @@ TEST(C3DetectProcess, DetectAnswersTheEvaluationFramesAsTheEvaluationDid) {
       EXPECT_EQ(a[k]["kind"], b[k]["kind"]);
       EXPECT_EQ(a[k].value("colour", ""), b[k].value("colour", ""));
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(a[k]["relative_ned_m"][c].get<double>(), b[k]["relative_ned_m"][c].get<double>(), 1e-9);
+        EXPECT_NEAR(a[k]["relative_ned_m"][c].get<double>(),
+                    b[k]["relative_ned_m"][c].get<double>(), 1e-9);
       for (int c = 0; c < 2; ++c)
         EXPECT_NEAR(a[k]["center_px"][c].get<double>(), b[k]["center_px"][c].get<double>(), 1e-9);
       ++detections;
@@ -96,18 +99,48 @@ TEST(C3DetectProcess, BadLinesAreAnsweredWithTheFieldAndTheNextLineIsRead) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"not json at all", "not JSON"},
       {"[1,2,3]", "request"},
-      {"{\"id\":1,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + "}", "height_m"},
-      {"{\"id\":2,\"image\":\"/nonexistent.png\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "image"},
-      {"{\"id\":3,\"image\":\"" + img + "\",\"camera\":\"no_such_camera\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "camera"},
-      {"{\"id\":4,\"image\":\"" + img + "\",\"camera\":\"../cameras/picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "camera"},
-      {"{\"id\":5,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"faces\"," + q + ",\"height_m\":4}", "detector"},
-      {"{\"id\":6,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\",\"quaternion_wxyz\":[1,0,0],\"height_m\":4}", "quaternion_wxyz"},
-      {"{\"id\":7,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\",\"quaternion_wxyz\":[2,0,0,0],\"height_m\":4}", "quaternion_wxyz"},
-      {"{\"id\":8,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":\"high\"}", "height_m"},
-      {"{\"id\":9,\"image\":\"" + img + "\",\"camera\":\"landing_front\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "camera"},
-      {"{\"id\":10,\"image\":\"" + (dir / "t/marks.yaml").string() + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", "image"},
-      {"{\"id\":11,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"landing_pattern\"," + q + ",\"height_m\":4,\"pattern_height_m\":9}", "pattern_height_m"},
-      {"{\"id\":12,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}", ""},
+      {"{\"id\":1,\"image\":\"" + img +
+           "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + "}",
+       "height_m"},
+      {"{\"id\":2,\"image\":\"/"
+       "nonexistent.png\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," +
+           q + ",\"height_m\":4}",
+       "image"},
+      {"{\"id\":3,\"image\":\"" + img +
+           "\",\"camera\":\"no_such_camera\",\"detector\":\"objects\"," + q + ",\"height_m\":4}",
+       "camera"},
+      {"{\"id\":4,\"image\":\"" + img +
+           "\",\"camera\":\"../cameras/picking_colour\",\"detector\":\"objects\"," + q +
+           ",\"height_m\":4}",
+       "camera"},
+      {"{\"id\":5,\"image\":\"" + img + "\",\"camera\":\"picking_colour\",\"detector\":\"faces\"," +
+           q + ",\"height_m\":4}",
+       "detector"},
+      {"{\"id\":6,\"image\":\"" + img +
+           "\",\"camera\":\"picking_colour\",\"detector\":\"objects\",\"quaternion_wxyz\":[1,0,0],"
+           "\"height_m\":4}",
+       "quaternion_wxyz"},
+      {"{\"id\":7,\"image\":\"" + img +
+           "\",\"camera\":\"picking_colour\",\"detector\":\"objects\",\"quaternion_wxyz\":[2,0,0,0]"
+           ",\"height_m\":4}",
+       "quaternion_wxyz"},
+      {"{\"id\":8,\"image\":\"" + img +
+           "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q +
+           ",\"height_m\":\"high\"}",
+       "height_m"},
+      {"{\"id\":9,\"image\":\"" + img +
+           "\",\"camera\":\"landing_front\",\"detector\":\"objects\"," + q + ",\"height_m\":4}",
+       "camera"},
+      {"{\"id\":10,\"image\":\"" + (dir / "t/marks.yaml").string() +
+           "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}",
+       "image"},
+      {"{\"id\":11,\"image\":\"" + img +
+           "\",\"camera\":\"picking_colour\",\"detector\":\"landing_pattern\"," + q +
+           ",\"height_m\":4,\"pattern_height_m\":9}",
+       "pattern_height_m"},
+      {"{\"id\":12,\"image\":\"" + img +
+           "\",\"camera\":\"picking_colour\",\"detector\":\"objects\"," + q + ",\"height_m\":4}",
+       ""},
   };
   {
     std::ofstream in(dir / "requests.jsonl");
@@ -130,7 +163,8 @@ TEST(C3DetectProcess, BadLinesAreAnsweredWithTheFieldAndTheNextLineIsRead) {
     EXPECT_NE(got[i]["message"].get<std::string>().find(field), std::string::npos)
         << cases[i].first << " -> " << got[i]["message"];
   }
-  EXPECT_NE(slurp(dir / "err.txt").find("14 requests, 13 errors"), std::string::npos) << slurp(dir / "err.txt");
+  EXPECT_NE(slurp(dir / "err.txt").find("14 requests, 13 errors"), std::string::npos)
+      << slurp(dir / "err.txt");
   fs::remove_all(dir);
 }
 
@@ -148,9 +182,15 @@ TEST(C3DetectProcess, TrainColoursLearnsFromMarkedFramesAndRefusesBadMarks) {
     EXPECT_NE(model.find(c), std::string::npos) << c << "\n" << model;
   // A mark outside the image, an unknown key, a wrong kind: exit 2 with file, line and key.
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"images:\n  - image: train_00.png\n    objects:\n      - {colour: red, kind: disk, rect: [5000, 10, 20, 20]}\n", "colour"},
-      {"images:\n  - image: train_00.png\n    objects:\n      - {colour: red, kind: disk, box: [1, 1, 2, 2]}\n", "box"},
-      {"images:\n  - image: train_00.png\n    objects:\n      - {colour: red, kind: sphere, rect: [1, 1, 20, 20]}\n", "kind"},
+      {"images:\n  - image: train_00.png\n    objects:\n      - {colour: red, kind: disk, rect: "
+       "[5000, 10, 20, 20]}\n",
+       "colour"},
+      {"images:\n  - image: train_00.png\n    objects:\n      - {colour: red, kind: disk, box: [1, "
+       "1, 2, 2]}\n",
+       "box"},
+      {"images:\n  - image: train_00.png\n    objects:\n      - {colour: red, kind: sphere, rect: "
+       "[1, 1, 20, 20]}\n",
+       "kind"},
       {"images:\n  - image: missing.png\n    objects: []\n", "image"},
   };
   for (const auto& [text, key] : bad) {
@@ -175,20 +215,23 @@ namespace {
 // given to the detectors is the true one, so the position error is the detector's own.
 TEST(C3PerceptionGoals, ColoursDetectedWithoutConfusionOrFalsePositives) {
   const fs::path dir = temp_dir();
-  const std::string eval = kBin + "c3_perception_evaluation --samples-per-height 8 --free-frames 150 "
+  const std::string eval = kBin +
+                           "c3_perception_evaluation --samples-per-height 8 --free-frames 150 "
                            "--box-frames 30 --height-sigma 0 --jobs 2 --seed 11 --out " +
                            (dir / "eval").string() + " > " + (dir / "eval.txt").string() + " 2>&1";
   ASSERT_EQ(shell(eval), 0) << slurp(dir / "eval.txt");
   const json report = json::parse(slurp(dir / "eval/report.json"));
   for (const char* colour : {"red", "green", "blue", "yellow", "orange"})
-    EXPECT_GE(report["rate"][colour]["all"].get<double>(), 0.95) << colour << "\n" << slurp(dir / "eval.txt");
+    EXPECT_GE(report["rate"][colour]["all"].get<double>(), 0.95) << colour << "\n"
+                                                                 << slurp(dir / "eval.txt");
   EXPECT_TRUE(report["confusions"].empty()) << report["confusions"].dump();
   EXPECT_EQ(report["false_positives_free"].get<int>(), 0) << slurp(dir / "eval.txt");
   EXPECT_EQ(report["false_positives_object_frames"].get<int>(), 0) << slurp(dir / "eval.txt");
   EXPECT_LE(report["position_error_4m_m"]["max"].get<double>(), 0.05) << slurp(dir / "eval.txt");
   const json& box = report["drop_box"];
   ASSERT_GT(box["in_view"].get<int>(), 20);
-  EXPECT_GE(box["detected"].get<double>() / box["in_view"].get<double>(), 0.9) << slurp(dir / "eval.txt");
+  EXPECT_GE(box["detected"].get<double>() / box["in_view"].get<double>(), 0.9)
+      << slurp(dir / "eval.txt");
   EXPECT_LE(box["corner_error_median_m"].get<double>(), 0.1) << slurp(dir / "eval.txt");
   EXPECT_EQ(box["false"].get<int>(), 0);
   fs::remove_all(dir);

@@ -62,7 +62,7 @@ const char* const kCamera = "picking_colour";
 const char* const kDiskColourNames[4] = {"red", "green", "blue", "yellow"};
 // Drop-box colours the evaluation draws from (the box's colour is a scenario's choice):
 // grey, white, dark blue, wood, black, red.
-const rr::Colour kBoxColours[] = {{0.6f, 0.6f, 0.65f}, {0.85f, 0.85f, 0.85f}, {0.1f, 0.15f, 0.45f},
+const rr::Colour kBoxColours[] = {{0.6f, 0.6f, 0.65f},  {0.85f, 0.85f, 0.85f}, {0.1f, 0.15f, 0.45f},
                                   {0.55f, 0.4f, 0.25f}, {0.07f, 0.07f, 0.07f}, {0.7f, 0.12f, 0.1f}};
 constexpr int kBoxColourCount = sizeof kBoxColours / sizeof kBoxColours[0];
 
@@ -131,9 +131,9 @@ struct Match {
 };
 
 struct FrameResult {
-  std::vector<int> detected;             // per truth object: index of the detection, -1
-  std::vector<double> errors_m;          // per truth object (detected ones)
-  std::vector<std::string> confusions;   // "truth->detected"
+  std::vector<int> detected;            // per truth object: index of the detection, -1
+  std::vector<double> errors_m;         // per truth object (detected ones)
+  std::vector<std::string> confusions;  // "truth->detected"
   int false_positives = 0;
   std::vector<std::string> false_positive_what;
   bool box_detected = false;
@@ -169,9 +169,11 @@ class Evaluation {
     if (opt_.camera_scale != 1.0) model_ = model_.scaled(opt_.camera_scale);
     // Writing a training set needs no detector (and no trained colours yet).
     if (opt_.training_set.empty()) {
-      objects_cfg_ = ap::load_object_perception_config(opt_.models / "autonomy/object_perception.yaml");
+      objects_cfg_ =
+          ap::load_object_perception_config(opt_.models / "autonomy/object_perception.yaml");
       if (!opt_.prototypes.empty()) objects_cfg_.colours = ap::load_colour_model(opt_.prototypes);
-      if (opt_.box_frames > 0) box_cfg_ = ap::load_drop_box_config(opt_.models / "autonomy/drop_box.yaml");
+      if (opt_.box_frames > 0)
+        box_cfg_ = ap::load_drop_box_config(opt_.models / "autonomy/drop_box.yaml");
     }
     for (const auto& m : ground_.markings) marking_points_.push_back(m.a_world_m);
   }
@@ -188,11 +190,13 @@ class Evaluation {
     } else {
       for (double h = opt_.min_height_m; h <= opt_.max_height_m + 1e-9; h += 1.0)
         for (int i = 0; i < opt_.samples_per_height; ++i)
-          specs.push_back(draw_frame(rng, Kind::objects, h + uniform(rng, -0.5, 0.5) *
-                                                                 (h > opt_.min_height_m && h < opt_.max_height_m),
-                                     false));
+          specs.push_back(draw_frame(
+              rng, Kind::objects,
+              h + uniform(rng, -0.5, 0.5) * (h > opt_.min_height_m && h < opt_.max_height_m),
+              false));
       for (int i = 0; i < opt_.free_frames; ++i)
-        specs.push_back(draw_frame(rng, Kind::free, uniform(rng, opt_.min_height_m, opt_.max_height_m), false));
+        specs.push_back(
+            draw_frame(rng, Kind::free, uniform(rng, opt_.min_height_m, opt_.max_height_m), false));
       for (int i = 0; i < opt_.box_frames; ++i)
         specs.push_back(draw_frame(rng, Kind::box, opt_.box_height_m, false));
     }
@@ -204,9 +208,7 @@ class Evaluation {
   class Worker {
    public:
     explicit Worker(const Evaluation& e)
-        : e_(e),
-          ground_(e.ground_),
-          renderer_(e.rig_camera_, ground_) {
+        : e_(e), ground_(e.ground_), renderer_(e.rig_camera_, ground_) {
       if (e.opt_.training_set.empty()) {
         objects_.emplace(e.model_, e.objects_cfg_);
         objects_->set_explain(e.opt_.explain);
@@ -220,7 +222,8 @@ class Evaluation {
       e_.build_scene(s, scene);
       ground_.lighting.sun_direction_world = s.sun_world;
       rr::SensorSimulator sensor(e_.rig_camera_, s.sensor_seed);
-      sensor.set_state(e_.rig_camera_.sensor.exposure_nominal_s * s.exposure_scale, s.white_balance);
+      sensor.set_state(e_.rig_camera_.sensor.exposure_nominal_s * s.exposure_scale,
+                       s.white_balance);
       rr::Image image;
       rr::FrameTruth truth;
       const auto exposure = sensor.begin_frame(e_.rig_camera_.lens.width_px,
@@ -245,8 +248,10 @@ class Evaluation {
         r.answer = json::array();
         if (d) {
           r.answer.push_back(e_.box_answer(*d));
-          if (s.box && s.box->in_view) e_.score_box(s, *d, r);
-          else ++r.false_positives;
+          if (s.box && s.box->in_view)
+            e_.score_box(s, *d, r);
+          else
+            ++r.false_positives;
         }
       } else {
         objects_->stop_tracking();
@@ -270,7 +275,8 @@ class Evaluation {
   };
 
   Eigen::Quaterniond q_ground_body(const FrameSpec& s) const {
-    return Eigen::Quaterniond(kGroundFromWorld * s.mav.q_world_body.toRotationMatrix() * kFluFromFrd);
+    return Eigen::Quaterniond(kGroundFromWorld * s.mav.q_world_body.toRotationMatrix() *
+                              kFluFromFrd);
   }
 
   json request(const FrameSpec& s, const std::string& image) const {
@@ -317,11 +323,13 @@ class Evaluation {
           p += Eigen::Vector3d(std::cos(a), std::sin(a), 0) * look_.disk_diameter_m / 2;
         } else {
           const double sx = (i == 0 || i == 3) ? -1 : 1, sy = i < 2 ? -1 : 1;
-          const Eigen::Vector2d d = Eigen::Rotation2Dd(o.yaw_rad) *
-                                    Eigen::Vector2d(sx * look_.orange_length_m / 2, sy * look_.orange_width_m / 2);
+          const Eigen::Vector2d d =
+              Eigen::Rotation2Dd(o.yaw_rad) *
+              Eigen::Vector2d(sx * look_.orange_length_m / 2, sy * look_.orange_width_m / 2);
           p += Eigen::Vector3d(d.x(), d.y(), 0);
         }
-        const auto uv = rig_camera_.lens.project(cam.q_world_body.conjugate() * (p - cam.p_world_m));
+        const auto uv =
+            rig_camera_.lens.project(cam.q_world_body.conjugate() * (p - cam.p_world_m));
         if (!uv) return json();
         px.emplace_back(uv->x(), uv->y());
       }
@@ -329,15 +337,19 @@ class Evaluation {
       if (o.kind == ap::ObjectKind::disk) {
         double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
         for (const auto& p : px) {
-          u0 = std::min(u0, p.x), v0 = std::min(v0, p.y), u1 = std::max(u1, p.x), v1 = std::max(v1, p.y);
+          u0 = std::min(u0, p.x), v0 = std::min(v0, p.y), u1 = std::max(u1, p.x),
+          v1 = std::max(v1, p.y);
         }
-        mark["rect"] = {std::round(u0), std::round(v0), std::round(u1 - u0 + 1), std::round(v1 - v0 + 1)};
+        mark["rect"] = {std::round(u0), std::round(v0), std::round(u1 - u0 + 1),
+                        std::round(v1 - v0 + 1)};
       } else {
         // A person marks inside the outline: shrink towards the centre.
         cv::Point2d c(0, 0);
         for (const auto& p : px) c += p * 0.25;
         json poly = json::array();
-        for (const auto& p : px) poly.push_back({std::round(c.x + 0.8 * (p.x - c.x)), std::round(c.y + 0.8 * (p.y - c.y))});
+        for (const auto& p : px)
+          poly.push_back(
+              {std::round(c.x + 0.8 * (p.x - c.x)), std::round(c.y + 0.8 * (p.y - c.y))});
         mark["polygon"] = poly;
       }
       objects.push_back(mark);
@@ -361,7 +373,8 @@ class Evaluation {
     return (cam.p_world_m + t * u).head<2>();
   }
 
-  bool far_from(const std::vector<Eigen::Vector2d>& taken, const Eigen::Vector2d& p, double d) const {
+  bool far_from(const std::vector<Eigen::Vector2d>& taken, const Eigen::Vector2d& p,
+                double d) const {
     return std::all_of(taken.begin(), taken.end(),
                        [&](const Eigen::Vector2d& q) { return (q - p).norm() >= d; });
   }
@@ -390,7 +403,8 @@ class Evaluation {
     // Half the frames over painted lines or markings, the others anywhere in the arena.
     Eigen::Vector2d xy(uniform(rng, -40, 40), uniform(rng, -25, 25));
     if (!marking_points_.empty() && uniform(rng, 0, 1) < 0.5)
-      xy = marking_points_[std::uniform_int_distribution<std::size_t>(0, marking_points_.size() - 1)(rng)] +
+      xy = marking_points_[std::uniform_int_distribution<std::size_t>(
+               0, marking_points_.size() - 1)(rng)] +
            Eigen::Vector2d(uniform(rng, -3, 3), uniform(rng, -3, 3));
     s.mav.p_world_m = Eigen::Vector3d(xy.x(), xy.y(), height_m);
     draw_lighting(rng, s, training);
@@ -416,8 +430,10 @@ class Evaluation {
       b.floor_colour = std::uniform_int_distribution<int>(0, kBoxColourCount - 1)(rng);
       for (int i = 0; i < 4; ++i) {
         const double sx = (i == 0 || i == 3) ? -1 : 1, sy = i < 2 ? -1 : 1;
-        const Eigen::Vector2d d = Eigen::Rotation2Dd(b.yaw_rad) * Eigen::Vector2d(sx * b.size_x_m / 2, sy * b.size_y_m / 2);
-        b.rim_world_m[i] = Eigen::Vector3d(b.p_world_m.x() + d.x(), b.p_world_m.y() + d.y(), look_.drop_box_wall_height_m);
+        const Eigen::Vector2d d = Eigen::Rotation2Dd(b.yaw_rad) *
+                                  Eigen::Vector2d(sx * b.size_x_m / 2, sy * b.size_y_m / 2);
+        b.rim_world_m[i] = Eigen::Vector3d(b.p_world_m.x() + d.x(), b.p_world_m.y() + d.y(),
+                                           look_.drop_box_wall_height_m);
       }
       s.box = b;
     }
@@ -459,8 +475,8 @@ class Evaluation {
           TruthObject o;
           o.colour = name;
           o.on_base = !training && uniform(rng, 0, 1) < 0.2;
-          o.p_top_world_m = Eigen::Vector3d(p->x(), p->y(),
-                                            look_.disk_thickness_m + (o.on_base ? look_.base_height_m : 0.0));
+          o.p_top_world_m = Eigen::Vector3d(
+              p->x(), p->y(), look_.disk_thickness_m + (o.on_base ? look_.base_height_m : 0.0));
           s.objects.push_back(o);
         }
     }
@@ -521,30 +537,36 @@ class Evaluation {
       }
       const auto uv = lens.project(cam.q_world_body.conjugate() * (centre - cam.p_world_m));
       if (!uv) return false;
-      const int u = static_cast<int>(std::lround(uv->x())), v = static_cast<int>(std::lround(uv->y()));
+      const int u = static_cast<int>(std::lround(uv->x())),
+                v = static_cast<int>(std::lround(uv->y()));
       if (u < 0 || v < 0 || u >= lens.width_px || v >= lens.height_px) return false;
       const rr::Label l = labels[static_cast<std::size_t>(v) * lens.width_px + u];
       return std::find(want.begin(), want.end(), l) != want.end();
     };
     for (TruthObject& o : s.objects) {
       std::vector<Eigen::Vector3d> outline;
-      const double r = o.kind == ap::ObjectKind::disk ? look_.disk_diameter_m / 2 : look_.orange_length_m / 2;
+      const double r =
+          o.kind == ap::ObjectKind::disk ? look_.disk_diameter_m / 2 : look_.orange_length_m / 2;
       for (int i = 0; i < 8; ++i) {
         const double a = 2 * std::numbers::pi * i / 8;
-        Eigen::Vector2d d(std::cos(a) * r, std::sin(a) * (o.kind == ap::ObjectKind::disk ? r : look_.orange_width_m / 2));
+        Eigen::Vector2d d(
+            std::cos(a) * r,
+            std::sin(a) * (o.kind == ap::ObjectKind::disk ? r : look_.orange_width_m / 2));
         d = Eigen::Rotation2Dd(o.yaw_rad) * d;
         outline.push_back(o.p_top_world_m + Eigen::Vector3d(d.x(), d.y(), 0));
       }
-      o.in_view = visible(outline, o.p_top_world_m,
-                          {o.kind == ap::ObjectKind::disk ? rr::Label::disk : rr::Label::orange_object});
+      o.in_view =
+          visible(outline, o.p_top_world_m,
+                  {o.kind == ap::ObjectKind::disk ? rr::Label::disk : rr::Label::orange_object});
     }
     if (s.box) {
       std::vector<Eigen::Vector3d> outline(s.box->rim_world_m.begin(), s.box->rim_world_m.end());
       if (s.kind != Kind::box) {
         s.box->in_view = false;
       } else {
-        s.box->in_view = visible(outline, Eigen::Vector3d(s.box->p_world_m.x(), s.box->p_world_m.y(), 0.005),
-                                 {rr::Label::drop_box, rr::Label::shadow});
+        s.box->in_view =
+            visible(outline, Eigen::Vector3d(s.box->p_world_m.x(), s.box->p_world_m.y(), 0.005),
+                    {rr::Label::drop_box, rr::Label::shadow});
       }
     }
   }
@@ -581,9 +603,11 @@ class Evaluation {
           if (e < near_m) near_m = e, nearest = &o;
         }
         char what[240];
-        std::snprintf(what, sizeof what, "%s %s at (%.2f, %.2f) score %.2f; nearest object %s%s%s %.2f m away",
+        std::snprintf(what, sizeof what,
+                      "%s %s at (%.2f, %.2f) score %.2f; nearest object %s%s%s %.2f m away",
                       d.colour.c_str(), ap::object_kind_name(d.kind), p.x(), p.y(), d.score,
-                      nearest ? nearest->colour.c_str() : "none", nearest && nearest->on_base ? " on a base" : "",
+                      nearest ? nearest->colour.c_str() : "none",
+                      nearest && nearest->on_base ? " on a base" : "",
                       nearest && !nearest->in_view ? " (not wholly in view)" : "", near_m);
         r.false_positive_what.emplace_back(what);
         continue;
@@ -608,8 +632,8 @@ class Evaluation {
     if (!o.on_base) return opt_.match_radius_m;
     const rr::Pose cam = rr::camera_pose(rig_camera_, s.mav);
     const double horizontal = (cam.p_world_m.head<2>() - o.p_top_world_m.head<2>()).norm();
-    return opt_.match_radius_m +
-           look_.base_height_m * horizontal / std::max(0.1, cam.p_world_m.z() - o.p_top_world_m.z());
+    return opt_.match_radius_m + look_.base_height_m * horizontal /
+                                     std::max(0.1, cam.p_world_m.z() - o.p_top_world_m.z());
   }
 
   void score_box(const FrameSpec& s, const ap::DropBoxDetection& d, FrameResult& r) const {
@@ -707,11 +731,13 @@ int write_training_set(const Evaluation& e) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"c3_perception_evaluation: the Challenge 3 object and drop-box detectors on seeded "
-               "frames rendered by the rig, with truth from the scene (docs/perception.md)."};
+  CLI::App app{
+      "c3_perception_evaluation: the Challenge 3 object and drop-box detectors on seeded "
+      "frames rendered by the rig, with truth from the scene (docs/perception.md)."};
   app.add_option("--models", o.models, "models folder")->capture_default_str();
   app.add_option("--out", o.out, "report folder")->capture_default_str();
-  app.add_option("--prototypes", o.prototypes, "colour prototype file (default: the configured one)");
+  app.add_option("--prototypes", o.prototypes,
+                 "colour prototype file (default: the configured one)");
   app.add_option("--camera-scale", o.camera_scale, "render at this fraction of the resolution")
       ->check(CLI::Range(0.1, 1.0))
       ->capture_default_str();
@@ -719,15 +745,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--free-frames", o.free_frames, "object-free frames")->capture_default_str();
   app.add_option("--box-frames", o.box_frames, "drop-box frames")->capture_default_str();
-  app.add_option("--box-height", o.box_height_m, "MAV height over the drop box [m]")->capture_default_str();
-  app.add_option("--max-tilt-deg", o.max_tilt_deg, "largest body tilt [deg]")->capture_default_str();
-  app.add_option("--height-sigma", o.height_sigma_m, "error of the height given to the detectors [m]")
+  app.add_option("--box-height", o.box_height_m, "MAV height over the drop box [m]")
+      ->capture_default_str();
+  app.add_option("--max-tilt-deg", o.max_tilt_deg, "largest body tilt [deg]")
+      ->capture_default_str();
+  app.add_option("--height-sigma", o.height_sigma_m,
+                 "error of the height given to the detectors [m]")
       ->capture_default_str();
   app.add_option("--seed", o.seed, "seed of the frame set")->capture_default_str();
   app.add_option("-j,--jobs", o.jobs, "worker threads")->capture_default_str();
   app.add_flag("--explain", o.explain, "list why the detector refused blobs in frames with a miss");
   app.add_flag("--dataset", o.dataset, "write the frames, detect requests and in-process answers");
-  app.add_option("--training-set", o.training_set, "write marked training frames to this folder and stop");
+  app.add_option("--training-set", o.training_set,
+                 "write marked training frames to this folder and stop");
   app.add_option("--training-images", o.training_images, "training frames")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
@@ -738,7 +768,8 @@ int main(int argc, char** argv) {
     const std::vector<FrameSpec> specs = e.draw_specs(o.seed, false);
     std::vector<FrameResult> results(specs.size());
     std::vector<FrameSpec> scored(specs);
-    std::vector<std::unique_ptr<Evaluation::Worker>> workers(static_cast<std::size_t>(std::max(1, o.jobs)));
+    std::vector<std::unique_ptr<Evaluation::Worker>> workers(
+        static_cast<std::size_t>(std::max(1, o.jobs)));
     std::atomic<int> done{0};
     std::mutex print;
     parallel_for(static_cast<int>(specs.size()), o.jobs, [&](int j, int i) {
@@ -747,8 +778,8 @@ int main(int argc, char** argv) {
         return;
       }
       cv::Mat image;
-      results[static_cast<std::size_t>(i)] =
-          workers[static_cast<std::size_t>(j)]->run(scored[static_cast<std::size_t>(i)], o.dataset ? &image : nullptr);
+      results[static_cast<std::size_t>(i)] = workers[static_cast<std::size_t>(j)]->run(
+          scored[static_cast<std::size_t>(i)], o.dataset ? &image : nullptr);
       if (o.dataset) {
         char name[64];
         std::snprintf(name, sizeof name, "frames/%05d.png", i);
@@ -764,7 +795,8 @@ int main(int argc, char** argv) {
     });
     // Visibility was marked in the worker's copy; redo it here for the report (cheap).
     // (The worker's run() took its spec by value, so rebuild the truth flags from results.)
-    std::map<std::string, std::map<int, std::pair<int, int>>> per_colour;  // colour -> height -> (hit, n)
+    std::map<std::string, std::map<int, std::pair<int, int>>>
+        per_colour;  // colour -> height -> (hit, n)
     std::map<std::string, int> confusions;
     std::vector<double> errors_4m, errors_all, box_errors, detect_ms_full;
     int free_fp = 0, object_fp = 0, box_found = 0, box_n = 0, box_fp = 0;
@@ -778,14 +810,22 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const FrameSpec& s = scored[i];
       const FrameResult& r = results[i];
-      json line = {{"index", s.index}, {"kind", kind_name(s.kind)}, {"height_m", s.height_m},
-                   {"tilt_deg", s.tilt_deg}, {"false_positives", r.false_positives},
-                   {"confusions", r.confusions}, {"detect_ms", r.detect_ms}};
+      json line = {{"index", s.index},
+                   {"kind", kind_name(s.kind)},
+                   {"height_m", s.height_m},
+                   {"tilt_deg", s.tilt_deg},
+                   {"false_positives", r.false_positives},
+                   {"confusions", r.confusions},
+                   {"detect_ms", r.detect_ms}};
       if (o.dataset) {
         char name[64];
         std::snprintf(name, sizeof name, "frames/%05d.png", s.index);
         requests << e.request(s, name).dump() << '\n';
-        answers << json{{"id", s.index}, {"status", "ok"}, {"message", ""}, {"detections", r.answer}}.dump()
+        answers << json{{"id", s.index},
+                        {"status", "ok"},
+                        {"message", ""},
+                        {"detections", r.answer}}
+                       .dump()
                 << '\n';
       }
       for (const auto& c : r.confusions) ++confusions[c];
@@ -820,7 +860,8 @@ int main(int argc, char** argv) {
           if (r.detected[k] >= 0) {
             ++cell.first;
             errors_all.push_back(r.errors_m[k]);
-            if (hbin == 4 && t.kind == ap::ObjectKind::disk && !t.on_base) errors_4m.push_back(r.errors_m[k]);
+            if (hbin == 4 && t.kind == ap::ObjectKind::disk && !t.on_base)
+              errors_4m.push_back(r.errors_m[k]);
           }
         }
         if (s.kind == Kind::objects) detect_ms_full.push_back(r.detect_ms);
@@ -852,25 +893,32 @@ int main(int argc, char** argv) {
     std::printf("\nColour confusions: %zu kinds\n", confusions.size());
     for (const auto& [c, n] : confusions) std::printf("  %s: %d\n", c.c_str(), n);
     report["confusions"] = confusions;
-    std::printf("False positives: %d in %d object-free frames (%.1f per 1000), %d in object frames\n",
-                free_fp, o.free_frames, o.free_frames ? 1000.0 * free_fp / o.free_frames : 0.0,
-                object_fp);
+    std::printf(
+        "False positives: %d in %d object-free frames (%.1f per 1000), %d in object frames\n",
+        free_fp, o.free_frames, o.free_frames ? 1000.0 * free_fp / o.free_frames : 0.0, object_fp);
     for (const auto& w : fp_examples) std::printf("  %s\n", w.c_str());
     report["false_positives_free"] = free_fp;
     report["free_frames"] = o.free_frames;
     report["false_positives_object_frames"] = object_fp;
-    std::printf("Position error of disks on the ground at 4 m: median %.3f m, p95 %.3f m, max %.3f m (%zu)\n",
-                quantile(errors_4m, 0.5), quantile(errors_4m, 0.95), quantile(errors_4m, 1.0),
-                errors_4m.size());
-    report["position_error_4m_m"] = {{"median", quantile(errors_4m, 0.5)}, {"p95", quantile(errors_4m, 0.95)},
+    std::printf(
+        "Position error of disks on the ground at 4 m: median %.3f m, p95 %.3f m, max %.3f m "
+        "(%zu)\n",
+        quantile(errors_4m, 0.5), quantile(errors_4m, 0.95), quantile(errors_4m, 1.0),
+        errors_4m.size());
+    report["position_error_4m_m"] = {{"median", quantile(errors_4m, 0.5)},
+                                     {"p95", quantile(errors_4m, 0.95)},
                                      {"max", errors_4m.empty() ? 0.0 : quantile(errors_4m, 1.0)}};
-    std::printf("Drop box from %.0f m: %d/%d detected (%.3f), corner error median %.3f m, p95 %.3f m, max "
-                "%.3f m; %d false boxes\n",
-                o.box_height_m, box_found, box_n, box_n ? static_cast<double>(box_found) / box_n : NAN,
-                quantile(box_errors, 0.5), quantile(box_errors, 0.95), quantile(box_errors, 1.0), box_fp);
-    report["drop_box"] = {{"detected", box_found}, {"in_view", box_n}, {"false", box_fp},
-                          {"corner_error_median_m", quantile(box_errors, 0.5)},
-                          {"corner_error_max_m", box_errors.empty() ? 0.0 : quantile(box_errors, 1.0)}};
+    std::printf(
+        "Drop box from %.0f m: %d/%d detected (%.3f), corner error median %.3f m, p95 %.3f m, max "
+        "%.3f m; %d false boxes\n",
+        o.box_height_m, box_found, box_n, box_n ? static_cast<double>(box_found) / box_n : NAN,
+        quantile(box_errors, 0.5), quantile(box_errors, 0.95), quantile(box_errors, 1.0), box_fp);
+    report["drop_box"] = {
+        {"detected", box_found},
+        {"in_view", box_n},
+        {"false", box_fp},
+        {"corner_error_median_m", quantile(box_errors, 0.5)},
+        {"corner_error_max_m", box_errors.empty() ? 0.0 : quantile(box_errors, 1.0)}};
     std::printf("Detector wall time per object frame (with %d jobs): median %.1f ms\n", o.jobs,
                 quantile(detect_ms_full, 0.5));
     std::ofstream(o.out / "report.json") << report.dump(2) << '\n';

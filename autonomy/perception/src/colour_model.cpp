@@ -85,7 +85,7 @@ ColourModel load_colour_model(const ParameterNode& root) {
     ColourClass c;
     c.name = name;
     c.kind = entry.choice("kind", {"disk", "orange_object"}) == "disk" ? ObjectKind::disk
-                                                                        : ObjectKind::orange_object;
+                                                                       : ObjectKind::orange_object;
     const ParameterNode protos = entry.child("prototypes_hsv");
     for (std::size_t i = 0; i < protos.size(); ++i) {
       const ParameterNode p = protos.element(i);

@@ -44,11 +44,13 @@ std::optional<DropBoxDetection> DropBoxDetector::detect(const cv::Mat& image,
   for (int i = 0; i < 4; ++i) d.corners_rel_ground_m[i] = relative(c->corners_px[i]);
   d.p_rel_ground_m = relative(c->centre_px);
   const Eigen::Vector3d side = d.corners_rel_ground_m[1] - d.corners_rel_ground_m[0];
-  d.yaw_ground_rad = std::fmod(std::atan2(side.y(), side.x()) + 2 * std::numbers::pi, std::numbers::pi);
+  d.yaw_ground_rad =
+      std::fmod(std::atan2(side.y(), side.x()) + 2 * std::numbers::pi, std::numbers::pi);
   d.size_x_m = c->size_x_m;
   d.size_y_m = c->size_y_m;
   d.score = c->score;
-  const Eigen::Vector3d v = frame.R_ground_camera.transpose() * (d.p_rel_ground_m - frame.p_ground_camera_m);
+  const Eigen::Vector3d v =
+      frame.R_ground_camera.transpose() * (d.p_rel_ground_m - frame.p_ground_camera_m);
   std::vector<cv::Point2d> px;
   project_points(camera_, {cv::Point3d(v.x(), v.y(), v.z())}, px);
   d.center_px = px.front();

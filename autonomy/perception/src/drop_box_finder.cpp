@@ -1,8 +1,6 @@
 #include "autonomy/perception/drop_box_finder.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -70,9 +68,6 @@ class EdgeMaps {
     const std::uint8_t d = direction_.at<std::uint8_t>(y, x);
     return d != kNoEdge && angle_diff_deg(d, normal) <= tol_deg_;
   }
-  bool edge(const cv::Point2d& p, int normal) const {
-    return edge(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)), normal);
-  }
   //! The matching edge pixels on the 4-connected pixel path across a side at `base`, from
   //! -h to +h along its unit normal `n`, with their offsets along `n` [px]. (A path along
   //! the rounded normal would step past a diagonal edge chain on every other sample.)
@@ -130,7 +125,6 @@ struct Candidate {
   bool x_pair_is_02 = true;            // sides 0 and 2 measure size_x
   double score = 0;
   double area = 0;
-  int extended = 0;  // side ends that continue past their corner
   cv::Point2d centre;
 };
 
@@ -167,7 +161,6 @@ class Search {
               : static_cast<int>(std::ceil(p_.near_side_band_px));
       profile(sides[i], len[i], band, profile_);
       peaks[i] = find_peaks(profile_, far ? 2 : 1);
-      if (std::getenv("DBG")) { int mx = 0; for (int v : profile_.support) mx = std::max(mx, v); std::printf("hyp corner (%.1f,%.1f) side %d valid %d/%d max support %d peaks %zu\n", corner.x, corner.y, i, profile_.valid, profile_.total, mx, peaks[i].size()); }
       if (peaks[i].empty()) {
         ++stats_.rejected_support;
         return;
@@ -198,6 +191,22 @@ class Search {
     for (int pass = 0; pass < 2; ++pass) {
       if (!corners_of(lines, c)) return;
       if (pass == 1) break;
+      // Another hypothesis of the same box started here already: it ends the same way.
+      if (!starts_.empty()) {
+        for (const auto& s : starts_) {
+          double worst = 0;
+          for (const cv::Point2d& q : c) {
+            double d = 1e9;
+            for (const cv::Point2d& r : s) d = std::min(d, std::hypot(q.x - r.x, q.y - r.y));
+            worst = std::max(worst, d);
+          }
+          if (worst < 1.0) {
+            ++stats_.repeated;
+            return;
+          }
+        }
+      }
+      starts_.push_back(c);
       const cv::Point2d centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
       for (int i = 0; i < 4; ++i) {
         const cv::Point2d d = c[(i + 1) % 4] - c[i];
@@ -215,7 +224,6 @@ class Search {
     const double max_cos = std::sin(p_.corner_angle_tolerance_deg * kDegToRad);
     for (int i = 0; i < 4; ++i) {
       if (std::abs(lines[i].t.dot(lines[(i + 1) % 4].t)) > max_cos) {
-        if (std::getenv("DBG")) { std::printf("angle reject:"); for (int k = 0; k < 4; ++k) std::printf(" (%.1f,%.1f) dir %.2f", c[k].x, c[k].y, std::atan2(lines[k].t.y, lines[k].t.x) * 180 / kPi); std::printf("\n"); }
         ++stats_.rejected_angle;
         return;
       }
@@ -241,12 +249,6 @@ class Search {
     for (int i = 0; i < 4; ++i) {
       const Line side{c[i], unit(c[(i + 1) % 4] - c[i])};
       const Support s = support(side, p_.corner_margin_px, l[i] - p_.corner_margin_px, band);
-      if (std::getenv("DBG")) {
-        std::printf("  verify side %d (%.1f,%.1f)->(%.1f,%.1f): %d/%d/%d ", i, c[i].x, c[i].y, c[(i+1)%4].x, c[(i+1)%4].y, s.supported, s.valid, s.total);
-        const cv::Point2d nn = perp(side.t); const int nd = normal_deg(side.t);
-        for (double q = p_.corner_margin_px; q <= l[i] - p_.corner_margin_px; q += 1.0) { bool h = false; for (int o = -band; o <= band; ++o) h = h || maps_.edge(side.p + q * side.t + o * nn, nd); std::printf("%c", h ? '#' : '.'); }
-        std::printf("\n");
-      }
       if (s.valid < p_.min_visible_share * s.total || s.valid == 0 ||
           s.supported < p_.min_side_support * s.valid) {
         ++stats_.rejected_support;
@@ -274,7 +276,6 @@ class Search {
     cand.corners = c;
     cand.x_pair_is_02 = x_pair_is_02;
     cand.score = score;
-    cand.extended = extended;
     cand.area = std::abs(cv::contourArea(std::vector<cv::Point2f>(c.begin(), c.end())));
     if (!intersect(Line{c[0], unit(c[2] - c[0])}, Line{c[1], unit(c[3] - c[1])}, cand.centre))
       return;
@@ -398,7 +399,8 @@ class Search {
       for (const auto& h : hits_) {
         const double key = out_sign != 0 ? out_sign * h.first : -std::abs(h.first);
         const double best_key =
-            best == nullptr ? -1e9 : (out_sign != 0 ? out_sign * best->first : -std::abs(best->first));
+            best == nullptr ? -1e9
+                            : (out_sign != 0 ? out_sign * best->first : -std::abs(best->first));
         if (key > best_key) best = &h;
       }
       if (best != nullptr) pixels_.push_back(best->second);
@@ -442,6 +444,7 @@ class Search {
   DropBoxStats& stats_;
   mutable Profile profile_;
   mutable std::vector<std::uint8_t> hit_;
+  mutable std::vector<std::array<cv::Point2d, 4>> starts_;  // first corners of each rectangle
   mutable std::vector<std::pair<double, cv::Point>> hits_;
   mutable std::vector<cv::Point> pixels_;
   mutable std::vector<cv::Point2f> points_;
@@ -596,8 +599,7 @@ bool adds_ground(const cv::Mat& image, const cv::Mat& valid, const DropBoxParams
     for (int k = 1; k < 4; ++k) {
       if (outward(inner, k).dot(n) > outward(inner, j).dot(n)) j = k;
     }
-    if (outward(inner, j).dot(n) < std::cos(p.perpendicular_tolerance_deg * kDegToRad))
-      continue;
+    if (outward(inner, j).dot(n) < std::cos(p.perpendicular_tolerance_deg * kDegToRad)) continue;
     const cv::Point2d a = outer.corners[i], b = outer.corners[(i + 1) % 4];
     const cv::Point2d mid_inner = 0.5 * (inner.corners[j] + inner.corners[(j + 1) % 4]);
     const double depth = (0.5 * (a + b) - mid_inner).dot(n);
@@ -614,7 +616,6 @@ bool adds_ground(const cv::Mat& image, const cv::Mat& valid, const DropBoxParams
         lo = std::min(lo, band[ch] / std::max(ground[ch], 1.0));
         hi = std::max(hi, band[ch] / std::max(ground[ch], 1.0));
       }
-      if (std::getenv("DBG")) std::printf("  side %d depth %.1f band %.0f %.0f %.0f ground %.0f %.0f %.0f\n", i, depth, band[0], band[1], band[2], ground[0], ground[1], ground[2]);
       if (!dark_ground && lo >= p.shadow_min_ratio && hi <= p.shadow_max_ratio &&
           hi - lo <= p.shadow_max_spread)
         return true;
@@ -852,9 +853,9 @@ std::optional<DropBoxCandidate> DropBoxFinder::find(const cv::Mat& birds_eye, do
     if (refined[i] == 0) {
       Line l;
       refined[i] = search.refine(segs[i].line, segs[i].length, l) ? 1 : -1;
-      if (refined[i] == 1) segs[i].line = Line{segs[i].a + (l.p - segs[i].a).dot(perp(l.t)) *
-                                                               perp(l.t),
-                                                l.t.dot(segs[i].line.t) < 0 ? -l.t : l.t};
+      if (refined[i] == 1)
+        segs[i].line = Line{segs[i].a + (l.p - segs[i].a).dot(perp(l.t)) * perp(l.t),
+                            l.t.dot(segs[i].line.t) < 0 ? -l.t : l.t};
     }
     return refined[i] == 1;
   };
@@ -925,7 +926,6 @@ std::optional<DropBoxCandidate> DropBoxFinder::find(const cv::Mat& birds_eye, do
     }
     if (!duplicate) rivals.push_back(i);
   }
-  if (std::getenv("DBG")) for (std::size_t i : rivals) std::printf("rival %zu score %.3f area %.0f\n", i, candidates[i].score, candidates[i].area);
   // Out: a candidate that is a smaller one inside it plus a band of shadow or a strip of
   // ground; of the rest, the largest.
   std::vector<std::size_t> pool;
@@ -992,9 +992,9 @@ DropBoxParams load_drop_box_params(const firmware_bridge::params::ParameterNode&
 
   const auto v = root.child("verification");
   v.expect_keys({"corner_margin_px", "near_side_band_px", "far_side_extra_band_px",
-                 "verify_band_px", "max_refit_shift_px", "min_side_support", "min_score", "min_visible_share",
-                 "extension_start_share", "extension_end_share", "max_extension_support",
-                 "max_extended_ends"});
+                 "verify_band_px", "max_refit_shift_px", "min_side_support", "min_score",
+                 "min_visible_share", "extension_start_share", "extension_end_share",
+                 "max_extension_support", "max_extended_ends"});
   p.corner_margin_px = v.number("corner_margin_px", 0.0, 50.0);
   p.near_side_band_px = v.number("near_side_band_px", 1.0, 20.0);
   p.far_side_extra_band_px = v.number("far_side_extra_band_px", 0.0, 20.0);
@@ -1011,8 +1011,8 @@ DropBoxParams load_drop_box_params(const firmware_bridge::params::ParameterNode&
   p.max_extended_ends = static_cast<int>(v.integer("max_extended_ends", 0, 8));
 
   const auto sel = root.child("selection");
-  sel.expect_keys({"nested_score_margin", "shadow_probe_px", "shadow_min_ratio",
-                   "shadow_max_ratio", "shadow_max_spread", "strip_max_difference"});
+  sel.expect_keys({"nested_score_margin", "shadow_probe_px", "shadow_min_ratio", "shadow_max_ratio",
+                   "shadow_max_spread", "strip_max_difference"});
   p.nested_score_margin = sel.number("nested_score_margin", 0.0, 1.0);
   p.shadow_probe_px = sel.number("shadow_probe_px", 0.5, 20.0);
   p.shadow_min_ratio = sel.number("shadow_min_ratio", 0.0, 1.0);

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <opencv2/imgproc.hpp>
 #include <cstdio>
 #include <ctime>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "autonomy/perception/ground_frame.hpp"
@@ -18,7 +18,8 @@ namespace {
 std::optional<Eigen::Vector2d> plane_point(const GroundAlignedFrame& f,
                                            const Eigen::Vector3d& p_rel_ground_m,
                                            double plane_below_m) {
-  const Eigen::Vector3d v_camera = f.R_ground_camera.transpose() * (p_rel_ground_m - f.p_ground_camera_m);
+  const Eigen::Vector3d v_camera =
+      f.R_ground_camera.transpose() * (p_rel_ground_m - f.p_ground_camera_m);
   const Eigen::Vector3d a = f.R_camera_aligned.transpose() * v_camera;
   if (!(a.z() > 1e-6)) return std::nullopt;
   return Eigen::Vector2d(a.x(), a.y()) * (plane_below_m / a.z());
@@ -61,10 +62,7 @@ std::vector<cv::Rect> colour_regions(const cv::Mat& likelihood, std::uint8_t see
 }  // namespace
 
 ObjectDetector::ObjectDetector(const CameraModel& camera, ObjectPerceptionConfig config)
-    : camera_(camera),
-      config_(std::move(config)),
-      transform_(camera),
-      table_(config_.colours) {
+    : camera_(camera), config_(std::move(config)), transform_(camera), table_(config_.colours) {
   const ObjectDetectorParams& p = config_.detector;
   mser_ = cv::MSER::create(p.mser_delta, 10, 400000, p.mser_max_variation);
   // Likelihood images have bright blobs on a dark ground: only that polarity.
@@ -73,7 +71,7 @@ ObjectDetector::ObjectDetector(const CameraModel& camera, ObjectPerceptionConfig
 
 const ObjectShape& ObjectDetector::shape_of(int colour_index) const {
   return config_.colours.classes[colour_index].kind == ObjectKind::disk ? config_.disk
-                                                                         : config_.orange_object;
+                                                                        : config_.orange_object;
 }
 
 void ObjectDetector::track(int colour_index, const Eigen::Vector3d& p_rel_ground_m) {
@@ -82,10 +80,12 @@ void ObjectDetector::track(int colour_index, const Eigen::Vector3d& p_rel_ground
   track_ = Track{colour_index, p_rel_ground_m, 0};
 }
 
-void ObjectDetector::stop_tracking() { track_.reset(); }
+void ObjectDetector::stop_tracking() {
+  track_.reset();
+}
 
-ObjectFrameResult ObjectDetector::detect(const cv::Mat& rgb, const Eigen::Quaterniond& q_ground_body,
-                                         double height_m) {
+ObjectFrameResult ObjectDetector::detect(const cv::Mat& rgb,
+                                         const Eigen::Quaterniond& q_ground_body, double height_m) {
   if (rgb.type() != CV_8UC3 || rgb.cols != camera_.width_px() || rgb.rows != camera_.height_px())
     throw std::invalid_argument("objects: expects an RGB image of the camera's size");
   ObjectFrameResult result;
@@ -130,7 +130,8 @@ ObjectFrameResult ObjectDetector::detect(const cv::Mat& rgb, const Eigen::Quater
   const double t2 = thread_ms();
   const bool test_shape = frame.height_m >= p.shape_free_height_m;
   // Pixels well inside the view: a blob reaching beyond them is cut by the image's edge.
-  cv::erode(view_.valid, inner_, cv::Mat(), cv::Point(-1, -1), 2, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::erode(view_.valid, inner_, cv::Mat(), cv::Point(-1, -1), 2, cv::BORDER_CONSTANT,
+            cv::Scalar(0));
   for (std::size_t k = 0; k < colours.size(); ++k) {
     // No likelihood where the view has no source pixel (the border fill is black).
     likelihood_[k].setTo(0, view_.valid == 0);
@@ -190,7 +191,8 @@ void ObjectDetector::search_colour(int colour_index, const cv::Mat& likelihood, 
         result.detections.push_back(std::move(*d));
       } else {
         ++result.rejected;
-        if (explain_) result.explanations.push_back(config_.colours.classes[colour_index].name + ": " + why);
+        if (explain_)
+          result.explanations.push_back(config_.colours.classes[colour_index].name + ": " + why);
       }
     }
   }
@@ -231,12 +233,14 @@ std::optional<ObjectDetection> ObjectDetector::evaluate_blob(int colour_index,
   }
   // Up high an object cut by the image's edge cannot be judged by its shape: it will be
   // seen whole in another frame. Close to the ground it is taken as it is.
-  if (test_shape && std::any_of(blob.begin(), blob.end(),
-                                [&](const cv::Point& q) { return inner_.at<std::uint8_t>(q) == 0; }))
+  if (test_shape && std::any_of(blob.begin(), blob.end(), [&](const cv::Point& q) {
+        return inner_.at<std::uint8_t>(q) == 0;
+      }))
     return refuse("cut by the image's edge", 0);
   ObjectDetection d;
   d.mean_likelihood = sum / (255.0 * area_px);
-  if (d.mean_likelihood < p.min_mean_likelihood) return refuse("mean likelihood", d.mean_likelihood);
+  if (d.mean_likelihood < p.min_mean_likelihood)
+    return refuse("mean likelihood", d.mean_likelihood);
   const cv::Point2d centre(sx / area_px, sy / area_px);
 
   std::vector<cv::Point> hull;
@@ -289,8 +293,8 @@ void ObjectDetector::locate(ObjectDetection& d, const cv::Point2d& c) const {
   d.p_plane_m = view_.to_plane(c.x, c.y, below_m);
   d.p_rel_ground_m = view_.frame.to_ground_relative(d.p_plane_m.x(), d.p_plane_m.y(), below_m);
   std::vector<cv::Point2d> px;
-  const Eigen::Vector3d v = view_.frame.R_camera_aligned *
-                            Eigen::Vector3d(d.p_plane_m.x(), d.p_plane_m.y(), below_m);
+  const Eigen::Vector3d v =
+      view_.frame.R_camera_aligned * Eigen::Vector3d(d.p_plane_m.x(), d.p_plane_m.y(), below_m);
   project_points(camera_, {cv::Point3d(v.x(), v.y(), v.z())}, px);
   d.center_px = px.front();
 }

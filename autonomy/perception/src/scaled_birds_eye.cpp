@@ -1,12 +1,12 @@
 #include "autonomy/perception/scaled_birds_eye.hpp"
 
-#include "autonomy/perception/birds_eye.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "autonomy/perception/birds_eye.hpp"
 
 namespace autonomy::perception {
 
@@ -84,7 +84,8 @@ void ScaledBirdsEyeTransform::transform(const cv::Mat& source, const GroundAlign
     if (a.z() < min_z * a.norm()) {
       // Flatter than the cut: the view reaches the cut's circle in that direction.
       const Eigen::Vector2d d = a.head<2>().normalized() * std::tan(max_view_angle_rad);
-      x0 = std::min(x0, d.x()), x1 = std::max(x1, d.x()), y0 = std::min(y0, d.y()), y1 = std::max(y1, d.y());
+      x0 = std::min(x0, d.x()), x1 = std::max(x1, d.x()), y0 = std::min(y0, d.y()),
+      y1 = std::max(y1, d.y());
       continue;
     }
     x0 = std::min(x0, a.x() / a.z()), x1 = std::max(x1, a.x() / a.z());
@@ -133,7 +134,8 @@ void ScaledBirdsEyeTransform::transform(const cv::Mat& source, const GroundAlign
       const float fx = static_cast<float>(x - ix), fy = static_cast<float>(y - iy);
       const cv::Vec2f* r0 = table.ptr<cv::Vec2f>(iy) + ix;
       const cv::Vec2f* r1 = table.ptr<cv::Vec2f>(iy + 1) + ix;
-      const cv::Vec2f p = (r0[0] * (1 - fx) + r0[1] * fx) * (1 - fy) + (r1[0] * (1 - fx) + r1[1] * fx) * fy;
+      const cv::Vec2f p =
+          (r0[0] * (1 - fx) + r0[1] * fx) * (1 - fy) + (r1[0] * (1 - fx) + r1[1] * fx) * fy;
       if (!(p[0] > -4.0f * kNodeStride && p[1] > -4.0f * kNodeStride &&
             p[0] < source.cols + 4.0f * kNodeStride && p[1] < source.rows + 4.0f * kNodeStride))
         continue;

@@ -63,7 +63,8 @@ ColourClass& class_for(ColourModel& model, const std::string& name, ObjectKind k
                        const ParameterNode& mark) {
   const int i = model.index_of(name);
   if (i >= 0) {
-    if (model.classes[i].kind != kind) mark.fail("kind", "the same kind as earlier marks of " + name);
+    if (model.classes[i].kind != kind)
+      mark.fail("kind", "the same kind as earlier marks of " + name);
     return model.classes[i];
   }
   ColourClass c;

@@ -57,11 +57,11 @@ struct LoadedImage {
 
 LoadedImage load_image(const json& request, const perception::CameraModel& camera) {
   const json& path_field = field(request, "image");
-  if (!path_field.is_string() || path_field.get<std::string>().empty())
-    bad("image", "a file path");
+  if (!path_field.is_string() || path_field.get<std::string>().empty()) bad("image", "a file path");
   const fs::path path = path_field.get<std::string>();
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) bad("image", "a readable image file (no " + path.string() + ")");
+  if (!fs::is_regular_file(path, ec))
+    bad("image", "a readable image file (no " + path.string() + ")");
   cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (raw.empty()) bad("image", "an image OpenCV can read (" + path.string() + " is not)");
   if (raw.depth() != CV_8U) bad("image", "8 bits per channel");
@@ -84,14 +84,18 @@ LoadedImage load_image(const json& request, const perception::CameraModel& camer
   return out;
 }
 
-json vec(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-json px(const cv::Point2d& p) { return json::array({p.x, p.y}); }
+json vec(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+json px(const cv::Point2d& p) {
+  return json::array({p.x, p.y});
+}
 
 cv::Point2d project_relative(const perception::CameraModel& camera, const Eigen::Quaterniond& q,
                              const Eigen::Vector3d& p_rel_ground_m) {
   const Eigen::Matrix3d R_ground_camera = q.toRotationMatrix() * camera.R_body_camera;
-  const Eigen::Vector3d v =
-      R_ground_camera.transpose() * (p_rel_ground_m - q.toRotationMatrix() * camera.p_body_camera_m);
+  const Eigen::Vector3d v = R_ground_camera.transpose() *
+                            (p_rel_ground_m - q.toRotationMatrix() * camera.p_body_camera_m);
   std::vector<cv::Point2d> out;
   perception::project_points(camera, {cv::Point3d(v.x(), v.y(), v.z())}, out);
   return out.front();
@@ -121,7 +125,9 @@ std::string DetectService::answer_line(const std::string& line) {
   try {
     request = json::parse(line);
   } catch (const json::exception& e) {
-    return json{{"id", nullptr}, {"status", "error"}, {"message", std::string("not JSON: ") + e.what()},
+    return json{{"id", nullptr},
+                {"status", "error"},
+                {"message", std::string("not JSON: ") + e.what()},
                 {"detections", json::array()}}
         .dump();
   }
@@ -132,7 +138,8 @@ std::string DetectService::answer_line(const std::string& line) {
     out["id"] = id;
     return out.dump();
   } catch (const std::exception& e) {
-    return json{{"id", id}, {"status", "error"}, {"message", e.what()}, {"detections", json::array()}}
+    return json{
+        {"id", id}, {"status", "error"}, {"message", e.what()}, {"detections", json::array()}}
         .dump();
   }
 }
@@ -146,7 +153,8 @@ json DetectService::answer(const json& request) {
   const std::string detector = detector_field.is_string() ? detector_field.get<std::string>() : "";
   if (detector != "landing_pattern" && detector != "objects" && detector != "drop_box")
     bad("detector", "\"landing_pattern\", \"objects\" or \"drop_box\"");
-  if (detector != "landing_pattern" && camera.format != firmware_bridge::camera_model::PixelFormat::rgb8)
+  if (detector != "landing_pattern" &&
+      camera.format != firmware_bridge::camera_model::PixelFormat::rgb8)
     bad("camera", "a colour camera for the " + detector + " detector (" + camera_name +
                       " delivers grey images)");
   const Eigen::Quaterniond q = attitude(request);
@@ -160,7 +168,8 @@ json DetectService::answer(const json& request) {
   json detections = json::array();
   if (detector == "landing_pattern") {
     if (!detectors_->landing)
-      detectors_->landing = perception::load_perception_config(models_dir_ / "autonomy" / "perception.yaml");
+      detectors_->landing =
+          perception::load_perception_config(models_dir_ / "autonomy" / "perception.yaml");
     perception::PatternGeometry pattern = detectors_->landing->pattern;
     if (request.contains("pattern_height_m")) {
       pattern.height_above_ground_m = finite_number(request, "pattern_height_m");
@@ -180,8 +189,8 @@ json DetectService::answer(const json& request) {
   } else if (detector == "objects") {
     if (image.pixels.channels() != 3) bad("image", "a colour image for the object detector");
     if (!detectors_->objects)
-      detectors_->objects = perception::load_object_perception_config(
-          models_dir_ / "autonomy" / "object_perception.yaml");
+      detectors_->objects = perception::load_object_perception_config(models_dir_ / "autonomy" /
+                                                                      "object_perception.yaml");
     auto& det = detectors_->object_detectors[key];
     if (!det) det = std::make_unique<perception::ObjectDetector>(model, *detectors_->objects);
     det->stop_tracking();

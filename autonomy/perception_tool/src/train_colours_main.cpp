@@ -45,8 +45,9 @@ int main(int argc, char** argv) {
     autonomy::perception::save_colour_model(
         model, out,
         "Colour prototypes of the object detector (models/autonomy/object_perception.yaml).\n"
-        "Written by train_colours from " + marks + ": " + std::to_string(report.objects) +
-            " marked objects in " + std::to_string(report.images) +
+        "Written by train_colours from " +
+            marks + ": " + std::to_string(report.objects) + " marked objects in " +
+            std::to_string(report.images) +
             " images. Each prototype is the mean HSV (normalised to 0..1) of one marked object.");
     std::cout << "train_colours: " << report.objects << " prototypes in " << model.classes.size()
               << " colours written to " << out << '\n';

@@ -70,7 +70,9 @@ class ColourLikelihoodTable {
   void compute(const cv::Mat& hsv, const std::vector<int>& which, std::vector<cv::Mat>& out) const;
 
  private:
-  int cell(const cv::Vec3b& hsv) const { return h_cell_[hsv[0]] + s_cell_[hsv[1]] + v_cell_[hsv[2]]; }
+  int cell(const cv::Vec3b& hsv) const {
+    return h_cell_[hsv[0]] + s_cell_[hsv[1]] + v_cell_[hsv[2]];
+  }
   std::vector<std::array<std::uint8_t, kGrid * kGrid * kGrid>> tables_;
   std::array<int, 256> h_cell_{}, s_cell_{}, v_cell_{};  //!< cell offsets per channel value
 };

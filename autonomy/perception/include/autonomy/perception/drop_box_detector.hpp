@@ -35,8 +35,8 @@ class DropBoxDetector {
   DropBoxDetector(const CameraModel& camera, DropBoxConfig config);
   //! Searches an RGB or mono image of the camera's size taken at `q_ground_body`,
   //! body `height_m` above the ground.
-  std::optional<DropBoxDetection> detect(const cv::Mat& image, const Eigen::Quaterniond& q_ground_body,
-                                         double height_m);
+  std::optional<DropBoxDetection> detect(const cv::Mat& image,
+                                         const Eigen::Quaterniond& q_ground_body, double height_m);
   const ScaledBirdsEye& view() const { return view_; }
 
  private:

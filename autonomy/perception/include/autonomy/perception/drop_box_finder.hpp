@@ -34,8 +34,8 @@ struct DropBoxParams {
   double target_box_px = 48.0;
   double size_tolerance = 0.2;               //!< allowed relative error of each measured side [1]
   double aspect_tolerance = 0.1;             //!< allowed relative error of the long/short ratio [1]
-  double perpendicular_tolerance_deg = 8.0;  //!< segment pairs and corners: 90 deg +/- this [deg]
-  double corner_angle_tolerance_deg = 4.0;  //!< refined rectangle: corners 90 deg +/- this [deg]
+  double perpendicular_tolerance_deg = 8.0;  //!< segment pairs, side refits: 90 deg +/- this [deg]
+  double corner_angle_tolerance_deg = 4.0;   //!< refined rectangle: corners 90 deg +/- this [deg]
   double min_box_px = 12.0;  //!< shorter box side below which nothing is searched [px]
 
   // Gradient and edges.
@@ -61,7 +61,7 @@ struct DropBoxParams {
   double near_side_band_px = 3.0;       //!< search band around a seed segment's line [px]
   double far_side_extra_band_px = 3.0;  //!< far sides: size_tolerance * side plus this [px]
   double verify_band_px = 1.5;          //!< support band around a refined side [px]
-  double max_refit_shift_px = 1.5;    //!< a side refit may move this far at its ends [px]
+  double max_refit_shift_px = 1.5;      //!< a side refit may move this far at its ends [px]
   double min_side_support = 0.6;        //!< share of each side's samples with an edge [1]
   double min_score = 0.75;              //!< share of the whole perimeter with an edge [1]
   double min_visible_share = 0.6;       //!< share of each side that must be valid pixels [1]
@@ -74,8 +74,8 @@ struct DropBoxParams {
   // to a smaller one: a shadow (the ground outside, darker, same hue) or a strip running on
   // past the corners (a painted line along the box).
   double nested_score_margin = 0.1;  //!< candidates this close to the best score compete [1]
-  double shadow_probe_px = 2.5;      //!< colours compared this far inside/outside a side [px]
-  double shadow_min_ratio = 0.3;     //!< inside/outside colour ratio of a shadow, least [1]
+  double shadow_probe_px = 2.5;      //!< the ground ring starts this far outside a side [px]
+  double shadow_min_ratio = 0.3;     //!< band/ground colour ratio of a shadow, least [1]
   double shadow_max_ratio = 0.85;    //!< and most [1]
   double shadow_max_spread = 0.15;   //!< largest difference of the channels' ratios [1]
   //! A band whose colour runs on past the corners within this is a strip on the ground [1].
@@ -107,6 +107,7 @@ struct DropBoxStats {
   int rejected_angle = 0;      //!< refined corners not square
   int rejected_size = 0;       //!< refined size or aspect ratio off
   int rejected_extension = 0;  //!< too many sides run on past their corners
+  int repeated = 0;            //!< rectangles skipped: one started at the same corners
 };
 
 //! The detector; holds reusable buffers, so one instance per thread.

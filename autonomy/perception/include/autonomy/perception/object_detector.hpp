@@ -35,33 +35,33 @@ namespace autonomy::perception {
 //! Shape and colour gates for one kind of object (see models/autonomy/object_perception.yaml).
 struct ObjectShape {
   ObjectKind kind = ObjectKind::disk;
-  double length_m = 0.2, width_m = 0.2;  //!< nominal size (disk: diameter twice) [m]
-  double top_height_m = 0.02;            //!< object top above the ground [m]
+  double length_m = 0.2, width_m = 0.2;               //!< nominal size (disk: diameter twice) [m]
+  double top_height_m = 0.02;                         //!< object top above the ground [m]
   double min_area_ratio = 0.5, max_area_ratio = 1.6;  //!< blob area over nominal area [1]
   double min_aspect = 1.0, max_aspect = 1.5;          //!< oriented box long over short side [1]
-  double min_convexity = 0.85;  //!< pixels over their convex hull's area [1]
+  double min_convexity = 0.85;                        //!< pixels over their convex hull's area [1]
 };
 
 struct ObjectDetectorParams {
-  double target_object_px = 30;  //!< paper: the object's shorter side spans about 30 px
-  double max_tilt_rad = 0.6;     //!< frames more tilted than this are not searched [rad]
-  double min_height_m = 0.25;    //!< below this camera height nothing is searched [m]
+  double target_object_px = 30;        //!< paper: the object's shorter side spans about 30 px
+  double max_tilt_rad = 0.6;           //!< frames more tilted than this are not searched [rad]
+  double min_height_m = 0.25;          //!< below this camera height nothing is searched [m]
   std::uint8_t seed_likelihood = 100;  //!< likelihood byte where a colour is said to occur
   int roi_margin_px = 8;               //!< margin around a colour's pixels for MSER [px]
   // MSER (cv::MSER::create)
   int mser_delta = 8;
   double mser_max_variation = 0.5;
-  double min_mean_likelihood = 0.55;  //!< mean likelihood inside a blob [1]
-  double min_contrast = 0.45;         //!< mean inside minus mean on the surrounding circle [1]
+  double min_mean_likelihood = 0.55;   //!< mean likelihood inside a blob [1]
+  double min_contrast = 0.45;          //!< mean inside minus mean on the surrounding circle [1]
   double contrast_circle_scale = 1.6;  //!< circle radius over the blob's equivalent radius [1]
   int contrast_circle_samples = 32;
   double duplicate_distance_ratio = 0.5;  //!< blobs closer than this times the width merge [1]
-  double shape_free_height_m = 1.0;  //!< below this camera height shapes are not tested [m]
+  double shape_free_height_m = 1.0;       //!< below this camera height shapes are not tested [m]
   // Tracking
   double track_window_m = 1.5;  //!< half side of the tracking window on the plane [m]
   int track_max_misses = 5;     //!< misses before searching the whole frame again [frames]
   // Attached object
-  double attached_scale = 0.125;          //!< the source image is reduced by this [1]
+  double attached_scale = 0.125;             //!< the source image is reduced by this [1]
   double attached_min_area_fraction = 0.04;  //!< largest blob over the reduced image's area [1]
   std::uint8_t attached_likelihood = 128;    //!< likelihood byte of an attached-colour pixel
 };
@@ -95,7 +95,7 @@ struct ObjectFrameResult {
   double scale = 0;
   int mser_regions = 0;
   int rejected = 0;
-  cv::Size view_size;  //!< the bird's-eye image searched [px]
+  cv::Size view_size;   //!< the bird's-eye image searched [px]
   long roi_pixels = 0;  //!< pixels given to MSER, all colours
   //! Thread CPU time of the stages: bird's-eye, HSV and likelihood, blobs [ms].
   double transform_ms = 0, likelihood_ms = 0, blobs_ms = 0;

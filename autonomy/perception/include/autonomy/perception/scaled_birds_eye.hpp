@@ -79,10 +79,10 @@ class ScaledBirdsEyeTransform {
 
  private:
   CameraModel camera_;
-  std::array<cv::Mat, kScales> tables_;  //!< CV_32FC2 source pixel per virtual pinhole pixel
+  std::array<cv::Mat, kScales> tables_;       //!< CV_32FC2 source pixel per virtual pinhole pixel
   std::array<cv::Matx33d, kScales> K_table_;  //!< the virtual pinhole camera of each table
   std::vector<Eigen::Vector3d> border_rays_;  //!< camera rays of the source image's border
-  static constexpr int kNodeStride = 8;  //!< exact mapping every this many pixels [px]
+  static constexpr int kNodeStride = 8;       //!< exact mapping every this many pixels [px]
   // Per-frame scratch.
   std::vector<cv::Point2f> nodes_;
   std::vector<unsigned char> ok_;
