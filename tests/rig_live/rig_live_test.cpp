@@ -239,14 +239,18 @@ TEST(RigServeLive, PublishesUntilStoppedAndReportsItsClient) {
     const json services = client.read_json();
     ASSERT_EQ(services["op"], "advertiseServices");
     EXPECT_EQ(services["services"][0]["name"], "rig.inject_fault");
-    std::uint32_t truth = 0;
-    const json advertise = client.read_json();
-    ASSERT_EQ(advertise["op"], "advertise");
-    for (const auto& c : advertise["channels"])
-      if (c["topic"] == "/truth/mav1") truth = c["id"];
-    ASSERT_NE(truth, 0u);
+    // Channels may come in more than one advertise (those that appear once the run
+    // has started): read until the truth channel is among them.
+    std::optional<std::uint32_t> truth;
+    for (int i = 0; i < 8 && !truth; ++i) {
+      const json advertise = client.read_json();
+      ASSERT_EQ(advertise["op"], "advertise");
+      for (const auto& c : advertise["channels"])
+        if (c["topic"] == "/truth/mav1") truth = c["id"].get<std::uint32_t>();
+    }
+    ASSERT_TRUE(truth);
     client.send_text(
-        json{{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", truth}}}}}.dump());
+        json{{"op", "subscribe"}, {"subscriptions", {{{"id", 9}, {"channelId", *truth}}}}}.dump());
     std::uint64_t last_t = 0;
     for (int i = 0; i < 25; ++i) {  // half a second of the 50 Hz truth
       const auto m = client.read();
