@@ -24,8 +24,7 @@ std::optional<DropBoxDetection> DropBoxDetector::detect(const cv::Mat& image,
   if (!std::isfinite(height_m) || !q_ground_body.coeffs().allFinite() || q_ground_body.norm() < 0.5)
     return std::nullopt;
   const Eigen::Quaterniond q = q_ground_body.normalized();
-  const double tilt = std::acos(std::clamp((q * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0));
-  if (tilt > config_.max_tilt_rad) return std::nullopt;
+  if (body_tilt_rad(q) > config_.max_tilt_rad) return std::nullopt;
   const GroundAlignedFrame frame = make_ground_frame(camera_, q, height_m, config_.rim_height_m);
   const double below_m = frame.height_m;
   if (!(below_m > 0.3)) return std::nullopt;
@@ -49,8 +48,7 @@ std::optional<DropBoxDetection> DropBoxDetector::detect(const cv::Mat& image,
   d.size_x_m = c->size_x_m;
   d.size_y_m = c->size_y_m;
   d.score = c->score;
-  const Eigen::Vector3d v =
-      frame.R_ground_camera.transpose() * (d.p_rel_ground_m - frame.p_ground_camera_m);
+  const Eigen::Vector3d v = frame.camera_from_ground_relative(d.p_rel_ground_m);
   std::vector<cv::Point2d> px;
   project_points(camera_, {cv::Point3d(v.x(), v.y(), v.z())}, px);
   d.center_px = px.front();

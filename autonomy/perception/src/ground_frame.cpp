@@ -1,5 +1,8 @@
 #include "autonomy/perception/ground_frame.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace autonomy::perception {
 
 bool GroundAlignedFrame::to_plane(const Eigen::Vector3d& ray_camera, double min_sin,
@@ -17,13 +20,17 @@ Eigen::Vector3d GroundAlignedFrame::to_ground_relative(double x_m, double y_m,
   return R_ground_camera * v_camera + p_ground_camera_m;
 }
 
-Eigen::Vector2d GroundAlignedFrame::from_ground_relative(
-    const Eigen::Vector3d& p_rel_ground_m) const {
-  const Eigen::Vector3d v_camera =
-      R_ground_camera.transpose() * (p_rel_ground_m - p_ground_camera_m);
-  const Eigen::Vector3d a = R_camera_aligned.transpose() * v_camera;
+Eigen::Vector2d GroundAlignedFrame::from_ground_relative(const Eigen::Vector3d& p_rel_ground_m,
+                                                         double plane_below_m) const {
+  const Eigen::Vector3d a =
+      R_camera_aligned.transpose() * camera_from_ground_relative(p_rel_ground_m);
   if (a.z() <= 1e-9) return Eigen::Vector2d(NAN, NAN);
-  return Eigen::Vector2d(a.x(), a.y()) * (height_m / a.z());
+  return Eigen::Vector2d(a.x(), a.y()) * (plane_below_m / a.z());
+}
+
+double body_tilt_rad(const Eigen::Quaterniond& q_ground_body) {
+  const Eigen::Vector3d z = q_ground_body.normalized() * Eigen::Vector3d::UnitZ();
+  return std::acos(std::clamp(z.z(), -1.0, 1.0));
 }
 
 GroundAlignedFrame make_ground_frame(const CameraModel& camera,

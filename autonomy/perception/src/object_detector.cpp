@@ -14,27 +14,10 @@ namespace autonomy::perception {
 
 namespace {
 
-// Aligned-plane point of a ground-relative position on a plane `plane_below_m` under the camera.
-std::optional<Eigen::Vector2d> plane_point(const GroundAlignedFrame& f,
-                                           const Eigen::Vector3d& p_rel_ground_m,
-                                           double plane_below_m) {
-  const Eigen::Vector3d v_camera =
-      f.R_ground_camera.transpose() * (p_rel_ground_m - f.p_ground_camera_m);
-  const Eigen::Vector3d a = f.R_camera_aligned.transpose() * v_camera;
-  if (!(a.z() > 1e-6)) return std::nullopt;
-  return Eigen::Vector2d(a.x(), a.y()) * (plane_below_m / a.z());
-}
-
 double thread_ms() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
-
-// Tilt of the body's z axis from the vertical [rad].
-double tilt_rad(const Eigen::Quaterniond& q_ground_body) {
-  const Eigen::Vector3d z = q_ground_body.normalized() * Eigen::Vector3d::UnitZ();
-  return std::acos(std::clamp(z.z(), -1.0, 1.0));
 }
 
 // The bounding box of `mask`'s set pixels, grown by `margin` and clipped, as a list of
@@ -91,7 +74,7 @@ ObjectFrameResult ObjectDetector::detect(const cv::Mat& rgb,
   ObjectFrameResult result;
   const ObjectDetectorParams& p = config_.detector;
   if (!std::isfinite(height_m) || !q_ground_body.coeffs().allFinite() ||
-      q_ground_body.norm() < 0.5 || tilt_rad(q_ground_body) > p.max_tilt_rad)
+      q_ground_body.norm() < 0.5 || body_tilt_rad(q_ground_body) > p.max_tilt_rad)
     return result;
   const GroundAlignedFrame frame = make_ground_frame(camera_, q_ground_body, height_m, 0.0);
   if (!(frame.height_m > p.min_height_m)) return result;
@@ -112,11 +95,11 @@ ObjectFrameResult ObjectDetector::detect(const cv::Mat& rgb,
   const double below_m = std::max(frame.height_m - top_m, 0.05);
   result.scale = transform_.scale_for(below_m, r_m, p.target_object_px);
   if (track_) {
-    const std::optional<Eigen::Vector2d> xy = plane_point(frame, track_->p_rel_ground_m, below_m);
-    if (xy) {
+    const Eigen::Vector2d xy = frame.from_ground_relative(track_->p_rel_ground_m, below_m);
+    if (xy.allFinite()) {
       // The window in normalised plane coordinates: track_window_m on the object plane.
       const double half = p.track_window_m / below_m;
-      window = cv::Rect2d(xy->x() / below_m - half, xy->y() / below_m - half, 2 * half, 2 * half);
+      window = cv::Rect2d(xy.x() / below_m - half, xy.y() / below_m - half, 2 * half, 2 * half);
       window_ptr = &window;
     }
     result.tracking = true;

@@ -7,6 +7,7 @@
 
 #include "autonomy/perception/config.hpp"
 #include "autonomy/perception/drop_box_detector.hpp"
+#include "autonomy/perception/ground_frame.hpp"
 #include "autonomy/perception/object_detector.hpp"
 #include "autonomy/perception/pattern_detector.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
@@ -93,9 +94,8 @@ json px(const cv::Point2d& p) {
 
 cv::Point2d project_relative(const perception::CameraModel& camera, const Eigen::Quaterniond& q,
                              const Eigen::Vector3d& p_rel_ground_m) {
-  const Eigen::Matrix3d R_ground_camera = q.toRotationMatrix() * camera.R_body_camera;
-  const Eigen::Vector3d v = R_ground_camera.transpose() *
-                            (p_rel_ground_m - q.toRotationMatrix() * camera.p_body_camera_m);
+  const Eigen::Vector3d v = perception::make_ground_frame(camera, q, 0.0, 0.0)
+                                .camera_from_ground_relative(p_rel_ground_m);
   std::vector<cv::Point2d> out;
   perception::project_points(camera, {cv::Point3d(v.x(), v.y(), v.z())}, out);
   return out.front();

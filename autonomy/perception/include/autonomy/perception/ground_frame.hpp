@@ -31,8 +31,20 @@ struct GroundAlignedFrame {
   //! [m].
   Eigen::Vector3d to_ground_relative(double x_m, double y_m, double height_above_m) const;
   //! Inverse of to_ground_relative for a point in the pattern plane.
-  Eigen::Vector2d from_ground_relative(const Eigen::Vector3d& p_rel_ground_m) const;
+  Eigen::Vector2d from_ground_relative(const Eigen::Vector3d& p_rel_ground_m) const {
+    return from_ground_relative(p_rel_ground_m, height_m);
+  }
+  //! The same for a plane `plane_below_m` under the camera; NaN behind or above it.
+  Eigen::Vector2d from_ground_relative(const Eigen::Vector3d& p_rel_ground_m,
+                                       double plane_below_m) const;
+  //! Camera-frame vector to a point given relative to the body origin in NED [m].
+  Eigen::Vector3d camera_from_ground_relative(const Eigen::Vector3d& p_rel_ground_m) const {
+    return R_ground_camera.transpose() * (p_rel_ground_m - p_ground_camera_m);
+  }
 };
+
+//! Angle of the body's z axis from the vertical [rad].
+double body_tilt_rad(const Eigen::Quaterniond& q_ground_body);
 
 //! Builds the frame from the attitude (v_ground = q_ground_body * v_body, NED/FRD),
 //! the body height above ground and the pattern plane's height above ground.
