@@ -12,6 +12,8 @@ detector:
   min_height_m: {value: 0.25, unit: m, min: 0.01, max: 100, description: below this camera height above the ground nothing is searched}
   seed_likelihood: {value: 0.4, unit: "1", min: 0, max: 1, description: "likelihood at which a colour counts as present; MSER runs only around such pixels (half of it on a quarter-size copy)"}
   roi_margin_px: {value: 10, unit: px, min: 0, max: 1000, description: margin around a colour's pixels given to MSER}
+  coarse_search_above_px: {value: 1200000, unit: px, min: 0, max: 1000000000, description: "a bird's-eye image larger than this (up high, s near 1) is searched coarse to fine: colours found on an image at coarse_scale_ratio times s, only windows around them transformed at s"}
+  coarse_scale_ratio: {value: 0.5, unit: "1", min: 0.1, max: 1, description: scale of the coarse search image over s}
   mser_delta: {value: 8, unit: "1", min: 1, max: 255, description: "MSER delta on the likelihood image (likelihood bytes)"}
   mser_max_variation: {value: 0.5, unit: "1", min: 0.01, max: 10, description: MSER maximum relative area variation}
   min_mean_likelihood: {value: 0.5, unit: "1", min: 0, max: 1, description: least mean colour likelihood inside a blob}

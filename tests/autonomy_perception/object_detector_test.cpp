@@ -140,6 +140,47 @@ TEST_F(ObjectDetectorTest, FindsEachColourWhereOpenCvProjectedIt) {
   }
 }
 
+TEST_F(ObjectDetectorTest, UpHighTheCoarseSearchFindsWhatTheFullImageShows) {
+  // At 8 m s = 1: the bird's-eye image is larger than the source, and the colours are
+  // first looked for at s / 2. Objects near the image's edge and a red marking too
+  // large to be a disk next to a red disk.
+  const double h = 8.0;
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(-0.5, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX());
+  std::vector<Paint> paint = {disk(3.5, 1.0, h, kRed), disk(-2.0, 3.9, h, kGreen),
+                              disk(0.4, -3.0, h, kBlue), disk(-3.8, -1.5, h, kYellow)};
+  paint.push_back(bar({1.5, 2.0, h - 0.05}, 1.1, 2.0, 0.2, kOrange));
+  const std::size_t objects = paint.size();
+  paint.push_back(bar({3.5, 1.6, h}, 0, 0.7, 0.7, kRed));
+  const cv::Mat image = draw(camera_, q, paint);
+  ap::ObjectDetector coarse(camera_, config_);
+  ap::ObjectPerceptionConfig whole = config_;
+  whole.detector.coarse_search_above_px = 1e12;
+  ap::ObjectDetector single(camera_, whole);
+  const ap::ObjectFrameResult rc = coarse.detect(image, q, h);
+  const ap::ObjectFrameResult rs = single.detect(image, q, h);
+  EXPECT_EQ(rc.scale, 1.0);
+  EXPECT_EQ(rc.coarse_scale, 0.5);
+  EXPECT_EQ(rs.coarse_scale, 0.0);
+  EXPECT_LT(rc.view_size.area(), rs.view_size.area() / 3);
+  ASSERT_EQ(rc.detections.size(), objects);
+  ASSERT_EQ(rs.detections.size(), objects);
+  for (std::size_t i = 0; i < objects; ++i) {
+    const auto near = [&](const ap::ObjectDetection& d) {
+      return (d.p_rel_ground_m.head<2>() - paint[i].p_rel_ground_m.head<2>()).norm() < 0.05;
+    };
+    const auto c = std::find_if(rc.detections.begin(), rc.detections.end(), near);
+    const auto w = std::find_if(rs.detections.begin(), rs.detections.end(), near);
+    ASSERT_NE(c, rc.detections.end()) << i;
+    ASSERT_NE(w, rs.detections.end()) << i;
+    EXPECT_EQ(c->colour, w->colour);
+    // The same blob at the same scale: the same position; the contrast is read on the
+    // coarse image's circle, so close to the single pass's.
+    EXPECT_LT((c->p_rel_ground_m - w->p_rel_ground_m).norm(), 1e-3) << c->colour;
+    EXPECT_NEAR(c->contrast, w->contrast, 0.1) << c->colour;
+  }
+}
+
 TEST_F(ObjectDetectorTest, RejectsWrongShapesOfTheRightColour) {
   const double h = 4.0;
   const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();

@@ -151,7 +151,15 @@ ColourLikelihoodTable::ColourLikelihoodTable(const ColourModel& model) {
 
 void ColourLikelihoodTable::compute(const cv::Mat& hsv, const std::vector<int>& which,
                                     std::vector<cv::Mat>& out) const {
+  compute(hsv, cv::Mat(), which, out);
+}
+
+void ColourLikelihoodTable::compute(const cv::Mat& hsv, const cv::Mat& valid,
+                                    const std::vector<int>& which,
+                                    std::vector<cv::Mat>& out) const {
   if (hsv.type() != CV_8UC3) throw std::invalid_argument("likelihood: expects an 8-bit HSV image");
+  if (!valid.empty() && (valid.type() != CV_8UC1 || valid.size() != hsv.size()))
+    throw std::invalid_argument("likelihood: the valid mask must be CV_8UC1 of the image's size");
   for (int c : which)
     if (c < 0 || c >= classes()) throw std::invalid_argument("likelihood: no such colour class");
   out.resize(which.size());
@@ -159,12 +167,16 @@ void ColourLikelihoodTable::compute(const cv::Mat& hsv, const std::vector<int>& 
   std::vector<const std::uint8_t*> tables;
   for (int c : which) tables.push_back(tables_[c].data());
   std::vector<std::uint8_t*> rows(which.size());
+  const std::vector<std::uint8_t> all_valid(valid.empty() ? hsv.cols : 0, 0xff);
   for (int y = 0; y < hsv.rows; ++y) {
     const cv::Vec3b* px = hsv.ptr<cv::Vec3b>(y);
+    // The mask is 0 or 255: AND-ing the likelihood with it needs no branch.
+    const std::uint8_t* mask = valid.empty() ? all_valid.data() : valid.ptr<std::uint8_t>(y);
     for (std::size_t k = 0; k < which.size(); ++k) rows[k] = out[k].ptr<std::uint8_t>(y);
     for (int x = 0; x < hsv.cols; ++x) {
       const int index = cell(px[x]);
-      for (std::size_t k = 0; k < which.size(); ++k) rows[k][x] = tables[k][index];
+      for (std::size_t k = 0; k < which.size(); ++k)
+        rows[k][x] = static_cast<std::uint8_t>(tables[k][index] & mask[x]);
     }
   }
 }

@@ -35,6 +35,8 @@ ObjectDetectorParams load_detector(const ParameterNode& n) {
   p.min_height_m = n.number("min_height_m", 0.01, 100.0);
   p.seed_likelihood = likelihood_byte(n, "seed_likelihood");
   p.roi_margin_px = static_cast<int>(n.integer("roi_margin_px", 0, 1000));
+  p.coarse_search_above_px = n.number("coarse_search_above_px", 0.0, 1e9);
+  p.coarse_scale_ratio = n.number("coarse_scale_ratio", 0.1, 1.0);
   p.mser_delta = static_cast<int>(n.integer("mser_delta", 1, 255));
   p.mser_max_variation = n.number("mser_max_variation", 0.01, 10.0);
   p.min_mean_likelihood = n.number("min_mean_likelihood", 0.0, 1.0);

@@ -22,20 +22,24 @@ double thread_ms() {
 
 // The bounding box of `mask`'s set pixels, grown by `margin` and clipped, as a list of
 // rectangles (one per connected group of a reduced copy of the mask).
-std::vector<cv::Rect> colour_regions(const cv::Mat& likelihood, std::uint8_t seed, int margin) {
-  // A quarter-resolution mask keeps the connected components cheap; a blob is
-  // never smaller than a few such cells at the scale the transform chooses.
+// Bounding boxes (with `margin`) of where `likelihood` reaches `seed`, found on a copy
+// reduced to cells of `cell_px` pixels.
+std::vector<cv::Rect> colour_regions(const cv::Mat& likelihood, std::uint8_t seed, int margin,
+                                     int cell_px) {
+  // A reduced mask keeps the connected components cheap; a blob is never smaller than
+  // a few such cells at the scale the transform chooses.
   cv::Mat small, mask, labels, stats, centroids;
-  cv::resize(likelihood, small, cv::Size(), 0.25, 0.25, cv::INTER_AREA);
+  const double reduce = 1.0 / cell_px;
+  cv::resize(likelihood, small, cv::Size(), reduce, reduce, cv::INTER_AREA);
   cv::threshold(small, mask, seed * 0.5, 255, cv::THRESH_BINARY);
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   std::vector<cv::Rect> rects;
   const cv::Rect image(0, 0, likelihood.cols, likelihood.rows);
   for (int i = 1; i < n; ++i) {
-    cv::Rect r(stats.at<int>(i, cv::CC_STAT_LEFT) * 4 - margin,
-               stats.at<int>(i, cv::CC_STAT_TOP) * 4 - margin,
-               stats.at<int>(i, cv::CC_STAT_WIDTH) * 4 + 2 * margin,
-               stats.at<int>(i, cv::CC_STAT_HEIGHT) * 4 + 2 * margin);
+    cv::Rect r(stats.at<int>(i, cv::CC_STAT_LEFT) * cell_px - margin,
+               stats.at<int>(i, cv::CC_STAT_TOP) * cell_px - margin,
+               stats.at<int>(i, cv::CC_STAT_WIDTH) * cell_px + 2 * margin,
+               stats.at<int>(i, cv::CC_STAT_HEIGHT) * cell_px + 2 * margin);
     r &= image;
     if (!r.empty()) rects.push_back(r);
   }
@@ -104,27 +108,14 @@ ObjectFrameResult ObjectDetector::detect(const cv::Mat& rgb,
     }
     result.tracking = true;
   }
-  const double t0 = thread_ms();
-  transform_.transform(rgb, frame, result.scale, view_, window_ptr);
-  result.view_size = view_.image.size();
-  const double t1 = thread_ms();
-  cv::cvtColor(view_.image, hsv_, cv::COLOR_RGB2HSV);
-  table_.compute(hsv_, colours, likelihood_);
-  const double t2 = thread_ms();
   const bool test_shape = frame.height_m >= p.shape_free_height_m;
-  // Pixels well inside the view: a blob reaching beyond them is cut by the image's edge.
-  cv::erode(view_.valid, inner_, cv::Mat(), cv::Point(-1, -1), 2, cv::BORDER_CONSTANT,
-            cv::Scalar(0));
-  for (std::size_t k = 0; k < colours.size(); ++k) {
-    // No likelihood where the view has no source pixel (the border fill is black).
-    likelihood_[k].setTo(0, view_.valid == 0);
-    search_colour(colours[k], likelihood_[k], test_shape, result);
-  }
+  const double view_px = transform_.view_rect(frame, result.scale, window_ptr).area();
+  if (!track_ && view_px > p.coarse_search_above_px)
+    search_coarse_to_fine(rgb, frame, result.scale, colours, test_shape, result);
+  else
+    search_view(rgb, frame, result.scale, window_ptr, colours, nullptr, test_shape, result);
   merge_duplicates(result);
   result.searched = true;
-  result.transform_ms = t1 - t0;
-  result.likelihood_ms = t2 - t1;
-  result.blobs_ms = thread_ms() - t2;
 
   if (track_) {
     const ObjectDetection* best = nullptr;
@@ -142,10 +133,68 @@ ObjectFrameResult ObjectDetector::detect(const cv::Mat& rgb,
   return result;
 }
 
-void ObjectDetector::search_colour(int colour_index, const cv::Mat& likelihood, bool test_shape,
+void ObjectDetector::search_coarse_to_fine(const cv::Mat& rgb, const GroundAlignedFrame& frame,
+                                           double s, const std::vector<int>& colours,
+                                           bool test_shape, ObjectFrameResult& result) {
+  const ObjectDetectorParams& p = config_.detector;
+  const double s_coarse = std::max(0.1, std::round(s * p.coarse_scale_ratio * 10.0) / 10.0);
+  result.coarse_scale = s_coarse;
+  const double t0 = thread_ms();
+  transform_.transform(rgb, frame, s_coarse, coarse_view_);
+  result.view_size = coarse_view_.image.size();
+  const double t1 = thread_ms();
+  cv::cvtColor(coarse_view_.image, hsv_, cv::COLOR_RGB2HSV);
+  table_.compute(hsv_, coarse_view_.valid, colours, coarse_likelihood_);
+  result.transform_ms += t1 - t0;
+  result.likelihood_ms += thread_ms() - t1;
+  // The mask's cells stay the size they have on the image at s.
+  const int cell_px = std::max(1, static_cast<int>(std::lround(4.0 * s_coarse / s)));
+  for (std::size_t k = 0; k < colours.size(); ++k) {
+    const Surroundings around{&coarse_view_, &coarse_likelihood_[k]};
+    const double t2 = thread_ms();
+    const std::vector<cv::Rect> rois =
+        colour_regions(coarse_likelihood_[k], p.seed_likelihood, p.roi_margin_px, cell_px);
+    result.blobs_ms += thread_ms() - t2;
+    for (const cv::Rect& r : rois) {
+      // The region in normalised plane coordinates (X/h, Y/h), as the tracking window.
+      const double f = coarse_view_.focal_px;
+      const cv::Rect2d window((r.x + coarse_view_.offset_u_px) / f,
+                              (r.y + coarse_view_.offset_v_px) / f, r.width / f, r.height / f);
+      search_view(rgb, frame, s, &window, {colours[k]}, &around, test_shape, result);
+    }
+  }
+}
+
+void ObjectDetector::search_view(const cv::Mat& rgb, const GroundAlignedFrame& frame, double s,
+                                 const cv::Rect2d* window, const std::vector<int>& colours,
+                                 const Surroundings* surroundings, bool test_shape,
+                                 ObjectFrameResult& result) {
+  const double t0 = thread_ms();
+  transform_.transform(rgb, frame, s, view_, window);
+  if (!surroundings) result.view_size = view_.image.size();
+  const double t1 = thread_ms();
+  cv::cvtColor(view_.image, hsv_, cv::COLOR_RGB2HSV);
+  table_.compute(hsv_, view_.valid, colours, likelihood_);
+  const double t2 = thread_ms();
+  // Pixels well inside the view: a blob reaching beyond them is cut by the image's edge
+  // (or by the window's, which a window's margin keeps away from whole objects).
+  cv::erode(view_.valid, inner_, cv::Mat(), cv::Point(-1, -1), 2, cv::BORDER_CONSTANT,
+            cv::Scalar(0));
+  for (std::size_t k = 0; k < colours.size(); ++k) {
+    const Surroundings own{&view_, &likelihood_[k]};
+    search_colour(colours[k], likelihood_[k], surroundings ? *surroundings : own, test_shape,
+                  result);
+  }
+  result.transform_ms += t1 - t0;
+  result.likelihood_ms += t2 - t1;
+  result.blobs_ms += thread_ms() - t2;
+}
+
+void ObjectDetector::search_colour(int colour_index, const cv::Mat& likelihood,
+                                   const Surroundings& around, bool test_shape,
                                    ObjectFrameResult& result) {
   const ObjectDetectorParams& p = config_.detector;
-  for (const cv::Rect& roi : colour_regions(likelihood, p.seed_likelihood, p.roi_margin_px)) {
+  for (const cv::Rect& roi : colour_regions(likelihood, p.seed_likelihood, p.roi_margin_px, 4)) {
     std::vector<std::vector<cv::Point>> regions;
     std::vector<cv::Rect> boxes;
     // Sensor noise makes a dark object's hue, and so its likelihood, grainy; MSER on the
@@ -153,6 +202,10 @@ void ObjectDetector::search_colour(int colour_index, const cv::Mat& likelihood, 
     cv::GaussianBlur(likelihood(roi), smoothed_, cv::Size(3, 3), 0);
     const cv::Mat& part = smoothed_;
     result.roi_pixels += roi.area();
+    // Regions larger than the object could be are refused anyway; MSER not listing their
+    // pixels saves most of its output work on large coloured markings.
+    mser_->setMaxArea(static_cast<int>(
+        std::ceil(shape_of(colour_index).max_area_ratio * nominal_area_px(colour_index))) + 1);
     mser_->detectRegions(part, regions, boxes);
     result.mser_regions += static_cast<int>(regions.size());
     std::vector<cv::Rect> judged;
@@ -168,8 +221,8 @@ void ObjectDetector::search_colour(int colour_index, const cv::Mat& likelihood, 
       std::vector<cv::Point>& blob = regions[r];
       for (cv::Point& q : blob) q += roi.tl();
       std::string why;
-      std::optional<ObjectDetection> d =
-          evaluate_blob(colour_index, blob, likelihood, test_shape, explain_ ? &why : nullptr);
+      std::optional<ObjectDetection> d = evaluate_blob(colour_index, blob, likelihood, around,
+                                                       test_shape, explain_ ? &why : nullptr);
       if (d) {
         result.detections.push_back(std::move(*d));
       } else {
@@ -181,11 +234,17 @@ void ObjectDetector::search_colour(int colour_index, const cv::Mat& likelihood, 
   }
 }
 
-std::optional<ObjectDetection> ObjectDetector::evaluate_blob(int colour_index,
-                                                             const std::vector<cv::Point>& blob,
-                                                             const cv::Mat& likelihood,
-                                                             bool test_shape,
-                                                             std::string* why) const {
+double ObjectDetector::nominal_area_px(int colour_index) const {
+  const ObjectShape& shape = shape_of(colour_index);
+  const double below_m = std::max(view_.frame.height_m - shape.top_height_m, 0.05);
+  const double px_per_m = view_.px_per_m(below_m);
+  return (shape.kind == ObjectKind::disk ? std::numbers::pi / 4.0 : 1.0) * shape.length_m *
+         shape.width_m * px_per_m * px_per_m;
+}
+
+std::optional<ObjectDetection> ObjectDetector::evaluate_blob(
+    int colour_index, const std::vector<cv::Point>& blob, const cv::Mat& likelihood,
+    const Surroundings& around, bool test_shape, std::string* why) const {
   auto refuse = [&](const char* reason, double value) -> std::optional<ObjectDetection> {
     if (why) {
       char text[160];
@@ -199,13 +258,12 @@ std::optional<ObjectDetection> ObjectDetector::evaluate_blob(int colour_index,
   const ObjectShape& shape = shape_of(colour_index);
   const double below_m = std::max(view_.frame.height_m - shape.top_height_m, 0.05);
   const double px_per_m = view_.px_per_m(below_m);
-  const double nominal_area_px = (shape.kind == ObjectKind::disk ? std::numbers::pi / 4.0 : 1.0) *
-                                 shape.length_m * shape.width_m * px_per_m * px_per_m;
+  const double nominal_px = nominal_area_px(colour_index);
   const double area_px = static_cast<double>(blob.size());
-  if (area_px > shape.max_area_ratio * nominal_area_px)
-    return refuse("area over nominal", area_px / nominal_area_px);
-  if (test_shape && area_px < shape.min_area_ratio * nominal_area_px)
-    return refuse("area over nominal", area_px / nominal_area_px);
+  if (area_px > shape.max_area_ratio * nominal_px)
+    return refuse("area over nominal", area_px / nominal_px);
+  if (test_shape && area_px < shape.min_area_ratio * nominal_px)
+    return refuse("area over nominal", area_px / nominal_px);
   if (area_px < 4) return refuse("pixels", area_px);
 
   double sum = 0, sx = 0, sy = 0;
@@ -242,20 +300,11 @@ std::optional<ObjectDetection> ObjectDetector::evaluate_blob(int colour_index,
   }
 
   // Contrast: the likelihood inside against a circle around the blob.
-  const double radius = p.contrast_circle_scale * std::sqrt(area_px / std::numbers::pi) *
-                        std::max(1.0, long_px / short_px * 0.5 + 0.5);
-  double outside = 0;
-  int samples = 0;
-  for (int i = 0; i < p.contrast_circle_samples; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / p.contrast_circle_samples;
-    const cv::Point q(static_cast<int>(std::lround(centre.x + radius * std::cos(a))),
-                      static_cast<int>(std::lround(centre.y + radius * std::sin(a))));
-    if (q.x < 0 || q.y < 0 || q.x >= likelihood.cols || q.y >= likelihood.rows) continue;
-    if (!view_.valid.at<std::uint8_t>(q)) continue;
-    outside += likelihood.at<std::uint8_t>(q);
-    ++samples;
-  }
-  d.contrast = d.mean_likelihood - (samples > 0 ? outside / (255.0 * samples) : 0.0);
+  const double radius_px = p.contrast_circle_scale * std::sqrt(area_px / std::numbers::pi) *
+                           std::max(1.0, long_px / short_px * 0.5 + 0.5);
+  const double outside = circle_likelihood(around, view_.to_plane(centre.x, centre.y, below_m),
+                                           radius_px / px_per_m, below_m);
+  d.contrast = d.mean_likelihood - std::max(outside, 0.0);
   if (d.contrast < p.min_contrast) return refuse("contrast", d.contrast);
 
   d.kind = shape.kind;
@@ -268,6 +317,27 @@ std::optional<ObjectDetection> ObjectDetector::evaluate_blob(int colour_index,
   d.shape_tested = test_shape;
   locate(d, centre);
   return d;
+}
+
+double ObjectDetector::circle_likelihood(const Surroundings& around,
+                                         const Eigen::Vector2d& centre_plane_m, double radius_m,
+                                         double plane_height_m) const {
+  const int n = config_.detector.contrast_circle_samples;
+  const cv::Mat& likelihood = *around.likelihood;
+  double sum = 0;
+  int samples = 0;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n;
+    const Eigen::Vector2d on_plane =
+        centre_plane_m + radius_m * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const Eigen::Vector2d uv = around.view->to_pixel(on_plane, plane_height_m);
+    const cv::Point q(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
+    if (q.x < 0 || q.y < 0 || q.x >= likelihood.cols || q.y >= likelihood.rows) continue;
+    if (!around.view->valid.at<std::uint8_t>(q)) continue;
+    sum += likelihood.at<std::uint8_t>(q);
+    ++samples;
+  }
+  return samples > 0 ? sum / (255.0 * samples) : -1.0;
 }
 
 void ObjectDetector::locate(ObjectDetection& d, const cv::Point2d& c) const {

@@ -69,13 +69,10 @@ int ScaledBirdsEyeTransform::scale_index(double s) {
   return std::clamp(static_cast<int>(std::lround(s * 10.0)) - 1, 0, kScales - 1);
 }
 
-void ScaledBirdsEyeTransform::transform(const cv::Mat& source, const GroundAlignedFrame& frame,
-                                        double s, ScaledBirdsEye& out, const cv::Rect2d* window) {
-  if (source.cols != camera_.width_px() || source.rows != camera_.height_px())
-    throw std::invalid_argument("bird's-eye: the image is not the camera's size");
+cv::Rect ScaledBirdsEyeTransform::view_rect(const GroundAlignedFrame& frame, double s,
+                                            const cv::Rect2d* window) const {
   const int k = scale_index(s);
   const double fs = K_table_[k](0, 0);
-
   // What the source shows of the plane, in normalised aligned coordinates.
   const double min_z = std::cos(max_view_angle_rad);
   double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
@@ -105,6 +102,17 @@ void ScaledBirdsEyeTransform::transform(const cv::Mat& source, const GroundAlign
   const int u0 = static_cast<int>(std::floor(x0 * fs)), v0 = static_cast<int>(std::floor(y0 * fs));
   const int width = std::max(1, static_cast<int>(std::ceil(x1 * fs)) - u0 + 1);
   const int height = std::max(1, static_cast<int>(std::ceil(y1 * fs)) - v0 + 1);
+  return {u0, v0, width, height};
+}
+
+void ScaledBirdsEyeTransform::transform(const cv::Mat& source, const GroundAlignedFrame& frame,
+                                        double s, ScaledBirdsEye& out, const cv::Rect2d* window) {
+  if (source.cols != camera_.width_px() || source.rows != camera_.height_px())
+    throw std::invalid_argument("bird's-eye: the image is not the camera's size");
+  const int k = scale_index(s);
+  const double fs = K_table_[k](0, 0);
+  const cv::Rect view = view_rect(frame, s, window);
+  const int u0 = view.x, v0 = view.y, width = view.width, height = view.height;
 
   out.scale = 0.1 * (k + 1);
   out.focal_px = fs;

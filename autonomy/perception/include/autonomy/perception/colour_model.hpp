@@ -68,6 +68,10 @@ class ColourLikelihoodTable {
   //! Likelihood images (CV_8UC1, 255 = 1) of the classes `which` for an HSV image
   //! (CV_8UC3 from cv::COLOR_RGB2HSV); out[k] belongs to which[k]. Reuses out's buffers.
   void compute(const cv::Mat& hsv, const std::vector<int>& which, std::vector<cv::Mat>& out) const;
+  //! The same, with likelihood 0 wherever `valid` (CV_8UC1, 0 or 255, hsv's size) is 0:
+  //! a bird's-eye image's border fill is no colour, whatever the prototypes say of black.
+  void compute(const cv::Mat& hsv, const cv::Mat& valid, const std::vector<int>& which,
+               std::vector<cv::Mat>& out) const;
 
  private:
   int cell(const cv::Vec3b& hsv) const {

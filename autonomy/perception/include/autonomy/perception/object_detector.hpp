@@ -10,6 +10,9 @@
 // likelihood on a surrounding circle. Close to the ground, where an object is
 // only partly in view, the shape criteria are dropped. In tracking mode only a
 // window around the last position is transformed and only one colour searched.
+// When the paper's scale makes a large bird's-eye image (up high, s near 1), the
+// colours are first looked for in a coarser one and only windows around them are
+// transformed at s: the paper's image where an object may be, not everywhere.
 // The attached-object check looks for a very large blob of one colour in a
 // reduced source image: the disk hanging from the gripper.
 //
@@ -48,6 +51,9 @@ struct ObjectDetectorParams {
   double min_height_m = 0.25;          //!< below this camera height nothing is searched [m]
   std::uint8_t seed_likelihood = 100;  //!< likelihood byte where a colour is said to occur
   int roi_margin_px = 8;               //!< margin around a colour's pixels for MSER [px]
+  //! Above this many bird's-eye pixels the colours are found on a coarser image first [px].
+  double coarse_search_above_px = 1.2e6;
+  double coarse_scale_ratio = 0.5;  //!< the coarser image's scale over s [1]
   // MSER (cv::MSER::create)
   int mser_delta = 8;
   double mser_max_variation = 0.5;
@@ -93,9 +99,10 @@ struct ObjectFrameResult {
   bool searched = false;  //!< false: height or attitude out of range
   bool tracking = false;
   double scale = 0;
+  double coarse_scale = 0;  //!< scale of the coarse search image; 0: none, searched at `scale`
   int mser_regions = 0;
   int rejected = 0;
-  cv::Size view_size;   //!< the bird's-eye image searched [px]
+  cv::Size view_size;   //!< the bird's-eye image searched (the coarse one if any) [px]
   long roi_pixels = 0;  //!< pixels given to MSER, all colours
   //! Thread CPU time of the stages: bird's-eye, HSV and likelihood, blobs [ms].
   double transform_ms = 0, likelihood_ms = 0, blobs_ms = 0;
@@ -135,12 +142,30 @@ class ObjectDetector {
     Eigen::Vector3d p_rel_ground_m;
     int misses = 0;
   };
+  //! Where a blob's contrast circle is read: its own likelihood image, or the coarse one
+  //! around a window (the circle may reach beyond the window).
+  struct Surroundings {
+    const ScaledBirdsEye* view;
+    const cv::Mat* likelihood;
+  };
   const ObjectShape& shape_of(int colour_index) const;
-  void search_colour(int colour_index, const cv::Mat& likelihood, bool test_shape,
-                     ObjectFrameResult& result);
+  void search_coarse_to_fine(const cv::Mat& rgb, const GroundAlignedFrame& frame, double s,
+                             const std::vector<int>& colours, bool test_shape,
+                             ObjectFrameResult& result);
+  void search_view(const cv::Mat& rgb, const GroundAlignedFrame& frame, double s,
+                   const cv::Rect2d* window, const std::vector<int>& colours,
+                   const Surroundings* surroundings, bool test_shape, ObjectFrameResult& result);
+  void search_colour(int colour_index, const cv::Mat& likelihood, const Surroundings& around,
+                     bool test_shape, ObjectFrameResult& result);
   std::optional<ObjectDetection> evaluate_blob(int colour_index, const std::vector<cv::Point>& blob,
-                                               const cv::Mat& likelihood, bool test_shape,
+                                               const cv::Mat& likelihood,
+                                               const Surroundings& around, bool test_shape,
                                                std::string* why) const;
+  //! The object's area in the current bird's-eye image [px].
+  double nominal_area_px(int colour_index) const;
+  //! Mean likelihood (0..1) on a circle of `radius_m` around a plane point; -1: no sample.
+  double circle_likelihood(const Surroundings& around, const Eigen::Vector2d& centre_plane_m,
+                           double radius_m, double plane_height_m) const;
   void locate(ObjectDetection& d, const cv::Point2d& centre_birds_eye_px) const;
   void merge_duplicates(ObjectFrameResult& result) const;
 
@@ -152,7 +177,8 @@ class ObjectDetector {
   std::optional<Track> track_;
   bool explain_ = false;
   // Per-frame scratch.
-  ScaledBirdsEye view_;
+  ScaledBirdsEye view_, coarse_view_;
+  std::vector<cv::Mat> coarse_likelihood_;
   cv::Mat hsv_, small_, small_hsv_, inner_, smoothed_;
   std::vector<cv::Mat> likelihood_;
 };

@@ -70,6 +70,10 @@ class ScaledBirdsEyeTransform {
   //! coordinates X/h, Y/h of the aligned frame) restricts it, for tracking.
   void transform(const cv::Mat& source, const GroundAlignedFrame& frame, double s,
                  ScaledBirdsEye& out, const cv::Rect2d* window = nullptr);
+  //! The pixels transform() would produce: x, y are the offsets (offset_u_px, offset_v_px),
+  //! width and height the image's size.
+  cv::Rect view_rect(const GroundAlignedFrame& frame, double s,
+                     const cv::Rect2d* window = nullptr) const;
 
   const CameraModel& camera() const { return camera_; }
   //! Size of the undistortion table at scale index `k`.
