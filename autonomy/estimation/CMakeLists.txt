@@ -5,5 +5,6 @@ hilrig_module(NAME autonomy_estimation
     src/constant_velocity.cpp
     src/target_filter.cpp
     src/visual_height.cpp
+    src/laser_height.cpp
     src/estimation_params.cpp
   DEPENDS firmware_bridge_params Eigen3::Eigen)

@@ -24,3 +24,18 @@ visual_height:
   gate_m: {value: 0.3, unit: m, min: 0.001, max: 100, description: an offset farther than this from the window median is an outlier}
   min_height_above_pattern_m: {value: 1.0, unit: m, min: 0.0, max: 100, description: closer to the pattern the ring is not trusted for the height (paper's spurious detection 10 cm above it)}
   min_confidence: {value: 0.85, unit: "1", min: 0.0, max: 1.0, description: least detection confidence for a height measurement}
+
+# Laser height correction (paper Sec. 5.3; autonomy/estimation/laser_height.hpp):
+# the LIDAR-Lite's range corrects the barometer's drift, with the sunlight fault's
+# low false returns (Sec. 7) kept out. docs/treasure-hunt-mission.md says how.
+laser_height:
+  min_range_m: {value: 0.1, unit: m, min: 0, max: 100, description: shorter attitude-corrected ranges are not used (paper)}
+  max_range_m: {value: 6.0, unit: m, min: 0, max: 100, description: longer ones are not used (paper; sunlight above)}
+  mount_depth_m: {value: 0.07, unit: m, min: -2, max: 2, description: "LIDAR below the body origin along body down (the picking payload's mount; its 0.15 m forward offset is neglected: under 3 cm at 10 deg of pitch)"}
+  gate_m: {value: 0.5, unit: m, min: 0.01, max: 100, description: "largest offset innovation accepted (the drop box's 0.3 m rim passes)"}
+  drift_rate_m_s: {value: 0.02, unit: m/s, min: 0, max: 10, description: the gate grows this fast without accepted ranges (barometer drift is slower)}
+  time_constant_s: {value: 0.5, unit: s, min: 0.001, max: 1000, description: the offset follows accepted ranges with this time constant}
+  relock_samples: {value: 10, unit: "1", min: 2, max: 10000, description: consecutive agreeing ranges needed for a new offset}
+  relock_spread_m: {value: 0.15, unit: m, min: 0.001, max: 10, description: their offsets lie within this of their median}
+  relock_max_height_m: {value: 4.0, unit: m, min: 0, max: 100, description: "a new offset is taken only this low, where the sunlight fault does not act (above 6 m)"}
+  relock_motion_tolerance_m: {value: 0.2, unit: m, min: 0.001, max: 10, description: "over the relock samples the laser height moves like the barometer and the commanded climb, within this"}
