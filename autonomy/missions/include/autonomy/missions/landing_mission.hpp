@@ -72,8 +72,8 @@ struct LandingMissionParams {
   double decision_relative_speed_m_s = 0.6;  //!< landing decision: relative speed below [m/s]
   double decision_yaw_error_rad = 0.35;  //!< landing decision: heading off the travel below [rad]
   double final_descent_depth_m = 0.4;    //!< final descent aims this far below the pattern [m]
-  double final_descent_max_offset_m = 0.9;  //!< final descent only this close to the pattern [m]
-  double lost_timeout_s = 1.0;           //!< abort when unseen for longer [s]
+  double final_descent_max_offset_m = 0.9;    //!< final descent only this close to the pattern [m]
+  double lost_timeout_s = 1.0;                //!< abort when unseen for longer [s]
   double final_descent_blind_height_m = 0.5;  //!< below this above the pattern, fly on blind [m]
   double final_descent_blind_s = 1.5;         //!< that long beyond lost_timeout_s [s]
   int touchdown_switches = 2;                 //!< trusted foot switches closed for a touchdown

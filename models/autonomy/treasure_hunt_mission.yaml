@@ -1,0 +1,61 @@
+# The treasure hunt for one picking MAV (MBZIRC 2017 Challenge 3; paper Sec. 6.2,
+# Fig. 10, Table 4). Read by autonomy::missions::TreasureHuntParams
+# (autonomy/missions/treasure_hunt_mission.hpp). Field frame: origin at the arena's
+# centre, x along its 90 m side (shared/spec/mbzirc2017.md). Positions of the zones
+# are the rules' coarse positions as a team would configure them on site (assumed).
+# Each parameter: value, unit, min, max, description (linted by tests/params).
+arena:
+  sector_min_world_m: {value: [-45.0, -30.0], unit: m, description: "south-west corner of the area this MAV explores (one MAV: the whole 90 m x 60 m arena)"}
+  sector_max_world_m: {value: [45.0, 30.0], unit: m, description: north-east corner of that area}
+  drop_zone_centre_world_m: {value: [41.0, 23.0], unit: m, description: "centre of the drop zone (inside the blue border marking at x = 38 m; assumed)"}
+  drop_zone_half_size_m: {value: 3.0, unit: m, min: 0.5, max: 20.0, description: half side of the square drop zone (assumed 6 m x 6 m)}
+  wait_point_world_m: {value: [35.0, 20.0], unit: m, description: "where a MAV waits while the zone is occupied, and the side it leaves it by (outside the zone, towards the arena)"}
+flight:
+  takeoff_height_m: {value: 1.5, unit: m, min: 0.3, max: 10.0, description: the take-off climbs vertically to this height before anything else}
+  takeoff_climb_rate_m_s: {value: 1.5, unit: m/s, min: 0.1, max: 5.0, description: climb rate of the take-off}
+  takeoff_abort_tilt_deg: {value: 20.0, unit: deg, min: 3.0, max: 80.0, description: "a tilt past this during the take-off (a dead motor or ESC) stops the motors"}
+  takeoff_retry_s: {value: 1.0, unit: s, min: 0.1, max: 10.0, description: motors-on asked again after this long on the ground}
+  exploration_height_m: {value: 4.0, unit: m, min: 1.0, max: 15.0, description: "height of the exploration (paper: 4 m)"}
+  lane_spacing_m: {value: 5.0, unit: m, min: 0.5, max: 50.0, description: "distance between the spiral's lanes (the picking camera sees 5.5 m x 7.3 m at 4 m: a disk is seen whole on one lane at least)"}
+  border_margin_m: {value: 2.5, unit: m, min: 0.0, max: 20.0, description: the spiral's outer loop this far inside the sector's border}
+  waypoint_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: a waypoint is reached within this}
+  exploration_seed: {value: 1, unit: "1", min: 0, max: 4611686018427387904, description: "seed of the spiral's random start after the first round (a scenario overrides it)"}
+  max_exploration_rounds: {value: 3, unit: "1", min: 1, max: 1000, description: after this many rounds with nothing left to pick the MAV goes home}
+  regain_control_interval_s: {value: 1.0, unit: s, min: 0.1, max: 60.0, description: control authority lost in flight is asked for again this often}
+  return_battery_fraction: {value: 0.2, unit: "1", min: 0.0, max: 1.0, description: below this battery charge the MAV flies home and lands}
+  home_arrival_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: home reached within this}
+picking:
+  confirm_radius_m: {value: 0.6, unit: m, min: 0.05, max: 5.0, description: over the object within this the colour is confirmed and tracking starts}
+  confirm_max_speed_m_s: {value: 0.5, unit: m/s, min: 0.01, max: 10.0, description: "and moving slower than this relative to it (the approach at full speed passes over it first)"}
+  confirm_timeout_s: {value: 2.0, unit: s, min: 0.1, max: 60.0, description: no tracked sighting for this long above the object is a failed pick}
+  cone_r2_m: {value: 0.48, unit: m, min: 0.01, max: 5.0, description: "allowed horizontal error above h2 (paper: 0.48 m)"}
+  cone_h2_m: {value: 0.8, unit: m, min: 0.02, max: 10.0, description: "the cone narrows below this magnet height above the disk (paper: 0.8 m)"}
+  cone_h1_m: {value: 0.4, unit: m, min: 0.0, max: 10.0, description: "and is a cylinder below this (paper: 0.4 m)"}
+  disk_radius_m: {value: 0.1, unit: m, min: 0.01, max: 1.0, description: radius r of a disk (rules)}
+  cone_r1_fraction: {value: 0.8, unit: "1", min: 0.05, max: 1.0, description: "r1 = this times r (paper: a 20 % margin)"}
+  sink_timeout_s: {value: 12.0, unit: s, min: 0.5, max: 120.0, description: "the alignment not reached for this long aborts the pick (paper: several seconds)"}
+  lost_timeout_s: {value: 1.0, unit: s, min: 0.05, max: 30.0, description: the disk unseen this long during the descent aborts the pick}
+  magnet_depth_m: {value: 0.39, unit: m, min: 0.0, max: 2.0, description: "the magnet's face below the body origin (models/vehicles/picking_payload.yaml's gripper, hanging)"}
+  disk_top_m: {value: 0.02, unit: m, min: 0.0, max: 1.0, description: a disk's top above the ground (rules' disk thickness, assumed)}
+  safety_height_m: {value: 0.36, unit: m, min: 0.05, max: 5.0, description: "the descent stops when the laser-corrected body height falls below this (a rod switch stuck open): just below the height where the magnet meets a disk (0.41 m)"}
+  lift_check_height_m: {value: 1.5, unit: m, min: 0.3, max: 10.0, description: the attached-object check starts this high after the pick}
+  attached_check_s: {value: 1.5, unit: s, min: 0.1, max: 30.0, description: attached-object answers gathered this long}
+  attached_fraction: {value: 0.6, unit: "1", min: 0.0, max: 1.0, description: at least this share of them must say attached for a pick}
+  drop_detect_s: {value: 1.5, unit: s, min: 0.1, max: 60.0, description: "while carrying, no answer saying attached for this long means the disk fell (a weak magnet)"}
+delivery:
+  transfer_height_m: {value: 8.0, unit: m, min: 1.0, max: 19.0, description: "carry to and enter the drop zone at this height (paper: 8 m)"}
+  box_search_radius_m: {value: 1.5, unit: m, min: 0.0, max: 20.0, description: half side of the square searched for the box around the zone's centre}
+  box_search_timeout_s: {value: 15.0, unit: s, min: 1.0, max: 600.0, description: "the box not found in this long: release over the zone's centre (paper: 15 s)"}
+  box_confirmations: {value: 3, unit: "1", min: 1, max: 1000, description: box detections before descending to it}
+  drop_height_above_rim_m: {value: 1.0, unit: m, min: 0.2, max: 10.0, description: "release this high above the box's rim, or above the ground without the box (paper: 1 m)"}
+  box_rim_height_m: {value: 0.3, unit: m, min: 0.0, max: 3.0, description: "the box's walls (models/autonomy/drop_box.yaml's rim)"}
+  drop_align_m: {value: 0.25, unit: m, min: 0.01, max: 5.0, description: released when the body is this close over the target horizontally (the box is 1 m)}
+  release_s: {value: 1.0, unit: s, min: 0.0, max: 30.0, description: the magnet is off this long before the MAV leaves}
+  wait_timeout_s: {value: 60.0, unit: s, min: 1.0, max: 1200.0, description: "waiting in front of an occupied zone this long: safe delivery just inside its border"}
+  safe_delivery_inset_m: {value: 0.5, unit: m, min: 0.0, max: 10.0, description: the safe delivery releases this far inside the zone's border}
+objects:
+  association_radius_m: {value: 1.0, unit: m, min: 0.05, max: 20.0, description: a detection this close to a known object of its colour is that object}
+  velocity_window_s: {value: 2.0, unit: s, min: 0.1, max: 60.0, description: sightings this recent give an object's velocity}
+  moving_speed_m_s: {value: 0.15, unit: m/s, min: 0.0, max: 10.0, description: faster than this an object is moving and is intercepted with its velocity}
+  stale_after_s: {value: 120.0, unit: s, min: 1.0, max: 3600.0, description: objects not seen for this long are chosen after all fresher ones}
+  max_attempts: {value: 2, unit: "1", min: 1, max: 100, description: "failed picks before an object is skipped (issue: retried once)"}

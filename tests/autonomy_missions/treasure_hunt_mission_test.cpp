@@ -1,0 +1,377 @@
+// The treasure hunt state machine with the real MPC in a closed loop around the
+// point-mass MAV of the landing test (first-order attitude response), disks on
+// the ground (some moving), a gripper whose magnet holds a disk it touches, a rod
+// switch, a drop box, and a camera that reports what lies in its footprint. The
+// truth of the test is the disks' physical state (held, on the ground, in the box),
+// never the mission's own account.
+#include "autonomy/missions/treasure_hunt_mission.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "autonomy/planning/mpc.hpp"
+
+namespace autonomy::missions {
+namespace {
+
+std::filesystem::path models() {
+  const char* s = std::getenv("HILRIG_SOURCE_DIR");
+  return std::filesystem::path(s ? s : ".") / "models";
+}
+
+TreasureHuntParams params() {
+  return TreasureHuntParams::load_file(models() / "autonomy/treasure_hunt_mission.yaml");
+}
+
+struct Mav {
+  std::array<double, 3> p{}, v{}, a{};
+  double roll = 0, pitch = 0, yaw = 0, climb = 0;
+  FcStatus status = FcStatus::standby;
+  bool authority = false, armed = false;
+  void step(const planning::AttitudeCommand& c, double dt) {
+    constexpr double tau_attitude = 0.25, tau_climb = 0.3, g = 9.81;
+    roll += (c.roll_rad - roll) * dt / tau_attitude;
+    pitch += (c.pitch_rad - pitch) * dt / tau_attitude;
+    climb += (c.climb_rate_m_s - climb) * dt / tau_climb;
+    yaw += c.yaw_rate_rad_s * dt;
+    const double ax_h = g * std::tan(pitch), ay_h = g * std::tan(roll);
+    const double ax = std::cos(yaw) * ax_h - std::sin(yaw) * ay_h;
+    const double ay = std::sin(yaw) * ax_h + std::cos(yaw) * ay_h;
+    a = {ax, ay, (climb - v[2]) / dt};
+    v[0] += ax * dt, v[1] += ay * dt, v[2] = climb;
+    for (int i = 0; i < 3; ++i) p[i] += v[i] * dt;
+  }
+};
+
+struct Disk {
+  std::string colour;
+  std::array<double, 2> p{};
+  std::array<double, 2> v{};  // on a moving base
+  bool held = false, in_box = false, in_zone = false;
+};
+
+struct HuntOptions {
+  bool rod_stuck_open = false;
+  double weak_magnet_drop_after_s = -1;  // a held disk falls after this long, once
+  bool box_visible = true;
+  bool magnet_never_holds = false;
+  double battery_drain_per_s = 0;
+  bool drop_zone_occupied_until_s = false;
+};
+
+struct Hunt {
+  std::vector<Disk> disks;
+  std::vector<std::string> events;
+  std::string final_state;
+  bool finished = false;
+  double t_end = 0;
+  double max_height_m = 0;
+  int in_box() const {
+    return std::count_if(disks.begin(), disks.end(), [](auto& d) { return d.in_box; });
+  }
+  int in_zone() const {
+    return std::count_if(disks.begin(), disks.end(), [](auto& d) { return d.in_zone; });
+  }
+  bool has(const std::string& prefix) const {
+    return std::any_of(events.begin(), events.end(),
+                       [&](const std::string& e) { return e.rfind(prefix, 0) == 0; });
+  }
+  int count(const std::string& prefix) const {
+    return std::count_if(events.begin(), events.end(),
+                         [&](const std::string& e) { return e.rfind(prefix, 0) == 0; });
+  }
+};
+
+// The box inside the drop zone, away from its centre (a release over the centre
+// misses it).
+constexpr std::array<double, 2> kBox{42.2, 24.4};
+
+Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt = {},
+          TreasureHuntParams p = params()) {
+  TreasureHuntMission mission(p);
+  planning::Mpc mpc(planning::MpcParameters::load_file(models() / "autonomy/navigation.yaml"));
+  Mav mav;
+  mav.p = {-40, -25, 0};
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.03);
+  constexpr double dt = 0.02;
+  Hunt h;
+  h.disks = std::move(disks);
+  double held_since = -1;
+  bool weak_dropped = false;
+  bool magnet_on = false;
+  PerceptionRequest perception;
+  for (double t = 0; t < time_limit_s; t += dt) {
+    TreasureHuntInputs in;
+    in.base.t_s = t;
+    in.base.mav.p_world_m = mav.p;
+    in.base.mav.v_world_m_s = mav.v;
+    in.base.mav.a_world_m_s2 = mav.a;
+    in.base.mav.yaw_rad = mav.yaw;
+    in.base.fc_status = mav.status;
+    in.base.has_authority = mav.authority;
+    in.height_above_ground_m = mav.p[2];
+    in.battery_fraction = 1.0 - opt.battery_drain_per_s * t;
+    in.drop_zone_occupied = false;
+    // The camera: what lies in its footprint (69 x 85 deg), yaw stays near 0.
+    const double hx = mav.p[2] * std::tan(0.6) - 0.1, hy = mav.p[2] * std::tan(0.74) - 0.1;
+    const auto in_view = [&](const std::array<double, 2>& q) {
+      return std::fabs(q[0] - mav.p[0]) < hx && std::fabs(q[1] - mav.p[1]) < hy;
+    };
+    for (const Disk& d : h.disks) {
+      if (d.held || d.in_box || d.in_zone || !in_view(d.p)) continue;
+      if (perception.mode == PerceptionRequest::Mode::all_colours && mav.p[2] > 1.0) {
+        in.objects.push_back({t, d.colour, true, {d.p[0] + noise(rng), d.p[1] + noise(rng)}, 0.9});
+      } else if (perception.mode == PerceptionRequest::Mode::track_colour &&
+                 d.colour == perception.colour && mav.p[2] > 0.3 &&
+                 std::hypot(d.p[0] - perception.p_world_m[0], d.p[1] - perception.p_world_m[1]) <
+                     0.8) {
+        in.objects.push_back({t, d.colour, true, {d.p[0] + noise(rng), d.p[1] + noise(rng)}, 0.9});
+      }
+    }
+    if (perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible && in_view(kBox) &&
+        mav.p[2] > 2.0)
+      in.drop_box_world_m = std::array<double, 2>{kBox[0] + noise(rng), kBox[1] + noise(rng)};
+    const bool holding =
+        std::any_of(h.disks.begin(), h.disks.end(), [](auto& d) { return d.held; });
+    if (perception.attached_check) in.attached = holding;
+    // The gripper: the magnet's face at magnet_depth_m under the body origin.
+    Disk* under = nullptr;
+    for (Disk& d : h.disks)
+      if (!d.held && !d.in_box && !d.in_zone &&
+          std::hypot(d.p[0] - mav.p[0], d.p[1] - mav.p[1]) < 0.1)
+        under = &d;
+    const double contact_z = p.magnet_depth_m + (under ? p.disk_top_m : 0.0);
+    in.rod_switch_closed = !opt.rod_stuck_open && (mav.p[2] <= contact_z + 0.005 || holding);
+
+    const TreasureHuntOutputs out = mission.step(in);
+    h.events.insert(h.events.end(), out.base.events.begin(), out.base.events.end());
+    // HUNT_EVENTS=1: every mission event with the MAV's state, for debugging.
+    if (std::getenv("HUNT_EVENTS"))
+      for (const auto& e : out.base.events)
+        std::fprintf(
+            stderr, "t %.2f mav %.2f %.2f %.2f mode %d colour %s p %.2f %.2f objs %zu: %s\n", t,
+            mav.p[0], mav.p[1], mav.p[2], (int)perception.mode, perception.colour.c_str(),
+            perception.p_world_m[0], perception.p_world_m[1], in.objects.size(), e.c_str());
+    perception = out.perception;
+    magnet_on = out.magnet_on;
+    h.final_state = out.base.state;
+    switch (out.base.request) {
+      case FcRequest::obtain_control:
+        mav.authority = true;
+        break;
+      case FcRequest::motors_on:
+        if (mav.status == FcStatus::standby) mav.armed = true;
+        break;
+      case FcRequest::land:
+        mav.status = FcStatus::landing;
+        break;
+      case FcRequest::motors_off:
+        mav.armed = false;
+        mav.status = FcStatus::standby;
+        break;
+      default:
+        break;
+    }
+    if (out.base.finished) {
+      h.finished = true;
+      h.t_end = t;
+      break;
+    }
+    // Physics of the payload.
+    if (under && magnet_on && !opt.magnet_never_holds && mav.p[2] <= contact_z + 0.01) {
+      under->held = true;
+      held_since = t;
+    }
+    for (Disk& d : h.disks) {
+      if (d.held) {
+        d.p = {mav.p[0], mav.p[1]};
+        const bool weak = opt.weak_magnet_drop_after_s >= 0 && !weak_dropped &&
+                          t - held_since > opt.weak_magnet_drop_after_s;
+        if (!magnet_on || weak) {
+          weak_dropped = weak_dropped || weak;
+          d.held = false;
+          d.in_box = std::fabs(d.p[0] - kBox[0]) < 0.5 && std::fabs(d.p[1] - kBox[1]) < 0.5;
+          d.in_zone =
+              !d.in_box &&
+              std::fabs(d.p[0] - p.drop_zone_centre_world_m[0]) <= p.drop_zone_half_size_m &&
+              std::fabs(d.p[1] - p.drop_zone_centre_world_m[1]) <= p.drop_zone_half_size_m;
+        }
+      } else if (!d.in_box && !d.in_zone) {
+        d.p[0] += d.v[0] * dt, d.p[1] += d.v[1] * dt;
+      }
+    }
+    // The N1: the take-off climb on the ground, the MPC's command in the air, its landing.
+    if (mav.status == FcStatus::standby && mav.armed && out.base.climb_rate_m_s &&
+        *out.base.climb_rate_m_s > 0) {
+      mav.p[2] += *out.base.climb_rate_m_s * dt;
+      if (mav.p[2] > 0.3) mav.status = FcStatus::in_air;
+    } else if (mav.status == FcStatus::in_air) {
+      planning::AttitudeCommand c;
+      if (out.base.navigation) c = mpc.step(in.base.mav, *out.base.navigation, out.base.mode);
+      if (!out.base.navigation && out.base.climb_rate_m_s)
+        c.climb_rate_m_s = *out.base.climb_rate_m_s;
+      mav.step(c, dt);
+      // The rod pushed in to its stop: the MAV rests on the gripper.
+      mav.p[2] = std::max(mav.p[2], p.magnet_depth_m - 0.12);
+    } else if (mav.status == FcStatus::landing) {
+      mav.p[2] = std::max(0.0, mav.p[2] - 1.0 * dt);
+      if (mav.p[2] == 0.0) mav.status = FcStatus::standby, mav.armed = false;
+    }
+    h.max_height_m = std::max(h.max_height_m, mav.p[2]);
+  }
+  return h;
+}
+
+TEST(TreasureHunt, TheConeNarrowsAsThePaperDrawsIt) {
+  const TreasureHuntMission m(params());
+  EXPECT_NEAR(m.allowed_alignment_error_m(2.0), 0.48, 1e-12);  // r2 above h2
+  EXPECT_NEAR(m.allowed_alignment_error_m(0.8), 0.48, 1e-12);
+  EXPECT_NEAR(m.allowed_alignment_error_m(0.6), 0.28, 1e-12);  // halfway: (0.48 + 0.08) / 2
+  EXPECT_NEAR(m.allowed_alignment_error_m(0.4), 0.08, 1e-12);  // r1 = 0.8 r
+  EXPECT_NEAR(m.allowed_alignment_error_m(0.1), 0.08, 1e-12);  // the cylinder below h1
+}
+
+TEST(TreasureHunt, TheSpiralCoversTheSectorLaneByLane) {
+  const TreasureHuntParams p = params();
+  const auto w = spiral_waypoints(p.sector, p.lane_spacing_m, p.border_margin_m);
+  ASSERT_GT(w.size(), 8u);
+  for (const auto& q : w) {
+    EXPECT_GE(q[0], p.sector.min_world_m[0] + p.border_margin_m - 1e-9);
+    EXPECT_LE(q[0], p.sector.max_world_m[0] - p.border_margin_m + 1e-9);
+    EXPECT_GE(q[1], p.sector.min_world_m[1] + p.border_margin_m - 1e-9);
+    EXPECT_LE(q[1], p.sector.max_world_m[1] - p.border_margin_m + 1e-9);
+  }
+  // Every disk in the sector is seen whole from some point of the path: the camera's
+  // footprint at the exploration height (69 deg across its narrower side, heading
+  // along x) less the disk's radius, taken square on its narrower side.
+  const double half_view = p.exploration_height_m * std::tan(0.5 * 69 * M_PI / 180) - 0.1;
+  std::vector<std::array<double, 2>> path;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const double len = std::hypot(w[i][0] - w[i - 1][0], w[i][1] - w[i - 1][1]);
+    for (double s = 0; s <= len; s += 0.25) {
+      const double u = len > 0 ? s / len : 0;
+      path.push_back(
+          {w[i - 1][0] + u * (w[i][0] - w[i - 1][0]), w[i - 1][1] + u * (w[i][1] - w[i - 1][1])});
+    }
+  }
+  int unseen = 0;
+  for (double x = p.sector.min_world_m[0]; x <= p.sector.max_world_m[0]; x += 0.5)
+    for (double y = p.sector.min_world_m[1]; y <= p.sector.max_world_m[1]; y += 0.5)
+      unseen += std::none_of(path.begin(), path.end(), [&](const auto& q) {
+        return std::fabs(q[0] - x) <= half_view && std::fabs(q[1] - y) <= half_view;
+      });
+  EXPECT_EQ(unseen, 0);
+}
+
+TEST(TreasureHunt, LaterRoundsStartAtARandomWaypoint) {
+  ExplorationPattern a(spiral_waypoints({{-10, -10}, {10, 10}}, 4, 1), 1);
+  ExplorationPattern b(spiral_waypoints({{-10, -10}, {10, 10}}, 4, 1), 2);
+  std::vector<std::size_t> starts_a, starts_b;
+  for (int round = 0; round < 5; ++round) {
+    for (std::size_t i = 0; i < a.size(); ++i) a.advance(), b.advance();
+    starts_a.push_back(a.index());
+    starts_b.push_back(b.index());
+  }
+  EXPECT_EQ(a.rounds_completed(), 5);
+  EXPECT_NE(starts_a, starts_b);  // seeded: another seed, other starts
+  ExplorationPattern again(spiral_waypoints({{-10, -10}, {10, 10}}, 4, 1), 1);
+  for (std::size_t i = 0; i < again.size(); ++i) again.advance();
+  EXPECT_EQ(again.index(), starts_a.front());  // and the same seed repeats
+}
+
+TEST(TreasureHunt, ObjectListAssociatesEstimatesVelocityAndSkipsAfterRetries) {
+  ObjectList list(params().objects);
+  const int a = list.add({0.0, "red", true, {1.0, 1.0}, 0.9});
+  EXPECT_EQ(list.add({0.1, "red", true, {1.2, 1.1}, 0.9}), a);
+  EXPECT_NE(list.add({0.1, "blue", true, {1.2, 1.1}, 0.9}), a);  // colour matters
+  EXPECT_NE(list.add({0.2, "red", true, {5.0, 1.0}, 0.9}), a);   // so does distance
+  // A disk on a base at 0.5 m/s along x, seen at 10 Hz.
+  int moving = 0;
+  for (int i = 0; i <= 20; ++i)
+    moving = list.add({10 + 0.1 * i, "yellow", true, {-5 + 0.05 * i, 3}, 0.9});
+  const KnownObject* m = list.get(moving);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(m->moving);
+  EXPECT_NEAR(m->v_world_m_s[0], 0.5, 0.01);
+  EXPECT_NEAR(m->predicted(14.0)[0], -5 + 1.0 + 0.5 * 2.0, 0.03);
+  EXPECT_FALSE(list.get(a)->moving);
+  EXPECT_FALSE(list.failed_pick(a));
+  EXPECT_TRUE(list.failed_pick(a));  // the retry failed too: skipped
+  EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
+  EXPECT_NE(list.nearest_available({1, 1}, 20.0), std::optional<int>(a));
+}
+
+TEST(TreasureHunt, PicksADiskAndDropsItIntoTheBox) {
+  const Hunt h = hunt({{"red", {-30, -22}}}, 400);
+  EXPECT_EQ(h.in_box(), 1) << h.final_state;
+  EXPECT_TRUE(h.has("confirmed red"));
+  EXPECT_TRUE(h.has("contact"));
+  EXPECT_TRUE(h.has("picked red"));
+  EXPECT_TRUE(h.has("drop_box_found"));
+  EXPECT_FALSE(h.has("pick_failed"));
+  EXPECT_LT(h.max_height_m, 9.0);
+  // With nothing left after the rounds, the MAV lands at home.
+  const Hunt two = hunt({{"red", {-30, -22}}, {"blue", {10, 5}}}, 1200);
+  EXPECT_EQ(two.in_box(), 2);
+  EXPECT_TRUE(two.finished);
+  EXPECT_EQ(two.final_state, "done");
+}
+
+TEST(TreasureHunt, ARodSwitchStuckOpenStopsOnTheSafetyHeight) {
+  HuntOptions o;
+  o.rod_stuck_open = true;
+  const Hunt h = hunt({{"green", {-30, -22}}}, 400, o);
+  EXPECT_TRUE(h.has("safety_height"));
+  EXPECT_FALSE(h.has("contact"));
+  EXPECT_EQ(h.in_box(), 1);
+}
+
+TEST(TreasureHunt, ADiskThatFallsIsNoticedFoundAgainAndDelivered) {
+  HuntOptions o;
+  o.weak_magnet_drop_after_s = 8.0;  // on the way to the drop zone
+  const Hunt h = hunt({{"blue", {-30, -22}}}, 500, o);
+  EXPECT_TRUE(h.has("disk_lost"));
+  EXPECT_EQ(h.count("picked blue"), 2);
+  EXPECT_EQ(h.in_box(), 1);
+}
+
+TEST(TreasureHunt, AnUnpickableDiskIsTriedTwiceThenSkipped) {
+  HuntOptions o;
+  o.magnet_never_holds = true;
+  const Hunt h = hunt({{"yellow", {-30, -22}}}, 300, o);
+  EXPECT_EQ(h.count("pick_failed not_attached"), 2);
+  EXPECT_TRUE(h.has("pick_failed not_attached #1 (skipped)"));
+  EXPECT_FALSE(h.has("picked"));
+}
+
+TEST(TreasureHunt, WithoutTheBoxTheDiskGoesToTheZoneCentre) {
+  HuntOptions o;
+  o.box_visible = false;
+  const Hunt h = hunt({{"red", {-30, -22}}}, 400, o);
+  EXPECT_TRUE(h.has("drop_box_not_found"));
+  EXPECT_EQ(h.in_box(), 0);
+  EXPECT_EQ(h.in_zone(), 1);
+}
+
+TEST(TreasureHunt, AMovingDiskIsIntercepted) {
+  Disk d{"yellow", {-28, -20}, {0.3, 0.0}};  // 1.1 km/h, as the paper's bases
+  const Hunt h = hunt({d}, 400);
+  EXPECT_TRUE(h.has("picked yellow"));
+  EXPECT_EQ(h.in_box(), 1);
+}
+
+TEST(TreasureHunt, ALowBatteryBringsTheMavHome) {
+  HuntOptions o;
+  o.battery_drain_per_s = 0.8 / 60.0;  // 20 % left after a minute
+  const Hunt h = hunt({{"red", {30, 20}}}, 400, o);
+  EXPECT_TRUE(h.has("battery_low"));
+  EXPECT_TRUE(h.finished);
+  EXPECT_EQ(h.final_state, "done");
+}
+
+}  // namespace
+}  // namespace autonomy::missions
