@@ -11,3 +11,10 @@ hilrig_test(NAME autonomy_app_tracker_test
   DEPENDS autonomy_app perception_synthetic
   LABELS unit
   TIMEOUT 300)
+
+# Challenge 3 perception in the onboard program, on frames the rig renders.
+hilrig_test(NAME autonomy_app_object_tracker_test
+  SOURCES object_tracker_test.cpp
+  DEPENDS autonomy_app autonomy_perception_tool rig_render
+  LABELS unit
+  TIMEOUT 300)

@@ -67,6 +67,7 @@ TargetTracker::TargetTracker(perception::PerceptionConfig perception,
       params_(params),
       field_(std::move(field)),
       synchronous_(synchronous),
+      history_(params_.history_s, params_.nearest_sample_s),
       filter_(estimation_.target),
       height_(estimation_.height, perception_.pattern.height_above_ground_m) {
   for (const auto& c : cameras) {
@@ -88,10 +89,7 @@ TargetTracker::TargetTracker(perception::PerceptionConfig perception,
 TargetTracker::~TargetTracker() = default;
 
 void TargetTracker::add_navigation(const NavigationSample& sample) {
-  if (!history_.empty() && sample.t_s <= history_.back().t_s) return;  // repeated or out of order
-  history_.push_back(sample);
-  while (history_.size() > 2 && history_.front().t_s < sample.t_s - params_.history_s)
-    history_.pop_front();
+  history_.add(sample);
 }
 
 std::vector<int> TargetTracker::wait_fds() const {
@@ -113,28 +111,6 @@ void TargetTracker::read_cameras() {
   }
 }
 
-std::optional<NavigationSample> TargetTracker::navigation_at(double t_s) const {
-  if (history_.empty()) return std::nullopt;
-  if (t_s <= history_.front().t_s) {
-    if (history_.front().t_s - t_s > params_.nearest_sample_s) return std::nullopt;
-    return history_.front();
-  }
-  if (t_s >= history_.back().t_s) {
-    if (t_s - history_.back().t_s > params_.nearest_sample_s) return std::nullopt;
-    return history_.back();
-  }
-  const auto after = std::find_if(history_.begin(), history_.end(),
-                                  [&](const NavigationSample& s) { return s.t_s >= t_s; });
-  const NavigationSample& b = *after;
-  const NavigationSample& a = *std::prev(after);
-  const double w = (t_s - a.t_s) / (b.t_s - a.t_s);
-  NavigationSample s;
-  s.t_s = t_s;
-  s.p_world_m = (1 - w) * a.p_world_m + w * b.p_world_m;
-  s.q_ned_frd = a.q_ned_frd.slerp(w, b.q_ned_frd);
-  return s;
-}
-
 bool TargetTracker::submit(Camera& camera, camera_source::CameraFrame& frame) {
   const auto image = grey_image(frame);
   const double scale = static_cast<double>(frame.width) / camera.model.width_px();
@@ -143,7 +119,7 @@ bool TargetTracker::submit(Camera& camera, camera_source::CameraFrame& frame) {
     return false;
   }
   const double stamp_s = frame.timestamp_us * 1e-6;
-  const auto nav = navigation_at(stamp_s);
+  const auto nav = history_.at(stamp_s);
   if (!nav) {
     ++stats_.frames_no_state;
     return false;
@@ -206,7 +182,7 @@ void TargetTracker::process_pending(double t_s) {
 
 void TargetTracker::fuse(const perception::PatternDetection& d) {
   ++stats_.detections;
-  const auto nav = navigation_at(d.stamp_s);
+  const auto nav = history_.at(d.stamp_s);
   if (!nav) return;
   Eigen::Matrix3d R_world_ground;  // ground = NED, world = the field frame
   for (int i = 0; i < 3; ++i)

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "autonomy/app/navigation_history.hpp"
 #include "autonomy/camera_source/camera_source.hpp"
 #include "autonomy/estimation/estimation_params.hpp"
 #include "autonomy/estimation/target_filter.hpp"
@@ -52,13 +53,6 @@ struct TargetTrackerParams {
   double history_s = 1.0;          //!< broadcast history kept for frame stamps [s]
   double nearest_sample_s = 0.02;  //!< a stamp this far outside the history uses its end [s]
   static TargetTrackerParams load(const std::filesystem::path& onboard_yaml);
-};
-
-//! The flight controller's state at one broadcast, for interpolation at a frame's stamp.
-struct NavigationSample {
-  double t_s = 0;                                                 //!< FC time [s]
-  Eigen::Quaterniond q_ned_frd = Eigen::Quaterniond::Identity();  //!< attitude
-  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();            //!< field frame, z = baro [m]
 };
 
 //! A detection the target filter accepted, in the field frame (for the downlink).
@@ -116,7 +110,6 @@ class TargetTracker {
   struct Camera;
   void process_pending(double t_s);
   bool submit(Camera& camera, camera_source::CameraFrame& frame);
-  std::optional<NavigationSample> navigation_at(double t_s) const;
   void fuse(const perception::PatternDetection& d);
   void correct_height(const perception::PatternDetection& d, const NavigationSample& nav);
 
@@ -126,7 +119,7 @@ class TargetTracker {
   firmware_bridge::field_frame::FieldFrame field_;
   bool synchronous_;
   std::vector<std::unique_ptr<Camera>> cameras_;
-  std::deque<NavigationSample> history_;
+  NavigationHistory history_;
   estimation::TargetFilter filter_;
   estimation::VisualHeightCorrection height_;
   std::function<Eigen::Vector2d(double)> offset_field_at_;
