@@ -29,7 +29,11 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
   c.field_longitude_deg = field.number("longitude_deg", -180, 180);
   c.field_height_m = field.number_or("height_m", 0.0);
   c.field_x_bearing_deg = field.number_or("x_bearing_deg", 90.0);
-  c.mission = root.choice("mission", {"landing", "hover_test"});
+  c.mission = root.choice("mission", {"landing", "hover_test", "treasure_hunt"});
+  if (root.has("picking_camera")) {
+    const auto cam = root.child("picking_camera");
+    c.picking_camera = CameraStreamConfig{cam.text("name"), cam.text("uri")};
+  }
   if (root.has("downlink")) c.downlink = root.text("downlink");
   if (root.has("corrections")) c.corrections = root.text("corrections");
   if (root.has("payload_node")) c.payload_bus = root.child("payload_node").text("bus");
@@ -62,6 +66,9 @@ void AutonomyConfig::validate() const {
     throw std::invalid_argument("models: expected the models/ folder, got '" + models_dir.string() +
                                 "'");
   }
+  if (mission == "treasure_hunt" && (!payload_bus || !picking_camera))
+    throw std::invalid_argument(
+        "mission treasure_hunt: needs payload_node (gripper, LIDAR) and picking_camera");
   if (downlink) {
     const auto uri = firmware_bridge::transport::parse_device_uri(*downlink);  // throws UriError
     if (uri.scheme != firmware_bridge::transport::UriScheme::udp) {

@@ -50,13 +50,17 @@ ObjectTracker::Detectors& ObjectTracker::detectors_for(double scale) {
   return *detectors_;
 }
 
-ObjectTrackerStep ObjectTracker::step(double t_s, double height_offset_m) {
+void ObjectTracker::read_frames() {
   camera_source::CameraFrame f;
   while (source_->next(f, 0ms)) {
     ++stats_.frames;
     pending_.push_back(std::move(f));
     f = {};
   }
+}
+
+ObjectTrackerStep ObjectTracker::step(double t_s, double height_offset_m) {
+  read_frames();
   ObjectTrackerStep out;
   if (!synchronous_ && pending_.size() > 1) {
     stats_.frames_skipped += static_cast<long>(pending_.size()) - 1;

@@ -9,6 +9,7 @@
 
 #include "autonomy/app/command_composition.hpp"
 #include "autonomy/app/step_inputs.hpp"
+#include "autonomy/perception_tool/camera_catalogue.hpp"
 #include "firmware_bridge/transport/uri.hpp"
 
 namespace autonomy::app {
@@ -116,8 +117,29 @@ OnboardApp::OnboardApp(AutonomyConfig config)
           [this](double t_s) { return correction_->offset_field_at(t_s); });
     }
   }
+  if (config_.mission == "treasure_hunt") make_treasure_hunt();
   driver_.on_broadcast([this](const drivers::DjiBroadcast& b) { on_broadcast(b); });
   driver_.on_lost_authority([this] { log("flight controller took control authority away"); });
+}
+
+void OnboardApp::make_treasure_hunt() {
+  const auto& models = config_.models_dir;
+  const auto tracker_params = TargetTrackerParams::load(models / "autonomy/onboard.yaml");
+  perception_tool::CameraCatalogue cameras(models);
+  auto objects = std::make_unique<ObjectTracker>(
+      cameras.get(config_.picking_camera->name).model,
+      perception::load_object_perception_config(models / "autonomy/object_perception.yaml"),
+      perception::load_drop_box_config(models / "autonomy/drop_box.yaml"),
+      config_.picking_camera->uri, field_,
+      NavigationHistory(tracker_params.history_s, tracker_params.nearest_sample_s),
+      config_.perception_synchronous);
+  ObjectTracker* raw = objects.get();
+  clock_port_.serve_while_waiting([raw] { return raw->wait_fds(); }, [raw] { raw->read_frames(); });
+  hunt_ = std::make_unique<TreasureHuntRunner>(
+      missions::TreasureHuntParams::load_file(models / "autonomy/treasure_hunt_mission.yaml"),
+      estimation::LaserHeightParams::load(
+          ParameterNode::load_file(models / "autonomy/estimation.yaml").child("laser_height")),
+      std::move(objects), tracker_params.body_origin_above_ground_on_feet_m);
 }
 
 OnboardApp::~OnboardApp() {
@@ -206,6 +228,14 @@ void OnboardApp::on_broadcast(const drivers::DjiBroadcast& b) {
         {s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
          Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1], s.mav.p_world_m[2])});
   }
+  if (hunt_ && b.data.has(dji::BroadcastItem::quaternion)) {
+    const auto& merged = *driver_.latest();
+    const auto& q = merged.data.q_ground_body;
+    const FcState s = fc_state_from_broadcast(merged, field_);
+    hunt_->objects().add_navigation(
+        {s.t_s, Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(),
+         Eigen::Vector3d(s.mav.p_world_m[0], s.mav.p_world_m[1], s.mav.p_world_m[2])});
+  }
   if (const auto period = step_trigger_.on_broadcast(b.data.time.ticks))
     due_steps_.push_back({*period, fc_state_from_broadcast(*driver_.latest(), field_)});
 }
@@ -270,9 +300,7 @@ void OnboardApp::control_step(const DueStep& step) {
   if (correction_) {
     if (const auto line = correct_position(*correction_, s.t_s, s.mav)) log(*line);
   }
-  last_target_ = track_target(s);
-  const auto in = mission_inputs(s, driver_.has_authority(), last_target_,
-                                 feet_ ? feet_->switches() : std::nullopt);
+  if (!hunt_) last_target_ = track_target(s);
   if (flight_time_limit_.exceeded(s.t_s)) {
     log("flight time limit of " + std::to_string(config_.max_flight_time_s) +
         " s reached: landing");
@@ -283,7 +311,33 @@ void OnboardApp::control_step(const DueStep& step) {
         movement_from_attitude({}));  // the landing task flies; keep the period's frame
     return;
   }
+  if (hunt_) {
+    hunt_step(step, s);
+    return;
+  }
+  const auto in = mission_inputs(s, driver_.has_authority(), last_target_,
+                                 feet_ ? feet_->switches() : std::nullopt);
   const auto out = mission_.step(in);
+  finish_step(step, s, out);
+}
+
+void OnboardApp::hunt_step(const DueStep& step, FcState s) {
+  TreasureHuntStepInputs in;
+  in.has_authority = driver_.has_authority();
+  in.payload = payload_->last_status();
+  in.payload_alive = payload_->receiving(transport::Clock::now());
+  const auto& b = *driver_.latest();
+  if (b.data.has(dji::BroadcastItem::battery)) in.battery_fraction = b.data.battery_pct / 100.0;
+  const auto& q = b.data.q_ground_body;
+  in.q_ned_frd = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+  in.commanded_climb_m_s = last_command_.climb_rate_m_s;
+  const auto out = hunt_->step(s, in);
+  payload_->set_magnet(out.magnet_on);
+  finish_step(step, s, out.base);
+}
+
+void OnboardApp::finish_step(const DueStep& step, const FcState& s,
+                             const missions::MissionOutputs& out) {
   const DueWork due = schedule_.step(step.period);
   log_periodic(due, s, out);
   for (const auto& e : out.events) {
@@ -328,6 +382,7 @@ void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs&
 
 void OnboardApp::shutdown() {
   if (tracker_) log("perception: " + tracker_->summary());
+  if (hunt_) log(hunt_->summary());
   if (payload_) log(payload_summary());
   if (driver_.has_authority()) {
     driver_.send_movement(movement_from_attitude({}));  // hover first

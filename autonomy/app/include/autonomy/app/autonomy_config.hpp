@@ -13,7 +13,10 @@
 //                                 # number of broadcast periods (default: the driver's, ibid.)
 //   foot_switches: {device: /dev/ttyACM0}          # optional
 //   field: {latitude_deg: 24.4539, longitude_deg: 54.3773, height_m: 5, x_bearing_deg: 90}
-//   mission: landing                                # landing | hover_test
+//   mission: landing                                # landing | hover_test | treasure_hunt
+//   picking_camera: {name: picking_colour, uri: "stream://unix:/run/rig/mav1/picking.sock"}
+//                                                   # treasure_hunt: the colour camera (a
+//                                                   # file in models/cameras) and its stream
 //   downlink: udp:127.0.0.1:14550                   # optional, 5 Hz telemetry
 //   corrections: udp:127.0.0.1:14561                # optional: listen here for the base
 //                                                   # station's GNSS corrections (1 Hz)
@@ -54,7 +57,8 @@ struct AutonomyConfig {
   std::optional<std::string> corrections{};   //!< udp:HOST:PORT to listen on for GNSS corrections
   std::optional<std::string> payload_bus{};   //!< the payload node's CAN bus (udp: or socketcan:)
   std::vector<CameraStreamConfig> cameras{};  //!< the landing pattern's cameras
-  bool perception_synchronous = false;        //!< see TargetTracker
+  std::optional<CameraStreamConfig> picking_camera{};  //!< treasure_hunt: models/cameras name
+  bool perception_synchronous = false;                 //!< see TargetTracker
   double max_flight_time_s = 600;
   std::optional<double> control_period_s{};  //!< none: the driver's (flight_controller.yaml)
   bool verbose = false;                      //!< log state and position once a second (--verbose)

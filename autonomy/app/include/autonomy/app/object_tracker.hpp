@@ -64,6 +64,8 @@ class ObjectTracker {
   //! broadcast's barometric height into the body's height above the ground.
   ObjectTrackerStep step(double t_s, double height_offset_m);
   std::vector<int> wait_fds() const;
+  //! Takes every frame the stream has without waiting (also done by step()).
+  void read_frames();
   const ObjectTrackerStats& stats() const { return stats_; }
   std::string summary() const;
 

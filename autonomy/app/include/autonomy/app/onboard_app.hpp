@@ -25,6 +25,7 @@
 #include "autonomy/app/periodic_schedule.hpp"
 #include "autonomy/app/step_trigger.hpp"
 #include "autonomy/app/target_tracker.hpp"
+#include "autonomy/app/treasure_hunt_runner.hpp"
 #include "autonomy/drivers/dji_driver.hpp"
 #include "autonomy/drivers/dji_serial_port.hpp"
 #include "autonomy/drivers/foot_switch_driver.hpp"
@@ -58,8 +59,12 @@ class OnboardApp {
   };
 
   bool connect();
+  void make_treasure_hunt();
   void on_broadcast(const drivers::DjiBroadcast& b);
   void control_step(const DueStep& step);
+  //! The treasure hunt's step (mission: treasure_hunt) in place of the landing's.
+  void hunt_step(const DueStep& step, FcState s);
+  void finish_step(const DueStep& step, const FcState& s, const missions::MissionOutputs& out);
   std::optional<missions::TargetEstimate> track_target(FcState& s);
   void log_periodic(const DueWork& due, const FcState& s, const missions::MissionOutputs& out);
   void read_corrections();
@@ -84,6 +89,7 @@ class OnboardApp {
   std::unique_ptr<drivers::FootSwitchDriver> feet_;
   std::unique_ptr<drivers::PayloadNodeDriver> payload_;  // none without `payload_node:`
   std::unique_ptr<TargetTracker> tracker_;               // none without cameras
+  std::unique_ptr<TreasureHuntRunner> hunt_;             // mission: treasure_hunt
   std::optional<missions::TargetEstimate> last_target_;
   std::optional<firmware_bridge::transport::UdpEndpoint> downlink_;
   std::optional<firmware_bridge::transport::UdpAddress> downlink_to_;
