@@ -7,9 +7,9 @@
 arena:
   sector_min_world_m: {value: [-45.0, -30.0], unit: m, description: "south-west corner of the area this MAV explores (one MAV: the whole 90 m x 60 m arena)"}
   sector_max_world_m: {value: [45.0, 30.0], unit: m, description: north-east corner of that area}
-  drop_zone_centre_world_m: {value: [41.0, 23.0], unit: m, description: "centre of the drop zone (inside the blue border marking at x = 38 m; assumed)"}
-  drop_zone_half_size_m: {value: 3.0, unit: m, min: 0.5, max: 20.0, description: half side of the square drop zone (assumed 6 m x 6 m)}
-  wait_point_world_m: {value: [35.0, 20.0], unit: m, description: "where a MAV waits while the zone is occupied, and the side it leaves it by (outside the zone, towards the arena)"}
+  drop_zone_centre_world_m: {value: [0.0, -24.0], unit: m, description: "centre of the drop zone: the middle of the arena's south side, reachable from every sector (as models/arenas/c3_treasure_hunt.yaml; assumed)"}
+  drop_zone_half_size_m: {value: 2.0, unit: m, min: 0.5, max: 20.0, description: "half side of the square drop zone (4 m x 4 m, as the arenas; assumed)"}
+  wait_point_world_m: {value: [0.0, -18.0], unit: m, description: "where a MAV waits while the zone is occupied, and the side it leaves it by (outside the zone, towards the arena's middle)"}
 flight:
   takeoff_height_m: {value: 1.5, unit: m, min: 0.3, max: 10.0, description: the take-off climbs vertically to this height before anything else}
   takeoff_climb_rate_m_s: {value: 1.5, unit: m/s, min: 0.1, max: 5.0, description: climb rate of the take-off}

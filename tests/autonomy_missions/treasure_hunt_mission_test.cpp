@@ -87,14 +87,17 @@ struct Hunt {
 
 // The box inside the drop zone, away from its centre (a release over the centre
 // misses it).
-constexpr std::array<double, 2> kBox{42.2, 24.4};
+std::array<double, 2> box_in(const TreasureHuntParams& p) {
+  return {p.drop_zone_centre_world_m[0] + 0.9, p.drop_zone_centre_world_m[1] + 0.8};
+}
 
 Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt = {},
           TreasureHuntParams p = params()) {
   TreasureHuntMission mission(p);
   planning::Mpc mpc(planning::MpcParameters::load_file(models() / "autonomy/navigation.yaml"));
   Mav mav;
-  mav.p = {-40, -25, 0};
+  mav.p = {-38, -23, 0};  // in the start zone
+  const std::array<double, 2> box_world = box_in(p);
   std::mt19937_64 rng(7);
   std::normal_distribution<double> noise(0.0, 0.03);
   constexpr double dt = 0.02;
@@ -132,9 +135,9 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
         in.objects.push_back({t, d.colour, true, {d.p[0] + noise(rng), d.p[1] + noise(rng)}, 0.9});
       }
     }
-    if (perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible && in_view(kBox) &&
+    if (perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible && in_view(box_world) &&
         mav.p[2] > 2.0)
-      in.drop_box_world_m = std::array<double, 2>{kBox[0] + noise(rng), kBox[1] + noise(rng)};
+      in.drop_box_world_m = std::array<double, 2>{box_world[0] + noise(rng), box_world[1] + noise(rng)};
     const bool holding =
         std::any_of(h.disks.begin(), h.disks.end(), [](auto& d) { return d.held; });
     if (perception.attached_check) in.attached = holding;
@@ -194,7 +197,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
         if (!magnet_on || weak) {
           weak_dropped = weak_dropped || weak;
           d.held = false;
-          d.in_box = std::fabs(d.p[0] - kBox[0]) < 0.5 && std::fabs(d.p[1] - kBox[1]) < 0.5;
+          d.in_box = std::fabs(d.p[0] - box_world[0]) < 0.5 && std::fabs(d.p[1] - box_world[1]) < 0.5;
           d.in_zone =
               !d.in_box &&
               std::fabs(d.p[0] - p.drop_zone_centre_world_m[0]) <= p.drop_zone_half_size_m &&
@@ -332,7 +335,7 @@ TEST(TreasureHunt, ARodSwitchStuckOpenStopsOnTheSafetyHeight) {
 
 TEST(TreasureHunt, ADiskThatFallsIsNoticedFoundAgainAndDelivered) {
   HuntOptions o;
-  o.weak_magnet_drop_after_s = 8.0;  // on the way to the drop zone
+  o.weak_magnet_drop_after_s = 4.0;  // on the way to the drop zone
   const Hunt h = hunt({{"blue", {-30, -22}}}, 500, o);
   EXPECT_TRUE(h.has("disk_lost"));
   EXPECT_EQ(h.count("picked blue"), 2);
