@@ -1,5 +1,6 @@
 # rig_world: the ODE world (ground, arena objects, materials, wind, contacts,
-# truth stream) and the MBZIRC landing vehicle on its figure-eight track.
+# truth stream), the MBZIRC landing vehicle on its figure-eight track and the
+# treasure-hunt arena (disks, moving bases, drop box).
 hilrig_module(NAME rig_world
   SOURCES
     src/wind.cpp
@@ -9,4 +10,5 @@ hilrig_module(NAME rig_world
     src/speed_schedule.cpp
     src/landing_vehicle.cpp
     src/disks.cpp
+    src/treasure_hunt_arena.cpp
   DEPENDS firmware_bridge_params PkgConfig::ODE Eigen3::Eigen)

@@ -140,5 +140,22 @@ TEST(Scenario, DisksAndThePayloadBusAreOptionalAndChecked) {
       HasSubstr("udp-hub:HOST:PORT or socketcan:IFNAME"));
 }
 
+TEST(Scenario, TreasureHuntArenaChoosesItsJudgeAndExcludesDisks) {
+  const auto hunt =
+      Scenario::load(write(replace(good_text(), "seed: 7\n", "seed: 7\ntreasure_hunt: c3_hunt\n")));
+  EXPECT_EQ(hunt.treasure_hunt, "c3_hunt");
+  EXPECT_EQ(hunt.judge, "treasure_hunt");  // the arena decides, not the landing vehicle
+  EXPECT_EQ(Scenario::load(write(good_text())).judge, "landing");
+  EXPECT_THAT(
+      error_of(replace(good_text(), "seed: 7\n", "seed: 7\ndisks: d\ntreasure_hunt: c3_hunt\n")),
+      HasSubstr("treasure_hunt: expected either disks or treasure_hunt, not both"));
+  EXPECT_THAT(error_of(replace(good_text(), "seed: 7\n", "seed: 7\njudge: treasure_hunt\n")),
+              HasSubstr("judge: expected a treasure_hunt: arena"));
+  EXPECT_EQ(Scenario::load(
+                write(replace(good_text(), "seed: 7\n", "seed: 7\nexpected_outcome: time_limit\n")))
+                .expected_outcome,
+            "time_limit");
+}
+
 }  // namespace
 }  // namespace rig::scenario

@@ -6,6 +6,7 @@
 
 #include "rig/world/figure_eight_track.hpp"
 #include "rig/world/landing_vehicle.hpp"
+#include "rig/world/treasure_hunt_arena.hpp"
 
 namespace rig::scenario {
 
@@ -83,6 +84,33 @@ void check_clear_of_vehicle(const Scenario& s, std::size_t i, const world::Arena
   }
 }
 
+// The rules start every MAV of the treasure hunt in the start zone; the file and its
+// layouts must also be valid (every one of them, since --seed picks any).
+void check_treasure_hunt(const Scenario& s, const std::filesystem::path& models_dir,
+                         const world::ArenaParams& arena) {
+  const auto file = models_dir / "arenas" / (s.treasure_hunt + ".yaml");
+  if (!std::filesystem::is_regular_file(file))
+    ParameterNode::load_file(s.file).fail("treasure_hunt",
+                                          "a treasure-hunt arena (no file " + file.string() + ")");
+  const auto params =
+      world::TreasureHuntArenaParams::load_named(models_dir.string(), s.treasure_hunt);
+  for (std::size_t n = 1; n <= params.layout_seeds.size(); ++n) {
+    try {
+      (void)world::generate_layout(params, arena, static_cast<int>(n));
+    } catch (const std::runtime_error& e) {
+      throw ParameterError(file.string() + ": layout " + std::to_string(n) + ": " + e.what());
+    }
+  }
+  for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+    if (!params.start_zone.contains(s.vehicles[i].start_p_world_m.head<2>()))
+      fail(s, i, "start_p_world_m",
+           "expected a start inside the treasure hunt's start zone (" +
+               metres(params.start_zone.size_m) + " square centred at [" +
+               std::to_string(params.start_zone.centre_world_m.x()) + ", " +
+               std::to_string(params.start_zone.centre_world_m.y()) + "])");
+  }
+}
+
 }  // namespace
 
 void check_against_models(const Scenario& scenario, const std::filesystem::path& models_dir) {
@@ -93,6 +121,7 @@ void check_against_models(const Scenario& scenario, const std::filesystem::path&
                            arena_file.string() + ")");
   }
   const auto arena = world::ArenaParams::load_named(models_dir.string(), scenario.arena);
+  if (!scenario.treasure_hunt.empty()) check_treasure_hunt(scenario, models_dir, arena);
   std::vector<double> radius_m;
   for (std::size_t i = 0; i < scenario.vehicles.size(); ++i) {
     radius_m.push_back(footprint_radius_m(scenario, i, models_dir));

@@ -76,10 +76,26 @@ VehicleSetup load_vehicle(const ParameterNode& node) {
 Scenario Scenario::load(const std::filesystem::path& file) {
   const auto root = ParameterNode::load_file(file);
   if (!root.is_map()) root.fail("", "a scenario (a map with name, arena, vehicles, ...)");
-  root.expect_keys({"name", "description", "arena", "seed", "clock", "time_limit_s",
-                    "control_period_s", "reply_timeout_s", "late_threshold_s", "disks",
-                    "basestation", "radio", "sensors", "landing_vehicle", "judge", "wind",
-                    "vehicles", "faults", "expected_outcome"});
+  root.expect_keys({"name",
+                    "description",
+                    "arena",
+                    "seed",
+                    "clock",
+                    "time_limit_s",
+                    "control_period_s",
+                    "reply_timeout_s",
+                    "late_threshold_s",
+                    "disks",
+                    "treasure_hunt",
+                    "basestation",
+                    "radio",
+                    "sensors",
+                    "landing_vehicle",
+                    "judge",
+                    "wind",
+                    "vehicles",
+                    "faults",
+                    "expected_outcome"});
   Scenario s;
   s.file = file;
   s.name = file_name(root, "name", "a scenario name that can name a run folder");
@@ -104,10 +120,15 @@ Scenario Scenario::load(const std::filesystem::path& file) {
         s.disks.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_-") != std::string::npos)
       root.fail("disks", "the name of a disk file in models/arenas (e.g. treasure_hunt_disks)");
   }
+  if (root.has("treasure_hunt")) {
+    s.treasure_hunt = file_name(root, "treasure_hunt", "a treasure-hunt arena in models/arenas");
+    // Both would put two sets of disks in one world.
+    if (!s.disks.empty()) root.fail("treasure_hunt", "either disks or treasure_hunt, not both");
+  }
   if (root.has("basestation")) s.basestation = root.boolean("basestation");
   if (root.has("expected_outcome"))
-    s.expected_outcome =
-        root.choice("expected_outcome", {"landed", "completed", "aborted", "timeout"});
+    s.expected_outcome = root.choice(
+        "expected_outcome", {"landed", "completed", "aborted", "timeout", "time_limit", "crashed"});
   if (root.has("radio")) {
     s.radio = root.child("radio");
     if (!s.radio->is_map())
@@ -126,8 +147,12 @@ Scenario Scenario::load(const std::filesystem::path& file) {
     if (lv.has("start_s_m")) s.landing_vehicle.start_s_m = lv.number("start_s_m", 0.0, 1.0e6);
   }
   // Scoring (rig/app/judge.hpp): landing by default where there is a vehicle to land on.
-  s.judge = root.has("judge") ? root.choice("judge", {"landing", "survival"})
-                              : (s.landing_vehicle.enabled ? "landing" : "survival");
+  s.judge = root.has("judge") ? root.choice("judge", {"landing", "survival", "treasure_hunt"})
+            : !s.treasure_hunt.empty()  ? "treasure_hunt"
+            : s.landing_vehicle.enabled ? "landing"
+                                        : "survival";
+  if (s.judge == "treasure_hunt" && s.treasure_hunt.empty())
+    root.fail("judge", "a treasure_hunt: arena for the treasure_hunt judge");
   if (root.has("wind")) {
     const auto w = root.child("wind");
     w.expect_keys({"steady_world_m_s", "gust_std_m_s", "gust_correlation_time_s"});

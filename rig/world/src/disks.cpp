@@ -11,9 +11,7 @@ namespace rig::world {
 using firmware_bridge::params::ParameterNode;
 using firmware_bridge::params::vector3;
 
-namespace {
-
-DiskBodyParams load_body(const ParameterNode& n) {
+DiskBodyParams load_disk_body(const ParameterNode& n) {
   DiskBodyParams b;
   b.mass_kg = n.number("mass_kg", 1e-3, 100.0);
   b.diameter_m = n.number("diameter_m", 0.01, 5.0);
@@ -23,6 +21,8 @@ DiskBodyParams load_body(const ParameterNode& n) {
   b.drag_area_m2 = vector3(n, "drag_area_m2");
   return b;
 }
+
+namespace {
 
 DiskPlacement load_placement(const ParameterNode& n) {
   DiskPlacement d;
@@ -39,7 +39,7 @@ DiskPlacement load_placement(const ParameterNode& n) {
 
 DiskFieldParams DiskFieldParams::load(const ParameterNode& root) {
   DiskFieldParams p;
-  p.body = load_body(root.child("disk"));
+  p.body = load_disk_body(root.child("disk"));
   const ParameterNode list = root.child("placements");
   if (!list.is_sequence()) root.fail("placements", "a list of disks");
   std::set<std::string> names;

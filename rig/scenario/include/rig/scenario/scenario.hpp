@@ -82,12 +82,17 @@ struct Scenario {
   //! `disks:` key: models/arenas/<disks>.yaml placed in the world (e.g. treasure_hunt_disks);
   //! empty: none.
   std::string disks{};
-  //! `judge:` key, how the run is scored (rig/app/judge.hpp): "landing" or "survival";
-  //! landing when absent and the landing vehicle is enabled, else survival.
+  //! `treasure_hunt:` key: models/arenas/<name>.yaml, the Challenge 3 arena generator
+  //! (rig/world/treasure_hunt_arena.hpp); the seed picks one of its layouts. Empty: none.
+  std::string treasure_hunt{};
+  //! `judge:` key, how the run is scored (rig/app/judge.hpp): "landing", "survival" or
+  //! "treasure_hunt"; when absent: treasure_hunt with a treasure-hunt arena, landing with
+  //! the landing vehicle, else survival.
   std::string judge{};
   bool basestation = false;  //!< `basestation:` key: run the base station (corrections)
   //! `expected_outcome:` key: the outcome the scenario is written to end with (a
-  //! regression scenario's statement: landed, completed, aborted or timeout); empty: none.
+  //! regression scenario's statement: landed, completed, aborted, timeout, time_limit or
+  //! crashed); empty: none.
   std::string expected_outcome{};
   //! `radio:` map overriding models/devices/radio.yaml (latency_s, loss_probability, queue_limit);
   //! validated where the relay is made.

@@ -26,6 +26,9 @@ struct DiskBodyParams {
   Eigen::Vector3d drag_area_m2 = Eigen::Vector3d::Zero();  //!< CdA per body axis [m^2]
 };
 
+//! Reads a `disk` map (mass, diameter, thickness, friction, ferromagnetic, drag).
+DiskBodyParams load_disk_body(const firmware_bridge::params::ParameterNode& node);
+
 //! One disk of the list.
 struct DiskPlacement {
   std::string name;                                     //!< unique, e.g. "red_1"
