@@ -1,5 +1,6 @@
 #include "rig/app/scenario_builder.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <numbers>
 
@@ -67,6 +68,75 @@ double feet_depth_m(const vehicle::Matrice100Params& p) {
   return depth;
 }
 
+render::Colour colour_of(const std::string& name, const render::TreasureHuntLook& look) {
+  const render::DiskColour c = name == "red"     ? render::DiskColour::red
+                               : name == "green" ? render::DiskColour::green
+                               : name == "blue"  ? render::DiskColour::blue
+                                                 : render::DiskColour::yellow;
+  return look.disk(c);
+}
+
+// The treasure hunt from the world's truth at this step. The disks are drawn where
+// their bodies are (on the sand, on a base, in the box); a held one at the magnet's
+// true face, so a swinging gripper shows in the picking camera as it is.
+void add_treasure_hunt(render::Scene& scene, const world::TreasureHuntArena& hunt,
+                       const render::TreasureHuntLook& look,
+                       const std::vector<RunWorld::SceneMav>& mavs) {
+  const auto& layout = hunt.layout();
+  for (const auto& m : mavs)
+    render::add_mav_shadow(scene, m.body->state().p_world_m, look.mav_diameter_m);
+  render::add_treasure_drop_box(scene, look, layout.box_centre_world_m, layout.box_yaw_rad);
+  for (const auto& o : layout.orange)
+    render::add_orange_object(scene, look, o.centre_world_m, o.yaw_rad);
+  for (std::size_t k = 0; k < layout.bases.size(); ++k) {
+    const Eigen::Vector2d p = hunt.base_p_world_m(k);
+    render::add_moving_base(scene, {p.x(), p.y(), 0.0}, look.base_size_m, look.base_height_m,
+                            look.base_albedo, hunt.base_yaw_rad(k));
+  }
+  const auto& disks = hunt.disks();
+  for (std::size_t i = 0; i < disks.size(); ++i) {
+    const render::Colour albedo = colour_of(disks.placement(i).colour, look);
+    const payload::Gripper* holder = nullptr;
+    for (const auto& m : mavs) {
+      if (m.gripper && m.gripper->held_ode_body() == disks.ode_body(i)) holder = m.gripper;
+    }
+    if (holder) {
+      const auto mav = std::find_if(mavs.begin(), mavs.end(),
+                                    [holder](const auto& m) { return m.gripper == holder; });
+      const auto state = mav->body->state();
+      const Eigen::Vector3d magnet_body_m =
+          state.q_world_body.inverse() * (holder->magnet_face_world_m() - state.p_world_m);
+      render::add_held_disk(scene, {state.p_world_m, state.q_world_body}, magnet_body_m,
+                            look.disk_diameter_m, albedo, &look.gripper);
+    } else {
+      render::add_disk(scene, disks.top_centre_world_m(i), look.disk_diameter_m, albedo);
+    }
+  }
+}
+
+// The start zone's outline, the drop zone's (the same paint; assumed) and the
+// layout's coloured patches, painted once into the sand.
+void paint_treasure_hunt(render::GroundAppearance& ground, const world::TreasureHuntLayout& layout,
+                         const render::TreasureHuntLook& look) {
+  auto& marks = ground.markings;
+  const auto start = render::start_zone_markings(look, layout.start_zone.centre_world_m, 0.0);
+  marks.insert(marks.end(), start.begin(), start.end());
+  render::TreasureHuntLook drop_look = look;
+  drop_look.start_zone_size_m = layout.drop_zone.size_m;
+  const auto drop = render::start_zone_markings(drop_look, layout.drop_zone.centre_world_m, 0.0);
+  marks.insert(marks.end(), drop.begin(), drop.end());
+  for (const auto& p : layout.paint) {
+    render::Marking m;
+    m.kind = render::Marking::Kind::rectangle;
+    m.a_world_m = p.centre_world_m;
+    m.b_world_m = {0.5 * p.length_m, 0.5 * p.width_m};
+    m.yaw_rad = p.yaw_rad;
+    m.colour = p.rgb.cast<float>();
+    marks.push_back(m);
+  }
+  ground.marking_map = render::MarkingMap(marks, ground.marking_map.texel_m());
+}
+
 }  // namespace
 
 render::Scene RunWorld::scene_at(double t_s) const {
@@ -76,6 +146,7 @@ render::Scene RunWorld::scene_at(double t_s) const {
     render::add_landing_vehicle(scene, pattern, top.head<2>(),
                                 landing_vehicle->pose_at(t_s).heading_rad);
   }
+  if (treasure_hunt && look) add_treasure_hunt(scene, *treasure_hunt, *look, scene_mavs);
   return scene;
 }
 
@@ -108,6 +179,15 @@ RunWorld ScenarioBuilder::build_world() const {
     w.disks = std::make_unique<world::Disks>(
         *w.world,
         world::DiskFieldParams::load_named(options_.models_dir.string(), scenario_.disks));
+  }
+  if (!scenario_.treasure_hunt.empty()) {
+    const auto hunt = world::TreasureHuntArenaParams::load_named(options_.models_dir.string(),
+                                                                 scenario_.treasure_hunt);
+    const int number = world::layout_for_seed(hunt, scenario_.seed);
+    w.treasure_hunt = std::make_unique<world::TreasureHuntArena>(
+        *w.world, hunt, world::generate_layout(hunt, w.arena, number));
+    std::fprintf(stderr, "[rig] treasure hunt: layout %d of %zu (%s)\n", number,
+                 hunt.layout_seeds.size(), scenario_.treasure_hunt.c_str());
   }
   if (scenario_.sensors == scenario::SensorMode::realistic) {
     w.navigation = sensors::NavigationSensorParams::load(options_.models_dir / "sensors");
@@ -147,6 +227,8 @@ std::unique_ptr<Mav> ScenarioBuilder::build_mav(RunWorld& w, const scenario::Veh
   if (setup.role == "picking") add_payload(w, *m);
   add_flight_controller(w, *m);
   add_foot_switches(w, *m);
+  w.scene_mavs.push_back(
+      {m->body.get(), m->devices.payload ? &m->devices.payload->payload().gripper() : nullptr});
   add_cameras(w, *m, scenes, late);
   return m;
 }
@@ -227,6 +309,11 @@ void ScenarioBuilder::add_cameras(RunWorld& w, Mav& m, SceneCache& scenes, const
     w.ground = std::make_unique<render::GroundAppearance>(
         render::load_ground_appearance(options_.models_dir / "render/arena_appearance.yaml"));
     w.pattern = render::load_landing_pattern(options_.models_dir / "arenas/landing_pattern.yaml");
+    if (w.treasure_hunt) {
+      w.look =
+          render::load_treasure_hunt_look(options_.models_dir / "render/treasure_hunt_scene.yaml");
+      paint_treasure_hunt(*w.ground, w.treasure_hunt->layout(), *w.look);
+    }
   }
   // Lockstep: a frame is complete at the autonomy before the period's broadcast.
   const auto mode = scenario_.clock.kind == clock::ClockKind::kLockstep

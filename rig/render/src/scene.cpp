@@ -112,15 +112,21 @@ void add_drop_box(Scene& scene, const Eigen::Vector2d& p_world_m, double yaw_rad
                   size_y_m, floor_albedo, Label::drop_box);
 }
 
-void add_disk_on_base(Scene& scene, const Eigen::Vector3d& p_world_m, double base_size_m,
-                      double base_height_m, double disk_diameter_m, const Colour& disk_albedo,
-                      const Colour& base_albedo, double yaw_rad, double disk_thickness_m) {
+void add_moving_base(Scene& scene, const Eigen::Vector3d& p_world_m, double base_size_m,
+                     double base_height_m, const Colour& base_albedo, double yaw_rad) {
   const double half = base_size_m / 2;
   const double top = p_world_m.z() + base_height_m;
   add_flat_object(scene, Eigen::Vector3d(p_world_m.x(), p_world_m.y(), top), yaw_rad, base_size_m,
                   base_size_m, base_albedo, Label::disk_base);
   add_box_walls(scene, p_world_m.head<2>(), yaw_rad, half, half, p_world_m.z(), top, base_albedo,
                 Label::disk_base);
+}
+
+void add_disk_on_base(Scene& scene, const Eigen::Vector3d& p_world_m, double base_size_m,
+                      double base_height_m, double disk_diameter_m, const Colour& disk_albedo,
+                      const Colour& base_albedo, double yaw_rad, double disk_thickness_m) {
+  add_moving_base(scene, p_world_m, base_size_m, base_height_m, base_albedo, yaw_rad);
+  const double top = p_world_m.z() + base_height_m;
   add_disk(scene, Eigen::Vector3d(p_world_m.x(), p_world_m.y(), top + disk_thickness_m),
            disk_diameter_m, disk_albedo);
 }

@@ -28,12 +28,14 @@
 #include "rig/app/radio_network.hpp"
 #include "rig/faults/fault_injector.hpp"
 #include "rig/render/scene.hpp"
+#include "rig/render/treasure_hunt.hpp"
 #include "rig/scenario/scenario.hpp"
 #include "rig/sensors/gnss_error.hpp"
 #include "rig/sensors/navigation_sensors.hpp"
 #include "rig/vehicle/matrice100.hpp"
 #include "rig/world/disks.hpp"
 #include "rig/world/landing_vehicle.hpp"
+#include "rig/world/treasure_hunt_arena.hpp"
 #include "rig/world/world.hpp"
 
 namespace rig::app {
@@ -44,8 +46,10 @@ struct RunWorld {
   FieldOrigin origin{};
   firmware_bridge::field_frame::FieldFrame field{{0, 0, 0}, 0};
   std::unique_ptr<world::World> world{};
-  std::unique_ptr<world::LandingVehicle> landing_vehicle{};     //!< if the scenario enables it
-  std::unique_ptr<world::Disks> disks{};                        //!< if the scenario names a field
+  std::unique_ptr<world::LandingVehicle> landing_vehicle{};  //!< if the scenario enables it
+  std::unique_ptr<world::Disks> disks{};                     //!< if the scenario names a field
+  //! The Challenge 3 arena (treasure_hunt:), its layout chosen by the scenario's seed.
+  std::unique_ptr<world::TreasureHuntArena> treasure_hunt{};
   std::unique_ptr<sensors::GnssAtmosphericError> atmosphere{};  //!< sensors: realistic
   //! sensors: realistic: the models behind each N1's estimate (models/sensors/).
   std::optional<sensors::NavigationSensorParams> navigation{};
@@ -54,10 +58,20 @@ struct RunWorld {
   //! Loaded once, if some MAV has cameras: the arena's look and the landing pattern.
   std::unique_ptr<render::GroundAppearance> ground{};
   render::LandingPattern pattern{};
+  //! Loaded with the cameras in a treasure hunt: how its objects look.
+  std::optional<render::TreasureHuntLook> look{};
+  //! A MAV as the cameras see it: its body (and shadow), its gripper (the disk it holds).
+  struct SceneMav {
+    const vehicle::Matrice100* body = nullptr;
+    const payload::Gripper* gripper = nullptr;  //!< picking MAVs
+  };
+  std::vector<SceneMav> scene_mavs{};
 
   std::int64_t now_ns() const { return world->steps() * step_ns; }
   std::int64_t period_ns() const { return steps_per_period * step_ns; }
-  //! What the cameras see at `t_s`: the landing vehicle with its pattern.
+  //! What the cameras see at `t_s`: the landing vehicle with its pattern; in a treasure
+  //! hunt the disks where the world has them (a held one under its gripper), the bases,
+  //! the orange objects, the drop box and every MAV's shadow.
   render::Scene scene_at(double t_s) const;
 };
 

@@ -121,6 +121,11 @@ void add_drop_box(Scene& scene, const Eigen::Vector2d& p_world_m, double yaw_rad
                   double size_y_m, double wall_height_m, const Colour& wall_albedo,
                   const Colour& floor_albedo);
 
+//! A moving base without its disk (picked, or fallen off): the square platform of
+//! add_disk_on_base, footprint centred at p_world_m.
+void add_moving_base(Scene& scene, const Eigen::Vector3d& p_world_m, double base_size_m,
+                     double base_height_m, const Colour& base_albedo, double yaw_rad = 0.0);
+
 //! A disk lying on a moving base: a square platform of side `base_size_m` and height
 //! `base_height_m` (top and four sides, Label::disk_base) standing on the ground at
 //! p_world_m (its footprint's centre; z is the ground's height, normally 0), with the disk
