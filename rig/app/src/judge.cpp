@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "firmware_bridge/params/parameter_file.hpp"
+#include "rig/app/treasure_hunt_judge.hpp"
 
 namespace rig::app {
 
@@ -33,8 +34,6 @@ double FlightLog::max_tilt_deg() const {
   return tilt_.empty() ? 0.0 : *std::max_element(tilt_.begin(), tilt_.end());
 }
 
-namespace {
-
 // What ends any run before its goal: a process that died, a MAV that toppled.
 std::optional<Verdict> crash_of(std::size_t i, const RunSample& s, const ProcessStates& p,
                                 const FlightLog& flights, double crash_tilt_deg) {
@@ -55,6 +54,8 @@ std::optional<Verdict> basestation_crash(const ProcessStates& p) {
     return Verdict{.outcome = "crashed", .detail = "basestation " + p.basestation->describe()};
   return std::nullopt;
 }
+
+namespace {
 
 Verdict timeout(double limit_s, const RunSample& s, const ProcessStates& p) {
   Verdict v{.outcome = "timeout",
@@ -146,7 +147,8 @@ std::optional<Verdict> SurvivalJudge::verdict(const RunSample& s, const ProcessS
 }
 
 std::unique_ptr<Judge> make_judge(const std::string& kind, const std::filesystem::path& models_dir,
-                                  double platform_radius_m, double time_limit_s) {
+                                  double platform_radius_m, double time_limit_s,
+                                  const TreasureHuntField* field) {
   if (kind == "landing") {
     return std::make_unique<LandingJudge>(
         LandingJudgeParams::load_file(models_dir / "judges/landing.yaml"), platform_radius_m,
@@ -156,7 +158,15 @@ std::unique_ptr<Judge> make_judge(const std::string& kind, const std::filesystem
     const auto n = ParameterNode::load_file(models_dir / "judges/survival.yaml");
     return std::make_unique<SurvivalJudge>(n.number("crash_tilt_deg", 0.0, 180.0), time_limit_s);
   }
-  throw std::invalid_argument("unknown judge '" + kind + "' (expected landing or survival)");
+  if (kind == "treasure_hunt") {
+    if (field == nullptr)
+      throw std::invalid_argument("the treasure_hunt judge needs a treasure-hunt arena");
+    return std::make_unique<TreasureHuntJudge>(
+        TreasureHuntJudgeParams::load_file(models_dir / "judges/treasure_hunt.yaml"), *field,
+        time_limit_s);
+  }
+  throw std::invalid_argument("unknown judge '" + kind +
+                              "' (expected landing, survival or treasure_hunt)");
 }
 
 }  // namespace rig::app

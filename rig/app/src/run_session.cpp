@@ -11,6 +11,7 @@
 #include "rig/app/period_pump.hpp"
 #include "rig/app/run_records.hpp"
 #include "rig/app/scenario_builder.hpp"
+#include "rig/app/treasure_hunt_judge.hpp"
 
 namespace rig::app {
 
@@ -43,6 +44,7 @@ struct RunSession::Impl final : PeriodWorld {
   std::unique_ptr<faults::FaultInjector> faults;
   std::vector<faults::VehicleHeight> heights;  // the truth the fault conditions read
   std::unique_ptr<Judge> judge;
+  std::vector<int> collisions;  // per MAV: airframe contacts begun with anything but the ground
   std::unique_ptr<GroundStation> ground;
   std::unique_ptr<live::LiveServer> live;  // --live; outlives the recording that feeds it
   std::unique_ptr<RunRecords> records;     // RUN/run.mcap, RUN/series/
@@ -74,6 +76,7 @@ struct RunSession::Impl final : PeriodWorld {
     radio->wait_for_basestation(t_ns, timeout);
   }
   void receive(std::int64_t t_ns) override;
+  void count_collisions();
 
   RunSample sample(double t_s) const;
   ProcessStates processes() const;
@@ -107,7 +110,11 @@ RunSession::Impl::Impl(scenario::Scenario s, RunOptions o)
   });
   const double platform_radius_m =
       world.arena.landing_vehicle.platform_box_m.x() / 2 * std::sqrt(2.0);
-  judge = make_judge(scenario.judge, options.models_dir, platform_radius_m, scenario.time_limit_s);
+  std::optional<TreasureHuntField> field;
+  if (world.treasure_hunt) field = TreasureHuntField::of(*world.treasure_hunt);
+  judge = make_judge(scenario.judge, options.models_dir, platform_radius_m, scenario.time_limit_s,
+                     field ? &*field : nullptr);
+  collisions.assign(mavs.size(), 0);
   open_pump();
 }
 
@@ -218,6 +225,7 @@ void RunSession::Impl::step() {
   if (injection_waiting.load(std::memory_order_relaxed)) take_injections(t.t_s);
   faults->step(t.t_s, heights);
   devices.step(t);
+  count_collisions();
   judge->observe(sample(t.t_s));
   late = pump->late();
 }
@@ -227,6 +235,22 @@ void RunSession::Impl::receive(std::int64_t t_ns) {
   for (const auto& datagram : radio->take_downlink()) {  // what the relay delivered to the ground
     const auto receipt = ground->take(datagram);
     if (receipt) records->downlink(*receipt);
+  }
+}
+
+// The step's new contacts of each MAV's airframe (its own geoms: frame and feet;
+// the gripper is its own actor and meant to touch disks) with anything but the ground.
+void RunSession::Impl::count_collisions() {
+  const auto& w = *world.world;
+  for (const auto& e : w.truth().events) {
+    if (e.kind != world::ContactEvent::Kind::kBegin) continue;
+    for (std::size_t i = 0; i < mavs.size(); ++i) {
+      const auto actor = mavs[i]->body->actor();
+      const bool a = w.geom_owner(e.geom_a) == actor, b = w.geom_owner(e.geom_b) == actor;
+      if (a == b) continue;  // neither, or the MAV touching itself
+      const auto other = a ? e.geom_b : e.geom_a;
+      if (other != w.ground_geom()) ++collisions[i];
+    }
   }
 }
 
@@ -241,10 +265,27 @@ RunSample RunSession::Impl::sample(double t_s) const {
          .q_world_body = state.q_world_body,
          .closed_foot_switches = static_cast<int>(std::count(feet.begin(), feet.end(), true)),
          .motors_on = m->body->flight_controller().motors_are_on(),
-         .in_air = m->body->flight_controller().status() == vehicle::FlightStatus::kInAir});
+         .in_air = m->body->flight_controller().status() == vehicle::FlightStatus::kInAir,
+         .magnet_on = m->devices.payload && m->devices.payload->payload().gripper().magnet_on(),
+         .collisions = collisions.empty() ? 0 : collisions[s.mavs.size()]});
   }
   if (world.landing_vehicle)
     s.platform_top_world_m = world.landing_vehicle->platform_top_world_m(t_s);
+  if (world.treasure_hunt) {
+    const auto& disks = world.treasure_hunt->disks();
+    for (std::size_t i = 0; i < disks.size(); ++i) {
+      dBodyID b = disks.ode_body(i);
+      const dReal* p = dBodyGetPosition(b);
+      const dReal* v = dBodyGetLinearVel(b);
+      DiskSample d{.p_world_m = {p[0], p[1], p[2]}, .v_world_m_s = {v[0], v[1], v[2]}};
+      for (std::size_t k = 0; k < mavs.size(); ++k) {
+        if (mavs[k]->devices.payload &&
+            mavs[k]->devices.payload->payload().gripper().held_ode_body() == b)
+          d.held_by = static_cast<int>(k);
+      }
+      s.disks.push_back(d);
+    }
+  }
   return s;
 }
 
@@ -310,6 +351,7 @@ void RunSession::Impl::write_result(const RunResult& r) const {
     j["live"]["injected_faults"] = injected;
   }
   j["fault_events"] = fault_events_json(faults->schedule().history());
+  if (auto score = judge->report(); !score.is_null()) j[scenario.judge] = std::move(score);
   // Counted over the run, as the recording: the world keeps stepping while the
   // processes stop (longer on a slow or sanitized build), which is not the run.
   j["radio"] = radio_at_end;

@@ -8,6 +8,8 @@
 //                 (aborted), crashed, or timeout. models/judges/landing.yaml.
 //   SurvivalJudge a run without a goal (benches): completed at the time limit
 //                 when nothing crashed. models/judges/survival.yaml.
+//   TreasureHuntJudge  Challenge 3 points for the disks at rest in the drop box or
+//                 zone, picks, drops, ceiling; treasure_hunt_judge.hpp.
 //
 // Both end a run as crashed when a MAV tilts beyond the limit once airborne or
 // an autonomy or the base station exits with an error.
@@ -16,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,7 +34,18 @@ struct MavSample {
   Eigen::Quaterniond q_world_body = Eigen::Quaterniond::Identity();
   int closed_foot_switches = 0;  //!< contacts (truth, not the switch outputs)
   bool motors_on = false;
-  bool in_air = false;  //!< the vehicle's flight status
+  bool in_air = false;     //!< the vehicle's flight status
+  bool magnet_on = false;  //!< picking MAV: the gripper's magnet is energised (truth)
+  //! Contacts begun so far between the airframe (frame, feet) and anything but the
+  //! ground: the drop box, a base, a disk, another MAV [count].
+  int collisions = 0;
+};
+
+//! One treasure-hunt disk's truth at a time.
+struct DiskSample {
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();    //!< its centre [m]
+  Eigen::Vector3d v_world_m_s = Eigen::Vector3d::Zero();  //!< [m/s]
+  int held_by = -1;  //!< index of the MAV whose gripper holds it; -1: none
 };
 
 struct RunSample {
@@ -39,6 +53,7 @@ struct RunSample {
   std::vector<MavSample> mavs{};  //!< scenario order
   //! Top centre of the landing platform, if the scenario has the vehicle [m].
   std::optional<Eigen::Vector3d> platform_top_world_m{};
+  std::vector<DiskSample> disks{};  //!< the treasure hunt's disks, in the arena's order
 };
 
 //! The processes of a run, as the supervisor last saw them.
@@ -66,6 +81,8 @@ class Judge {
   virtual std::optional<Verdict> verdict(const RunSample& sample, const ProcessStates& p) = 0;
   //! Largest tilt of any MAV once airborne so far [deg].
   virtual double max_tilt_deg() const = 0;
+  //! The judge's own score for result.json (null: none beyond the verdict).
+  virtual nlohmann::json report() const { return nullptr; }
 };
 
 //! The flight of each MAV as the judges need it: airborne yet, largest tilt.
@@ -83,6 +100,13 @@ class FlightLog {
 
 //! Tilt of the body's up axis from the vertical [deg].
 double tilt_deg(const Eigen::Quaterniond& q_world_body);
+
+//! What ends any run before its goal: MAV `i` toppled beyond `crash_tilt_deg` once
+//! airborne, or its autonomy exited with an error.
+std::optional<Verdict> crash_of(std::size_t i, const RunSample& s, const ProcessStates& p,
+                                const FlightLog& flights, double crash_tilt_deg);
+//! The base station exited with an error.
+std::optional<Verdict> basestation_crash(const ProcessStates& p);
 
 struct LandingJudgeParams {
   double crash_tilt_deg = 70.0;
@@ -125,8 +149,12 @@ class SurvivalJudge final : public Judge {
   FlightLog flights_;
 };
 
-//! The judge a scenario names (`judge:`), its parameters from `models_dir`/judges.
+struct TreasureHuntField;
+
+//! The judge a scenario names (`judge:`), its parameters from `models_dir`/judges;
+//! treasure_hunt needs the arena's `field`.
 std::unique_ptr<Judge> make_judge(const std::string& kind, const std::filesystem::path& models_dir,
-                                  double platform_radius_m, double time_limit_s);
+                                  double platform_radius_m, double time_limit_s,
+                                  const TreasureHuntField* field = nullptr);
 
 }  // namespace rig::app
