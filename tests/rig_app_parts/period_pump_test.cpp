@@ -91,6 +91,9 @@ TEST(PeriodPump, AnEndedAutonomyOrAnExternalOneDoesNotHoldThePeriodUp) {
   const auto t0 = std::chrono::steady_clock::now();
   pump.run_period();
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);  // did not wait for the timeout
+  // Nothing was started for mav2: it cannot miss a deadline (mav1's process went silent).
+  EXPECT_EQ(pump.barrier().stats()[1].name, "mav2");
+  EXPECT_EQ(pump.barrier().stats()[1].missed_deadlines, 0);
 }
 
 TEST(PeriodPump, APacedPeriodEndsNoEarlierThanItsWallTimeAndTakesEverything) {

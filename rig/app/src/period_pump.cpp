@@ -42,8 +42,8 @@ std::int64_t PeriodPump::run_period() {
 }
 
 // Each source that has a process replies once per period; one that has ended
-// no longer holds the period up. What the barrier counts as missed is what did
-// not come before the timeout.
+// no longer holds the period up, one without a process is not waited for. What the barrier counts
+// as missed is what did not come before the timeout.
 bool PeriodPump::wait_for_replies(std::int64_t period, std::chrono::nanoseconds timeout) {
   barrier_.begin_period(period);
   const auto deadline = Clock::now() + timeout;
@@ -54,7 +54,14 @@ bool PeriodPump::wait_for_replies(std::int64_t period, std::chrono::nanoseconds 
     all = true;
     for (std::size_t i = 0; i < sources_.size(); ++i) {
       ReplySource& s = *sources_[i];
-      if (!s.has_process() || replied[i]) continue;
+      if (replied[i]) continue;
+      if (!s.has_process()) {
+        // Nothing was started to answer (an external onboard PC, start_autonomy: false):
+        // not a deadline it could miss.
+        barrier_.mark_reply(participants_[i], period);
+        replied[i] = true;
+        continue;
+      }
       if (s.take_reply(t_ns)) {
         replied[i] = true;
         barrier_.mark_reply(participants_[i], period);
