@@ -1,0 +1,86 @@
+// `rig run` of the Challenge 3 treasure hunt without the autonomy (it has no such
+// mission yet): the scenario with a short time limit runs in lockstep to its end and
+// result.json carries the treasure-hunt judge's score: the layout the seed picks,
+// the 16 objects all still on the field, nothing picked, the points table, and the
+// outcome time_limit (exit code 1: the goal, every disk delivered, was not met).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rig/supervisor/child_process.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using rig::supervisor::ChildProcess;
+
+const fs::path kSource = HILRIG_TEST_SOURCE_DIR;
+const fs::path kBinary = HILRIG_TEST_BINARY_DIR;
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The scenario as written, but a `limit_s`-second trial.
+fs::path short_scenario(const fs::path& dir, int limit_s) {
+  std::string text = read_text(kSource / "models/scenarios/c3_treasure_hunt_1mav.yaml");
+  const std::string from = "time_limit_s: {value: 1200,";
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "time_limit_s: {value: " + std::to_string(limit_s) + ",");
+  const fs::path file = dir / "c3_short.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(TreasureHuntRun, RunsToItsTimeLimitAndScoresTheArena) {
+  const fs::path dir = fs::temp_directory_path() / ("hilrig-c3-run-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "run";
+  const int limit_s = 6, seed = 3;
+  ChildProcess rig({.name = "rig",
+                    .argv = {(kBinary / "bin/rig").string(), "run",
+                             short_scenario(dir, limit_s).string(), "--seed", std::to_string(seed),
+                             "--camera-scale", "0.5", "--plot-script", "", "--out", out.string()},
+                    .log_path = (dir / "rig.log").string()});
+  const auto status = rig.wait_for(300s);
+  ASSERT_TRUE(status) << "rig run did not finish; " << read_text(dir / "rig.log");
+  EXPECT_EQ(status->code, 1) << read_text(dir / "rig.log");
+  std::ifstream in(out / "result.json");
+  ASSERT_TRUE(in) << read_text(dir / "rig.log");
+  const auto result = nlohmann::json::parse(in);
+  EXPECT_EQ(result["outcome"], "time_limit") << result.dump(2);
+  EXPECT_NEAR(result["sim_time_s"].get<double>(), limit_s, 0.05);
+  EXPECT_EQ(result["missed_deadlines"], 0) << "no autonomy was started, none was waited for";
+  const auto& hunt = result["treasure_hunt"];
+  ASSERT_TRUE(hunt.is_object()) << result.dump(2);
+  EXPECT_EQ(hunt["layout"], seed);  // seeds 1..6 pick layouts 1..6
+  EXPECT_EQ(hunt["objects"], 16);
+  EXPECT_EQ(hunt["delivered"], 0);
+  EXPECT_EQ(hunt["points"], 0.0);
+  EXPECT_GT(hunt["max_points"].get<double>(), 16.0);  // every disk is worth at least a point
+  for (const char* key : {"objects_picked", "picks", "failed_picks", "dropped_outside", "lost",
+                          "collisions", "ceiling_violations"})
+    EXPECT_EQ(hunt[key], 0) << key;
+  EXPECT_TRUE(hunt["t_all_delivered_s"].is_null());
+  EXPECT_EQ(hunt["time_limit_s"], limit_s);
+  ASSERT_EQ(hunt["disks"].size(), 16u);
+  int moving = 0;
+  for (const auto& d : hunt["disks"]) {
+    EXPECT_EQ(d["place"], "field") << d.dump();
+    moving += d["moving"].get<bool>();
+  }
+  EXPECT_EQ(moving, 3);
+  EXPECT_TRUE(result["vehicles"]["mav1"].contains("payload"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
