@@ -2,13 +2,19 @@
 // arenas, disks teleported above the drop box or the zone and left to fall, so
 // what is scored is where physics puts them; the expected points come from the
 // judge file's table and the disks' colours, the delivery times from the fall.
-// Picks, drops, losses, failed picks and the ceiling on scripted MAV samples.
+// A MAV (kinematic, flown along a script) whose real gripper picks the yellow disk
+// off its moving base and releases it a metre over the box. Picks, drops, losses,
+// failed picks and the ceiling on scripted MAV samples.
 #include "rig/app/treasure_hunt_judge.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+
+#include "firmware_bridge/params/parameter_file.hpp"
+#include "rig/payload/gripper.hpp"
+#include "rig/vehicle/matrice100.hpp"
 
 namespace {
 
@@ -144,6 +150,98 @@ TEST(TreasureHuntJudge, EveryDiskInTheBoxCompletesWithAllThePoints) {
 // A disk carried (scripted: held_by and moved with the MAV) and let go: with the
 // magnet switched off outside the zone it is dropped, with the magnet still on it
 // was lost; both were picked.
+// The gripper of models/devices/gripper.yaml under a Matrice 100 moved by script
+// (kinematic: set position and velocity each step, so contacts see its motion).
+struct ScriptedPick {
+  Hunt h{1};
+  rig::vehicle::Matrice100 mav{h.w,
+                               rig::vehicle::Matrice100Params::load_default(kModels.string()),
+                               "mav1",
+                               {-38, -23, 5},
+                               0.0};
+  rig::payload::GripperParams gp = rig::payload::GripperParams::load(
+      firmware_bridge::params::ParameterNode::load_file(kModels / "devices/gripper.yaml"));
+  double pivot_z_m =
+      firmware_bridge::params::ParameterNode::load_file(kModels / "vehicles/picking_payload.yaml")
+          .child("gripper")
+          .numbers("pivot_p_body_m", 3)[2];
+  rig::payload::Gripper gripper{h.w, mav.ode_body(), {0, 0, pivot_z_m}, gp, "mav1"};
+  Eigen::Vector3d p_m{-38, -23, 5};
+
+  ScriptedPick() { dBodySetKinematic(mav.ode_body()); }
+  RunSample sample() const {
+    RunSample s = h.sample();
+    s.mavs[0].p_world_m = p_m;
+    s.mavs[0].magnet_on = gripper.magnet_on();
+    s.mavs[0].motors_on = s.mavs[0].in_air = true;
+    for (std::size_t i = 0; i < s.disks.size(); ++i)
+      if (gripper.held_ode_body() == h.arena.disks().ode_body(i)) s.disks[i].held_by = 0;
+    return s;
+  }
+  // One step at position `p` moving at `v`.
+  void step(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    p_m = p;
+    dBodySetPosition(mav.ode_body(), p.x(), p.y(), p.z());
+    dBodySetLinearVel(mav.ode_body(), v.x(), v.y(), v.z());
+    h.w.step();
+    h.judge.observe(sample());
+  }
+  // Smoothly (smoothstep in time) to `to` in `duration_s`: the hanging disk barely swings.
+  void fly_to(const Eigen::Vector3d& to, double duration_s) {
+    const Eigen::Vector3d from = p_m;
+    const double t0 = h.w.time_s(), dt = h.w.params().step_s;
+    while (h.w.time_s() < t0 + duration_s) {
+      const double u = std::min(1.0, (h.w.time_s() + dt - t0) / duration_s);
+      const double du = 6 * u * (1 - u) / duration_s;
+      step(from + (3 * u * u - 2 * u * u * u) * (to - from), du * (to - from));
+    }
+  }
+  // The body's height that puts the extended magnet face `gap_m` above height `z_m`.
+  double body_z_for(double z_m, double gap_m) const {
+    return z_m + gap_m + gp.length_extended_m - pivot_z_m;
+  }
+};
+
+TEST(TreasureHuntJudge, AMovingDiskPickedByTheGripperAndDroppedIntoTheBoxScoresItsPoints) {
+  ScriptedPick s;
+  const auto& l = s.h.arena.layout();
+  const std::size_t disk = l.static_count;  // on base 0
+  const auto& base = l.bases[0];
+  const double top_z = s.h.arena.disks().top_centre_world_m(disk).z();
+  // Over the base where it will be in 20 s, then follow it down onto the disk.
+  const double t_meet = 20.0;
+  const Eigen::Vector2d meet = base.p_world_m(t_meet);
+  s.fly_to({meet.x(), meet.y(), s.body_z_for(top_z, 0.3)}, t_meet);
+  s.gripper.set_magnet(true);
+  double descent_m_s = 0.1;
+  while (!s.gripper.held_body() && s.h.w.time_s() < t_meet + 10) {
+    const double t = s.h.w.time_s();
+    const Eigen::Vector2d p = base.p_world_m(t + s.h.w.params().step_s);
+    const Eigen::Vector2d v = base.v_world_m_s(t);
+    s.step({p.x(), p.y(), s.p_m.z() - descent_m_s * s.h.w.params().step_s},
+           {v.x(), v.y(), -descent_m_s});
+  }
+  ASSERT_TRUE(s.gripper.held_body()) << "the magnet caught the disk on the moving base";
+  s.fly_to({s.p_m.x(), s.p_m.y(), 4.0}, 4.0);
+  const Eigen::Vector2d box = l.box_centre_world_m;
+  s.fly_to({box.x(), box.y(), s.body_z_for(1.0 + s.h.params.disk.thickness_m, 0.0)}, 30.0);
+  s.fly_to(s.p_m, 3.0);  // hover: let the swing die down
+  ASSERT_TRUE(s.gripper.held_body()) << "carried all the way";
+  s.gripper.set_magnet(false);
+  s.fly_to({box.x(), box.y(), 4.0}, 4.0);
+  const auto p = judge_params();
+  EXPECT_EQ(s.h.judge.picks(), 1);
+  EXPECT_EQ(s.h.judge.objects_picked(), 1);
+  EXPECT_EQ(s.h.judge.failed_picks(), 0);
+  EXPECT_EQ(s.h.judge.lost(), 0);
+  EXPECT_EQ(s.h.judge.dropped_outside(), 0);
+  EXPECT_EQ(s.h.judge.delivered(), 1);
+  EXPECT_NEAR(s.h.judge.points(), p.moving_points, 1e-9);  // in the box: the full points
+  const dReal* at = dBodyGetPosition(s.h.arena.disks().ode_body(disk));
+  EXPECT_TRUE(s.h.arena.in_box({at[0], at[1], at[2]}));
+  EXPECT_EQ(s.h.judge.report()["deliveries"][0]["in"], "box");
+}
+
 TEST(TreasureHuntJudge, ReleasesOutsideTheZoneAreDropsOrLossesByTheMagnet) {
   Hunt h(3);
   const Eigen::Vector3d over(10, 10, 1.0);
