@@ -8,7 +8,8 @@ into DIR (default RUN_FOLDER):
 
   top_view.png           arena, track, MAV and target trajectories with a marker
                          every 250 ms and a ring at each mission state transition
-                         (as the paper's Fig. 17)
+                         (as the paper's Fig. 17); in a treasure hunt the zones, the
+                         drop box, the bases' circles and the disks at start and end
   height_<body>.png      per MAV: true, barometric, corrected and LIDAR heights over
                          time, state transitions as vertical lines (as Fig. 21)
 
@@ -140,14 +141,44 @@ OTHER_COLORS = {"target": "tab:red", "object": "tab:orange"}
 SHAPE_STYLE = {
     "arena": dict(color="black", linewidth=1.5),
     "track": dict(color="0.55", linewidth=1.0, linestyle="--"),
+    # The treasure hunt (rig/app/run_records.cpp): zones, box, the bases' circles, and
+    # the disks by colour where they started (filled) and where they ended (crosses).
+    "start_zone": dict(color="0.3", linewidth=1.0, linestyle=":"),
+    "drop_zone": dict(color="tab:purple", linewidth=1.0, linestyle=":"),
+    "drop_box": dict(color="tab:purple", linewidth=1.5),
+    "moving_base": dict(color="0.6", linewidth=0.8, linestyle="--"),
+    "orange_object": dict(color="tab:orange", linewidth=2.0),
 }
+DISK_COLORS = {"red": "tab:red", "green": "tab:green", "blue": "tab:blue", "yellow": "gold"}
+
+
+def shape_style(name):
+    """The style of an arena.csv shape: by its name, or its prefix (moving_base_2, disks_end_red)."""
+    for prefix, marker in (("disks_start_", "o"), ("disks_end_", "x")):
+        if name.startswith(prefix):
+            colour = DISK_COLORS.get(name[len(prefix):], "0.3")
+            return dict(color=colour, linestyle="none", marker=marker, markersize=5)
+    for kind in ("moving_base", "orange_object"):
+        if name.startswith(kind + "_"):
+            return SHAPE_STYLE[kind]
+    return SHAPE_STYLE.get(name, dict(color="0.3", linewidth=1.0))
+
+
+def shape_label(name):
+    """One legend entry per kind: the bases and the end positions are not listed one by one."""
+    for kind in ("moving_base", "orange_object"):
+        if name.startswith(kind + "_"):
+            return kind if name == kind + "_1" else None
+    if name.startswith("disks_end_"):
+        return "disks at the end (x)" if name == "disks_end_red" else None
+    return name
 
 
 def plot_top_view(data, out_path, dpi):
     fig, ax = plt.subplots(figsize=TOP_VIEW_SIZE_IN, dpi=dpi)
     for name, pts in group(data["arena"].rows, "shape").items():
-        style = SHAPE_STYLE.get(name, dict(color="0.3", linewidth=1.0))
-        ax.plot([p["x_m"] for p in pts], [p["y_m"] for p in pts], label=name, **style)
+        ax.plot([p["x_m"] for p in pts], [p["y_m"] for p in pts], label=shape_label(name),
+                **shape_style(name))
     bodies = group(data["trajectories"].rows, "body")
     events = group(data["events"].rows, "body")
     mav_index = 0

@@ -2,7 +2,8 @@
 // mission yet): the scenario with a short time limit runs in lockstep to its end and
 // result.json carries the treasure-hunt judge's score: the layout the seed picks,
 // the 16 objects all still on the field, nothing picked, the points table, and the
-// outcome time_limit (exit code 1: the goal, every disk delivered, was not met).
+// outcome time_limit (exit code 1: the goal, every disk delivered, was not met);
+// the series and the top view show the arena's objects.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -46,11 +47,11 @@ TEST(TreasureHuntRun, RunsToItsTimeLimitAndScoresTheArena) {
   fs::create_directories(dir);
   const fs::path out = dir / "run";
   const int limit_s = 6, seed = 3;
-  ChildProcess rig({.name = "rig",
-                    .argv = {(kBinary / "bin/rig").string(), "run",
-                             short_scenario(dir, limit_s).string(), "--seed", std::to_string(seed),
-                             "--camera-scale", "0.5", "--plot-script", "", "--out", out.string()},
-                    .log_path = (dir / "rig.log").string()});
+  ChildProcess rig(
+      {.name = "rig",
+       .argv = {(kBinary / "bin/rig").string(), "run", short_scenario(dir, limit_s).string(),
+                "--seed", std::to_string(seed), "--camera-scale", "0.5", "--out", out.string()},
+       .log_path = (dir / "rig.log").string()});
   const auto status = rig.wait_for(300s);
   ASSERT_TRUE(status) << "rig run did not finish; " << read_text(dir / "rig.log");
   EXPECT_EQ(status->code, 1) << read_text(dir / "rig.log");
@@ -80,6 +81,12 @@ TEST(TreasureHuntRun, RunsToItsTimeLimitAndScoresTheArena) {
   }
   EXPECT_EQ(moving, 3);
   EXPECT_TRUE(result["vehicles"]["mav1"].contains("payload"));
+  // The top view's treasure hunt: the zones, the box, the bases' circles and the disks.
+  const std::string arena = read_text(out / "series/arena.csv");
+  for (const char* shape : {"start_zone,", "drop_zone,", "drop_box,", "moving_base_3,",
+                            "orange_object_1,", "disks_start_red,", "disks_end_yellow,"})
+    EXPECT_NE(arena.find(std::string("\n") + shape), std::string::npos) << shape;
+  EXPECT_TRUE(fs::exists(out / "top_view.png")) << read_text(out / "logs/plot.log");
   fs::remove_all(dir);
 }
 

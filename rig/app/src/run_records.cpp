@@ -17,6 +17,17 @@ std::vector<Eigen::Vector2d> track_points(const world::LandingVehicle& vehicle) 
   return out;
 }
 
+std::vector<std::pair<double, double>> square(const Eigen::Vector2d& c, double half_x,
+                                              double half_y, double yaw_rad) {
+  const Eigen::Vector2d ex(std::cos(yaw_rad), std::sin(yaw_rad)), ey(-ex.y(), ex.x());
+  std::vector<std::pair<double, double>> out;
+  for (const auto& [sx, sy] : {std::pair{1, 1}, {-1, 1}, {-1, -1}, {1, -1}}) {
+    const Eigen::Vector2d p = c + sx * half_x * ex + sy * half_y * ey;
+    out.emplace_back(p.x(), p.y());
+  }
+  return out;
+}
+
 }  // namespace
 
 RunRecords::RunRecords(const std::filesystem::path& models_dir,
@@ -58,6 +69,53 @@ RunRecords::RunRecords(const std::filesystem::path& models_dir,
     for (const auto& p : track_points(*world.landing_vehicle)) track.emplace_back(p.x(), p.y());
     track.push_back(track.front());
     series_->shape("track", track, true);
+  }
+  if (world.treasure_hunt) treasure_hunt_shapes();
+}
+
+// The top view's treasure hunt (scripts/plot_run.py styles these names): the zones,
+// the box, each base's circle, the orange objects and the disks where they start, by colour.
+void RunRecords::treasure_hunt_shapes() {
+  const auto& hunt = *world_.treasure_hunt;
+  const auto& l = hunt.layout();
+  for (const auto* zone : {&l.start_zone, &l.drop_zone}) {
+    const double h = zone->size_m / 2;
+    series_->shape(zone == &l.start_zone ? "start_zone" : "drop_zone",
+                   square(zone->centre_world_m, h, h, 0.0), true);
+  }
+  const auto& box = hunt.params().box;
+  series_->shape("drop_box",
+                 square(l.box_centre_world_m, box.size_x_m / 2, box.size_y_m / 2, l.box_yaw_rad),
+                 true);
+  for (std::size_t k = 0; k < l.bases.size(); ++k) {
+    std::vector<std::pair<double, double>> circle;
+    const auto& b = l.bases[k];
+    for (int i = 0; i < 90; ++i) {
+      const double a = 2 * M_PI * i / 90;
+      circle.emplace_back(b.centre_world_m.x() + b.radius_m * std::cos(a),
+                          b.centre_world_m.y() + b.radius_m * std::sin(a));
+    }
+    series_->shape("moving_base_" + std::to_string(k + 1), circle, true);
+  }
+  const Eigen::Vector3d& size = hunt.params().orange_size_m;
+  for (std::size_t k = 0; k < l.orange.size(); ++k)
+    series_->shape(
+        "orange_object_" + std::to_string(k + 1),
+        square(l.orange[k].centre_world_m, size.x() / 2, size.y() / 2, l.orange[k].yaw_rad), true);
+  disk_positions("disks_start");
+}
+
+// One shape per colour, a point per disk (not a line: plot_run.py draws markers).
+void RunRecords::disk_positions(const char* shape) {
+  const auto& disks = world_.treasure_hunt->disks();
+  for (const char* colour : {"red", "green", "blue", "yellow"}) {
+    std::vector<std::pair<double, double>> points;
+    for (std::size_t i = 0; i < disks.size(); ++i) {
+      if (disks.placement(i).colour != colour) continue;
+      const dReal* p = dBodyGetPosition(disks.ode_body(i));
+      points.emplace_back(p[0], p[1]);
+    }
+    series_->shape(std::string(shape) + "_" + colour, points, false);
   }
 }
 
@@ -103,8 +161,15 @@ void RunRecords::series(double t_s, const GroundStation& ground) {
     const Eigen::Vector3d x = s.q_world_body * Eigen::Vector3d::UnitX();
     series_->pose(t_s, m.setup.id, record::BodyKind::mav, s.p_world_m.x(), s.p_world_m.y(),
                   s.p_world_m.z(), std::atan2(x.y(), x.x()));
+    // A picking MAV's LIDAR: the range it reports (as the node sends it; NaN without a
+    // return), not attitude-corrected: the picture shows what the mission is given.
+    double lidar_m = std::nan("");
+    if (m.devices.payload) {
+      const auto& sample = m.devices.payload->payload().lidar().latest();
+      if (sample.status == sensors::LidarReturn::kOk) lidar_m = sample.distance_cm * 0.01;
+    }
     series_->heights(t_s, m.setup.id, m.feet_height_m(), m.adapter->state().height_above_takeoff_m,
-                     ground.reports()[i].corrected_height_m, std::nan(""));
+                     ground.reports()[i].corrected_height_m, lidar_m);
   }
   if (world_.landing_vehicle) {
     const Eigen::Vector3d p = world_.landing_vehicle->platform_top_world_m(t_s);
@@ -127,6 +192,7 @@ void RunRecords::fault_event(double t_s, const std::string& device, std::string_
 }
 
 void RunRecords::finish(std::int64_t t_ns) {
+  if (world_.treasure_hunt) disk_positions("disks_end");
   recording_->finish(t_ns);
 }
 

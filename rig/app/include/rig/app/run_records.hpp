@@ -39,6 +39,8 @@ class RunRecords {
 
  private:
   void series(double t_s, const GroundStation& ground);
+  void treasure_hunt_shapes();
+  void disk_positions(const char* shape);
   std::vector<record::MavView> views(bool record_images) const;
   void draw_scene();
 
