@@ -102,12 +102,13 @@ void check_treasure_hunt(const Scenario& s, const std::filesystem::path& models_
     }
   }
   for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
-    if (!params.start_zone.contains(s.vehicles[i].start_p_world_m.head<2>()))
-      fail(s, i, "start_p_world_m",
-           "expected a start inside the treasure hunt's start zone (" +
-               metres(params.start_zone.size_m) + " square centred at [" +
-               std::to_string(params.start_zone.centre_world_m.x()) + ", " +
-               std::to_string(params.start_zone.centre_world_m.y()) + "])");
+    if (!params.start_zone.contains(s.vehicles[i].start_p_world_m.head<2>())) {
+      std::ostringstream o;
+      o << "expected a start inside the treasure hunt's start zone (a " << params.start_zone.size_m
+        << " m square centred at [" << params.start_zone.centre_world_m.x() << ", "
+        << params.start_zone.centre_world_m.y() << "])";
+      fail(s, i, "start_p_world_m", o.str());
+    }
   }
 }
 
