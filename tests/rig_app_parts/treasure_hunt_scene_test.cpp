@@ -2,7 +2,8 @@
 // from the world's truth. A frame rendered 4 m above a static disk and above a disk
 // riding its moving base (after the base has moved) has the disk's pixels where OpenCV
 // projects the outline of the disk's true top face (cv::projectPoints with the camera's
-// lens), and the drop box and the painted start zone are in the scene.
+// lens), and the drop box and the painted start zone are in the scene. A disk the
+// gripper's magnet holds is drawn once, under the magnet's true face, with the gripper.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -82,6 +83,58 @@ TEST_F(TreasureHuntScene, PickingCameraSeesTheDisksWhereTheWorldHasThem) {
   std::size_t disks = 0;
   for (const auto& p : scene.patches) disks += p.label == render::Label::disk;
   EXPECT_EQ(disks, w.treasure_hunt->disks().size());
+}
+
+TEST_F(TreasureHuntScene, ADiskHeldByTheGripperHangsUnderTheMagnetInThePickingCamera) {
+  const auto scenario =
+      rig::scenario::Scenario::load(kSource / "models/scenarios/c3_treasure_hunt_1mav.yaml");
+  rig::app::ScenarioBuilder builder(
+      scenario, {.models_dir = kSource / "models", .out_dir = out_, .camera_scale = 0.5});
+  auto w = builder.build_world();
+  auto radio = builder.build_radio(w);
+  rig::app::SceneCache scenes([&](double t) { return w.scene_at(t); });
+  bool late = false;
+  auto mav = builder.build_mav(w, scenario.vehicles[0], scenes, late);
+  // The MAV held 3 m up (kinematic), its gripper hanging free; a disk put 3 mm under
+  // the magnet's face is pulled up and held once the magnet is on.
+  dBodyID body = mav->body->ode_body();
+  dBodySetKinematic(body);
+  dBodySetPosition(body, -38.0, -23.0, 3.0);
+  dBodySetLinearVel(body, 0, 0, 0);
+  w.world->step_until(1.0);
+  auto& gripper = mav->devices.payload->payload().gripper();
+  const auto& disks = w.treasure_hunt->disks();
+  const Eigen::Vector3d face = gripper.magnet_face_world_m();
+  const double thickness = disks.body_params().thickness_m;
+  dBodySetPosition(disks.ode_body(0), face.x(), face.y(), face.z() - 0.003 - thickness / 2);
+  dBodySetLinearVel(disks.ode_body(0), 0, 0, 0);
+  gripper.set_magnet(true);
+  w.world->step_until(2.0);
+  ASSERT_EQ(gripper.held_ode_body(), disks.ode_body(0));
+
+  const auto cam = render::load_camera_config(kSource / "models/cameras/picking_colour.yaml", 0.5);
+  render::Renderer renderer(cam, *w.ground);
+  const auto state = mav->body->state();
+  const render::Pose pose{state.p_world_m, state.q_world_body};
+  const auto scene = w.scene_at(w.world->time_s());
+  std::size_t disk_patches = 0;
+  for (const auto& p : scene.patches) disk_patches += p.label == render::Label::disk;
+  EXPECT_EQ(disk_patches, disks.size()) << "the held disk is drawn once";
+  render::RadianceImage image;
+  std::vector<render::Label> labels;
+  renderer.render(scene, pose, image, &labels);
+  const render::Pose cam_pose = renderer.camera_pose(pose);
+  const Eigen::Vector3d magnet = gripper.magnet_face_world_m();
+  const auto mask = render::test::outline_mask(
+      renderer.width(), renderer.height(),
+      render::test::opencv_project(
+          cam.lens, cam_pose, render::test::circle_outline(magnet, w.look->disk_diameter_m / 2)));
+  const auto disk = render::test::compare_with_outline(labels, {render::Label::disk}, mask);
+  EXPECT_GT(disk.inside, 1000) << "large in view, a few decimetres under the lens";
+  EXPECT_EQ(disk.labelled_outside, 0);
+  const auto both = render::test::compare_with_outline(
+      labels, {render::Label::disk, render::Label::gripper}, mask);
+  EXPECT_EQ(both.inside_unlabelled, 0) << "the disk and the gripper on it fill the outline";
 }
 
 }  // namespace
