@@ -1,8 +1,8 @@
 hilrig_module(NAME rig_app
   SOURCES src/run_session.cpp src/autonomy_config_writer.cpp src/mav_cameras.cpp
           src/radio_network.cpp src/mav_payload.cpp src/mav_devices.cpp src/scenario_builder.cpp
-          src/judge.cpp src/treasure_hunt_judge.cpp src/period_pump.cpp src/ground_station.cpp src/run_report.cpp
-          src/autonomy_process.cpp src/run_records.cpp src/run_folder.cpp
+          src/judge.cpp src/treasure_hunt_judge.cpp src/period_pump.cpp src/ground_station.cpp
+          src/run_report.cpp src/autonomy_process.cpp src/run_records.cpp src/run_folder.cpp
   DEPENDS rig_aircraft rig_clock rig_devices rig_faults rig_live rig_payload rig_record rig_render rig_scenario rig_supervisor rig_vehicle rig_world
           firmware_bridge_field_frame firmware_bridge_telemetry firmware_bridge_transport nlohmann_json::nlohmann_json)
 

@@ -64,10 +64,11 @@ hilrig_test(NAME rig_restart_test
 add_dependencies(rig_restart_test rig autonomy)
 
 # `rig run` of the treasure hunt (c3_treasure_hunt_1mav, a 6 s trial) without the
-# autonomy: lockstep to the time limit, result.json with the treasure-hunt judge's score.
+# autonomy: lockstep to the time limit, result.json with the treasure-hunt judge's score,
+# the series, the top view and the payload channel of run.mcap.
 hilrig_test(NAME rig_treasure_hunt_run_test
   SOURCES treasure_hunt_run_test.cpp
-  DEPENDS rig_supervisor nlohmann_json::nlohmann_json
+  DEPENDS rig_record rig_supervisor nlohmann_json::nlohmann_json
   LABELS integration
   TIMEOUT 300)
 add_dependencies(rig_treasure_hunt_run_test rig basestation)

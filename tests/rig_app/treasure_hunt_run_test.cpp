@@ -3,7 +3,8 @@
 // result.json carries the treasure-hunt judge's score: the layout the seed picks,
 // the 16 objects all still on the field, nothing picked, the points table, and the
 // outcome time_limit (exit code 1: the goal, every disk delivered, was not met);
-// the series and the top view show the arena's objects.
+// the series and the top view show the arena's objects; run.mcap has the payload at
+// the truth rate, the MAV standing with its rod on the sand and the LIDAR seeing it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "rig/record/mcap_reader.hpp"
 #include "rig/supervisor/child_process.hpp"
 
 namespace {
@@ -87,6 +89,22 @@ TEST(TreasureHuntRun, RunsToItsTimeLimitAndScoresTheArena) {
                             "orange_object_1,", "disks_start_red,", "disks_end_yellow,"})
     EXPECT_NE(arena.find(std::string("\n") + shape), std::string::npos) << shape;
   EXPECT_TRUE(fs::exists(out / "top_view.png")) << read_text(out / "logs/plot.log");
+
+  const auto mcap = rig::record::read_mcap_indexed(rig::record::read_file_bytes(out / "run.mcap"));
+  EXPECT_TRUE(mcap.errors.empty());
+  const auto counts = mcap.counts_by_topic();
+  ASSERT_TRUE(counts.contains("/payload/mav1"));
+  EXPECT_NEAR(static_cast<double>(counts.at("/payload/mav1")), limit_s * 50.0, 2.0);  // 50 Hz
+  for (const auto& m : mcap.messages) {
+    if (mcap.channels.at(m.channel_id).topic != "/payload/mav1" || m.log_time_ns < 1'000'000'000)
+      continue;
+    const auto p = nlohmann::json::parse(m.data);
+    EXPECT_FALSE(p["magnet_on"]);
+    EXPECT_FALSE(p["holding"]);
+    EXPECT_TRUE(p["rod_switch_closed"]) << "standing: the rod rests on the sand";
+    EXPECT_TRUE(p["lidar_return"]);
+    EXPECT_GT(p["status_sent"].get<int>(), 0);
+  }
   fs::remove_all(dir);
 }
 

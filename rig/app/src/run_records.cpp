@@ -124,6 +124,7 @@ std::vector<record::MavView> RunRecords::views(bool record_images) const {
   for (const auto& m : mavs_) {
     record::MavView v{.id = m->setup.id};
     if (m->devices.cameras) v.cameras = m->devices.cameras->cameras().views();
+    v.payload = m->devices.payload != nullptr;
     for (auto& c : v.cameras) c.record_images = record_images;
     out.push_back(std::move(v));
   }
@@ -147,11 +148,35 @@ void RunRecords::period(std::int64_t t_ns, std::int64_t period, const GroundStat
     recording_->fc_counters(t_ns, m->setup.id, m->devices.fc->emulator(), m->devices.fc->line());
     recording_->feet_counters(t_ns, m->setup.id, m->devices.feet->bridge(),
                               m->devices.feet->line());
+    if (m->devices.payload) recording_->payload(t_ns, m->setup.id, payload_sample(*m));
   }
   if (world_.landing_vehicle) recording_->platform_truth(t_ns, *world_.landing_vehicle);
   recording_->advance_to(t_ns);
   if (period % 2 == 0) series(t_ns * 1e-9, ground);  // 25 Hz
   if (period % 50 == 0) series_->flush();            // once a second: a crash loses at most that
+}
+
+record::PayloadSample RunRecords::payload_sample(const Mav& m) const {
+  const MavPayload& p = m.devices.payload->payload();
+  const auto& gripper = p.gripper();
+  const auto& lidar = p.lidar().latest();
+  const auto& c = p.node().counters();
+  record::PayloadSample s{.magnet_commanded = p.node().magnet_on(),
+                          .magnet_on = gripper.magnet_on(),
+                          .rod_switch_closed = gripper.rod_switch_closed(),
+                          .rod_length_m = gripper.rod_length_m(),
+                          .bus_off = p.node().bus_off(),
+                          .lidar_distance_cm = lidar.distance_cm,
+                          .lidar_return = lidar.status == sensors::LidarReturn::kOk,
+                          .lidar_sunlight = lidar.sunlight_false_return,
+                          .lidar_true_range_m = p.lidar().true_range_m(),
+                          .status_sent = c.status_sent,
+                          .magnet_commands = c.commands,
+                          .command_timeouts = c.command_timeouts,
+                          .rejected = c.rejected,
+                          .dropped_bus_off = c.dropped_bus_off};
+  if (const auto held = gripper.held_body()) s.held = world_.world->body_name(*held);
+  return s;
 }
 
 void RunRecords::series(double t_s, const GroundStation& ground) {

@@ -70,6 +70,12 @@ RunRecording::RunRecording(const std::filesystem::path& file, const RunRecording
         add("/mission/" + m.id + "/events", schemas::kMissionEvent, schemas::mission_event());
   }
   faults_ = add("/faults", schemas::kFaultEvent, schemas::fault_event());
+  // After /faults, so the channel ids of a run without a picking MAV stay as they were.
+  for (std::size_t i = 0; i < mavs_.size() && i < views.size(); ++i) {
+    if (views[i].payload)
+      mavs_[i].payload =
+          add("/payload/" + mavs_[i].id, schemas::kPayloadTruth, schemas::payload_truth());
+  }
   views.resize(mavs.size());
   for (std::size_t i = 0; i < mavs.size(); ++i) views[i].id = mavs[i];
   foxglove_ = std::make_unique<FoxgloveView>(recorder_, topics_, std::move(views), landing_platform,
@@ -133,6 +139,32 @@ void RunRecording::mav_truth(std::int64_t t_ns, std::string_view mav,
   write(m->truth, static_cast<std::uint64_t>(t_ns));
   foxglove_->mav_pose(static_cast<std::uint64_t>(t_ns), static_cast<std::size_t>(m - mavs_.data()),
                       s.p_world_m, s.q_world_body);
+}
+
+void RunRecording::payload(std::int64_t t_ns, std::string_view mav, const PayloadSample& p) {
+  Mav* m = find(mav);
+  if (finished_ || !m || m->payload == 0 || !due(t_ns, options_.truth_period_ns, m->payload_due_ns))
+    return;
+  json_.clear();
+  json_.begin_object()
+      .field("magnet_commanded", p.magnet_commanded)
+      .field("magnet_on", p.magnet_on)
+      .field("holding", !p.held.empty())
+      .field("held", p.held)
+      .field("rod_switch_closed", p.rod_switch_closed)
+      .field("rod_length_m", p.rod_length_m)
+      .field("bus_off", p.bus_off)
+      .field("lidar_distance_cm", static_cast<std::uint64_t>(p.lidar_distance_cm))
+      .field("lidar_return", p.lidar_return)
+      .field("lidar_sunlight", p.lidar_sunlight);
+  if (p.lidar_true_range_m) json_.field("lidar_true_range_m", *p.lidar_true_range_m);
+  json_.field("status_sent", p.status_sent)
+      .field("magnet_commands", p.magnet_commands)
+      .field("command_timeouts", p.command_timeouts)
+      .field("rejected", p.rejected)
+      .field("dropped_bus_off", p.dropped_bus_off)
+      .end_object();
+  write(m->payload, static_cast<std::uint64_t>(t_ns));
 }
 
 void RunRecording::platform_truth(std::int64_t t_ns, const world::LandingVehicle& vehicle) {

@@ -261,4 +261,31 @@ std::string_view fault_event() {
   return s;
 }
 
+std::string_view payload_truth() {
+  static const std::string s = top(
+      std::string(kPayloadTruth),
+      "A picking MAV's payload at the log time: the payload node's state and counters (what it "
+      "puts on CAN and was commanded), the LIDAR's latest sample and the gripper's truth",
+      {{"magnet_commanded", boolean("the node drives the magnet (the host's last command, unless "
+                                    "timed out)")},
+       {"magnet_on", boolean("truth: the gripper's electromagnet is energised")},
+       {"holding", boolean("truth: the magnet holds a disk")},
+       {"held", text("truth: the name of the disk held (empty: none)")},
+       {"rod_switch_closed", boolean("truth: the rod is pushed in to the switch's travel")},
+       {"rod_length_m", number("truth: ball joint to magnet face [m]")},
+       {"bus_off", boolean("the node's CAN controller is bus-off (fault can_bus_off)")},
+       {"lidar_distance_cm", integer("the LIDAR's distance register as the node sends it [cm]")},
+       {"lidar_return", boolean("the LIDAR's status: a valid return (no invalid-signal bit)")},
+       {"lidar_sunlight", boolean("truth: this range is a sunlight artefact (lidar_sunlight)")},
+       {"lidar_true_range_m", number("truth: the beam's range to what it hits [m]; absent when "
+                                     "nothing is within range")},
+       {"status_sent", integer("status frames the node sent so far")},
+       {"magnet_commands", integer("magnet commands the node applied so far")},
+       {"command_timeouts", integer("times the node forced the magnet off for lack of commands")},
+       {"rejected", integer("frames to the node it rejected")},
+       {"dropped_bus_off", integer("frames made or heard while bus-off")}},
+      {"lidar_true_range_m"});
+  return s;
+}
+
 }  // namespace rig::record::schemas

@@ -40,6 +40,7 @@ class RunRecords {
  private:
   void series(double t_s, const GroundStation& ground);
   void treasure_hunt_shapes();
+  record::PayloadSample payload_sample(const Mav& m) const;
   void disk_positions(const char* shape);
   std::vector<record::MavView> views(bool record_images) const;
   void draw_scene();

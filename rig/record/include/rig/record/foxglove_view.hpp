@@ -61,6 +61,7 @@ struct MavView {
   std::string id{};
   std::vector<CameraView> cameras{};
   Eigen::Vector3d box_size_m{0.9, 0.9, 0.35};  //!< the box drawn for it [m]
+  bool payload = false;  //!< a picking MAV: run.mcap gets its /payload/<mav> channel
 };
 
 //! Tunables (models/record/recorder.yaml: `foxglove`).

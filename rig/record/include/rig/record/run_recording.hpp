@@ -12,6 +12,7 @@
 // | /mission/<mav>/downlink        | rig.Downlink          | as received (5 Hz)          |
 // | /mission/<mav>/events          | rig.MissionEvent      | state changes and events    |
 // | /faults                        | rig.FaultEvent        | as the schedule fires       |
+// | /payload/<mav> (picking MAVs)  | rig.PayloadTruth      | truth_rate_hz               |
 //
 // and, after those, the same run in Foxglove's schemas (rig/record/foxglove_view.hpp:
 // /tf, /scene, /paths/<mav>, /log, and /cameras/<mav>/<camera> when asked for).
@@ -35,6 +36,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,6 +56,23 @@ namespace rig::record {
 
 //! The recording's file name inside the run folder.
 inline constexpr const char* kRunRecordingFile = "run.mcap";
+
+//! A picking MAV's payload at one time (rig/app fills it from the payload node, the
+//! LIDAR and the gripper; the recording does not know those classes).
+struct PayloadSample {
+  bool magnet_commanded = false;
+  bool magnet_on = false;
+  std::string held{};  //!< empty: holding nothing
+  bool rod_switch_closed = false;
+  double rod_length_m = 0.0;
+  bool bus_off = false;
+  int lidar_distance_cm = 0;
+  bool lidar_return = false;
+  bool lidar_sunlight = false;
+  std::optional<double> lidar_true_range_m{};
+  std::uint64_t status_sent = 0, magnet_commands = 0, command_timeouts = 0, rejected = 0,
+                dropped_bus_off = 0;
+};
 
 //! Tunables (models/record/recorder.yaml: `recorder` and `run_recording`).
 struct RunRecordingOptions {
@@ -85,6 +104,9 @@ class RunRecording {
   void mav_truth(std::int64_t t_ns, std::string_view mav, const vehicle::Matrice100& body);
   //! Truth of the landing platform at `t_ns`; written if due.
   void platform_truth(std::int64_t t_ns, const world::LandingVehicle& vehicle);
+  //! A picking MAV's payload at `t_ns`; written if a truth sample is due (ignored for a
+  //! MAV whose view had no payload).
+  void payload(std::int64_t t_ns, std::string_view mav, const PayloadSample& sample);
 
   //! Hooks for `mav`'s emulated N1: every broadcast it queues and every
   //! movement-control frame it accepts (FlightControllerEmulator::set_observer).
@@ -144,8 +166,9 @@ class RunRecording {
   struct Mav {
     std::string id{};
     ChannelId truth = 0, broadcast = 0, movement = 0, fc_counters = 0, feet_counters = 0,
-              downlink = 0, events = 0;
-    std::uint64_t truth_due_ns = 0, fc_counters_due_ns = 0, feet_counters_due_ns = 0;
+              downlink = 0, events = 0, payload = 0;
+    std::uint64_t truth_due_ns = 0, fc_counters_due_ns = 0, feet_counters_due_ns = 0,
+                  payload_due_ns = 0;
     std::string mission_state{};  // last state written to events
   };
   struct Held {

@@ -17,6 +17,7 @@ inline constexpr std::string_view kDeviceCounters = "rig.DeviceCounters";
 inline constexpr std::string_view kDownlink = "rig.Downlink";
 inline constexpr std::string_view kMissionEvent = "rig.MissionEvent";
 inline constexpr std::string_view kFaultEvent = "rig.FaultEvent";
+inline constexpr std::string_view kPayloadTruth = "rig.PayloadTruth";
 
 //! The schema text for each name above.
 std::string_view mav_truth();
@@ -27,5 +28,6 @@ std::string_view device_counters();
 std::string_view downlink();
 std::string_view mission_event();
 std::string_view fault_event();
+std::string_view payload_truth();
 
 }  // namespace rig::record::schemas
