@@ -4,7 +4,8 @@
 // the 16 objects all still on the field, nothing picked, the points table, and the
 // outcome time_limit (exit code 1: the goal, every disk delivered, was not met);
 // the series and the top view show the arena's objects; run.mcap has the payload at
-// the truth rate, the MAV standing with its rod on the sand and the LIDAR seeing it.
+// the truth rate, the MAV standing with its rod on the sand and the LIDAR seeing it,
+// every message fitting its schema in the independent reader.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "node_reader.hpp"  // the independent reader, @mcap/core with Ajv (tests/rig_record)
 #include "rig/record/mcap_reader.hpp"
 #include "rig/supervisor/child_process.hpp"
 
@@ -105,6 +107,14 @@ TEST(TreasureHuntRun, RunsToItsTimeLimitAndScoresTheArena) {
     EXPECT_TRUE(p["lidar_return"]);
     EXPECT_GT(p["status_sent"].get<int>(), 0);
   }
+  // Every message, /payload/mav1's too, fits its channel's schema (checked by Ajv).
+  const auto reader = rig::record::testing::install_node_reader();
+  ASSERT_FALSE(HasFailure()) << "the independent reader is not installed";
+  const auto r =
+      rig::record::testing::run_node_reader(reader, {"indexed", (out / "run.mcap").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.json.dump();
+  EXPECT_EQ(r.json["schemaViolations"], 0) << r.json["firstViolations"].dump(2);
+  EXPECT_EQ(r.json["countsByTopic"]["/payload/mav1"], counts.at("/payload/mav1"));
   fs::remove_all(dir);
 }
 
