@@ -83,6 +83,7 @@ struct Options {
   int jobs = 1;
   bool dataset = false;
   bool explain = false;
+  bool box_only = false;
   fs::path training_set;
   int training_images = 6;
 };
@@ -138,6 +139,8 @@ struct FrameResult {
   std::vector<std::string> false_positive_what;
   bool box_detected = false;
   double box_corner_error_m = 0, box_corner_mean_m = 0;
+  //! Per truth side (rim corner j to j + 1): the found side's mean distance outside it [m].
+  std::array<double, 4> box_side_out_m{};
   json answer;  // the detections as `detect` writes them
   std::vector<std::string> explanations;
   double detect_ms = 0;
@@ -653,6 +656,19 @@ class Evaluation {
         if (worst < best_max) {
           best_max = worst;
           best_mean = sum / 4;
+          // Where each found side lies across its truth side (+: outside the box), to tell
+          // a bias (an edge beside the rim) from noise.
+          for (int i = 0; i < 4; ++i) {
+            const int j = ((shift + dir * i) % 4 + 4) % 4, k = ((j + dir) % 4 + 4) % 4;
+            const Eigen::Vector2d a = s.box->rim_world_m[j].head<2>(),
+                                  b = s.box->rim_world_m[k].head<2>();
+            const Eigen::Vector2d t = (b - a).normalized();
+            Eigen::Vector2d n(-t.y(), t.x());
+            if (n.dot(s.box->p_world_m - a) > 0) n = -n;
+            const int i1 = (i + 1) % 4;
+            r.box_side_out_m[static_cast<std::size_t>(dir == 1 ? j : k)] =
+                0.5 * ((got[i] - a).dot(n) + (got[i1] - a).dot(n));
+          }
         }
       }
     // A box found where there is none is a false positive, not a detection.
@@ -755,6 +771,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "seed of the frame set")->capture_default_str();
   app.add_option("-j,--jobs", o.jobs, "worker threads")->capture_default_str();
   app.add_flag("--explain", o.explain, "list why the detector refused blobs in frames with a miss");
+  app.add_flag("--box-only", o.box_only,
+               "evaluate only the box frames of the set (the same frames as in a whole run)");
   app.add_flag("--dataset", o.dataset, "write the frames, detect requests and in-process answers");
   app.add_option("--training-set", o.training_set,
                  "write marked training frames to this folder and stop");
@@ -765,7 +783,9 @@ int main(int argc, char** argv) {
     if (!o.training_set.empty()) return write_training_set(e);
     fs::create_directories(o.out);
     if (o.dataset) fs::create_directories(o.out / "frames");
-    const std::vector<FrameSpec> specs = e.draw_specs(o.seed, false);
+    std::vector<FrameSpec> specs = e.draw_specs(o.seed, false);
+    // The same box frames as in a whole run (one random stream draws all kinds), alone.
+    if (o.box_only) std::erase_if(specs, [](const FrameSpec& s) { return s.kind != Kind::box; });
     std::vector<FrameResult> results(specs.size());
     std::vector<FrameSpec> scored(specs);
     std::vector<std::unique_ptr<Evaluation::Worker>> workers(
@@ -782,7 +802,8 @@ int main(int argc, char** argv) {
           scored[static_cast<std::size_t>(i)], o.dataset ? &image : nullptr);
       if (o.dataset) {
         char name[64];
-        std::snprintf(name, sizeof name, "frames/%05d.png", i);
+        std::snprintf(name, sizeof name, "frames/%05d.png",
+                      scored[static_cast<std::size_t>(i)].index);
         cv::Mat bgr;
         cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
         cv::imwrite((o.out / name).string(), bgr);
@@ -799,7 +820,7 @@ int main(int argc, char** argv) {
         per_colour;  // colour -> height -> (hit, n)
     std::map<std::string, int> confusions;
     std::vector<double> errors_4m, errors_all, box_errors, detect_ms_full;
-    int free_fp = 0, object_fp = 0, box_found = 0, box_n = 0, box_fp = 0;
+    int free_fp = 0, object_fp = 0, box_found = 0, box_n = 0, box_fp = 0, free_n = 0;
     std::vector<std::string> fp_examples, miss_examples;
     std::ofstream frames_log(o.out / "frames.jsonl");
     std::ofstream requests, answers;
@@ -829,6 +850,18 @@ int main(int argc, char** argv) {
                 << '\n';
       }
       for (const auto& c : r.confusions) ++confusions[c];
+      if (s.kind == Kind::box && s.box) {
+        const Eigen::Vector2d off = s.box->p_world_m - s.mav.p_world_m.head<2>();
+        line["box"] = {{"in_view", s.box->in_view},
+                       {"detected", r.box_detected},
+                       {"corner_error_m", r.box_corner_error_m},
+                       {"side_out_m", r.box_side_out_m},
+                       {"yaw_deg", s.box->yaw_rad / kDeg},
+                       {"from_nadir_m", {off.x(), off.y()}},
+                       {"wall_colour", s.box->wall_colour},
+                       {"floor_colour", s.box->floor_colour},
+                       {"sun_world", {s.sun_world.x(), s.sun_world.y(), s.sun_world.z()}}};
+      }
       if (s.kind == Kind::box) {
         if (s.box && s.box->in_view) {
           ++box_n;
@@ -840,6 +873,7 @@ int main(int argc, char** argv) {
         box_fp += r.false_positives;
       } else {
         (s.kind == Kind::free ? free_fp : object_fp) += r.false_positives;
+        free_n += s.kind == Kind::free;
         for (const auto& w : r.false_positive_what)
           if (fp_examples.size() < 20) fp_examples.push_back(std::to_string(s.index) + ": " + w);
         const int hbin = static_cast<int>(std::lround(s.height_m));
@@ -895,10 +929,10 @@ int main(int argc, char** argv) {
     report["confusions"] = confusions;
     std::printf(
         "False positives: %d in %d object-free frames (%.1f per 1000), %d in object frames\n",
-        free_fp, o.free_frames, o.free_frames ? 1000.0 * free_fp / o.free_frames : 0.0, object_fp);
+        free_fp, free_n, free_n ? 1000.0 * free_fp / free_n : 0.0, object_fp);
     for (const auto& w : fp_examples) std::printf("  %s\n", w.c_str());
     report["false_positives_free"] = free_fp;
-    report["free_frames"] = o.free_frames;
+    report["free_frames"] = free_n;
     report["false_positives_object_frames"] = object_fp;
     std::printf(
         "Position error of disks on the ground at 4 m: median %.3f m, p95 %.3f m, max %.3f m "
