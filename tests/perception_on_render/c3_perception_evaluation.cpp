@@ -248,6 +248,15 @@ class Evaluation {
       const auto t0 = std::chrono::steady_clock::now();
       if (s.kind == Kind::box) {
         const auto d = box_->detect(rgb, q, h);
+        if (e_.opt_.explain && s.box && s.box->in_view) {
+          r.explanations = e_.explain_box(s, *box_);
+          // The bird's-eye image the finder searched, for a look at the worst frames.
+          char name[64];
+          std::snprintf(name, sizeof name, "box_view_%05d.png", s.index);
+          cv::Mat bgr;
+          cv::cvtColor(box_->view().image, bgr, cv::COLOR_RGB2BGR);
+          cv::imwrite((e_.opt_.out / name).string(), bgr);
+        }
         r.answer = json::array();
         if (d) {
           r.answer.push_back(e_.box_answer(*d));
@@ -639,10 +648,15 @@ class Evaluation {
                                      std::max(0.1, cam.p_world_m.z() - o.p_top_world_m.z());
   }
 
-  void score_box(const FrameSpec& s, const ap::DropBoxDetection& d, FrameResult& r) const {
-    std::array<Eigen::Vector2d, 4> got;
-    for (int i = 0; i < 4; ++i) got[i] = world_xy(s, d.corners_rel_ground_m[i]);
-    double best_max = 1e9, best_mean = 1e9;
+  // How four found corners (world x, y) fit the box: the worst and mean corner errors [m]
+  // and where each found side lies across its truth side (rim corner j to j + 1; +: outside
+  // the box), to tell a bias (an edge beside the rim) from noise.
+  struct BoxFit {
+    double worst_m = 1e9, mean_m = 1e9;
+    std::array<double, 4> side_out_m{};
+  };
+  BoxFit fit_box(const FrameSpec& s, const std::array<Eigen::Vector2d, 4>& got) const {
+    BoxFit f;
     // Any corner may be first, in either direction.
     for (int shift = 0; shift < 4; ++shift)
       for (int dir : {1, -1}) {
@@ -653,24 +667,49 @@ class Evaluation {
           worst = std::max(worst, e);
           sum += e;
         }
-        if (worst < best_max) {
-          best_max = worst;
-          best_mean = sum / 4;
-          // Where each found side lies across its truth side (+: outside the box), to tell
-          // a bias (an edge beside the rim) from noise.
-          for (int i = 0; i < 4; ++i) {
-            const int j = ((shift + dir * i) % 4 + 4) % 4, k = ((j + dir) % 4 + 4) % 4;
-            const Eigen::Vector2d a = s.box->rim_world_m[j].head<2>(),
-                                  b = s.box->rim_world_m[k].head<2>();
-            const Eigen::Vector2d t = (b - a).normalized();
-            Eigen::Vector2d n(-t.y(), t.x());
-            if (n.dot(s.box->p_world_m - a) > 0) n = -n;
-            const int i1 = (i + 1) % 4;
-            r.box_side_out_m[static_cast<std::size_t>(dir == 1 ? j : k)] =
-                0.5 * ((got[i] - a).dot(n) + (got[i1] - a).dot(n));
-          }
+        if (worst >= f.worst_m) continue;
+        f.worst_m = worst;
+        f.mean_m = sum / 4;
+        for (int i = 0; i < 4; ++i) {
+          const int j = ((shift + dir * i) % 4 + 4) % 4, k = ((j + dir) % 4 + 4) % 4;
+          const Eigen::Vector2d a = s.box->rim_world_m[j].head<2>(),
+                                b = s.box->rim_world_m[k].head<2>();
+          const Eigen::Vector2d t = (b - a).normalized();
+          Eigen::Vector2d n(-t.y(), t.x());
+          if (n.dot(s.box->p_world_m - a) > 0) n = -n;
+          f.side_out_m[static_cast<std::size_t>(dir == 1 ? j : k)] =
+              0.5 * ((got[i] - a).dot(n) + (got[(i + 1) % 4] - a).dot(n));
         }
       }
+    return f;
+  }
+
+  // Every rectangle the finder verified, as it fits the truth (for --explain).
+  std::vector<std::string> explain_box(const FrameSpec& s, const ap::DropBoxDetector& d) const {
+    std::vector<std::string> out;
+    for (const ap::DropBoxCandidate& c : d.finder().verified()) {
+      const auto rel = d.corners_rel_ground_m(c);
+      std::array<Eigen::Vector2d, 4> got;
+      for (int i = 0; i < 4; ++i) got[i] = world_xy(s, rel[i]);
+      const BoxFit f = fit_box(s, got);
+      char what[200];
+      std::snprintf(
+          what, sizeof what,
+          "verified score %.2f at (%.0f, %.0f) px: corner error %.3f m, sides out %+.3f %+.3f "
+          "%+.3f %+.3f m",
+          c.score, c.centre_px.x, c.centre_px.y, f.worst_m, f.side_out_m[0], f.side_out_m[1],
+          f.side_out_m[2], f.side_out_m[3]);
+      out.emplace_back(what);
+    }
+    return out;
+  }
+
+  void score_box(const FrameSpec& s, const ap::DropBoxDetection& d, FrameResult& r) const {
+    std::array<Eigen::Vector2d, 4> got;
+    for (int i = 0; i < 4; ++i) got[i] = world_xy(s, d.corners_rel_ground_m[i]);
+    const BoxFit f = fit_box(s, got);
+    const double best_max = f.worst_m, best_mean = f.mean_m;
+    r.box_side_out_m = f.side_out_m;
     // A box found where there is none is a false positive, not a detection.
     if (best_max > 0.5 * std::min(s.box->size_x_m, s.box->size_y_m)) {
       ++r.false_positives;
@@ -858,9 +897,11 @@ int main(int argc, char** argv) {
                        {"side_out_m", r.box_side_out_m},
                        {"yaw_deg", s.box->yaw_rad / kDeg},
                        {"from_nadir_m", {off.x(), off.y()}},
+                       {"height_error_m", s.height_error_m},
                        {"wall_colour", s.box->wall_colour},
                        {"floor_colour", s.box->floor_colour},
                        {"sun_world", {s.sun_world.x(), s.sun_world.y(), s.sun_world.z()}}};
+        if (!r.explanations.empty()) line["box"]["explanations"] = r.explanations;
       }
       if (s.kind == Kind::box) {
         if (s.box && s.box->in_view) {
@@ -952,6 +993,7 @@ int main(int argc, char** argv) {
         {"in_view", box_n},
         {"false", box_fp},
         {"corner_error_median_m", quantile(box_errors, 0.5)},
+        {"corner_error_p95_m", box_errors.empty() ? 0.0 : quantile(box_errors, 0.95)},
         {"corner_error_max_m", box_errors.empty() ? 0.0 : quantile(box_errors, 1.0)}};
     std::printf("Detector wall time per object frame (with %d jobs): median %.1f ms\n", o.jobs,
                 quantile(detect_ms_full, 0.5));

@@ -28,6 +28,7 @@ std::optional<DropBoxDetection> DropBoxDetector::detect(const cv::Mat& image,
   const GroundAlignedFrame frame = make_ground_frame(camera_, q, height_m, config_.rim_height_m);
   const double below_m = frame.height_m;
   if (!(below_m > 0.3)) return std::nullopt;
+  below_m_ = below_m;
   const double r_m = std::min(config_.finder.size_x_m, config_.finder.size_y_m);
   const double s = transform_.scale_for(below_m, r_m, config_.finder.target_box_px);
   transform_.transform(image, frame, s, view_);
@@ -36,12 +37,9 @@ std::optional<DropBoxDetection> DropBoxDetector::detect(const cv::Mat& image,
   if (!c) return std::nullopt;
 
   DropBoxDetection d;
-  auto relative = [&](const cv::Point2d& p) {
-    const Eigen::Vector2d xy = view_.to_plane(p.x, p.y, below_m);
-    return frame.to_ground_relative(xy.x(), xy.y(), below_m);
-  };
-  for (int i = 0; i < 4; ++i) d.corners_rel_ground_m[i] = relative(c->corners_px[i]);
-  d.p_rel_ground_m = relative(c->centre_px);
+  d.corners_rel_ground_m = corners_rel_ground_m(*c);
+  const Eigen::Vector2d centre = view_.to_plane(c->centre_px.x, c->centre_px.y, below_m);
+  d.p_rel_ground_m = frame.to_ground_relative(centre.x(), centre.y(), below_m);
   const Eigen::Vector3d side = d.corners_rel_ground_m[1] - d.corners_rel_ground_m[0];
   d.yaw_ground_rad =
       std::fmod(std::atan2(side.y(), side.x()) + 2 * std::numbers::pi, std::numbers::pi);
@@ -53,6 +51,16 @@ std::optional<DropBoxDetection> DropBoxDetector::detect(const cv::Mat& image,
   project_points(camera_, {cv::Point3d(v.x(), v.y(), v.z())}, px);
   d.center_px = px.front();
   return d;
+}
+
+std::array<Eigen::Vector3d, 4> DropBoxDetector::corners_rel_ground_m(
+    const DropBoxCandidate& c) const {
+  std::array<Eigen::Vector3d, 4> out;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d xy = view_.to_plane(c.corners_px[i].x, c.corners_px[i].y, below_m_);
+    out[i] = view_.frame.to_ground_relative(xy.x(), xy.y(), below_m_);
+  }
+  return out;
 }
 
 DropBoxConfig load_drop_box_config(const std::filesystem::path& path) {

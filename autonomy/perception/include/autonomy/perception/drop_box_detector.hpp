@@ -38,6 +38,11 @@ class DropBoxDetector {
   std::optional<DropBoxDetection> detect(const cv::Mat& image,
                                          const Eigen::Quaterniond& q_ground_body, double height_m);
   const ScaledBirdsEye& view() const { return view_; }
+  //! The finder of the last detect(): its verified() candidates, stats(), edges().
+  const DropBoxFinder& finder() const { return finder_; }
+  //! Corners of a candidate of the last detect()'s bird's-eye image, rim corner - body
+  //! origin, NED [m].
+  std::array<Eigen::Vector3d, 4> corners_rel_ground_m(const DropBoxCandidate& c) const;
 
  private:
   CameraModel camera_;
@@ -45,6 +50,7 @@ class DropBoxDetector {
   DropBoxFinder finder_;
   ScaledBirdsEyeTransform transform_;
   ScaledBirdsEye view_;
+  double below_m_ = 0;  //!< camera above the rim plane in the last detect() [m]
 };
 
 //! Reads models/autonomy/drop_box.yaml; throws ParameterError naming file, line and key.
