@@ -54,6 +54,12 @@ selection:
   shadow_max_ratio: {value: 0.85, unit: "1", min: 0.0, max: 1.0, description: "and at most this"}
   shadow_max_spread: {value: 0.15, unit: "1", min: 0.0, max: 1.0, description: "and the channels' ratios differ by at most this (the same hue; assumed: real shadows are slightly bluer)"}
   strip_max_difference: {value: 25, unit: "1", min: 0, max: 255, description: "a band whose median colour (8-bit, every channel) beyond the side's corners is within this of its colour along the side is a strip on the ground (a painted line along the box), not a wall"}
+  wall_face_tolerance_px: {value: 1.5, unit: px, min: 0.1, max: 20, description: "a band that an enclosing candidate adds beside a side facing the camera's nadir is that wall's outer face (its foot on the ground appears nearer the nadir; the rim is the inner edge) if its width is the parallax rim_height / camera height x the rim's distance from the nadir to within this"}
+  face_edge_margin_px: {value: 1.0, unit: px, min: 0.0, max: 10, description: "rim or foot, when the edges do not tell (a faint rim): the colour bands on either side of a side start and end this far from the edges (their blur)"}
+  face_probe_px: {value: 3.0, unit: px, min: 1, max: 20, description: "width of the strip beyond each band that the band is compared with"}
+  face_min_contrast: {value: 6, unit: "1", min: 0, max: 255, description: "a band is the wall's face if its median colour differs from the strip beyond by at least this (8-bit, largest channel)"}
+  face_contrast_ratio: {value: 2.0, unit: "1", min: 1, max: 100, description: "and by this many times the other band's contrast (that one is floor or ground, like what lies beyond it)"}
+  face_evidence_share: {value: 0.03, unit: "1", min: 0.0, max: 1.0, description: "rim or foot of two opposite sides: the choice whose distance is nearest the box's size wins, a choice against the edges' or the colours' evidence costing this much relative size error (a faint rim, a shadow's edge where the rim would be)"}
 
 # How the caller (DropBoxDetector) makes the bird's-eye image for the finder.
 view:

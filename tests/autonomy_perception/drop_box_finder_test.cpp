@@ -28,6 +28,7 @@ namespace {
 using autonomy::perception::DropBoxCandidate;
 using autonomy::perception::DropBoxFinder;
 using autonomy::perception::DropBoxParams;
+using autonomy::perception::DropBoxView;
 using firmware_bridge::params::ParameterError;
 using firmware_bridge::params::ParameterNode;
 
@@ -96,14 +97,21 @@ struct SceneSpec {
   double noise_sigma = 4;
   bool invalid_band = true;  // an invalid area along one image side
   bool isoluminant = false;  // walls and floor differ from the sand only in hue
+  // Walls seen at an angle, as a camera wall_parallax x the rim's distance above the rim
+  // sees them (0.3 m walls from 8 m: 0.036) from a nadir 1-4 m from the box: their feet
+  // appear nearer the nadir, the walls facing it show their outer faces outside the rim.
+  // Else each side shows an inner wall 3-12 cm wide.
+  bool parallax = false;
+  double wall_parallax = 0.036;
 };
 
 struct Scene {
   cv::Mat image, mask;
   double px_per_m = 0;
   bool has_box = false;
-  Quad corners{};  // truth [px]
-  double yaw = 0;  // truth, side 0 [rad]
+  Quad corners{};                   // truth [px]
+  std::optional<DropBoxView> view;  // with SceneSpec::parallax
+  double yaw = 0;                   // truth, side 0 [rad]
   double size_x_m = 0, size_y_m = 0;
 };
 
@@ -340,21 +348,39 @@ Scene make_scene(const SceneSpec& spec, std::uint64_t seed) {
       wall_b = cv::Scalar(225, 135, 215);
       floor = cv::Scalar(150, 176, 170);
     }
-    paint.polygon(to_vector(outline), wall_a);
     const double split = rng.uniform(0.3, 0.7);
-    paint.polygon({lerp(outline[0], outline[1], split), outline[1], outline[2],
-                   lerp(outline[3], outline[2], split)},
-                  wall_b);
-    // Floor: the rim and the visible inner walls differ per side (parallax).
-    // (Scaled with the box: 3 to 12 cm for a 1 m box.)
     const double box_scale = std::min(bx, by);
-    std::array<double, 4> inset;
-    for (double& v : inset) v = rng.uniform(0.03, 0.12) * box_scale * m;
     const cv::Point2d ex = (outline[1] - outline[0]) * (1.0 / (bx * m));
     const cv::Point2d ey = (outline[0] - outline[3]) * (1.0 / (by * m));
     const cv::Point2d o = outline[3];  // corner at (0, 0) of the box frame (x along ex, y ey)
     auto at = [&](double x, double y) { return o + x * ex + y * ey; };
-    const double x0 = inset[0], x1 = bx * m - inset[1], y0 = inset[2], y1 = by * m - inset[3];
+    double x0, x1, y0, y1;  // the floor seen, box frame [px]
+    if (spec.parallax) {
+      // The feet: the rim outline scaled by 1 - k about the nadir. The walls' outer faces
+      // (in another light) lie between the feet and the rim; through the rim the floor
+      // shows where the feet enclose it.
+      const double k = spec.wall_parallax, a = rng.uniform(0.0, 2 * kPi);
+      const cv::Point2d nadir =
+          centre + rng.uniform(1.0, 4.0) * m * cv::Point2d(std::cos(a), std::sin(a));
+      std::vector<cv::Point2d> feet;
+      for (const cv::Point2d& c : outline) feet.push_back(nadir + (1 - k) * (c - nadir));
+      paint.polygon(feet, 0.8 * wall_a);
+      const double nx = (nadir - o).dot(ex), ny = (nadir - o).dot(ey);
+      x0 = std::max(0.0, k * nx);
+      x1 = std::min(bx * m, k * nx + (1 - k) * bx * m);
+      y0 = std::max(0.0, k * ny);
+      y1 = std::min(by * m, k * ny + (1 - k) * by * m);
+      sc.view = DropBoxView{nadir, k};
+    } else {
+      // Each side's inner wall, 3 to 12 cm for a 1 m box (scaled with the box).
+      std::array<double, 4> inset;
+      for (double& v : inset) v = rng.uniform(0.03, 0.12) * box_scale * m;
+      x0 = inset[0], x1 = bx * m - inset[1], y0 = inset[2], y1 = by * m - inset[3];
+    }
+    paint.polygon(to_vector(outline), wall_a);
+    paint.polygon({lerp(outline[0], outline[1], split), outline[1], outline[2],
+                   lerp(outline[3], outline[2], split)},
+                  wall_b);
     paint.polygon({at(x0, y0), at(x1, y0), at(x1, y1), at(x0, y1)}, floor);
     paint.disk(at(0.5 * (x0 + x1), 0.5 * (y0 + y1)), 0.15 * box_scale * m,
                kPalette[rng.uniform(0, 8)]);
@@ -434,7 +460,7 @@ void expect_found(const DropBoxParams& params, SceneSpec spec, int count, std::u
     const Scene sc = make_scene(spec, seed);
     cv::Mat image = sc.image;
     if (demand.grey) cv::cvtColor(sc.image, image, cv::COLOR_RGB2GRAY);
-    const std::optional<DropBoxCandidate> c = finder.find(image, sc.px_per_m, sc.mask);
+    const std::optional<DropBoxCandidate> c = finder.find(image, sc.px_per_m, sc.mask, sc.view);
     if (!c) {
       std::printf(
           "  %s seed %llu: no box (segments %d, pairs %d, hypotheses %d; rejected: "
@@ -516,6 +542,21 @@ int count_detections(const DropBoxParams& params, SceneSpec spec, int count, std
 TEST(DropBoxFinder, FindsSquareBoxInClutter) {
   SceneSpec spec;
   expect_found(DropBoxParams{}, spec, scene_count(), base_seed() + 1000, "square");
+}
+
+TEST(DropBoxFinder, FindsTheRimOfWallsSeenAtAnAngle) {
+  // The walls facing the camera's nadir show their outer faces outside the rim: the
+  // outermost outline there is their foot on the ground, up to 0.15 m off. The view says
+  // how wide the faces are; the known size (here exact) decides where neither edge nor
+  // colour does. (Without the view 78 of 100 are within 0.1 m, worst 0.16 m; with it 97,
+  // the worst a wide shadow beside a far side. A floor, walls and outer faces all of one
+  // colour with a shadow beside them can leave no box: 2 of 100.)
+  SceneSpec spec;
+  spec.parallax = true;
+  spec.size_jitter = false;
+  Demand d;
+  d.min_found = 0.97;
+  expect_found(DropBoxParams{}, spec, scene_count(), base_seed() + 8000, "parallax", d);
 }
 
 TEST(DropBoxFinder, FindsBoxUnderPaintedLineGrid) {
@@ -680,6 +721,11 @@ TEST(DropBoxFinder, MalformedInputIsRefusedWithoutCrashing) {
   EXPECT_THROW(finder.find(rgb, std::numeric_limits<double>::infinity()), std::invalid_argument);
   EXPECT_THROW(finder.find(rgb, 50, cv::Mat(99, 100, CV_8UC1)), std::invalid_argument);
   EXPECT_THROW(finder.find(rgb, 50, cv::Mat(100, 100, CV_32FC1)), std::invalid_argument);
+  EXPECT_THROW(finder.find(rgb, 50, {}, DropBoxView{{std::nan(""), 0}, 0.03}),
+               std::invalid_argument);
+  EXPECT_THROW(finder.find(rgb, 50, {}, DropBoxView{{0, 0}, 1.0}), std::invalid_argument);
+  EXPECT_THROW(finder.find(rgb, 50, {}, DropBoxView{{0, 0}, -0.1}), std::invalid_argument);
+  EXPECT_FALSE(finder.find(rgb, 50, {}, DropBoxView{{-1e4, 3e4}, 0.5}).has_value());
   // A random image and an all-invalid mask do not crash.
   cv::Mat noise(120, 160, CV_8UC3);
   cv::RNG(3).fill(noise, cv::RNG::UNIFORM, 0, 256);
@@ -741,6 +787,12 @@ TEST(DropBoxParams, RepositoryFileHoldsTheDefaults) {
   EXPECT_EQ(p.shadow_max_ratio, d.shadow_max_ratio);
   EXPECT_EQ(p.shadow_max_spread, d.shadow_max_spread);
   EXPECT_EQ(p.strip_max_difference, d.strip_max_difference);
+  EXPECT_EQ(p.wall_face_tolerance_px, d.wall_face_tolerance_px);
+  EXPECT_EQ(p.face_edge_margin_px, d.face_edge_margin_px);
+  EXPECT_EQ(p.face_probe_px, d.face_probe_px);
+  EXPECT_EQ(p.face_min_contrast, d.face_min_contrast);
+  EXPECT_EQ(p.face_contrast_ratio, d.face_contrast_ratio);
+  EXPECT_EQ(p.face_evidence_share, d.face_evidence_share);
 }
 
 std::string read_text(const std::string& path) {

@@ -32,8 +32,13 @@ std::optional<DropBoxDetection> DropBoxDetector::detect(const cv::Mat& image,
   const double r_m = std::min(config_.finder.size_x_m, config_.finder.size_y_m);
   const double s = transform_.scale_for(below_m, r_m, config_.finder.target_box_px);
   transform_.transform(image, frame, s, view_);
+  // The walls' parallax: their feet, on the ground, appear nearer the nadir than the rim.
+  DropBoxView walls;
+  const Eigen::Vector2d nadir = view_.to_pixel(Eigen::Vector2d::Zero(), below_m);
+  walls.nadir_px = cv::Point2d(nadir.x(), nadir.y());
+  walls.wall_parallax = config_.rim_height_m / (below_m + config_.rim_height_m);
   const std::optional<DropBoxCandidate> c =
-      finder_.find(view_.image, view_.px_per_m(below_m), view_.valid);
+      finder_.find(view_.image, view_.px_per_m(below_m), view_.valid, walls);
   if (!c) return std::nullopt;
 
   DropBoxDetection d;

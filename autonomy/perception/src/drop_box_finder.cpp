@@ -138,6 +138,135 @@ class Search {
     return fit(seed, length, 0, out);
   }
 
+  //! Moves each side of `c` that lies on a wall's foot onto the rim. Between a side's rim
+  //! and its foot the wall's face shows, `parallax` x the rim's distance from the nadir
+  //! wide: outside the rim on a side facing the nadir, inside it on the others. A found
+  //! side is one of the two edges; which one, three things tell:
+  //!  - the other edge, where the rim would be if this is the foot, or the foot if this is
+  //!    the rim: oriented edge support, if one of them has enough and more than the other;
+  //!  - else the colour of the band towards either one against what lies beyond it (the
+  //!    face differs from the floor or ground beside it; the other band is floor or
+  //!    ground itself, or a shadow on the ground, which does not count);
+  //!  - the box's size: of the choices for two opposite sides, the one whose distance is
+  //!    nearest the size, each choice against the evidence above costing
+  //!    face_evidence_share of it (a faint rim, or a shadow's edge where a rim would be).
+  //! A side moved is fitted to its edges there, or put where the parallax says.
+  //! `image`: the smoothed bird's-eye image; `size_02_px`: the box's extent across sides 0
+  //! and 2 (the length of sides 1 and 3), `size_13_px` across the others. Returns how many
+  //! sides moved.
+  int onto_rim(Candidate& c, const DropBoxView& view, const cv::Mat& image, const cv::Mat& valid,
+               double size_02_px, double size_13_px) const {
+    const cv::Point2d centre = 0.25 * (c.corners[0] + c.corners[1] + c.corners[2] + c.corners[3]);
+    std::array<Line, 4> lines;
+    std::array<double, 4> length{}, shift{}, outward_shift{};  // shift: along perp(t) [px]
+    std::array<int, 4> evidence{};  // +1: the foot, -1: the rim, 0: unknown
+    std::array<bool, 4> can_move{};
+    const double k = view.wall_parallax;
+    for (int i = 0; i < 4; ++i) {
+      const cv::Point2d a = c.corners[i], b = c.corners[(i + 1) % 4];
+      length[i] = std::hypot(b.x - a.x, b.y - a.y);
+      lines[i] = Line{a, (b - a) * (1.0 / length[i])};
+      const cv::Point2d n = perp(lines[i].t);
+      const double out_sign = n.dot(centre - a) > 0 ? -1.0 : 1.0;  // n * out_sign: outward
+      // The nadir's distance outside (+) or inside (-) this side; the face's width if this
+      // side is the rim, or if it is the foot (its distance from the nadir 1 - parallax
+      // times the rim's).
+      const double g = out_sign * (view.nadir_px - a).dot(n);
+      const double as_rim = k * std::abs(g), as_foot = k * std::abs(g) / (1 - k);
+      if (as_rim <= p_.wall_face_tolerance_px) continue;
+      // Offsets along n: the foot lies outside the rim on a side facing the nadir.
+      const double foot_dir = (g > 0 ? 1.0 : -1.0) * out_sign;
+      const double foot_partner = as_rim * foot_dir, rim_partner = -as_foot * foot_dir;
+      can_move[i] = true;
+      shift[i] = rim_partner;
+      outward_shift[i] = rim_partner * out_sign;
+      const int band = static_cast<int>(std::ceil(as_foot)) + 1;
+      profile(lines[i], length[i], band, profile_);
+      if (profile_.valid == 0) continue;
+      auto share = [&](double o) {
+        const int j = static_cast<int>(std::lround(o)) + band;
+        return static_cast<double>(profile_.support[static_cast<std::size_t>(j)]) / profile_.valid;
+      };
+      const double s_rim = share(rim_partner), s_foot = share(foot_partner);
+      // The band towards each partner (clear of both edges' blur) and a strip beyond it.
+      const double m = p_.face_edge_margin_px, w = p_.face_probe_px;
+      const double dr = -foot_dir, df = foot_dir;
+      std::array<double, 3> near_rim{}, far_rim{}, near_foot{}, far_foot{};
+      const bool colours =
+          strip_colour(image, valid, lines[i], length[i], dr * m, dr * (as_foot - m), near_rim) &&
+          strip_colour(image, valid, lines[i], length[i], dr * (as_foot + m),
+                       dr * (as_foot + m + w), far_rim) &&
+          strip_colour(image, valid, lines[i], length[i], df * m, df * (as_rim - m), near_foot) &&
+          strip_colour(image, valid, lines[i], length[i], df * (as_rim + m), df * (as_rim + m + w),
+                       far_foot);
+      // Outside the side, a band darker than the ground beyond it in the same hue is a
+      // shadow, not a face: the edge beyond it is the shadow's.
+      const bool rim_outside = dr * out_sign > 0, foot_outside = df * out_sign > 0;
+      const bool shadow_rim = colours && rim_outside && is_shadow(near_rim, far_rim, image);
+      const bool shadow_foot = colours && foot_outside && is_shadow(near_foot, far_foot, image);
+      if (std::max(s_rim, s_foot) >= p_.min_side_support && s_rim != s_foot) {
+        evidence[i] = s_rim > s_foot ? (shadow_rim ? 0 : 1) : (shadow_foot ? 0 : -1);
+      } else if (colours) {
+        double c_rim = 0, c_foot = 0;
+        for (int ch = 0; ch < image.channels(); ++ch) {
+          c_rim = std::max(c_rim, std::abs(near_rim[ch] - far_rim[ch]));
+          c_foot = std::max(c_foot, std::abs(near_foot[ch] - far_foot[ch]));
+        }
+        if (shadow_rim) c_rim = 0;
+        if (shadow_foot) c_foot = 0;
+        if (c_rim >= p_.face_min_contrast && c_rim >= p_.face_contrast_ratio * c_foot)
+          evidence[i] = 1;
+        else if (c_foot >= p_.face_min_contrast && c_foot >= p_.face_contrast_ratio * c_rim)
+          evidence[i] = -1;
+      }
+    }
+    // Per pair of opposite sides, the choice nearest the size, evidence weighed in.
+    std::array<bool, 4> move{};
+    for (int i : {0, 1}) {
+      const int j = i + 2;
+      const double size = i == 0 ? size_02_px : size_13_px;
+      const double extent = 0.5 * (length[(i + 1) % 4] + length[(i + 3) % 4]);
+      double best = 1e9;
+      for (int choice = 0; choice < 4; ++choice) {
+        const bool mi = (choice & 1) != 0, mj = (choice & 2) != 0;
+        if ((mi && !can_move[i]) || (mj && !can_move[j])) continue;
+        const double e = extent + (mi ? outward_shift[i] : 0.0) + (mj ? outward_shift[j] : 0.0);
+        double cost = std::abs(e / size - 1);
+        for (const auto& [side, moved] : {std::pair{i, mi}, std::pair{j, mj}}) {
+          if (evidence[side] != 0 && (evidence[side] > 0) != moved) cost += p_.face_evidence_share;
+        }
+        if (cost < best - 1e-12) {
+          best = cost;
+          move[i] = mi;
+          move[j] = mj;
+        }
+      }
+    }
+    int moved = 0;
+    for (int i = 0; i < 4; ++i) {
+      if (!move[i]) continue;
+      const cv::Point2d n = perp(lines[i].t);
+      Line refit;
+      if (fit(lines[i], length[i], shift[i], refit, &centre) &&
+          std::abs(cross(lines[i].p + shift[i] * n - refit.p, refit.t)) <=
+              p_.wall_face_tolerance_px) {
+        lines[i] = refit;
+      } else {
+        lines[i].p += shift[i] * n;
+      }
+      ++moved;
+    }
+    if (moved == 0) return 0;
+    std::array<cv::Point2d, 4> q;
+    if (!corners_of(lines, q)) return 0;
+    cv::Point2d centre_out;
+    if (!intersect(Line{q[0], unit(q[2] - q[0])}, Line{q[1], unit(q[3] - q[1])}, centre_out))
+      return 0;
+    c.corners = q;
+    c.centre = centre_out;
+    return moved;
+  }
+
   void test(const cv::Point2d& corner, cv::Point2d da, cv::Point2d db, double la, double lb,
             bool x_pair_is_02, std::vector<Candidate>& out) const {
     // Make the two side directions exactly perpendicular, splitting the error.
@@ -280,6 +409,47 @@ class Search {
     if (!intersect(Line{c[0], unit(c[2] - c[0])}, Line{c[1], unit(c[3] - c[1])}, cand.centre))
       return;
     out.push_back(cand);
+  }
+
+  //! True if `band` is `beyond` in shade: darker by a ratio in [shadow_min_ratio,
+  //! shadow_max_ratio], the same in every channel (colour images only).
+  bool is_shadow(const std::array<double, 3>& band, const std::array<double, 3>& beyond,
+                 const cv::Mat& image) const {
+    if (image.channels() != 3) return false;
+    double lo = 1e9, hi = -1e9;
+    for (int ch = 0; ch < 3; ++ch) {
+      if (beyond[ch] < 20) return false;
+      lo = std::min(lo, band[ch] / beyond[ch]);
+      hi = std::max(hi, band[ch] / beyond[ch]);
+    }
+    return lo >= p_.shadow_min_ratio && hi <= p_.shadow_max_ratio &&
+           hi - lo <= p_.shadow_max_spread;
+  }
+
+  //! Median colour (per channel) of the strip between offsets o0 and o1 along the normal
+  //! of `side`, over its middle 70 %; false if too few valid pixels.
+  bool strip_colour(const cv::Mat& image, const cv::Mat& valid, const Line& side, double length,
+                    double o0, double o1, std::array<double, 3>& colour) const {
+    const cv::Point2d n = perp(side.t);
+    const int channels = image.channels();
+    const double lo = std::min(o0, o1), hi = std::max(o0, o1);
+    for (int ch = 0; ch < channels; ++ch) {
+      values_.clear();
+      for (double s = 0.15 * length; s <= 0.85 * length; s += 1.0) {
+        for (double o = lo; o <= hi + 1e-9; o += 1.0) {
+          const cv::Point2d q = side.p + s * side.t + o * n;
+          const int x = static_cast<int>(std::lround(q.x)), y = static_cast<int>(std::lround(q.y));
+          if (x < 0 || y < 0 || x >= image.cols || y >= image.rows || valid.at<uchar>(y, x) == 0)
+            continue;
+          values_.push_back(image.ptr<uchar>(y)[x * channels + ch]);
+        }
+      }
+      if (values_.size() < 10) return false;
+      std::nth_element(values_.begin(), values_.begin() + static_cast<long>(values_.size() / 2),
+                       values_.end());
+      colour[static_cast<std::size_t>(ch)] = values_[values_.size() / 2];
+    }
+    return true;
   }
 
   static bool corners_of(const std::array<Line, 4>& lines, std::array<cv::Point2d, 4>& c) {
@@ -448,6 +618,7 @@ class Search {
   mutable std::vector<std::pair<double, cv::Point>> hits_;
   mutable std::vector<cv::Point> pixels_;
   mutable std::vector<cv::Point2f> points_;
+  mutable std::vector<int> values_;
 };
 
 //! A Hough segment with its orientation mod pi.
@@ -631,6 +802,34 @@ bool adds_ground(const cv::Mat& image, const cv::Mat& valid, const DropBoxParams
   return false;
 }
 
+//! True if `outer` is `inner` with, on some sides that face the camera's nadir, the outer
+//! face of that wall added: a band as wide as the parallax predicts for `inner`'s side as
+//! the rim (its foot, on the ground, appears that much nearer the nadir). Every other side
+//! of the two must coincide. (The sides facing away show their inner faces, inside the rim.)
+bool adds_wall_faces(const DropBoxView& view, const DropBoxParams& p, const Candidate& outer,
+                     const Candidate& inner) {
+  const double tol = p.wall_face_tolerance_px;
+  int faces = 0;
+  for (int i = 0; i < 4; ++i) {
+    const cv::Point2d n = outward(outer, i);
+    int j = 0;
+    for (int k = 1; k < 4; ++k) {
+      if (outward(inner, k).dot(n) > outward(inner, j).dot(n)) j = k;
+    }
+    if (outward(inner, j).dot(n) < std::cos(p.perpendicular_tolerance_deg * kDegToRad))
+      return false;
+    const cv::Point2d mid_outer = 0.5 * (outer.corners[i] + outer.corners[(i + 1) % 4]);
+    const cv::Point2d mid_inner = 0.5 * (inner.corners[j] + inner.corners[(j + 1) % 4]);
+    const double depth = (mid_outer - mid_inner).dot(n);
+    const double nadir_beyond = (view.nadir_px - mid_inner).dot(n);
+    const double face = view.wall_parallax * std::max(0.0, nadir_beyond);
+    if (std::abs(depth) <= tol) continue;
+    if (face <= tol || std::abs(depth - face) > tol) return false;
+    ++faces;
+  }
+  return faces > 0;
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("DropBoxParams: " + what);
 }
@@ -694,6 +893,17 @@ void validate(const DropBoxParams& p) {
           "shadow_max_spread must be in [0, 1]");
   require(p.strip_max_difference >= 0 && p.strip_max_difference <= 255,
           "strip_max_difference must be in [0, 255]");
+  require(p.wall_face_tolerance_px > 0 && p.wall_face_tolerance_px <= 20,
+          "wall_face_tolerance_px must be in (0, 20]");
+  require(p.face_edge_margin_px >= 0 && p.face_edge_margin_px <= 10,
+          "face_edge_margin_px must be in [0, 10]");
+  require(p.face_probe_px >= 1 && p.face_probe_px <= 20, "face_probe_px must be in [1, 20]");
+  require(p.face_min_contrast >= 0 && p.face_min_contrast <= 255,
+          "face_min_contrast must be in [0, 255]");
+  require(p.face_contrast_ratio >= 1 && p.face_contrast_ratio <= 100,
+          "face_contrast_ratio must be in [1, 100]");
+  require(p.face_evidence_share >= 0 && p.face_evidence_share <= 1,
+          "face_evidence_share must be in [0, 1]");
 }
 
 DropBoxFinder::DropBoxFinder(DropBoxParams params) : params_(params) {
@@ -701,7 +911,8 @@ DropBoxFinder::DropBoxFinder(DropBoxParams params) : params_(params) {
 }
 
 std::optional<DropBoxCandidate> DropBoxFinder::find(const cv::Mat& birds_eye, double px_per_m,
-                                                    const cv::Mat& valid_mask) {
+                                                    const cv::Mat& valid_mask,
+                                                    const std::optional<DropBoxView>& view) {
   stats_ = DropBoxStats{};
   segments_.clear();
   verified_.clear();
@@ -715,6 +926,10 @@ std::optional<DropBoxCandidate> DropBoxFinder::find(const cv::Mat& birds_eye, do
       (valid_mask.type() != CV_8UC1 || valid_mask.size() != birds_eye.size()))
     throw std::invalid_argument(
         "DropBoxFinder::find: valid_mask must be CV_8UC1 of the image's size");
+  if (view && !(std::isfinite(view->nadir_px.x) && std::isfinite(view->nadir_px.y) &&
+                view->wall_parallax >= 0 && view->wall_parallax < 1))
+    throw std::invalid_argument(
+        "DropBoxFinder::find: view needs a finite nadir_px and wall_parallax in [0, 1)");
   const DropBoxParams& p = params_;
   const double lmin = std::min(p.size_x_m, p.size_y_m) * px_per_m;
   const double lmax = std::max(p.size_x_m, p.size_y_m) * px_per_m;
@@ -927,14 +1142,16 @@ std::optional<DropBoxCandidate> DropBoxFinder::find(const cv::Mat& birds_eye, do
     if (!duplicate) rivals.push_back(i);
   }
   // Out: a candidate that is a smaller one inside it plus a band of shadow or a strip of
-  // ground; of the rest, the largest.
+  // ground, or plus the outer faces of the walls that face the camera; of the rest, the
+  // largest.
   std::vector<std::size_t> pool;
   for (std::size_t i : rivals) {
     bool out = false;
     for (std::size_t j : rivals) {
       if (j != i && candidates[j].area < candidates[i].area &&
           inside(candidates[i], candidates[j].centre) &&
-          adds_ground(birds_eye, valid_, p, candidates[i], candidates[j])) {
+          ((view && adds_wall_faces(*view, p, candidates[i], candidates[j])) ||
+           adds_ground(birds_eye, valid_, p, candidates[i], candidates[j]))) {
         out = true;
         break;
       }
@@ -946,7 +1163,13 @@ std::optional<DropBoxCandidate> DropBoxFinder::find(const cv::Mat& birds_eye, do
   for (std::size_t i : pool) {
     if (candidates[i].area > candidates[chosen].area) chosen = i;
   }
-  return report(candidates[chosen], square, px_per_m);
+  // The outline found may follow a wall's foot on some sides; the rim is the answer.
+  Candidate answer = candidates[chosen];
+  if (view) {
+    const double across_02 = answer.x_pair_is_02 ? sy : sx;
+    search.onto_rim(answer, *view, blurred_, valid_, across_02, answer.x_pair_is_02 ? sx : sy);
+  }
+  return report(answer, square, px_per_m);
 }
 
 DropBoxParams load_drop_box_params(const firmware_bridge::params::ParameterNode& root) {
@@ -1012,7 +1235,9 @@ DropBoxParams load_drop_box_params(const firmware_bridge::params::ParameterNode&
 
   const auto sel = root.child("selection");
   sel.expect_keys({"nested_score_margin", "shadow_probe_px", "shadow_min_ratio", "shadow_max_ratio",
-                   "shadow_max_spread", "strip_max_difference"});
+                   "shadow_max_spread", "strip_max_difference", "wall_face_tolerance_px",
+                   "face_edge_margin_px", "face_probe_px", "face_min_contrast",
+                   "face_contrast_ratio", "face_evidence_share"});
   p.nested_score_margin = sel.number("nested_score_margin", 0.0, 1.0);
   p.shadow_probe_px = sel.number("shadow_probe_px", 0.5, 20.0);
   p.shadow_min_ratio = sel.number("shadow_min_ratio", 0.0, 1.0);
@@ -1021,6 +1246,12 @@ DropBoxParams load_drop_box_params(const firmware_bridge::params::ParameterNode&
     sel.fail("shadow_max_ratio", "at least shadow_min_ratio");
   p.shadow_max_spread = sel.number("shadow_max_spread", 0.0, 1.0);
   p.strip_max_difference = sel.number("strip_max_difference", 0.0, 255.0);
+  p.wall_face_tolerance_px = sel.number("wall_face_tolerance_px", 0.1, 20.0);
+  p.face_edge_margin_px = sel.number("face_edge_margin_px", 0.0, 10.0);
+  p.face_probe_px = sel.number("face_probe_px", 1.0, 20.0);
+  p.face_min_contrast = sel.number("face_min_contrast", 0.0, 255.0);
+  p.face_contrast_ratio = sel.number("face_contrast_ratio", 1.0, 100.0);
+  p.face_evidence_share = sel.number("face_evidence_share", 0.0, 1.0);
   validate(p);
   return p;
 }

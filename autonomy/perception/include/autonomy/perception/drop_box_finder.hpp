@@ -80,6 +80,27 @@ struct DropBoxParams {
   double shadow_max_spread = 0.15;   //!< largest difference of the channels' ratios [1]
   //! A band whose colour runs on past the corners within this is a strip on the ground [1].
   double strip_max_difference = 25.0;
+  //! A band beside a side facing the nadir is that wall's outer face if its width is the
+  //! parallax DropBoxView predicts to within this [px].
+  double wall_face_tolerance_px = 1.5;
+  // Rim or foot (with a DropBoxView): when edges do not tell, the colour of the bands.
+  double face_edge_margin_px = 1.0;  //!< bands start and end this far from edges [px]
+  double face_probe_px = 3.0;        //!< width of the strip compared beyond a band [px]
+  double face_min_contrast = 6.0;    //!< a wall face differs from beyond by this (8-bit) [1]
+  double face_contrast_ratio = 2.0;  //!< and this many times the other band's contrast [1]
+  //! A rim/foot choice against the edges' or colours' evidence costs this much relative
+  //! size error (the size decides between faint evidence and a clear size mismatch) [1].
+  double face_evidence_share = 0.03;
+};
+
+//! Where the camera was, for the parallax of the box's walls. The bird's-eye image shows
+//! the rim's plane; a wall's foot, lower, appears displaced towards the camera's nadir by
+//! `wall_parallax` times the rim's distance from it. A wall facing the nadir shows its
+//! outer face outside the rim as a band of that width, whose outer edge (the foot on the
+//! ground) is not the box's outline.
+struct DropBoxView {
+  cv::Point2d nadir_px;      //!< the point of the image straight below the camera [px]
+  double wall_parallax = 0;  //!< rim height over the camera's height above the ground [1]
 };
 
 //! One detected box.
@@ -117,10 +138,13 @@ class DropBoxFinder {
   explicit DropBoxFinder(DropBoxParams params);
 
   //! The best box in a bird's-eye image (CV_8UC3 RGB or CV_8UC1) at `px_per_m`, with an
-  //! optional CV_8UC1 mask of the same size (0: no source data). Deterministic. An empty
-  //! image gives nullopt; a wrong type, mask or px_per_m throws std::invalid_argument.
+  //! optional CV_8UC1 mask of the same size (0: no source data) and, if known, where the
+  //! camera was (without it, walls are taken as seen straight from above). Deterministic.
+  //! An empty image gives nullopt; a wrong type, mask, px_per_m or view throws
+  //! std::invalid_argument.
   std::optional<DropBoxCandidate> find(const cv::Mat& birds_eye, double px_per_m,
-                                       const cv::Mat& valid_mask = {});
+                                       const cv::Mat& valid_mask = {},
+                                       const std::optional<DropBoxView>& view = std::nullopt);
 
   const DropBoxParams& params() const { return params_; }
   //! Counters of the last find().
