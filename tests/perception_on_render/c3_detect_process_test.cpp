@@ -230,9 +230,10 @@ TEST(C3PerceptionGoals, ColoursDetectedWithoutConfusionOrFalsePositives) {
   EXPECT_LE(report["position_error_4m_m"]["max"].get<double>(), 0.05) << slurp(dir / "eval.txt");
   const json& box = report["drop_box"];
   ASSERT_GT(box["in_view"].get<int>(), 20);
-  EXPECT_GE(box["detected"].get<double>() / box["in_view"].get<double>(), 0.9)
+  // The drop-box goal: >= 95 % found from 8 m, every corner within 10 cm.
+  EXPECT_GE(box["detected"].get<double>() / box["in_view"].get<double>(), 0.95)
       << slurp(dir / "eval.txt");
-  EXPECT_LE(box["corner_error_median_m"].get<double>(), 0.1) << slurp(dir / "eval.txt");
+  EXPECT_LE(box["corner_error_max_m"].get<double>(), 0.1) << slurp(dir / "eval.txt");
   EXPECT_EQ(box["false"].get<int>(), 0);
   fs::remove_all(dir);
 }
