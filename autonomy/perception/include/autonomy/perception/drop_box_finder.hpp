@@ -7,7 +7,9 @@
 // image (support along all four sides), refined by least-squares line fits to
 // sub-pixel edge points and tested for rectangularity, aspect ratio and size.
 // The box colour is not assumed uniform: only edges are used, with their
-// orientation but not their polarity.
+// orientation but not their polarity. Given where the camera was (DropBoxView),
+// each side is then put on the rim rather than on the foot of its wall, which
+// appears nearer the nadir (docs/perception-challenge3.md, "Rim or foot").
 //
 // Image coordinates: u (column, +right), v (row, +down), pixel centres at
 // integers. "Counter-clockwise" means as the image is displayed (v down), i.e.
