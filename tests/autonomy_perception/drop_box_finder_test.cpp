@@ -519,15 +519,19 @@ void expect_found(const DropBoxParams& params, SceneSpec spec, int count, std::u
               tag.c_str(), found, count, accurate, worst_m, worst_yaw);
 }
 
+//! With `from_above`, as if seen from 8 m above the image's centre (DropBoxView): the
+//! size tests then allow the walls' outer faces.
 int count_detections(const DropBoxParams& params, SceneSpec spec, int count, std::uint64_t seed0,
-                     const std::string& tag) {
+                     const std::string& tag, bool from_above = false) {
   DropBoxFinder finder(params);
   int detections = 0;
   for (int i = 0; i < count; ++i) {
     const std::uint64_t seed = seed0 + static_cast<std::uint64_t>(i);
     spec.px_per_m = px_per_m_for(seed);
     const Scene sc = make_scene(spec, seed);
-    const std::optional<DropBoxCandidate> c = finder.find(sc.image, sc.px_per_m, sc.mask);
+    std::optional<DropBoxView> view;
+    if (from_above) view = DropBoxView{{spec.width / 2.0, spec.height / 2.0}, 0.036};
+    const std::optional<DropBoxCandidate> c = finder.find(sc.image, sc.px_per_m, sc.mask, view);
     if (c) {
       ++detections;
       ADD_FAILURE() << tag << " seed " << seed << ": false box at (" << c->centre_px.x << ", "
@@ -591,6 +595,9 @@ TEST(DropBoxFinder, NoFalsePositivesInClutter) {
   spec.markings = 3;
   EXPECT_EQ(
       count_detections(DropBoxParams{}, spec, 2 * scene_count(), base_seed() + 5000, "clutter"), 0);
+  EXPECT_EQ(count_detections(DropBoxParams{}, spec, scene_count(), base_seed() + 5000,
+                             "clutter_view", true),
+            0);
 }
 
 TEST(DropBoxFinder, PaintedLineGridIsNotABox) {
@@ -601,6 +608,9 @@ TEST(DropBoxFinder, PaintedLineGridIsNotABox) {
   spec.grid = true;
   spec.lines = 0;
   EXPECT_EQ(count_detections(DropBoxParams{}, spec, scene_count() / 2, base_seed() + 6000, "grid"),
+            0);
+  EXPECT_EQ(count_detections(DropBoxParams{}, spec, scene_count() / 2, base_seed() + 6000,
+                             "grid_view", true),
             0);
 }
 

@@ -130,8 +130,10 @@ struct Candidate {
 
 class Search {
  public:
-  Search(const DropBoxParams& p, const EdgeMaps& maps, DropBoxStats& stats)
-      : p_(p), maps_(maps), stats_(stats) {}
+  //! `view`: where the camera was, if known (it must outlive the search).
+  Search(const DropBoxParams& p, const EdgeMaps& maps, DropBoxStats& stats,
+         const std::optional<DropBoxView>& view)
+      : p_(p), maps_(maps), stats_(stats), view_(view) {}
 
   //! The line of a Hough segment from its own edge points [px].
   bool refine(const Line& seed, double length, Line& out) const {
@@ -364,10 +366,34 @@ class Search {
       l[i] = std::hypot(d.x, d.y);
     }
     const double a = 0.5 * (l[0] + l[2]), b = 0.5 * (l[1] + l[3]);
-    const double aspect = std::max(a, b) / std::min(a, b);
+    // Seen at an angle, a side facing the nadir may lie on its wall's foot, outside the
+    // rim by the face's width: the rim's extent along sides 0 and 2 is then up to the
+    // faces of sides 1 and 3 less (and conversely). The size and aspect tests pass if
+    // some extent in that range passes them (step 7 of the finder's documentation then
+    // tells which side is the rim).
+    std::array<double, 4> face{};
+    if (view_) {
+      const cv::Point2d mid = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+      for (int i = 0; i < 4; ++i) {
+        cv::Point2d n = perp(unit(c[(i + 1) % 4] - c[i]));
+        if (n.dot(mid - c[i]) > 0) n = -n;
+        face[i] = view_->wall_parallax * std::max(0.0, (view_->nadir_px - c[i]).dot(n));
+      }
+    }
+    const double fa = face[1] + face[3], fb = face[0] + face[2];
     const double expected = std::max(la, lb) / std::min(la, lb);
-    if (std::abs(a / la - 1) > p_.size_tolerance || std::abs(b / lb - 1) > p_.size_tolerance ||
-        std::abs(aspect / expected - 1) > p_.aspect_tolerance) {
+    bool size_ok = false;
+    constexpr int kSteps = 4;
+    for (int ia = 0; ia <= kSteps && !size_ok; ++ia) {
+      for (int ib = 0; ib <= kSteps && !size_ok; ++ib) {
+        const double a1 = a - fa * ia / kSteps, b1 = b - fb * ib / kSteps;
+        const double aspect = std::max(a1, b1) / std::min(a1, b1);
+        size_ok = std::abs(a1 / la - 1) <= p_.size_tolerance &&
+                  std::abs(b1 / lb - 1) <= p_.size_tolerance &&
+                  std::abs(aspect / expected - 1) <= p_.aspect_tolerance;
+      }
+    }
+    if (!size_ok) {
       ++stats_.rejected_size;
       return;
     }
@@ -612,6 +638,7 @@ class Search {
   const DropBoxParams& p_;
   const EdgeMaps& maps_;
   DropBoxStats& stats_;
+  const std::optional<DropBoxView>& view_;
   mutable Profile profile_;
   mutable std::vector<std::uint8_t> hit_;
   mutable std::vector<std::array<cv::Point2d, 4>> starts_;  // first corners of each rectangle
@@ -1058,7 +1085,7 @@ std::optional<DropBoxCandidate> DropBoxFinder::find(const cv::Mat& birds_eye, do
       std::max(p.size_x_m, p.size_y_m) / std::min(p.size_x_m, p.size_y_m) - 1 <= p.aspect_tolerance;
   const EdgeMaps maps(direction_, valid_, magnitude_,
                       static_cast<int>(std::lround(p.orientation_tolerance_deg)));
-  const Search search(p, maps, stats_);
+  const Search search(p, maps, stats_, view);
   std::vector<Candidate> candidates;
   std::unordered_set<std::uint64_t> seen;
   const double sx = p.size_x_m * px_per_m, sy = p.size_y_m * px_per_m;
