@@ -687,6 +687,23 @@ class Evaluation {
   // Every rectangle the finder verified, as it fits the truth (for --explain).
   std::vector<std::string> explain_box(const FrameSpec& s, const ap::DropBoxDetector& d) const {
     std::vector<std::string> out;
+    {
+      // Where the rim's centre is in the bird's-eye image (as if the height were true).
+      const Eigen::Vector3d rim(s.box->p_world_m.x(), s.box->p_world_m.y(),
+                                look_.drop_box_wall_height_m);
+      const Eigen::Vector3d rel = kGroundFromWorld * (rim - s.mav.p_world_m);
+      const ap::ScaledBirdsEye& v = d.view();
+      const Eigen::Vector2d uv = v.to_pixel(v.frame.from_ground_relative(rel), v.frame.height_m);
+      const ap::DropBoxStats& st = d.finder().stats();
+      char what[240];
+      std::snprintf(what, sizeof what,
+                    "truth centre at (%.0f, %.0f) px; %d segments, %d pairs, %d hypotheses, "
+                    "%d verified; rejected: support %d, fit %d, angle %d, size %d, extension %d",
+                    uv.x(), uv.y(), st.segments, st.pairs, st.hypotheses, st.verified,
+                    st.rejected_support, st.rejected_fit, st.rejected_angle, st.rejected_size,
+                    st.rejected_extension);
+      out.emplace_back(what);
+    }
     for (const ap::DropBoxCandidate& c : d.finder().verified()) {
       const auto rel = d.corners_rel_ground_m(c);
       std::array<Eigen::Vector2d, 4> got;
