@@ -83,6 +83,7 @@ struct Options {
   int jobs = 1;
   bool dataset = false;
   bool explain = false;
+  bool box_only = false;
   fs::path training_set;
   int training_images = 6;
 };
@@ -138,6 +139,8 @@ struct FrameResult {
   std::vector<std::string> false_positive_what;
   bool box_detected = false;
   double box_corner_error_m = 0, box_corner_mean_m = 0;
+  //! Per truth side (rim corner j to j + 1): the found side's mean distance outside it [m].
+  std::array<double, 4> box_side_out_m{};
   json answer;  // the detections as `detect` writes them
   std::vector<std::string> explanations;
   double detect_ms = 0;
@@ -245,6 +248,15 @@ class Evaluation {
       const auto t0 = std::chrono::steady_clock::now();
       if (s.kind == Kind::box) {
         const auto d = box_->detect(rgb, q, h);
+        if (e_.opt_.explain && s.box && s.box->in_view) {
+          r.explanations = e_.explain_box(s, *box_);
+          // The bird's-eye image the finder searched, for a look at the worst frames.
+          char name[64];
+          std::snprintf(name, sizeof name, "box_view_%05d.png", s.index);
+          cv::Mat bgr;
+          cv::cvtColor(box_->view().image, bgr, cv::COLOR_RGB2BGR);
+          cv::imwrite((e_.opt_.out / name).string(), bgr);
+        }
         r.answer = json::array();
         if (d) {
           r.answer.push_back(e_.box_answer(*d));
@@ -636,10 +648,15 @@ class Evaluation {
                                      std::max(0.1, cam.p_world_m.z() - o.p_top_world_m.z());
   }
 
-  void score_box(const FrameSpec& s, const ap::DropBoxDetection& d, FrameResult& r) const {
-    std::array<Eigen::Vector2d, 4> got;
-    for (int i = 0; i < 4; ++i) got[i] = world_xy(s, d.corners_rel_ground_m[i]);
-    double best_max = 1e9, best_mean = 1e9;
+  // How four found corners (world x, y) fit the box: the worst and mean corner errors [m]
+  // and where each found side lies across its truth side (rim corner j to j + 1; +: outside
+  // the box), to tell a bias (an edge beside the rim) from noise.
+  struct BoxFit {
+    double worst_m = 1e9, mean_m = 1e9;
+    std::array<double, 4> side_out_m{};
+  };
+  BoxFit fit_box(const FrameSpec& s, const std::array<Eigen::Vector2d, 4>& got) const {
+    BoxFit f;
     // Any corner may be first, in either direction.
     for (int shift = 0; shift < 4; ++shift)
       for (int dir : {1, -1}) {
@@ -650,11 +667,66 @@ class Evaluation {
           worst = std::max(worst, e);
           sum += e;
         }
-        if (worst < best_max) {
-          best_max = worst;
-          best_mean = sum / 4;
+        if (worst >= f.worst_m) continue;
+        f.worst_m = worst;
+        f.mean_m = sum / 4;
+        for (int i = 0; i < 4; ++i) {
+          const int j = ((shift + dir * i) % 4 + 4) % 4, k = ((j + dir) % 4 + 4) % 4;
+          const Eigen::Vector2d a = s.box->rim_world_m[j].head<2>(),
+                                b = s.box->rim_world_m[k].head<2>();
+          const Eigen::Vector2d t = (b - a).normalized();
+          Eigen::Vector2d n(-t.y(), t.x());
+          if (n.dot(s.box->p_world_m - a) > 0) n = -n;
+          f.side_out_m[static_cast<std::size_t>(dir == 1 ? j : k)] =
+              0.5 * ((got[i] - a).dot(n) + (got[(i + 1) % 4] - a).dot(n));
         }
       }
+    return f;
+  }
+
+  // Every rectangle the finder verified, as it fits the truth (for --explain).
+  std::vector<std::string> explain_box(const FrameSpec& s, const ap::DropBoxDetector& d) const {
+    std::vector<std::string> out;
+    {
+      // Where the rim's centre is in the bird's-eye image (as if the height were true).
+      const Eigen::Vector3d rim(s.box->p_world_m.x(), s.box->p_world_m.y(),
+                                look_.drop_box_wall_height_m);
+      const Eigen::Vector3d rel = kGroundFromWorld * (rim - s.mav.p_world_m);
+      const ap::ScaledBirdsEye& v = d.view();
+      const Eigen::Vector2d uv = v.to_pixel(v.frame.from_ground_relative(rel), v.frame.height_m);
+      const ap::DropBoxStats& st = d.finder().stats();
+      char what[240];
+      std::snprintf(what, sizeof what,
+                    "truth centre at (%.0f, %.0f) px; %d segments, %d pairs, %d hypotheses, "
+                    "%d verified; rejected: support %d, fit %d, angle %d, size %d, extension %d",
+                    uv.x(), uv.y(), st.segments, st.pairs, st.hypotheses, st.verified,
+                    st.rejected_support, st.rejected_fit, st.rejected_angle, st.rejected_size,
+                    st.rejected_extension);
+      out.emplace_back(what);
+    }
+    for (const ap::DropBoxCandidate& c : d.finder().verified()) {
+      const auto rel = d.corners_rel_ground_m(c);
+      std::array<Eigen::Vector2d, 4> got;
+      for (int i = 0; i < 4; ++i) got[i] = world_xy(s, rel[i]);
+      const BoxFit f = fit_box(s, got);
+      char what[200];
+      std::snprintf(
+          what, sizeof what,
+          "verified score %.2f at (%.0f, %.0f) px: corner error %.3f m, sides out %+.3f %+.3f "
+          "%+.3f %+.3f m",
+          c.score, c.centre_px.x, c.centre_px.y, f.worst_m, f.side_out_m[0], f.side_out_m[1],
+          f.side_out_m[2], f.side_out_m[3]);
+      out.emplace_back(what);
+    }
+    return out;
+  }
+
+  void score_box(const FrameSpec& s, const ap::DropBoxDetection& d, FrameResult& r) const {
+    std::array<Eigen::Vector2d, 4> got;
+    for (int i = 0; i < 4; ++i) got[i] = world_xy(s, d.corners_rel_ground_m[i]);
+    const BoxFit f = fit_box(s, got);
+    const double best_max = f.worst_m, best_mean = f.mean_m;
+    r.box_side_out_m = f.side_out_m;
     // A box found where there is none is a false positive, not a detection.
     if (best_max > 0.5 * std::min(s.box->size_x_m, s.box->size_y_m)) {
       ++r.false_positives;
@@ -755,6 +827,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.seed, "seed of the frame set")->capture_default_str();
   app.add_option("-j,--jobs", o.jobs, "worker threads")->capture_default_str();
   app.add_flag("--explain", o.explain, "list why the detector refused blobs in frames with a miss");
+  app.add_flag("--box-only", o.box_only,
+               "evaluate only the box frames of the set (the same frames as in a whole run)");
   app.add_flag("--dataset", o.dataset, "write the frames, detect requests and in-process answers");
   app.add_option("--training-set", o.training_set,
                  "write marked training frames to this folder and stop");
@@ -765,7 +839,9 @@ int main(int argc, char** argv) {
     if (!o.training_set.empty()) return write_training_set(e);
     fs::create_directories(o.out);
     if (o.dataset) fs::create_directories(o.out / "frames");
-    const std::vector<FrameSpec> specs = e.draw_specs(o.seed, false);
+    std::vector<FrameSpec> specs = e.draw_specs(o.seed, false);
+    // The same box frames as in a whole run (one random stream draws all kinds), alone.
+    if (o.box_only) std::erase_if(specs, [](const FrameSpec& s) { return s.kind != Kind::box; });
     std::vector<FrameResult> results(specs.size());
     std::vector<FrameSpec> scored(specs);
     std::vector<std::unique_ptr<Evaluation::Worker>> workers(
@@ -782,7 +858,8 @@ int main(int argc, char** argv) {
           scored[static_cast<std::size_t>(i)], o.dataset ? &image : nullptr);
       if (o.dataset) {
         char name[64];
-        std::snprintf(name, sizeof name, "frames/%05d.png", i);
+        std::snprintf(name, sizeof name, "frames/%05d.png",
+                      scored[static_cast<std::size_t>(i)].index);
         cv::Mat bgr;
         cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
         cv::imwrite((o.out / name).string(), bgr);
@@ -799,7 +876,7 @@ int main(int argc, char** argv) {
         per_colour;  // colour -> height -> (hit, n)
     std::map<std::string, int> confusions;
     std::vector<double> errors_4m, errors_all, box_errors, detect_ms_full;
-    int free_fp = 0, object_fp = 0, box_found = 0, box_n = 0, box_fp = 0;
+    int free_fp = 0, object_fp = 0, box_found = 0, box_n = 0, box_fp = 0, free_n = 0;
     std::vector<std::string> fp_examples, miss_examples;
     std::ofstream frames_log(o.out / "frames.jsonl");
     std::ofstream requests, answers;
@@ -829,6 +906,20 @@ int main(int argc, char** argv) {
                 << '\n';
       }
       for (const auto& c : r.confusions) ++confusions[c];
+      if (s.kind == Kind::box && s.box) {
+        const Eigen::Vector2d off = s.box->p_world_m - s.mav.p_world_m.head<2>();
+        line["box"] = {{"in_view", s.box->in_view},
+                       {"detected", r.box_detected},
+                       {"corner_error_m", r.box_corner_error_m},
+                       {"side_out_m", r.box_side_out_m},
+                       {"yaw_deg", s.box->yaw_rad / kDeg},
+                       {"from_nadir_m", {off.x(), off.y()}},
+                       {"height_error_m", s.height_error_m},
+                       {"wall_colour", s.box->wall_colour},
+                       {"floor_colour", s.box->floor_colour},
+                       {"sun_world", {s.sun_world.x(), s.sun_world.y(), s.sun_world.z()}}};
+        if (!r.explanations.empty()) line["box"]["explanations"] = r.explanations;
+      }
       if (s.kind == Kind::box) {
         if (s.box && s.box->in_view) {
           ++box_n;
@@ -840,6 +931,7 @@ int main(int argc, char** argv) {
         box_fp += r.false_positives;
       } else {
         (s.kind == Kind::free ? free_fp : object_fp) += r.false_positives;
+        free_n += s.kind == Kind::free;
         for (const auto& w : r.false_positive_what)
           if (fp_examples.size() < 20) fp_examples.push_back(std::to_string(s.index) + ": " + w);
         const int hbin = static_cast<int>(std::lround(s.height_m));
@@ -895,10 +987,10 @@ int main(int argc, char** argv) {
     report["confusions"] = confusions;
     std::printf(
         "False positives: %d in %d object-free frames (%.1f per 1000), %d in object frames\n",
-        free_fp, o.free_frames, o.free_frames ? 1000.0 * free_fp / o.free_frames : 0.0, object_fp);
+        free_fp, free_n, free_n ? 1000.0 * free_fp / free_n : 0.0, object_fp);
     for (const auto& w : fp_examples) std::printf("  %s\n", w.c_str());
     report["false_positives_free"] = free_fp;
-    report["free_frames"] = o.free_frames;
+    report["free_frames"] = free_n;
     report["false_positives_object_frames"] = object_fp;
     std::printf(
         "Position error of disks on the ground at 4 m: median %.3f m, p95 %.3f m, max %.3f m "
@@ -918,6 +1010,7 @@ int main(int argc, char** argv) {
         {"in_view", box_n},
         {"false", box_fp},
         {"corner_error_median_m", quantile(box_errors, 0.5)},
+        {"corner_error_p95_m", box_errors.empty() ? 0.0 : quantile(box_errors, 0.95)},
         {"corner_error_max_m", box_errors.empty() ? 0.0 : quantile(box_errors, 1.0)}};
     std::printf("Detector wall time per object frame (with %d jobs): median %.1f ms\n", o.jobs,
                 quantile(detect_ms_full, 0.5));
