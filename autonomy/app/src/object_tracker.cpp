@@ -94,36 +94,44 @@ void ObjectTracker::process(const camera_source::CameraFrame& frame, double heig
                     static_cast<std::size_t>(frame.stride));
   const double height_m = nav->p_world_m.z() + height_offset_m;
   const Eigen::Matrix3d R = R_world_ground();
-  const Eigen::Vector3d p_body = nav->p_world_m;
+  Eigen::Vector3d p_body = nav->p_world_m;
+  if (offset_field_at_) p_body.head<2>() -= offset_field_at_(stamp_s);
   const auto to_world = [&](const Eigen::Vector3d& p_rel_ground_m) {
     const Eigen::Vector3d p = p_body + R * p_rel_ground_m;
     return std::array<double, 2>{p.x(), p.y()};
   };
-  Detectors& d = detectors_for(scale);
-  using Mode = missions::PerceptionRequest::Mode;
-  const int colour = objects_config_.colours.index_of(request_.colour);
-  if (request_.mode == Mode::all_colours || request_.mode == Mode::track_colour) {
-    if (request_.mode == Mode::track_colour && colour >= 0) {
-      const Eigen::Vector3d p_obj(request_.p_world_m[0], request_.p_world_m[1],
-                                  p_body.z() - height_m);
-      d.objects.track(colour, R.transpose() * (p_obj - p_body));
-    } else {
-      d.objects.stop_tracking();
+  try {
+    Detectors& d = detectors_for(scale);
+    using Mode = missions::PerceptionRequest::Mode;
+    const int colour = objects_config_.colours.index_of(request_.colour);
+    if (request_.mode == Mode::all_colours || request_.mode == Mode::track_colour) {
+      if (request_.mode == Mode::track_colour && colour >= 0) {
+        const Eigen::Vector3d p_obj(request_.p_world_m[0], request_.p_world_m[1],
+                                    p_body.z() - height_m);
+        d.objects.track(colour, R.transpose() * (p_obj - p_body));
+      } else {
+        d.objects.stop_tracking();
+      }
+      for (const auto& o : d.objects.detect(rgb, nav->q_ned_frd, height_m).detections) {
+        out.objects.push_back({stamp_s, o.colour, o.kind == perception::ObjectKind::disk,
+                               to_world(o.p_rel_ground_m), o.score});
+        ++stats_.sightings;
+      }
+    } else if (request_.mode == Mode::drop_box) {
+      if (const auto box = d.drop_box.detect(rgb, nav->q_ned_frd, height_m)) {
+        out.drop_box_world_m = to_world(box->p_rel_ground_m);
+        ++stats_.boxes;
+      }
     }
-    for (const auto& o : d.objects.detect(rgb, nav->q_ned_frd, height_m).detections) {
-      out.objects.push_back({stamp_s, o.colour, o.kind == perception::ObjectKind::disk,
-                             to_world(o.p_rel_ground_m), o.score});
-      ++stats_.sightings;
+    if (request_.attached_check && colour >= 0) {
+      out.attached = d.objects.attached(rgb, colour).attached;
+      ++(*out.attached ? stats_.attached_yes : stats_.attached_no);
     }
-  } else if (request_.mode == Mode::drop_box) {
-    if (const auto box = d.drop_box.detect(rgb, nav->q_ned_frd, height_m)) {
-      out.drop_box_world_m = to_world(box->p_rel_ground_m);
-      ++stats_.boxes;
-    }
-  }
-  if (request_.attached_check && colour >= 0) {
-    out.attached = d.objects.attached(rgb, colour).attached;
-    ++(*out.attached ? stats_.attached_yes : stats_.attached_no);
+  } catch (const std::exception& e) {
+    // A detector refusing a frame (an OpenCV assertion on an odd window) costs the frame,
+    // never the flight: counted, the next frame goes on.
+    ++stats_.frames_failed;
+    last_error_ = e.what();
   }
 }
 
@@ -131,11 +139,11 @@ std::string ObjectTracker::summary() const {
   char line[256];
   std::snprintf(line, sizeof line,
                 "objects: frames %ld (bad %ld, no state %ld, skipped %ld), processed %ld, "
-                "sightings %ld, boxes %ld, attached %ld/%ld",
+                "sightings %ld, boxes %ld, attached %ld/%ld, failed %ld",
                 stats_.frames, stats_.frames_bad, stats_.frames_no_state, stats_.frames_skipped,
                 stats_.processed, stats_.sightings, stats_.boxes, stats_.attached_yes,
-                stats_.attached_yes + stats_.attached_no);
-  return line;
+                stats_.attached_yes + stats_.attached_no, stats_.frames_failed);
+  return stats_.frames_failed ? line + std::string(" (last: ") + last_error_ + ")" : line;
 }
 
 }  // namespace autonomy::app

@@ -29,8 +29,10 @@ std::vector<cv::Rect> colour_regions(const cv::Mat& likelihood, std::uint8_t see
   // A reduced mask keeps the connected components cheap; a blob is never smaller than
   // a few such cells at the scale the transform chooses.
   cv::Mat small, mask, labels, stats, centroids;
-  const double reduce = 1.0 / cell_px;
-  cv::resize(likelihood, small, cv::Size(), reduce, reduce, cv::INTER_AREA);
+  // At least one cell: a tracking window can be smaller than a cell at a coarse scale.
+  const cv::Size cells(std::max(1, likelihood.cols / cell_px),
+                       std::max(1, likelihood.rows / cell_px));
+  cv::resize(likelihood, small, cells, 0, 0, cv::INTER_AREA);
   cv::threshold(small, mask, seed * 0.5, 255, cv::THRESH_BINARY);
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   std::vector<cv::Rect> rects;
@@ -204,8 +206,9 @@ void ObjectDetector::search_colour(int colour_index, const cv::Mat& likelihood,
     result.roi_pixels += roi.area();
     // Regions larger than the object could be are refused anyway; MSER not listing their
     // pixels saves most of its output work on large coloured markings.
-    mser_->setMaxArea(static_cast<int>(
-        std::ceil(shape_of(colour_index).max_area_ratio * nominal_area_px(colour_index))) + 1);
+    mser_->setMaxArea(static_cast<int>(std::ceil(shape_of(colour_index).max_area_ratio *
+                                                 nominal_area_px(colour_index))) +
+                      1);
     mser_->detectRegions(part, regions, boxes);
     result.mser_regions += static_cast<int>(regions.size());
     std::vector<cv::Rect> judged;

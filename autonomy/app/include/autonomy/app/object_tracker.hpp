@@ -16,6 +16,7 @@
 // counted as skipped, never queued behind a slow detector.
 #include <Eigen/Geometry>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,8 +37,9 @@ struct ObjectTrackerStats {
   long frames_no_state = 0;  //!< no broadcast near the stamp
   long frames_skipped = 0;   //!< asynchronous: a newer frame came in the same step
   long processed = 0;
-  long sightings = 0;  //!< objects reported
-  long boxes = 0;      //!< drop boxes reported
+  long frames_failed = 0;  //!< a detector threw on the frame (counted, survived)
+  long sightings = 0;      //!< objects reported
+  long boxes = 0;          //!< drop boxes reported
   long attached_yes = 0, attached_no = 0;
 };
 
@@ -58,6 +60,11 @@ class ObjectTracker {
   ~ObjectTracker();
 
   void add_navigation(const NavigationSample& sample) { history_.add(sample); }
+  //! The GNSS correction in effect at a time (subtracted from the broadcast's positions,
+  //! as the mission's own position is corrected); none: no correction.
+  void set_position_correction(std::function<Eigen::Vector2d(double t_s)> offset_field_at) {
+    offset_field_at_ = std::move(offset_field_at);
+  }
   //! What the mission wants from the next frames.
   void set_request(const missions::PerceptionRequest& request) { request_ = request; }
   //! Reads the stream and processes frames up to `t_s`; `height_offset_m` turns the
@@ -87,6 +94,8 @@ class ObjectTracker {
   std::unique_ptr<Detectors> detectors_;
   std::deque<camera_source::CameraFrame> pending_;
   ObjectTrackerStats stats_;
+  std::string last_error_;
+  std::function<Eigen::Vector2d(double)> offset_field_at_;
 };
 
 }  // namespace autonomy::app
