@@ -9,6 +9,7 @@ arena:
   sector_max_world_m: {value: [45.0, 30.0], unit: m, description: north-east corner of that area}
   drop_zone_centre_world_m: {value: [0.0, -24.0], unit: m, description: "centre of the drop zone: the middle of the arena's south side, reachable from every sector (as models/arenas/c3_treasure_hunt.yaml; assumed)"}
   drop_zone_half_size_m: {value: 2.0, unit: m, min: 0.5, max: 20.0, description: "half side of the square drop zone (4 m x 4 m, as the arenas; assumed)"}
+  start_zone_centre_world_m: {value: [-38.0, -23.0], unit: m, description: "centre of the 10 m start zone, where the MAV lands at the end (as models/arenas/c3_treasure_hunt.yaml; assumed). Not the take-off position: that is known only before the base station's corrections arrive"}
   wait_point_world_m: {value: [0.0, -18.0], unit: m, description: "where a MAV waits while the zone is occupied, and the side it leaves it by (outside the zone, towards the arena's middle)"}
 flight:
   takeoff_height_m: {value: 1.5, unit: m, min: 0.3, max: 10.0, description: the take-off climbs vertically to this height before anything else}
@@ -50,7 +51,10 @@ delivery:
   drop_height_above_rim_m: {value: 1.0, unit: m, min: 0.2, max: 10.0, description: "release this high above the box's rim, or above the ground without the box (paper: 1 m)"}
   box_rim_height_m: {value: 0.3, unit: m, min: 0.0, max: 3.0, description: "the box's walls (models/autonomy/drop_box.yaml's rim)"}
   drop_align_m: {value: 0.25, unit: m, min: 0.01, max: 5.0, description: released when the body is this close over the target horizontally (the box is 1 m)}
+  release_max_speed_m_s: {value: 0.3, unit: m/s, min: 0.01, max: 10.0, description: "and moving slower than this: a disk released while the MAV moves keeps its speed (0.35 s of fall from 1 m)"}
+  box_servo_gain: {value: 0.3, unit: "1", min: 0.0, max: 1.0, description: "over the box, each new detection moves the target by this fraction of its difference (visual servoing: the GNSS error changes between the search at 8 m and the release)"}
   release_s: {value: 1.0, unit: s, min: 0.0, max: 30.0, description: the magnet is off this long before the MAV leaves}
+  drop_zone_ignore_margin_m: {value: 1.0, unit: m, min: 0.0, max: 20.0, description: "disks seen inside the drop zone or this close around it are not picked: they were delivered, or fell on the way in"}
   wait_timeout_s: {value: 60.0, unit: s, min: 1.0, max: 1200.0, description: "waiting in front of an occupied zone this long: safe delivery just inside its border"}
   safe_delivery_inset_m: {value: 0.5, unit: m, min: 0.0, max: 10.0, description: the safe delivery releases this far inside the zone's border}
 objects:

@@ -59,6 +59,8 @@ struct HuntOptions {
   bool box_visible = true;
   bool magnet_never_holds = false;
   double battery_drain_per_s = 0;
+  // A red marking the detector takes for a disk from 4 m, but not in tracking mode.
+  std::optional<std::array<double, 2>> phantom_red;
   bool drop_zone_occupied_until_s = false;
 };
 
@@ -135,9 +137,13 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
         in.objects.push_back({t, d.colour, true, {d.p[0] + noise(rng), d.p[1] + noise(rng)}, 0.9});
       }
     }
-    if (perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible && in_view(box_world) &&
-        mav.p[2] > 2.0)
-      in.drop_box_world_m = std::array<double, 2>{box_world[0] + noise(rng), box_world[1] + noise(rng)};
+    if (opt.phantom_red && perception.mode == PerceptionRequest::Mode::all_colours &&
+        mav.p[2] > 1.0 && in_view(*opt.phantom_red))
+      in.objects.push_back({t, "red", true, *opt.phantom_red, 0.6});
+    if (perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible &&
+        in_view(box_world) && mav.p[2] > 2.0)
+      in.drop_box_world_m =
+          std::array<double, 2>{box_world[0] + noise(rng), box_world[1] + noise(rng)};
     const bool holding =
         std::any_of(h.disks.begin(), h.disks.end(), [](auto& d) { return d.held; });
     if (perception.attached_check) in.attached = holding;
@@ -197,7 +203,8 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
         if (!magnet_on || weak) {
           weak_dropped = weak_dropped || weak;
           d.held = false;
-          d.in_box = std::fabs(d.p[0] - box_world[0]) < 0.5 && std::fabs(d.p[1] - box_world[1]) < 0.5;
+          d.in_box =
+              std::fabs(d.p[0] - box_world[0]) < 0.5 && std::fabs(d.p[1] - box_world[1]) < 0.5;
           d.in_zone =
               !d.in_box &&
               std::fabs(d.p[0] - p.drop_zone_centre_world_m[0]) <= p.drop_zone_half_size_m &&
@@ -349,6 +356,15 @@ TEST(TreasureHunt, AnUnpickableDiskIsTriedTwiceThenSkipped) {
   EXPECT_EQ(h.count("pick_failed not_attached"), 2);
   EXPECT_TRUE(h.has("pick_failed not_attached #1 (skipped)"));
   EXPECT_FALSE(h.has("picked"));
+}
+
+TEST(TreasureHunt, AFalseDetectionIsDroppedWhenTrackingDoesNotSeeIt) {
+  HuntOptions o;
+  o.phantom_red = std::array<double, 2>{-34.0, -24.0};  // near the start, seen first
+  const Hunt h = hunt({{"blue", {-30, -22}}}, 400, o);
+  EXPECT_EQ(h.count("not_confirmed"), 1);  // once: it leaves the list
+  EXPECT_FALSE(h.has("pick_failed"));      // nothing was tried on it
+  EXPECT_EQ(h.in_box(), 1);
 }
 
 TEST(TreasureHunt, WithoutTheBoxTheDiskGoesToTheZoneCentre) {

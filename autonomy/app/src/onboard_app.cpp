@@ -87,7 +87,11 @@ OnboardApp::OnboardApp(AutonomyConfig config)
         drivers::PayloadNodeDriverConfig::load(
             ParameterNode::load_file(config_.models_dir / "devices/payload_node.yaml"),
             *config_.payload_bus),
-        [](const firmware_bridge::payload::Status&) {});
+        [this](const firmware_bridge::payload::Status& st) {
+          // Every status for the treasure hunt's laser height: the newest one alone can
+          // miss the LIDAR's samples (fresh in every other status at 100 Hz).
+          if (hunt_) payload_statuses_.push_back(st);
+        });
     payload_->set_magnet(false);
     payload_->attach(loop_);
   }
@@ -134,6 +138,8 @@ void OnboardApp::make_treasure_hunt() {
       NavigationHistory(tracker_params.history_s, tracker_params.nearest_sample_s),
       config_.perception_synchronous);
   ObjectTracker* raw = objects.get();
+  if (correction_)
+    raw->set_position_correction([this](double t_s) { return correction_->offset_field_at(t_s); });
   clock_port_.serve_while_waiting([raw] { return raw->wait_fds(); }, [raw] { raw->read_frames(); });
   hunt_ = std::make_unique<TreasureHuntRunner>(
       missions::TreasureHuntParams::load_file(models / "autonomy/treasure_hunt_mission.yaml"),
@@ -325,6 +331,8 @@ void OnboardApp::hunt_step(const DueStep& step, FcState s) {
   TreasureHuntStepInputs in;
   in.has_authority = driver_.has_authority();
   in.payload = payload_->last_status();
+  in.statuses.swap(payload_statuses_);
+  payload_statuses_.clear();
   in.payload_alive = payload_->receiving(transport::Clock::now());
   const auto& b = *driver_.latest();
   if (b.data.has(dji::BroadcastItem::battery)) in.battery_fraction = b.data.battery_pct / 100.0;

@@ -14,18 +14,18 @@ TreasureHuntRunner::TreasureHuntRunner(missions::TreasureHuntParams mission,
       body_height_on_feet_m_(body_height_on_feet_m) {}
 
 void TreasureHuntRunner::update_height(const FcState& s, const TreasureHuntStepInputs& in) {
-  // Each status once: the node repeats the last range between LIDAR samples.
-  if (!in.payload || !in.payload->lidar_fresh || in.payload->sequence == last_payload_sequence_)
-    return;
-  last_payload_sequence_ = in.payload->sequence;
-  estimation::LaserRange m;
-  m.stamp_s = s.t_s;
-  m.range_m = in.payload->lidar_distance_cm / 100.0;
-  m.valid_return = in.payload->lidar_status == firmware_bridge::payload::LidarStatus::kOk;
-  m.baro_height_m = s.mav.p_world_m[2];
-  m.q_body_to_ned_wxyz = {in.q_ned_frd.w(), in.q_ned_frd.x(), in.q_ned_frd.y(), in.q_ned_frd.z()};
-  m.commanded_climb_m_s = in.commanded_climb_m_s;
-  laser_.update(m);
+  // The statuses carrying a new LIDAR sample (the node repeats the last range between).
+  for (const firmware_bridge::payload::Status& st : in.statuses) {
+    if (!st.lidar_fresh) continue;
+    estimation::LaserRange m;
+    m.stamp_s = s.t_s;  // within one control period of the sample
+    m.range_m = st.lidar_distance_cm / 100.0;
+    m.valid_return = st.lidar_status == firmware_bridge::payload::LidarStatus::kOk;
+    m.baro_height_m = s.mav.p_world_m[2];
+    m.q_body_to_ned_wxyz = {in.q_ned_frd.w(), in.q_ned_frd.x(), in.q_ned_frd.y(), in.q_ned_frd.z()};
+    m.commanded_climb_m_s = in.commanded_climb_m_s;
+    laser_.update(m);
+  }
 }
 
 missions::TreasureHuntOutputs TreasureHuntRunner::step(FcState& s,

@@ -81,6 +81,10 @@ bool ObjectList::failed_pick(int id) {
   return o->status == ObjectStatus::skipped;
 }
 
+void ObjectList::not_found(int id) {
+  if (KnownObject* o = find(id)) o->status = ObjectStatus::skipped;
+}
+
 void ObjectList::delivered(int id) {
   if (KnownObject* o = find(id)) o->status = ObjectStatus::delivered;
 }

@@ -116,6 +116,8 @@ bool TreasureHuntMission::carrying_state() const {
 
 void TreasureHuntMission::note_sightings(const TreasureHuntInputs& in) {
   for (const ObjectSighting& s : in.objects) {
+    // What lies in the drop zone has been delivered (or fell there): not to be picked.
+    if (inside_drop_zone(s.p_world_m, -p_.drop_zone_ignore_margin_m)) continue;
     const int id = objects_.add(s);
     if (target_id_ && id == *target_id_)
       last_target_seen_s_ = std::max(last_target_seen_s_, s.stamp_s);
@@ -225,7 +227,12 @@ void TreasureHuntMission::confirm(const TreasureHuntInputs& in, TreasureHuntOutp
     aligned_since_s_ = in.base.t_s;
     enter(State::sink, in.base.t_s, out);
   } else if (in.base.t_s - entered_s_ > p_.confirm_timeout_s) {
-    pick_failed(in, out, "not_confirmed");
+    // Hovering over where it was, the colour is not there: a false detection, or a
+    // moving disk gone on. Nothing was tried: the object leaves the list, no retry.
+    out.base.events.push_back("not_confirmed #" + std::to_string(*target_id_));
+    objects_.not_found(*target_id_);
+    target_id_.reset();
+    decide_next(in, out);
   }
 }
 
@@ -372,7 +379,8 @@ void TreasureHuntMission::release_over(const TreasureHuntInputs& in, TreasureHun
   const double t = in.base.t_s;
   fly_to(p, release_height_m, planning::OperationMode::kPicking, out);
   out.magnet_on = !released_;
-  if (!released_ && distance_to(in, p) < p_.drop_align_m &&
+  const double speed = std::hypot(in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]);
+  if (!released_ && distance_to(in, p) < p_.drop_align_m && speed < p_.release_max_speed_m_s &&
       std::fabs(in.base.mav.p_world_m[2] - release_height_m) < 0.3) {
     released_ = true;
     released_s_ = t;
@@ -399,8 +407,9 @@ void TreasureHuntMission::leave_drop_zone(const TreasureHuntInputs& in, Treasure
 
 void TreasureHuntMission::return_home(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
   out.magnet_on = holding_;
-  fly_to(home_world_m_, p_.exploration_height_m, planning::OperationMode::kNormal, out);
-  if (distance_to(in, home_world_m_) < p_.home_arrival_radius_m) {
+  fly_to(p_.start_zone_centre_world_m, p_.exploration_height_m, planning::OperationMode::kNormal,
+         out);
+  if (distance_to(in, p_.start_zone_centre_world_m) < p_.home_arrival_radius_m) {
     out.base.request = FcRequest::land;
     enter(State::land_at_home, in.base.t_s, out);
   }
@@ -415,10 +424,6 @@ TreasureHuntOutputs TreasureHuntMission::step(const TreasureHuntInputs& in) {
   const double t = in.base.t_s;
   switch (state_) {
     case State::wait_for_control:
-      if (!have_home_) {
-        home_world_m_ = {in.base.mav.p_world_m[0], in.base.mav.p_world_m[1]};
-        have_home_ = true;
-      }
       if (in.base.has_authority) {
         enter(State::take_off, t, out);
       } else {
@@ -456,6 +461,11 @@ TreasureHuntOutputs TreasureHuntMission::step(const TreasureHuntInputs& in) {
       search_drop_box(in, out);
       break;
     case State::drop_over_box:
+      // Visual servoing: the newest detections, not the position found from 8 m, whose
+      // GNSS error has moved on since (the paper's egocentric argument, Sec. 6.2).
+      if (in.drop_box_world_m && !released_)
+        for (int i = 0; i < 2; ++i)
+          box_world_m_[i] += p_.box_servo_gain * ((*in.drop_box_world_m)[i] - box_world_m_[i]);
       release_over(in, out, box_world_m_, p_.box_rim_height_m + p_.drop_height_above_rim_m);
       break;
     case State::drop_at_centre:

@@ -24,6 +24,7 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.drop_zone_centre_world_m = point(a, "drop_zone_centre_world_m");
   p.drop_zone_half_size_m = a.number("drop_zone_half_size_m");
   p.wait_point_world_m = point(a, "wait_point_world_m");
+  p.start_zone_centre_world_m = point(a, "start_zone_centre_world_m");
 
   const auto f = root.child("flight");
   p.takeoff_height_m = f.number("takeoff_height_m");
@@ -68,7 +69,10 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.box_rim_height_m = d.number("box_rim_height_m");
   p.drop_align_m = d.number("drop_align_m");
   p.release_s = d.number("release_s");
+  p.release_max_speed_m_s = d.number("release_max_speed_m_s");
+  p.box_servo_gain = d.number("box_servo_gain");
   p.wait_timeout_s = d.number("wait_timeout_s");
+  p.drop_zone_ignore_margin_m = d.number("drop_zone_ignore_margin_m");
   p.safe_delivery_inset_m = d.number("safe_delivery_inset_m", 0.0, p.drop_zone_half_size_m);
 
   const auto o = root.child("objects");

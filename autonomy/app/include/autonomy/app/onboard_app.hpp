@@ -87,9 +87,10 @@ class OnboardApp {
   missions::LandingMission mission_;
   firmware_bridge::transport::EventLoop loop_;
   std::unique_ptr<drivers::FootSwitchDriver> feet_;
-  std::unique_ptr<drivers::PayloadNodeDriver> payload_;  // none without `payload_node:`
-  std::unique_ptr<TargetTracker> tracker_;               // none without cameras
-  std::unique_ptr<TreasureHuntRunner> hunt_;             // mission: treasure_hunt
+  std::unique_ptr<drivers::PayloadNodeDriver> payload_;             // none without `payload_node:`
+  std::unique_ptr<TargetTracker> tracker_;                          // none without cameras
+  std::unique_ptr<TreasureHuntRunner> hunt_;                        // mission: treasure_hunt
+  std::vector<firmware_bridge::payload::Status> payload_statuses_;  // since the last step
   std::optional<missions::TargetEstimate> last_target_;
   std::optional<firmware_bridge::transport::UdpEndpoint> downlink_;
   std::optional<firmware_bridge::transport::UdpAddress> downlink_to_;

@@ -7,6 +7,7 @@
 // replaced by the laser-corrected height above the ground, which the MPC then uses.
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "autonomy/app/fc_state.hpp"
 #include "autonomy/app/object_tracker.hpp"
@@ -18,9 +19,10 @@ namespace autonomy::app {
 
 struct TreasureHuntStepInputs {
   bool has_authority = false;
-  std::optional<firmware_bridge::payload::Status> payload;        //!< newest status, if any
-  bool payload_alive = false;                                     //!< status within its timeout
-  std::optional<double> battery_fraction;                         //!< from the broadcast
+  std::optional<firmware_bridge::payload::Status> payload;  //!< newest status, if any
+  std::vector<firmware_bridge::payload::Status> statuses;   //!< every status since the last step
+  bool payload_alive = false;                               //!< status within its timeout
+  std::optional<double> battery_fraction;                   //!< from the broadcast
   Eigen::Quaterniond q_ned_frd = Eigen::Quaterniond::Identity();  //!< attitude now
   double commanded_climb_m_s = 0;                                 //!< last movement command
 };
@@ -43,7 +45,6 @@ class TreasureHuntRunner {
   estimation::LaserHeightCorrection laser_;
   std::unique_ptr<ObjectTracker> objects_;
   double body_height_on_feet_m_;
-  std::optional<std::uint8_t> last_payload_sequence_;
 };
 
 }  // namespace autonomy::app

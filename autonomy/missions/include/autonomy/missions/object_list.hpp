@@ -64,6 +64,8 @@ class ObjectList {
   //! Counts a failed pick; after max_attempts the object is skipped. Returns true then.
   bool failed_pick(int id);
   void delivered(int id);
+  //! Looked for where it was and not seen: skipped (a false detection or gone on).
+  void not_found(int id);
   //! A held disk fell near `p_world_m`: the object is there again, available.
   void dropped(int id, const std::array<double, 2>& p_world_m, double t_s);
   const KnownObject* get(int id) const;

@@ -12,7 +12,8 @@
 // - Approach the nearest available disk (moving ones intercepted: the navigation
 //   target carries the object's velocity, as in Challenge 1) at the exploration
 //   height; above it, confirm its colour and switch the perception to tracking
-//   that colour (confirm).
+//   that colour (confirm). Not seen there within confirm_timeout_s, it leaves the
+//   list (a false detection, or a moving disk gone on, found again as a new one).
 // - Sink: visual servoing in the paper's cone, e_align < r1 + (r2 - r1)
 //   max((min(h2, h) - h1) / (h2 - h1), 0), h the magnet's height above the disk; the
 //   MAV descends only inside it. The descent stops when the gripper's rod switch
@@ -47,10 +48,11 @@ namespace autonomy::missions {
 
 struct TreasureHuntParams {
   // Arena (the rules' coarse positions, field frame)
-  SectorRect sector;                                 //!< where this MAV explores [m]
-  std::array<double, 2> drop_zone_centre_world_m{};  //!< [m]
-  double drop_zone_half_size_m = 2.0;                //!< half side of the square drop zone [m]
-  std::array<double, 2> wait_point_world_m{};        //!< in front of the drop zone [m]
+  SectorRect sector;                                  //!< where this MAV explores [m]
+  std::array<double, 2> drop_zone_centre_world_m{};   //!< [m]
+  double drop_zone_half_size_m = 2.0;                 //!< half side of the square drop zone [m]
+  std::array<double, 2> wait_point_world_m{};         //!< in front of the drop zone [m]
+  std::array<double, 2> start_zone_centre_world_m{};  //!< home: landing at the end [m]
   // Flight
   double takeoff_height_m = 1.5;
   double takeoff_climb_rate_m_s = 1.5;
@@ -80,16 +82,19 @@ struct TreasureHuntParams {
   double attached_fraction = 0.6;    //!< share of "attached" answers for a pick [1]
   double drop_detect_s = 1.5;        //!< no disk seen hanging this long: it fell [s]
   // Delivery
-  double transfer_height_m = 8.0;        //!< paper: enter the drop zone at 8 m
-  double box_search_radius_m = 2.0;      //!< square search around the zone centre [m]
-  double box_search_timeout_s = 15.0;    //!< paper: 15 s
-  int box_confirmations = 3;             //!< sightings before descending to the box
-  double drop_height_above_rim_m = 1.0;  //!< paper: 1 m
-  double box_rim_height_m = 0.3;         //!< the box's walls [m]
-  double drop_align_m = 0.25;            //!< release when this well over the target [m]
-  double release_s = 1.0;                //!< magnet off this long before leaving [s]
-  double wait_timeout_s = 60.0;          //!< waiting in front this long: safe delivery [s]
-  double safe_delivery_inset_m = 0.5;    //!< released this far inside the border [m]
+  double transfer_height_m = 8.0;          //!< paper: enter the drop zone at 8 m
+  double box_search_radius_m = 2.0;        //!< square search around the zone centre [m]
+  double box_search_timeout_s = 15.0;      //!< paper: 15 s
+  int box_confirmations = 3;               //!< sightings before descending to the box
+  double drop_height_above_rim_m = 1.0;    //!< paper: 1 m
+  double box_rim_height_m = 0.3;           //!< the box's walls [m]
+  double drop_align_m = 0.25;              //!< release when this well over the target [m]
+  double release_max_speed_m_s = 0.3;      //!< and slower than this [m/s]
+  double box_servo_gain = 0.3;             //!< weight of each new box detection over it [1]
+  double release_s = 1.0;                  //!< magnet off this long before leaving [s]
+  double drop_zone_ignore_margin_m = 1.0;  //!< sightings this far around the zone ignored [m]
+  double wait_timeout_s = 60.0;            //!< waiting in front this long: safe delivery [s]
+  double safe_delivery_inset_m = 0.5;      //!< released this far inside the border [m]
   // Battery and home
   double return_battery_fraction = 0.2;  //!< go home below this charge [1]
   double home_arrival_radius_m = 1.0;
@@ -195,8 +200,6 @@ class TreasureHuntMission {
   State resume_state_ = State::explore;  //!< after regaining control
   double entered_s_ = 0;
   double motors_requested_s_ = -1e300, control_requested_s_ = -1e300;
-  std::array<double, 2> home_world_m_{};
-  bool have_home_ = false;
   std::optional<int> target_id_;  //!< the object approached, picked or carried
   std::string target_colour_;
   bool holding_ = false;  //!< a disk is believed to hang from the gripper
