@@ -9,9 +9,9 @@
 # (docs/faults.md): add e.g. {device: mav1/lidar, kind: lidar_sunlight, start_s: 0}
 # to faults: or inject them live. The treasure-hunt judge scores the run
 # (models/judges/treasure_hunt.yaml, docs/treasure-hunt-rig.md).
-# The autonomy has no treasure-hunt mission yet (autonomy/app accepts landing and
-# hover_test), so start_autonomy is false: the run goes to its time limit with the
-# MAV standing in the start zone, its devices open for `rig serve`-style drivers.
+# The unmodified autonomy flies the mission (docs/treasure-hunt-mission.md) with the
+# picking camera's stream and the payload node; start_autonomy: false leaves the MAV
+# standing in the start zone with its devices open for an external onboard PC.
 name: c3_treasure_hunt_1mav
 description: Challenge 3 treasure hunt, one picking MAV, seeded arena, realistic sensors, base station, light wind
 arena: mbzirc2017
@@ -43,4 +43,4 @@ vehicles:
       app_key: 8bd0c6d1e4bde9be7d0bd3d85a3bbaf2b71ae27f71ea9f0c3a10a4ec7e8f6c35
       rc_mode: f
     mission: treasure_hunt
-    start_autonomy: false
+    start_autonomy: true

@@ -70,6 +70,6 @@ hilrig_test(NAME rig_treasure_hunt_run_test
   SOURCES treasure_hunt_run_test.cpp
   DEPENDS rig_record rig_supervisor nlohmann_json::nlohmann_json
   LABELS integration
-  TIMEOUT 300)
+  TIMEOUT 900)
 target_include_directories(rig_treasure_hunt_run_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../rig_record)
-add_dependencies(rig_treasure_hunt_run_test rig basestation)
+add_dependencies(rig_treasure_hunt_run_test rig basestation autonomy)

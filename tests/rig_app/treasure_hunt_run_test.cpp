@@ -1,11 +1,12 @@
-// `rig run` of the Challenge 3 treasure hunt without the autonomy (it has no such
-// mission yet): the scenario with a short time limit runs in lockstep to its end and
-// result.json carries the treasure-hunt judge's score: the layout the seed picks,
-// the 16 objects all still on the field, nothing picked, the points table, and the
-// outcome time_limit (exit code 1: the goal, every disk delivered, was not met);
-// the series and the top view show the arena's objects; run.mcap has the payload at
-// the truth rate, the MAV standing with its rod on the sand and the LIDAR seeing it,
-// every message fitting its schema in the independent reader.
+// `rig run` of the Challenge 3 treasure hunt, first without the autonomy (the rig
+// alone, as for an external onboard PC): the scenario with a short time limit runs in lockstep to
+// its end and result.json carries the treasure-hunt judge's score: the layout the seed picks, the
+// 16 objects all still on the field, nothing picked, the points table, and the outcome time_limit
+// (exit code 1: the goal, every disk delivered, was not met); the series and the top view show the
+// arena's objects; run.mcap has the payload at the truth rate, the MAV standing with its rod on the
+// sand and the LIDAR seeing it, every message fitting its schema in the independent reader. Then
+// with the unmodified autonomy flying the mission for two minutes: disks picked and in the box by
+// the judge's physics, nothing crashed, the ceiling never reached.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -33,13 +34,18 @@ std::string read_text(const fs::path& file) {
   return s.str();
 }
 
-// The scenario as written, but a `limit_s`-second trial.
-fs::path short_scenario(const fs::path& dir, int limit_s) {
+// The scenario as written, but a `limit_s`-second trial (and without the autonomy
+// unless `autonomy`).
+fs::path short_scenario(const fs::path& dir, int limit_s, bool autonomy = false) {
   std::string text = read_text(kSource / "models/scenarios/c3_treasure_hunt_1mav.yaml");
   const std::string from = "time_limit_s: {value: 1200,";
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos);
   text.replace(at, from.size(), "time_limit_s: {value: " + std::to_string(limit_s) + ",");
+  const std::string start = "start_autonomy: true";
+  const auto s_at = text.find(start);
+  EXPECT_NE(s_at, std::string::npos);
+  if (!autonomy) text.replace(s_at, start.size(), "start_autonomy: false");
   const fs::path file = dir / "c3_short.yaml";
   std::ofstream(file) << text;
   return file;
@@ -115,6 +121,39 @@ TEST(TreasureHuntRun, RunsToItsTimeLimitAndScoresTheArena) {
   ASSERT_EQ(r.exit_code, 0) << r.json.dump();
   EXPECT_EQ(r.json["schemaViolations"], 0) << r.json["firstViolations"].dump(2);
   EXPECT_EQ(r.json["countsByTopic"]["/payload/mav1"], counts.at("/payload/mav1"));
+  fs::remove_all(dir);
+}
+
+TEST(TreasureHuntRun, TheAutonomyPicksDisksAndDeliversThem) {
+  const fs::path dir = fs::temp_directory_path() / ("hilrig-c3-hunt-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "run";
+  const int limit_s = 120, seed = 1;
+  ChildProcess rig(
+      {.name = "rig",
+       .argv = {(kBinary / "bin/rig").string(), "run", short_scenario(dir, limit_s, true).string(),
+                "--seed", std::to_string(seed), "--camera-scale", "0.5", "--out", out.string(),
+                "--autonomy", (kBinary / "bin/autonomy").string()},
+       .log_path = (dir / "rig.log").string()});
+  const auto status = rig.wait_for(600s);
+  ASSERT_TRUE(status) << "rig run did not finish; " << read_text(dir / "rig.log");
+  std::ifstream in(out / "result.json");
+  ASSERT_TRUE(in) << read_text(dir / "rig.log");
+  const auto result = nlohmann::json::parse(in);
+  const std::string autonomy_log = read_text(out / "logs/autonomy-mav1.log");
+  EXPECT_EQ(result["outcome"], "time_limit") << result["detail"] << autonomy_log;
+  const auto& hunt = result["treasure_hunt"];
+  // The judge's own account: disks at rest in the drop zone or its box. (Into the box
+  // itself the releases still miss by 0.4-0.7 m: docs/treasure-hunt-mission.md.)
+  EXPECT_GE(hunt["delivered"].get<int>(), 1) << hunt.dump(2) << autonomy_log;
+  EXPECT_GE(hunt["points"].get<double>(), 0.5);
+  EXPECT_EQ(hunt["collisions"], 0);
+  EXPECT_EQ(hunt["ceiling_violations"], 0);
+  EXPECT_LT(hunt["max_height_m"].get<double>(), 10.0);  // 8 m transfers, nothing climbing away
+  EXPECT_EQ(hunt["dropped_outside"], 0);
+  EXPECT_EQ(result["missed_deadlines"], 0);
+  EXPECT_NE(autonomy_log.find("picked"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -25,8 +25,11 @@ std::string autonomy_config_yaml(const scenario::VehicleSetup& v,
   if (devices.corrections_port)
     y << "corrections: udp:127.0.0.1:" << *devices.corrections_port << "\n";
   if (devices.payload_bus) y << "payload_node: {bus: \"" << *devices.payload_bus << "\"}\n";
-  if (!devices.cameras.empty()) {
-    y << "cameras:\n";
+  if (devices.picking_camera)
+    y << "picking_camera: {name: " << devices.picking_camera->first << ", uri: \""
+      << devices.picking_camera->second << "\"}\n";
+  if (!devices.cameras.empty() || devices.picking_camera) {
+    if (!devices.cameras.empty()) y << "cameras:\n";
     for (const auto& [name, uri] : devices.cameras)
       y << "  - {name: " << name << ", uri: \"" << uri << "\"}\n";
     y << "perception: {synchronous: " << (devices.synchronous_perception ? "true" : "false")

@@ -3,10 +3,23 @@
 #include <fstream>
 
 #include "rig/app/autonomy_config_writer.hpp"
+#include "rig/app/mav_cameras.hpp"
 
 namespace rig::app {
 
 namespace fs = std::filesystem;
+
+namespace {
+// The picking role's first camera that has a stream: (its camera file's stem, URI).
+std::optional<std::pair<std::string, std::string>> picking_stream(const fs::path& models_dir,
+                                                                  const MavCameras& cameras) {
+  const auto streams = cameras.streams();
+  for (const RoleCamera& rc : cameras_of_role(models_dir, "picking"))
+    for (const auto& [name, uri] : streams)
+      if (name == rc.name) return std::make_pair(rc.camera_file.stem().string(), uri);
+  return std::nullopt;
+}
+}  // namespace
 
 void AutonomyLine::start(const AutonomyLaunch& launch, RadioNetwork& radio,
                          const FieldOrigin& origin) {
@@ -20,10 +33,12 @@ void AutonomyLine::start(const AutonomyLaunch& launch, RadioNetwork& radio,
                           .synchronous_perception = launch.lockstep,
                           .downlink_port = radio.downlink_port(mav_.setup.id)};
   devices.corrections_port = radio.corrections_port(mav_.setup.id);
-  // A picking MAV's colour camera has no model in the autonomy's perception (no picking
-  // mission yet): its stream stays in the device map but is not handed to the autonomy.
+  // A picking MAV's colour camera is not a landing-pattern camera: the treasure hunt
+  // gets it as its picking camera (by its models/cameras file); other missions not at all.
   if (mav_.devices.cameras && mav_.setup.role != "picking")
     devices.cameras = mav_.devices.cameras->cameras().streams();
+  if (mav_.devices.cameras && mav_.setup.role == "picking" && mav_.setup.mission == "treasure_hunt")
+    devices.picking_camera = picking_stream(launch.models_dir, mav_.devices.cameras->cameras());
   if (mav_.devices.payload) devices.payload_bus = mav_.devices.payload->payload().host_address();
   std::ofstream(config) << autonomy_config_yaml(mav_.setup, fs::absolute(launch.models_dir),
                                                 devices, origin);

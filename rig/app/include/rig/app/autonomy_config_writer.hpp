@@ -26,6 +26,8 @@ struct AutonomyDevices {
   double control_period_s = 0.02;       //!< the scenario's control period: one step per period
   std::filesystem::path feet_device{};  //!< the foot-switch bridge's pty
   std::vector<std::pair<std::string, std::string>> cameras{};  //!< (name, stream URI)
+  //! mission treasure_hunt: (models/cameras file stem, stream URI) of the colour camera
+  std::optional<std::pair<std::string, std::string>> picking_camera{};
   bool synchronous_perception = false;  //!< lockstep: every frame before its control step
   std::uint16_t downlink_port = 0;      //!< the MAV's port at the rig's radio relay
   std::optional<std::uint16_t> corrections_port{};  //!< where it listens for GNSS corrections
