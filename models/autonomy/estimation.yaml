@@ -38,4 +38,6 @@ laser_height:
   relock_samples: {value: 10, unit: "1", min: 2, max: 10000, description: consecutive agreeing ranges needed for a new offset}
   relock_spread_m: {value: 0.15, unit: m, min: 0.001, max: 10, description: their offsets lie within this of their median}
   relock_max_height_m: {value: 4.0, unit: m, min: 0, max: 100, description: "a new offset is taken only this low, where the sunlight fault does not act (above 6 m)"}
+  relock_max_jump_m: {value: 1.0, unit: m, min: 0.01, max: 100, description: "a new offset differs from a valid one by at most this (the arena's ground: boxes 0.3 m, bases 0.2 m; a payload in the beam would be metres)"}
+  payload_reach_m: {value: 0.6, unit: m, min: 0, max: 5, description: "while a disk hangs from the gripper, ranges shorter than this may be the disk swinging into the beam (magnet 0.39 m below the body, disk 0.2 m across): not used"}
   relock_motion_tolerance_m: {value: 0.2, unit: m, min: 0.001, max: 10, description: "over the relock samples the laser height moves like the barometer and the commanded climb, within this"}

@@ -52,6 +52,8 @@ delivery:
   box_rim_height_m: {value: 0.3, unit: m, min: 0.0, max: 3.0, description: "the box's walls (models/autonomy/drop_box.yaml's rim)"}
   drop_align_m: {value: 0.25, unit: m, min: 0.01, max: 5.0, description: released when the body is this close over the target horizontally (the box is 1 m)}
   release_max_speed_m_s: {value: 0.3, unit: m/s, min: 0.01, max: 10.0, description: "and moving slower than this: a disk released while the MAV moves keeps its speed (0.35 s of fall from 1 m)"}
+  box_max_tilt_deg: {value: 5.0, unit: deg, min: 0.1, max: 45.0, description: "box detections count only while the body is this level (while tilting, the attitude's timing error at the frame moves the box: 1 deg at 8 m is 14 cm)"}
+  box_max_speed_m_s: {value: 1.0, unit: m/s, min: 0.01, max: 20.0, description: and while the MAV is this slow}
   box_servo_gain: {value: 0.3, unit: "1", min: 0.0, max: 1.0, description: "over the box, each new detection moves the target by this fraction of its difference (visual servoing: the GNSS error changes between the search at 8 m and the release)"}
   release_s: {value: 1.0, unit: s, min: 0.0, max: 30.0, description: the magnet is off this long before the MAV leaves}
   drop_zone_ignore_margin_m: {value: 1.0, unit: m, min: 0.0, max: 20.0, description: "disks seen inside the drop zone or this close around it are not picked: they were delivered, or fell on the way in"}

@@ -14,7 +14,7 @@ points:
   zone_fraction: {value: 0.5, unit: '1', min: 0, max: 1, description: "a disk in the drop zone but not in the box earns this fraction of its points (rules: half)"}
 trial_time_s: {value: 1200.0, unit: s, min: 60, max: 7200, description: "the trial's time (rules: 20 minutes); the run ends at the scenario's limit or this, whichever is first"}
 ceiling_m: {value: 20.0, unit: m, min: 1, max: 200, description: "the hard safety ceiling above the ground (rules); each climb of the body above it is a violation"}
-rest_speed_m_s: {value: 0.05, unit: m/s, min: 0.001, max: 1, description: "a disk slower than this is at rest (a disk on a moving base never is)"}
+rest_speed_m_s: {value: 0.05, unit: m/s, min: 0.001, max: 1, description: "a disk whose mean speed over rest_time_s is below this is at rest (it stayed within 2.5 cm: jitter on the box floor is rest, a disk on a moving base never is)"}
 rest_time_s: {value: 0.5, unit: s, min: 0, max: 10, description: "a disk is judged where it has been at rest this long (after a drop it bounces)"}
 pick_attempt_height_m: {value: 1.0, unit: m, min: 0.2, max: 10, description: "the body below this height with the magnet on starts a pick attempt (the gripper reaches 0.47 m below the body)"}
 pick_attempt_end_height_m: {value: 2.0, unit: m, min: 0.3, max: 20, description: "the attempt ends when the body climbs above this or the magnet goes off; holding nothing then, it failed"}

@@ -167,24 +167,47 @@ TEST(LaserHeight, ANewGroundLevelRelocksOnlyFromAgreeingRanges) {
   }
   ASSERT_TRUE(est.valid());
   EXPECT_NEAR(est.corrected_height_m(2.0), 2.0, 0.01);
-  // Over a 1.5 m platform the laser says 0.5 m: first refused, then agreeing ranges
+  // Over a 0.8 m platform the laser says 1.2 m: first refused, then agreeing ranges
   // at a constant barometric height relock the offset to the new surface.
   int refused = 0;
   LaserUpdate last = LaserUpdate::kInvalid;
   for (int i = 20; i < 40 && last != LaserUpdate::kRelocked; ++i) {
     m.stamp_s = i * 0.02;
-    m.range_m = 0.5 - p.mount_depth_m;
+    m.range_m = 1.2 - p.mount_depth_m;
     last = est.update(m);
     if (last == LaserUpdate::kInconsistent) ++refused;
   }
   EXPECT_EQ(last, LaserUpdate::kRelocked);
   EXPECT_EQ(refused, p.relock_samples - 1);
-  EXPECT_NEAR(est.corrected_height_m(2.0), 0.5, 0.01);
+  EXPECT_NEAR(est.corrected_height_m(2.0), 1.2, 0.01);
+  // At 3 m a steady short range metres off the offset (a payload swinging into the
+  // beam) is refused however long it stays.
+  LaserHeightCorrection high(p);
+  LaserRange h5;
+  h5.baro_height_m = 3.0;
+  for (int i = 0; i < 20; ++i) {
+    h5.stamp_s = i * 0.02;
+    h5.range_m = 3.0 - p.mount_depth_m;
+    high.update(h5);
+  }
+  ASSERT_TRUE(high.valid());
+  ASSERT_NEAR(high.corrected_height_m(3.0), 3.0, 0.01);
+  for (int i = 20; i < 100; ++i) {
+    h5.stamp_s = i * 0.02;
+    h5.range_m = 0.3;
+    EXPECT_NE(high.update(h5), LaserUpdate::kRelocked) << i;
+  }
+  EXPECT_NEAR(high.corrected_height_m(3.0), 3.0, 0.01);
+  // And while a disk hangs, ranges within its reach are not the ground at all.
+  est.set_payload_hanging(true);
+  m.range_m = p.payload_reach_m - 0.1;
+  EXPECT_EQ(est.update(m), LaserUpdate::kOutOfRange);
+  est.set_payload_hanging(false);
   // Ranges that jump about (as sunlight returns do) never relock.
   for (int i = 40; i < 400; ++i) {
     m.stamp_s = i * 0.02;
     m.range_m = 0.3 + 2.7 * ((i * 37) % 100) / 100.0;
-    if (std::fabs(m.range_m + p.mount_depth_m - 0.5) < p.gate_m) continue;
+    if (std::fabs(m.range_m + p.mount_depth_m - 1.2) < p.gate_m) continue;
     EXPECT_NE(est.update(m), LaserUpdate::kRelocked) << i;
   }
   // A tilted body: the range along the axis is longer than the height.

@@ -52,6 +52,8 @@ missions::TreasureHuntOutputs TreasureHuntRunner::step(FcState& s,
   hunt.payload_alive = in.payload_alive;
   hunt.battery_fraction = in.battery_fraction;
   missions::TreasureHuntOutputs out = mission_.step(hunt);
+  // From the contact to the release a disk may hang in reach of the LIDAR's beam.
+  laser_.set_payload_hanging(mission_.disk_may_hang());
   objects_->set_request(out.perception);
   return out;
 }

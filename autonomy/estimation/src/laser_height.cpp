@@ -26,6 +26,8 @@ LaserHeightParams LaserHeightParams::load(const firmware_bridge::params::Paramet
   p.relock_spread_m = n.number("relock_spread_m", 0.001, 10.0);
   p.relock_max_height_m = n.number("relock_max_height_m", 0.0, 100.0);
   p.relock_motion_tolerance_m = n.number("relock_motion_tolerance_m", 0.001, 10.0);
+  p.relock_max_jump_m = n.number("relock_max_jump_m", 0.01, 100.0);
+  p.payload_reach_m = n.number("payload_reach_m", 0.0, 5.0);
   return p;
 }
 
@@ -67,6 +69,7 @@ LaserUpdate LaserHeightCorrection::update(const LaserRange& m) {
   const double vertical_m = m.range_m * down_z;
   if (!m.valid_return || vertical_m < params_.min_range_m || vertical_m > params_.max_range_m)
     return LaserUpdate::kOutOfRange;
+  if (payload_hanging_ && m.range_m < params_.payload_reach_m) return LaserUpdate::kOutOfRange;
   const double laser_height_m = vertical_m + params_.mount_depth_m * down_z;
   last_laser_height_m_ = laser_height_m;
   const double raw_offset = laser_height_m - m.baro_height_m;
@@ -90,7 +93,12 @@ LaserUpdate LaserHeightCorrection::update(const LaserRange& m) {
   std::vector<double> offsets;
   for (const Candidate& c : candidates_) offsets.push_back(c.offset_m);
   std::nth_element(offsets.begin(), offsets.begin() + offsets.size() / 2, offsets.end());
-  offset_m_ = offsets[offsets.size() / 2];
+  const double relocked = offsets[offsets.size() / 2];
+  if (valid_ && std::fabs(relocked - offset_m_) > params_.relock_max_jump_m) {
+    candidates_.clear();
+    return LaserUpdate::kInconsistent;
+  }
+  offset_m_ = relocked;
   valid_ = true;
   last_accepted_s_ = m.stamp_s;
   candidates_.clear();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace autonomy::missions {
 
@@ -98,6 +99,11 @@ bool TreasureHuntMission::inside_drop_zone(const std::array<double, 2>& p, doubl
   const double h = p_.drop_zone_half_size_m - inset_m;
   return std::fabs(p[0] - p_.drop_zone_centre_world_m[0]) <= h &&
          std::fabs(p[1] - p_.drop_zone_centre_world_m[1]) <= h;
+}
+
+bool TreasureHuntMission::disk_may_hang() const {
+  return state_ == State::lift || state_ == State::check_attached || carrying_state() ||
+         (holding_ && !released_);
 }
 
 bool TreasureHuntMission::carrying_state() const {
@@ -347,15 +353,25 @@ void TreasureHuntMission::wait_in_front(const TreasureHuntInputs& in, TreasureHu
   }
 }
 
+bool TreasureHuntMission::steady_for_box(const TreasureHuntInputs& in) const {
+  // A box seen while tilting and accelerating carries the attitude's timing error into
+  // its position (a degree at 8 m is 14 cm); level and slow, it does not.
+  const double speed = std::hypot(in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]);
+  return in.base.tilt_rad < p_.box_max_tilt_rad && speed < p_.box_max_speed_m_s;
+}
+
 void TreasureHuntMission::search_drop_box(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
-  if (in.drop_box_world_m) {
+  if (in.drop_box_world_m && steady_for_box(in)) {
     // The running mean of the sightings: the box does not move.
     const double k = 1.0 / (++box_sightings_);
     for (int i = 0; i < 2; ++i)
       box_world_m_[i] += k * ((*in.drop_box_world_m)[i] - box_world_m_[i]);
   }
   if (box_sightings_ >= p_.box_confirmations) {
-    out.base.events.push_back("drop_box_found");
+    char found[96];
+    std::snprintf(found, sizeof found, "drop_box_found at (%.2f, %.2f)", box_world_m_[0],
+                  box_world_m_[1]);
+    out.base.events.push_back(found);
     enter(State::drop_over_box, in.base.t_s, out);
     return;
   }
@@ -364,13 +380,14 @@ void TreasureHuntMission::search_drop_box(const TreasureHuntInputs& in, Treasure
     enter(State::drop_at_centre, in.base.t_s, out);
     return;
   }
-  // A square around the zone centre, corner after corner.
+  // The zone's centre first (from 8 m the camera sees the whole zone), then a square
+  // around it; each point is held until the MAV is slow there, for steady frames.
   const double r = p_.box_search_radius_m;
-  const std::array<std::array<double, 2>, 4> corners{{{r, r}, {r, -r}, {-r, -r}, {-r, r}}};
-  const auto& c = corners[box_search_index_ % 4];
+  const std::array<std::array<double, 2>, 5> points{{{0, 0}, {r, r}, {r, -r}, {-r, -r}, {-r, r}}};
+  const auto& c = points[box_search_index_ % points.size()];
   const std::array<double, 2> w{p_.drop_zone_centre_world_m[0] + c[0],
                                 p_.drop_zone_centre_world_m[1] + c[1]};
-  if (distance_to(in, w) < p_.waypoint_radius_m) ++box_search_index_;
+  if (distance_to(in, w) < p_.waypoint_radius_m && steady_for_box(in)) ++box_search_index_;
   fly_to(w, p_.transfer_height_m, planning::OperationMode::kExploration, out);
 }
 
@@ -385,7 +402,10 @@ void TreasureHuntMission::release_over(const TreasureHuntInputs& in, TreasureHun
     released_ = true;
     released_s_ = t;
     out.magnet_on = false;
-    out.base.events.push_back(std::string("released in ") + name(state_));
+    char released[128];
+    std::snprintf(released, sizeof released, "released in %s at (%.2f, %.2f) over (%.2f, %.2f)",
+                  name(state_), in.base.mav.p_world_m[0], in.base.mav.p_world_m[1], p[0], p[1]);
+    out.base.events.push_back(released);
   }
   if (released_ && t - released_s_ >= p_.release_s) {
     ++delivered_;
@@ -463,7 +483,7 @@ TreasureHuntOutputs TreasureHuntMission::step(const TreasureHuntInputs& in) {
     case State::drop_over_box:
       // Visual servoing: the newest detections, not the position found from 8 m, whose
       // GNSS error has moved on since (the paper's egocentric argument, Sec. 6.2).
-      if (in.drop_box_world_m && !released_)
+      if (in.drop_box_world_m && !released_ && steady_for_box(in))
         for (int i = 0; i < 2; ++i)
           box_world_m_[i] += p_.box_servo_gain * ((*in.drop_box_world_m)[i] - box_world_m_[i]);
       release_over(in, out, box_world_m_, p_.box_rim_height_m + p_.drop_height_above_rim_m);

@@ -71,6 +71,8 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.release_s = d.number("release_s");
   p.release_max_speed_m_s = d.number("release_max_speed_m_s");
   p.box_servo_gain = d.number("box_servo_gain");
+  p.box_max_tilt_rad = d.number("box_max_tilt_deg") * M_PI / 180.0;
+  p.box_max_speed_m_s = d.number("box_max_speed_m_s");
   p.wait_timeout_s = d.number("wait_timeout_s");
   p.drop_zone_ignore_margin_m = d.number("drop_zone_ignore_margin_m");
   p.safe_delivery_inset_m = d.number("safe_delivery_inset_m", 0.0, p.drop_zone_half_size_m);

@@ -89,11 +89,15 @@ const char* TreasureHuntJudge::name_of(Place p) {
 void TreasureHuntJudge::settle(std::size_t i, const DiskSample& d, double t_s) {
   DiskState& s = disks_[i];
   s.p_world_m = d.p_world_m;
-  if (d.v_world_m_s.norm() >= params_.rest_speed_m_s) {
-    s.rest_since_s = -1;
+  // At rest: it has stayed within rest_speed x rest_time of where it was rest_time ago.
+  // The mean speed, not the instantaneous one: a disk on the box's floor plate jitters in
+  // ODE's box contact at millimetres and centimetres per second without going anywhere.
+  const double reach_m = params_.rest_speed_m_s * params_.rest_time_s;
+  if (s.rest_since_s < 0 || (d.p_world_m - s.rest_anchor_m).norm() > reach_m) {
+    s.rest_since_s = t_s;
+    s.rest_anchor_m = d.p_world_m;
     return;
   }
-  if (s.rest_since_s < 0) s.rest_since_s = t_s;
   if (t_s - s.rest_since_s < params_.rest_time_s) return;
   Place now = Place::field;
   if (world::inside_drop_box(field_.box, field_.box_centre_world_m, field_.box_yaw_rad,

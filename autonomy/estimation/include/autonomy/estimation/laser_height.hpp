@@ -16,7 +16,11 @@
 //     from relock_samples consecutive rejected ranges that agree with each other
 //     within relock_spread_m, whose laser height moved like the barometer's height
 //     and like the commanded climb, and whose corrected height is below
-//     relock_max_height_m (where sunlight does not corrupt the receiver).
+//     relock_max_height_m (where sunlight does not corrupt the receiver), and that
+//     differs from a valid offset by at most relock_max_jump_m;
+//  4. while a disk hangs from the gripper, no range shorter than payload_reach_m (the
+//     disk swinging into the beam gives steady, agreeing, low ranges: found in flight,
+//     where it relocked the offset 7 m low at 8 m and the MAV climbed to 14.5 m).
 // Sunlight returns are random (the rig: 0.3-3 m at about 5 Hz): they agree neither
 // with the barometer nor with each other, so they never move the offset.
 #include <array>
@@ -39,6 +43,8 @@ struct LaserHeightParams {
   double relock_spread_m = 0.15;           //!< their offsets within this of their median [m]
   double relock_max_height_m = 4.0;        //!< a new offset only this low (corrected) [m]
   double relock_motion_tolerance_m = 0.2;  //!< laser vs barometer and commanded motion [m]
+  double relock_max_jump_m = 1.0;          //!< a new offset at most this far from a valid one [m]
+  double payload_reach_m = 0.6;            //!< with a payload hanging, shorter ranges may be it [m]
   //! Reads the `laser_height` section of models/autonomy/estimation.yaml.
   static LaserHeightParams load(const firmware_bridge::params::ParameterNode& node);
 };
@@ -66,6 +72,9 @@ class LaserHeightCorrection {
   explicit LaserHeightCorrection(LaserHeightParams params) : params_(params) {}
 
   LaserUpdate update(const LaserRange& m);
+  //! A disk hangs from the gripper: it can swing into the beam (ranges below
+  //! payload_reach_m are then not the ground).
+  void set_payload_hanging(bool hanging) { payload_hanging_ = hanging; }
   bool valid() const { return valid_; }
   double offset_m() const { return offset_m_; }
   //! Height of the body origin above the ground from the barometer [m].
@@ -86,6 +95,7 @@ class LaserHeightCorrection {
   double last_accepted_s_ = 0;
   double last_laser_height_m_ = 0;
   long rejected_ = 0;
+  bool payload_hanging_ = false;
   std::deque<Candidate> candidates_;
 };
 

@@ -90,6 +90,8 @@ struct TreasureHuntParams {
   double box_rim_height_m = 0.3;           //!< the box's walls [m]
   double drop_align_m = 0.25;              //!< release when this well over the target [m]
   double release_max_speed_m_s = 0.3;      //!< and slower than this [m/s]
+  double box_max_tilt_rad = 0.09;          //!< box detections count only this level [rad]
+  double box_max_speed_m_s = 1.0;          //!< and this slow [m/s]
   double box_servo_gain = 0.3;             //!< weight of each new box detection over it [1]
   double release_s = 1.0;                  //!< magnet off this long before leaving [s]
   double drop_zone_ignore_margin_m = 1.0;  //!< sightings this far around the zone ignored [m]
@@ -162,6 +164,8 @@ class TreasureHuntMission {
   static const char* name(State s);
   const ObjectList& objects() const { return objects_; }
   int delivered() const { return delivered_; }
+  //! A disk may hang under the body now (after a contact, until the release).
+  bool disk_may_hang() const;
   int failed_picks() const { return failed_picks_; }
   //! The cone's allowed horizontal error at magnet height `h_m` above the disk [m].
   double allowed_alignment_error_m(double h_m) const;
@@ -187,6 +191,7 @@ class TreasureHuntMission {
   void transfer(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
   void wait_in_front(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
   void search_drop_box(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
+  bool steady_for_box(const TreasureHuntInputs& in) const;
   void release_over(const TreasureHuntInputs& in, TreasureHuntOutputs& out,
                     const std::array<double, 2>& p, double release_height_m);
   void leave_drop_zone(const TreasureHuntInputs& in, TreasureHuntOutputs& out);

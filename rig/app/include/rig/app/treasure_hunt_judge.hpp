@@ -83,9 +83,10 @@ class TreasureHuntJudge final : public Judge {
   struct DiskState {
     Place place = Place::field;
     bool ever_picked = false;
-    bool released_by_magnet_off = false;  //!< how its last release happened
-    std::size_t holder = 0;               //!< the MAV that held it last
-    double rest_since_s = -1;             //!< at rest since (none: moving)
+    bool released_by_magnet_off = false;                      //!< how its last release happened
+    std::size_t holder = 0;                                   //!< the MAV that held it last
+    double rest_since_s = -1;                                 //!< at rest since (none: moving)
+    Eigen::Vector3d rest_anchor_m = Eigen::Vector3d::Zero();  //!< where it was then [m]
     std::optional<double> t_delivered_s{};
     Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();
   };
