@@ -13,6 +13,7 @@
 #include <random>
 
 #include "autonomy/planning/mpc.hpp"
+#include "point_mass_mav.hpp"
 
 namespace autonomy::missions {
 namespace {
@@ -26,24 +27,22 @@ TreasureHuntParams params() {
   return TreasureHuntParams::load_file(models() / "autonomy/treasure_hunt_mission.yaml");
 }
 
-struct Mav {
-  std::array<double, 3> p{}, v{}, a{};
-  double roll = 0, pitch = 0, yaw = 0, climb = 0;
-  FcStatus status = FcStatus::standby;
-  bool authority = false, armed = false;
-  void step(const planning::AttitudeCommand& c, double dt) {
-    constexpr double tau_attitude = 0.25, tau_climb = 0.3, g = 9.81;
-    roll += (c.roll_rad - roll) * dt / tau_attitude;
-    pitch += (c.pitch_rad - pitch) * dt / tau_attitude;
-    climb += (c.climb_rate_m_s - climb) * dt / tau_climb;
-    yaw += c.yaw_rate_rad_s * dt;
-    const double ax_h = g * std::tan(pitch), ay_h = g * std::tan(roll);
-    const double ax = std::cos(yaw) * ax_h - std::sin(yaw) * ay_h;
-    const double ay = std::sin(yaw) * ax_h + std::cos(yaw) * ay_h;
-    a = {ax, ay, (climb - v[2]) / dt};
-    v[0] += ax * dt, v[1] += ay * dt, v[2] = climb;
-    for (int i = 0; i < 3; ++i) p[i] += v[i] * dt;
-  }
+double roll = 0, pitch = 0, yaw = 0, climb = 0;
+FcStatus status = FcStatus::standby;
+bool authority = false, armed = false;
+void step(const planning::AttitudeCommand& c, double dt) {
+  constexpr double tau_attitude = 0.25, tau_climb = 0.3, g = 9.81;
+  roll += (c.roll_rad - roll) * dt / tau_attitude;
+  pitch += (c.pitch_rad - pitch) * dt / tau_attitude;
+  climb += (c.climb_rate_m_s - climb) * dt / tau_climb;
+  yaw += c.yaw_rate_rad_s * dt;
+  const double ax_h = g * std::tan(pitch), ay_h = g * std::tan(roll);
+  const double ax = std::cos(yaw) * ax_h - std::sin(yaw) * ay_h;
+  const double ay = std::sin(yaw) * ax_h + std::cos(yaw) * ay_h;
+  a = {ax, ay, (climb - v[2]) / dt};
+  v[0] += ax * dt, v[1] += ay * dt, v[2] = climb;
+  for (int i = 0; i < 3; ++i) p[i] += v[i] * dt;
+}
 };
 
 struct Disk {
@@ -97,7 +96,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
           TreasureHuntParams p = params()) {
   TreasureHuntMission mission(p);
   planning::Mpc mpc(planning::MpcParameters::load_file(models() / "autonomy/navigation.yaml"));
-  Mav mav;
+  PointMassMav mav;
   mav.p = {-38, -23, 0};  // in the start zone
   const std::array<double, 2> box_world = box_in(p);
   std::mt19937_64 rng(7);
@@ -224,7 +223,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
       if (out.base.navigation) c = mpc.step(in.base.mav, *out.base.navigation, out.base.mode);
       if (!out.base.navigation && out.base.climb_rate_m_s)
         c.climb_rate_m_s = *out.base.climb_rate_m_s;
-      mav.step(c, dt);
+      mav.step(c, dt, 9.81);
       // The rod pushed in to its stop: the MAV rests on the gripper.
       mav.p[2] = std::max(mav.p[2], p.magnet_depth_m - 0.12);
     } else if (mav.status == FcStatus::landing) {
