@@ -155,16 +155,23 @@ TEST(LaserHeight, SunlightAboveSixMetresMovesNothing) {
   }
 }
 
-TEST(LaserHeight, ANewGroundLevelRelocksOnlyFromAgreeingRanges) {
-  const LaserHeightParams p = params();
+// An estimator locked by 0.4 s of level ranges at `height_m` over flat ground, the
+// barometer reading the same; `m` is left at the last of those ranges.
+LaserHeightCorrection locked_at(const LaserHeightParams& p, double height_m, LaserRange& m) {
   LaserHeightCorrection est(p);
-  LaserRange m;
-  m.baro_height_m = 2.0;
+  m.baro_height_m = height_m;
   for (int i = 0; i < 20; ++i) {
     m.stamp_s = i * 0.02;
-    m.range_m = 2.0 - p.mount_depth_m;
+    m.range_m = height_m - p.mount_depth_m;
     est.update(m);
   }
+  return est;
+}
+
+TEST(LaserHeight, ANewGroundLevelRelocksOnlyFromAgreeingRanges) {
+  const LaserHeightParams p = params();
+  LaserRange m;
+  LaserHeightCorrection est = locked_at(p, 2.0, m);
   ASSERT_TRUE(est.valid());
   EXPECT_NEAR(est.corrected_height_m(2.0), 2.0, 0.01);
   // Over a 0.8 m platform the laser says 1.2 m: first refused, then agreeing ranges
@@ -182,20 +189,14 @@ TEST(LaserHeight, ANewGroundLevelRelocksOnlyFromAgreeingRanges) {
   EXPECT_NEAR(est.corrected_height_m(2.0), 1.2, 0.01);
   // At 3 m a steady short range metres off the offset (a payload swinging into the
   // beam) is refused however long it stays.
-  LaserHeightCorrection high(p);
-  LaserRange h5;
-  h5.baro_height_m = 3.0;
-  for (int i = 0; i < 20; ++i) {
-    h5.stamp_s = i * 0.02;
-    h5.range_m = 3.0 - p.mount_depth_m;
-    high.update(h5);
-  }
+  LaserRange at3;
+  LaserHeightCorrection high = locked_at(p, 3.0, at3);
   ASSERT_TRUE(high.valid());
   ASSERT_NEAR(high.corrected_height_m(3.0), 3.0, 0.01);
   for (int i = 20; i < 100; ++i) {
-    h5.stamp_s = i * 0.02;
-    h5.range_m = 0.3;
-    EXPECT_NE(high.update(h5), LaserUpdate::kRelocked) << i;
+    at3.stamp_s = i * 0.02;
+    at3.range_m = 0.3;
+    EXPECT_NE(high.update(at3), LaserUpdate::kRelocked) << i;
   }
   EXPECT_NEAR(high.corrected_height_m(3.0), 3.0, 0.01);
   // And while a disk hangs, ranges within its reach are not the ground at all.
