@@ -26,7 +26,7 @@ detector:
   track_max_misses: {value: 5, unit: frames, min: 0, max: 1000, description: frames without the tracked object before the whole image is searched again}
   attached_scale: {value: 0.125, unit: "1", min: 0.01, max: 1, description: the attached-object check works on the source image reduced by this}
   attached_min_area_fraction: {value: 0.04, unit: "1", min: 0, max: 1, description: "a blob of the picked colour covering this share of the image means a disk hangs from the gripper"}
-  attached_likelihood: {value: 0.5, unit: "1", min: 0, max: 1, description: likelihood of a pixel counted in the attached-object blob}
+  attached_likelihood: {value: 0.1, unit: "1", min: 0, max: 1, description: "likelihood of a pixel counted in the attached-object blob: low, because the held disk under the MAV sits in its shadow and the camera's white balance and exposure drift over a hunt (at 0.5 a held yellow disk was missed in half the frames with the walk at its bound; 0.05 took a bare view for one; tests/perception_on_render/attached_check_test.cpp)"}
 
 disk:
   length_m: {value: 0.2, unit: m, min: 0.01, max: 10, description: disk diameter (rules)}

@@ -35,6 +35,8 @@ picking:
   disk_radius_m: {value: 0.1, unit: m, min: 0.01, max: 1.0, description: radius r of a disk (rules)}
   cone_r1_fraction: {value: 0.8, unit: "1", min: 0.05, max: 1.0, description: "r1 = this times r (paper: a 20 % margin)"}
   sink_timeout_s: {value: 12.0, unit: s, min: 0.5, max: 120.0, description: "the alignment not reached for this long aborts the pick (paper: several seconds)"}
+  sink_fast_above_m: {value: 1.5, unit: m, min: 0.0, max: 20.0, description: "while the magnet is higher than this over the disk the descent uses the normal mode's climb limit (1 m/s), below it the picking mode's (0.5 m/s, Table 4): the slow part is where the cone is narrow and the contact comes; 0 keeps the picking limit throughout (assumed)"}
+  sink_max_speed_m_s: {value: 0.15, unit: m/s, min: 0.01, max: 10.0, description: "where the cone narrows (below h2) the MAV descends only while also moving slower than this relative to the disk: swinging through the cone at 0.25 m/s it meets the sand beside the disk before the next frame says so (seen in flight: contacts 0.2 m off the disk's centre)"}
   lost_timeout_s: {value: 1.0, unit: s, min: 0.05, max: 30.0, description: the disk unseen this long during the descent aborts the pick}
   magnet_depth_m: {value: 0.39, unit: m, min: 0.0, max: 2.0, description: "the magnet's face below the body origin (models/vehicles/picking_payload.yaml's gripper, hanging)"}
   disk_top_m: {value: 0.02, unit: m, min: 0.0, max: 1.0, description: a disk's top above the ground (rules' disk thickness, assumed)}
@@ -47,6 +49,7 @@ delivery:
   transfer_height_m: {value: 8.0, unit: m, min: 1.0, max: 19.0, description: "carry to and enter the drop zone at this height (paper: 8 m)"}
   box_search_radius_m: {value: 1.5, unit: m, min: 0.0, max: 20.0, description: half side of the square searched for the box around the zone's centre}
   box_search_timeout_s: {value: 15.0, unit: s, min: 1.0, max: 600.0, description: "the box not found in this long: release over the zone's centre (paper: 15 s)"}
+  box_search_dwell_s: {value: 2.0, unit: s, min: 0.0, max: 60.0, description: "the MAV is held level and slow this long at each search point (the zone's centre first) before the next: only such frames count as box detections"}
   box_confirmations: {value: 3, unit: "1", min: 1, max: 1000, description: box detections before descending to it}
   drop_height_above_rim_m: {value: 1.0, unit: m, min: 0.2, max: 10.0, description: "release this high above the box's rim, or above the ground without the box (paper: 1 m)"}
   box_rim_height_m: {value: 0.3, unit: m, min: 0.0, max: 3.0, description: "the box's walls (models/autonomy/drop_box.yaml's rim)"}

@@ -37,6 +37,11 @@ struct Disk {
 struct HuntOptions {
   bool rod_stuck_open = false;
   double weak_magnet_drop_after_s = -1;  // a held disk falls after this long, once
+  // The payload node's bus goes off this long after the first "picked", for bus_off_s: the node
+  // hears no command, forces the magnet off 0.5 s later (the disk falls) and reports the
+  // command timeout in its first status after the bus is back.
+  double bus_off_after_s = -1, bus_off_s = 5.0;
+  bool attached_check_blind_carrying = false;  // no attached answers from the pick to a loss
   bool box_visible = true;
   bool magnet_never_holds = false;
   double battery_drain_per_s = 0;
@@ -86,7 +91,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
   constexpr double dt = 0.02;
   Hunt h;
   h.disks = std::move(disks);
-  double held_since = -1;
+  double held_since = -1, bus_off_from = -1, picked_at = -1;
   bool weak_dropped = false;
   bool magnet_on = false;
   PerceptionRequest perception;
@@ -127,7 +132,16 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
           std::array<double, 2>{box_world[0] + noise(rng), box_world[1] + noise(rng)};
     const bool holding =
         std::any_of(h.disks.begin(), h.disks.end(), [](auto& d) { return d.held; });
-    if (perception.attached_check) in.attached = holding;
+    if (perception.attached_check &&
+        !(opt.attached_check_blind_carrying && h.has("picked") && !h.has("disk_lost")))
+      in.attached = holding;
+    if (opt.bus_off_after_s >= 0 && bus_off_from < 0 && picked_at >= 0 &&
+        t - picked_at > opt.bus_off_after_s)
+      bus_off_from = t;
+    const bool bus_off = bus_off_from >= 0 && t >= bus_off_from && t < bus_off_from + opt.bus_off_s;
+    in.payload_alive = !bus_off;
+    in.magnet_timed_out = bus_off_from >= 0 && t >= bus_off_from + opt.bus_off_s &&
+                          t < bus_off_from + opt.bus_off_s + dt;
     // The gripper: the magnet's face at magnet_depth_m under the body origin.
     Disk* under = nullptr;
     for (Disk& d : h.disks)
@@ -139,6 +153,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
 
     const TreasureHuntOutputs out = mission.step(in);
     h.events.insert(h.events.end(), out.base.events.begin(), out.base.events.end());
+    if (picked_at < 0 && h.has("picked")) picked_at = t;
     // HUNT_EVENTS=1: every mission event with the MAV's state, for debugging.
     if (std::getenv("HUNT_EVENTS"))
       for (const auto& e : out.base.events)
@@ -181,7 +196,8 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
         d.p = {mav.p[0], mav.p[1]};
         const bool weak = opt.weak_magnet_drop_after_s >= 0 && !weak_dropped &&
                           t - held_since > opt.weak_magnet_drop_after_s;
-        if (!magnet_on || weak) {
+        const bool forced_off = bus_off && t >= bus_off_from + 0.5;
+        if (!magnet_on || weak || forced_off) {
           weak_dropped = weak_dropped || weak;
           d.held = false;
           d.in_box =
@@ -328,6 +344,20 @@ TEST(TreasureHunt, ADiskThatFallsIsNoticedFoundAgainAndDelivered) {
   EXPECT_TRUE(h.has("disk_lost"));
   EXPECT_EQ(h.count("picked blue"), 2);
   EXPECT_EQ(h.in_box(), 1);
+}
+
+// The node's bus off during the carry: the disk falls at the node's command timeout. With
+// a camera that cannot tell, the status's timeout bit alone says the disk is gone; the
+// mission goes back for it rather than releasing nothing over the box.
+TEST(TreasureHunt, AMagnetTimedOutOnTheNodeMeansTheDiskFell) {
+  HuntOptions o;
+  o.bus_off_after_s = 1.0;
+  o.attached_check_blind_carrying = true;
+  const Hunt h = hunt({{"blue", {-30, -22}}}, 500, o);
+  EXPECT_TRUE(h.has("disk_lost #1 (magnet timed out)"));
+  EXPECT_EQ(h.count("picked blue"), 2);
+  EXPECT_EQ(h.in_box(), 1);
+  EXPECT_EQ(h.count("released"), 1) << "nothing released over the box before the retry";
 }
 
 TEST(TreasureHunt, AnUnpickableDiskIsTriedTwiceThenSkipped) {

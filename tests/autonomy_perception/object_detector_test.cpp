@@ -33,8 +33,8 @@ cv::Mat draw(const ap::CameraModel& cam, const Eigen::Quaterniond& q,
              const std::vector<Paint>& paint, std::uint64_t seed = 1) {
   cv::Mat img(cam.height_px(), cam.width_px(), CV_8UC3, cv::Scalar(190, 160, 117));
   cv::Mat noise(img.size(), CV_8UC3);
+  cv::theRNG().state = seed;  // before the draw: the same grain whichever test ran first
   cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(6));
-  cv::theRNG().state = seed;
   cv::add(img, noise, img, cv::noArray(), CV_8UC3);
   const Eigen::Matrix3d R_ground_camera = q.toRotationMatrix() * cam.R_body_camera;
   const Eigen::Vector3d p_camera = q.toRotationMatrix() * cam.p_body_camera_m;
@@ -232,6 +232,29 @@ TEST_F(ObjectDetectorTest, CloseToTheGroundAPartlyVisibleDiskStillCounts) {
   ASSERT_FALSE(r.detections.empty()) << r.mser_regions << " regions, " << r.rejected << " rejected";
   EXPECT_EQ(r.detections[0].colour, "green");
   EXPECT_FALSE(r.detections[0].shape_tested);
+  // Its centre from its outline, within a centimetre and a half.
+  EXPECT_LT((r.detections[0].p_rel_ground_m.head<2>() - paint[0].p_rel_ground_m.head<2>()).norm(),
+            0.015);
+}
+
+// Over the disk at the end of a pick (the body 0.5 m high, the camera 0.1 m ahead of the
+// magnet): a disk the image's edge cuts is found within 1.5 cm (its visible part's centroid
+// was up to 6.5 cm off), or, too little of it left in view, not at all.
+TEST_F(ObjectDetectorTest, OverTheDiskACutDiskIsFoundWhereItsOutlineSaysNotItsCentroid) {
+  const double h = 0.5;
+  const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  ap::ObjectDetector det(camera_, config_);
+  int cut_found = 0;
+  for (double n = -0.35; n <= 0.3; n += 0.05) {
+    const std::vector<Paint> paint = {disk(n, 0.05, h, kBlue)};
+    const ap::ObjectFrameResult r = det.detect(draw(camera_, q, paint), q, h);
+    if (r.detections.empty()) continue;
+    const double error =
+        (r.detections[0].p_rel_ground_m.head<2>() - paint[0].p_rel_ground_m.head<2>()).norm();
+    EXPECT_LT(error, 0.015) << "disk " << n << " m north of the body";
+    cut_found += n < -0.07 || n > 0.22;  // the image's edges cut these
+  }
+  EXPECT_GE(cut_found, 3) << "disks partly out of the view still found";
 }
 
 TEST_F(ObjectDetectorTest, AttachedDiskIsAVeryLargeBlobOfItsColour) {

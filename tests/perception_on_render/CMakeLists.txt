@@ -39,3 +39,10 @@ hilrig_benchmark(NAME bench_c3_perception SOURCES bench_c3_perception.cpp
 if(TARGET bench_c3_perception)
   target_compile_definitions(bench_c3_perception PRIVATE HILRIG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The attached-object check on held disks as the rig renders them in flight.
+hilrig_test(NAME attached_check_on_render_test
+  SOURCES attached_check_test.cpp
+  DEPENDS autonomy_perception autonomy_perception_tool rig_render ${OpenCV_LIBS}
+  LABELS unit
+  TIMEOUT 600)

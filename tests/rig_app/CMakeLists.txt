@@ -35,6 +35,15 @@ hilrig_test(NAME rig_field_record_test
   TIMEOUT 1500)
 add_dependencies(rig_field_record_test rig autonomy basestation)
 
+# The treasure hunt's four faults (models/scenarios/c3_fault_*.yaml), each flown by the
+# unmodified autonomy for three to four simulated minutes.
+hilrig_test(NAME rig_treasure_hunt_faults_test
+  SOURCES treasure_hunt_faults_test.cpp
+  DEPENDS rig_supervisor nlohmann_json::nlohmann_json
+  LABELS slow
+  TIMEOUT 2400)
+add_dependencies(rig_treasure_hunt_faults_test rig autonomy basestation)
+
 # `rig check` on the corpus of malformed scenario and model files (tests/rig_app/malformed):
 # exit code 2, file, line and key in the message, no crash, no hang.
 hilrig_test(NAME rig_malformed_files_test

@@ -15,65 +15,16 @@
 #include <string>
 #include <vector>
 
-#include "rig/supervisor/child_process.hpp"
+#include "scenario_run.hpp"
 
 namespace {
+
+using namespace hilrig_test;
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using rig::supervisor::ChildProcess;
 using ::testing::HasSubstr;
-
-const fs::path kSource = HILRIG_TEST_SOURCE_DIR;
-const fs::path kBinary = HILRIG_TEST_BINARY_DIR;
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Row {
-  double t_s = 0, x = 0, y = 0, z = 0;
-};
-
-// Every row of series/trajectories.csv for `body` (t, body, ..., x, y, z at columns 3-5).
-std::vector<Row> rows_of(const fs::path& csv, const std::string& body) {
-  std::ifstream in(csv);
-  std::vector<Row> out;
-  for (std::string line; std::getline(in, line);) {
-    if (line.find("," + body + ",") == std::string::npos) continue;
-    std::vector<std::string> f;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) f.push_back(cell);
-    if (f.size() < 6) continue;
-    out.push_back({std::stod(f[0]), std::stod(f[3]), std::stod(f[4]), std::stod(f[5])});
-  }
-  return out;
-}
-
-struct Run {
-  fs::path out;
-  nlohmann::json result;
-  std::string autonomy_log;
-};
-
-Run run_scenario(const fs::path& scenario, const std::string& name) {
-  Run r;
-  r.out = fs::temp_directory_path() / ("hilrig-field-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(r.out);
-  ChildProcess rig({.name = "rig",
-                    .argv = {(kBinary / "bin/rig").string(), "run", scenario.string(),
-                             "--camera-scale", "0.5", "--out", r.out.string(), "--plot-script", ""},
-                    .log_path = r.out.string() + ".log"});
-  const auto status = rig.wait_for(600s);
-  EXPECT_TRUE(status) << "rig run did not finish";
-  std::ifstream in(r.out / "result.json");
-  if (in) r.result = nlohmann::json::parse(in);
-  r.autonomy_log = read_text(r.out / "logs/autonomy-mav1.log");
-  return r;
-}
 
 // The MAV's feet rest on the platform at the end, as the judge says.
 void expect_on_platform_at_the_end(const Run& r) {

@@ -30,6 +30,8 @@ AutonomyConfig AutonomyConfig::load(const std::filesystem::path& file) {
   c.field_height_m = field.number_or("height_m", 0.0);
   c.field_x_bearing_deg = field.number_or("x_bearing_deg", 90.0);
   c.mission = root.choice("mission", {"landing", "hover_test", "treasure_hunt"});
+  if (root.has("mission_seed"))
+    c.mission_seed = static_cast<std::uint64_t>(root.integer("mission_seed", 0, 1LL << 62));
   if (root.has("picking_camera")) {
     const auto cam = root.child("picking_camera");
     c.picking_camera = CameraStreamConfig{cam.text("name"), cam.text("uri")};

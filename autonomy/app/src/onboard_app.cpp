@@ -141,8 +141,11 @@ void OnboardApp::make_treasure_hunt() {
   if (correction_)
     raw->set_position_correction([this](double t_s) { return correction_->offset_field_at(t_s); });
   clock_port_.serve_while_waiting([raw] { return raw->wait_fds(); }, [raw] { raw->read_frames(); });
+  auto mission =
+      missions::TreasureHuntParams::load_file(models / "autonomy/treasure_hunt_mission.yaml");
+  if (config_.mission_seed) mission.exploration_seed = *config_.mission_seed;
   hunt_ = std::make_unique<TreasureHuntRunner>(
-      missions::TreasureHuntParams::load_file(models / "autonomy/treasure_hunt_mission.yaml"),
+      mission,
       estimation::LaserHeightParams::load(
           ParameterNode::load_file(models / "autonomy/estimation.yaml").child("laser_height")),
       std::move(objects), tracker_params.body_origin_above_ground_on_feet_m);

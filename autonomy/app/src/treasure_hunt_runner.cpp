@@ -50,6 +50,8 @@ missions::TreasureHuntOutputs TreasureHuntRunner::step(FcState& s,
   hunt.drop_box_world_m = seen.drop_box_world_m;
   hunt.rod_switch_closed = in.payload && in.payload->rod_switch_closed;
   hunt.payload_alive = in.payload_alive;
+  for (const firmware_bridge::payload::Status& st : in.statuses)
+    hunt.magnet_timed_out = hunt.magnet_timed_out || st.command_timeout;
   hunt.battery_fraction = in.battery_fraction;
   missions::TreasureHuntOutputs out = mission_.step(hunt);
   // From the contact to the release a disk may hang in reach of the LIDAR's beam.

@@ -258,21 +258,28 @@ void TreasureHuntMission::sink(const TreasureHuntInputs& in, TreasureHuntOutputs
   }
   const auto p = o->predicted(t);
   const double h = in.height_above_ground_m - p_.magnet_depth_m - p_.disk_top_m;
-  const bool aligned = distance_to(in, p) < allowed_alignment_error_m(h);
+  const double relative_speed = std::hypot(in.base.mav.v_world_m_s[0] - o->v_world_m_s[0],
+                                           in.base.mav.v_world_m_s[1] - o->v_world_m_s[1]);
+  const bool aligned = distance_to(in, p) < allowed_alignment_error_m(h) &&
+                       (h > p_.sink_h2_m || relative_speed < p_.sink_max_speed_m_s);
   if (aligned) aligned_since_s_ = t;
   if (t - aligned_since_s_ > p_.sink_timeout_s) {
     pick_failed(in, out, "not_aligned");
     return;
   }
   // Inside the cone: down towards (not past) the safety height; outside: hold height.
+  // High above the disk the cone is wide and nothing touches: the normal climb limit.
   const double z = aligned ? p_.safety_height_m - 0.1 : in.base.mav.p_world_m[2];
-  fly_to(p, z, planning::OperationMode::kPicking, out, o->v_world_m_s);
+  fly_to(p, z,
+         h > p_.sink_fast_above_m ? planning::OperationMode::kNormal
+                                  : planning::OperationMode::kPicking,
+         out, o->v_world_m_s);
 }
 
 void TreasureHuntMission::lift(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
   out.magnet_on = true;
   fly_to({in.base.mav.p_world_m[0], in.base.mav.p_world_m[1]}, p_.exploration_height_m,
-         planning::OperationMode::kPicking, out);
+         planning::OperationMode::kNormal, out);
   if (in.height_above_ground_m >= p_.lift_check_height_m) {
     attached_yes_ = attached_answers_ = 0;
     enter(State::check_attached, in.base.t_s, out);
@@ -292,6 +299,7 @@ void TreasureHuntMission::check_attached(const TreasureHuntInputs& in, TreasureH
     holding_ = true;
     released_ = false;
     last_attached_s_ = in.base.t_s;
+    last_attached_p_ = payload_heard_p_ = landing_point(in);
     out.base.events.push_back("picked " + target_colour_ + " #" + std::to_string(*target_id_));
     enter(State::transfer, in.base.t_s, out);
   } else {
@@ -314,12 +322,32 @@ void TreasureHuntMission::pick_failed(const TreasureHuntInputs& in, TreasureHunt
            planning::OperationMode::kPicking, out);
 }
 
+std::array<double, 2> TreasureHuntMission::landing_point(const TreasureHuntInputs& in) const {
+  // A falling disk keeps the MAV's horizontal velocity for sqrt(2 h / g) (drag neglected:
+  // a 0.5 kg disk at 8 m falls 1.3 s).
+  const double fall_s = std::sqrt(2.0 * std::max(0.0, in.height_above_ground_m) / 9.81);
+  return {in.base.mav.p_world_m[0] + in.base.mav.v_world_m_s[0] * fall_s,
+          in.base.mav.p_world_m[1] + in.base.mav.v_world_m_s[1] * fall_s};
+}
+
 bool TreasureHuntMission::disk_fell(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
-  if (in.attached && *in.attached) last_attached_s_ = in.base.t_s;
-  if (!in.attached || *in.attached || in.base.t_s - last_attached_s_ < p_.drop_detect_s)
-    return false;
-  out.base.events.push_back("disk_lost #" + std::to_string(*target_id_));
-  objects_.dropped(*target_id_, {in.base.mav.p_world_m[0], in.base.mav.p_world_m[1]}, in.base.t_s);
+  const std::array<double, 2> mav = landing_point(in);
+  if (in.attached && *in.attached) {
+    last_attached_s_ = in.base.t_s;
+    last_attached_p_ = mav;
+  }
+  if (in.payload_alive && !in.magnet_timed_out) payload_heard_p_ = mav;
+  // The node switched the magnet off by itself (it heard no command: a bus-off): the
+  // disk is gone, whatever the camera shows in the next frames.
+  const bool not_seen =
+      in.attached && !*in.attached && in.base.t_s - last_attached_s_ >= p_.drop_detect_s;
+  if (!not_seen && !in.magnet_timed_out) return false;
+  out.base.events.push_back(std::string("disk_lost #") + std::to_string(*target_id_) +
+                            (in.magnet_timed_out ? " (magnet timed out)" : " (not seen)"));
+  // It fell about when it was last known to hang (seen by the camera, or, a timeout,
+  // shortly after the node was last heard): it is looked for where it would have landed.
+  objects_.dropped(*target_id_, in.magnet_timed_out ? payload_heard_p_ : last_attached_p_,
+                   in.base.t_s);
   holding_ = false;
   out.magnet_on = false;
   target_id_.reset();
@@ -339,6 +367,7 @@ void TreasureHuntMission::transfer(const TreasureHuntInputs& in, TreasureHuntOut
   if (inside_drop_zone(mav) && in.base.mav.p_world_m[2] > p_.transfer_height_m - 1.0) {
     box_sightings_ = 0;
     box_search_index_ = 0;
+    steady_since_s_ = -1;
     enter(State::search_drop_box, in.base.t_s, out);
   }
 }
@@ -381,20 +410,31 @@ void TreasureHuntMission::search_drop_box(const TreasureHuntInputs& in, Treasure
     return;
   }
   // The zone's centre first (from 8 m the camera sees the whole zone), then a square
-  // around it; each point is held until the MAV is slow there, for steady frames.
+  // around it; each point is held level and slow for box_search_dwell_s: only such
+  // frames count.
   const double r = p_.box_search_radius_m;
   const std::array<std::array<double, 2>, 5> points{{{0, 0}, {r, r}, {r, -r}, {-r, -r}, {-r, r}}};
   const auto& c = points[box_search_index_ % points.size()];
   const std::array<double, 2> w{p_.drop_zone_centre_world_m[0] + c[0],
                                 p_.drop_zone_centre_world_m[1] + c[1]};
-  if (distance_to(in, w) < p_.waypoint_radius_m && steady_for_box(in)) ++box_search_index_;
+  const double t = in.base.t_s;
+  if (distance_to(in, w) < p_.waypoint_radius_m && steady_for_box(in)) {
+    if (steady_since_s_ < 0) steady_since_s_ = t;
+  } else {
+    steady_since_s_ = -1;
+  }
+  if (steady_since_s_ >= 0 && t - steady_since_s_ >= p_.box_search_dwell_s) {
+    ++box_search_index_;
+    steady_since_s_ = -1;
+  }
   fly_to(w, p_.transfer_height_m, planning::OperationMode::kExploration, out);
 }
 
 void TreasureHuntMission::release_over(const TreasureHuntInputs& in, TreasureHuntOutputs& out,
                                        const std::array<double, 2>& p, double release_height_m) {
   const double t = in.base.t_s;
-  fly_to(p, release_height_m, planning::OperationMode::kPicking, out);
+  // Nothing below to touch: the normal climb limit (1 m/s) down from the 8 m search.
+  fly_to(p, release_height_m, planning::OperationMode::kNormal, out);
   out.magnet_on = !released_;
   const double speed = std::hypot(in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]);
   if (!released_ && distance_to(in, p) < p_.drop_align_m && speed < p_.release_max_speed_m_s &&

@@ -51,6 +51,8 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.disk_radius_m = k.number("disk_radius_m");
   p.sink_r1_fraction = k.number("cone_r1_fraction");
   p.sink_timeout_s = k.number("sink_timeout_s");
+  p.sink_fast_above_m = k.number("sink_fast_above_m");
+  p.sink_max_speed_m_s = k.number("sink_max_speed_m_s");
   p.lost_timeout_s = k.number("lost_timeout_s");
   p.magnet_depth_m = k.number("magnet_depth_m");
   p.disk_top_m = k.number("disk_top_m");
@@ -64,6 +66,7 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.transfer_height_m = d.number("transfer_height_m");
   p.box_search_radius_m = d.number("box_search_radius_m");
   p.box_search_timeout_s = d.number("box_search_timeout_s");
+  p.box_search_dwell_s = d.number("box_search_dwell_s");
   p.box_confirmations = static_cast<int>(d.integer("box_confirmations", 1, 1000));
   p.drop_height_above_rim_m = d.number("drop_height_above_rim_m");
   p.box_rim_height_m = d.number("box_rim_height_m");

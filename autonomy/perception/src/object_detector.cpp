@@ -1,11 +1,13 @@
 #include "autonomy/perception/object_detector.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "autonomy/perception/ground_frame.hpp"
@@ -13,6 +15,48 @@
 namespace autonomy::perception {
 
 namespace {
+
+// The centre of a disk of `radius_px` whose blob `blob` the view's edge cuts: a
+// least-squares fit of a circle of that radius to the blob's outline where it is the
+// disk's own edge (pixels of `inner`, away from the view's edge); the centroid of the
+// visible part lies towards the view's middle by up to 4r/(3 pi). Gauss-Newton from
+// the centroid, which lies on the visible side, so it finds the right one of the two
+// circles through a short arc. None when too little outline is left for a fit.
+std::optional<cv::Point2d> centre_of_cut_disk(const std::vector<cv::Point>& blob,
+                                              const cv::Mat& inner, double radius_px,
+                                              const cv::Point2d& centroid) {
+  const cv::Rect box = cv::boundingRect(blob) + cv::Size(2, 2) - cv::Point(1, 1);
+  cv::Mat mask = cv::Mat::zeros(box.size(), CV_8U);
+  for (const cv::Point& q : blob) mask.at<std::uint8_t>(q - box.tl()) = 255;
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, box.tl());
+  std::vector<Eigen::Vector2d> edge;
+  for (const auto& outline : outlines)
+    for (const cv::Point& q : outline)
+      if (q.x >= 0 && q.y >= 0 && q.x < inner.cols && q.y < inner.rows && inner.at<std::uint8_t>(q))
+        edge.emplace_back(q.x, q.y);
+  // A quarter of the circumference at least: a shorter arc fixes the centre poorly.
+  if (edge.size() < 8 || static_cast<double>(edge.size()) < 0.5 * radius_px) return std::nullopt;
+  Eigen::Vector2d c(centroid.x, centroid.y);
+  for (int iteration = 0; iteration < 10; ++iteration) {
+    Eigen::Matrix2d JtJ = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d Jtr = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector2d& q : edge) {
+      const Eigen::Vector2d d = q - c;
+      const double n = std::max(d.norm(), 1e-6);
+      const Eigen::Vector2d J = -d / n;  // d(|q - c| - r)/dc
+      JtJ += J * J.transpose();
+      Jtr += J * (n - radius_px);
+    }
+    if (JtJ.determinant() < 1e-9 * edge.size() * edge.size()) return std::nullopt;
+    const Eigen::Vector2d step = -JtJ.ldlt().solve(Jtr);
+    c += step;
+    if (step.norm() < 0.01) break;
+  }
+  // The true centre lies within a radius of the visible part's centroid.
+  if ((c - Eigen::Vector2d(centroid.x, centroid.y)).norm() > radius_px) return std::nullopt;
+  return cv::Point2d(c.x(), c.y());
+}
 
 double thread_ms() {
   timespec t{};
@@ -277,15 +321,23 @@ std::optional<ObjectDetection> ObjectDetector::evaluate_blob(
   }
   // Up high an object cut by the image's edge cannot be judged by its shape: it will be
   // seen whole in another frame. Close to the ground it is taken as it is.
-  if (test_shape && std::any_of(blob.begin(), blob.end(), [&](const cv::Point& q) {
-        return inner_.at<std::uint8_t>(q) == 0;
-      }))
-    return refuse("cut by the image's edge", 0);
+  const bool cut = std::any_of(blob.begin(), blob.end(),
+                               [&](const cv::Point& q) { return inner_.at<std::uint8_t>(q) == 0; });
+  if (test_shape && cut) return refuse("cut by the image's edge", 0);
   ObjectDetection d;
   d.mean_likelihood = sum / (255.0 * area_px);
   if (d.mean_likelihood < p.min_mean_likelihood)
     return refuse("mean likelihood", d.mean_likelihood);
-  const cv::Point2d centre(sx / area_px, sy / area_px);
+  cv::Point2d centre(sx / area_px, sy / area_px);
+  // A disk partly out of the view (over it, in the last half metre of a pick): its
+  // centre from its visible outline, not the visible part's centroid.
+  // Mostly out of the view, the outline is too short for a fit: no position is better
+  // than one off by up to the radius (the mission holds on the last good one).
+  if (cut && shape.kind == ObjectKind::disk) {
+    const auto fitted = centre_of_cut_disk(blob, inner_, 0.5 * shape.length_m * px_per_m, centre);
+    if (!fitted) return refuse("cut by the image's edge, too little outline", 0);
+    centre = *fitted;
+  }
 
   std::vector<cv::Point> hull;
   cv::convexHull(blob, hull);

@@ -20,6 +20,8 @@ std::string autonomy_config_yaml(const scenario::VehicleSetup& v,
     << "field: {latitude_deg: " << field.latitude_deg << ", longitude_deg: " << field.longitude_deg
     << ", height_m: " << field.height_m << ", x_bearing_deg: " << field.x_bearing_deg << "}\n"
     << "mission: " << v.mission << "\n"
+    << "mission_seed: " << devices.mission_seed << "\n"
+    << "max_flight_time_s: " << devices.max_flight_time_s << "\n"
     << "control_period_s: " << devices.control_period_s << "\n"
     << "downlink: udp:127.0.0.1:" << devices.downlink_port << "\n";
   if (devices.corrections_port)

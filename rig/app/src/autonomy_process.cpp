@@ -31,7 +31,9 @@ void AutonomyLine::start(const AutonomyLaunch& launch, RadioNetwork& radio,
                           .feet_device = fs::absolute(dir / "feet"),
                           .cameras = {},
                           .synchronous_perception = launch.lockstep,
-                          .downlink_port = radio.downlink_port(mav_.setup.id)};
+                          .downlink_port = radio.downlink_port(mav_.setup.id),
+                          .mission_seed = launch.mission_seed,
+                          .max_flight_time_s = launch.max_flight_time_s};
   devices.corrections_port = radio.corrections_port(mav_.setup.id);
   // A picking MAV's colour camera is not a landing-pattern camera: the treasure hunt
   // gets it as its picking camera (by its models/cameras file); other missions not at all.

@@ -304,9 +304,16 @@ void RunSession::Impl::start_processes() {
                               .models_dir = options.models_dir,
                               .out_dir = options.out_dir,
                               .lockstep = scenario.clock.kind == clock::ClockKind::kLockstep,
-                              .control_period_s = scenario.control_period_s};
+                              .control_period_s = scenario.control_period_s,
+                              // The trial's length and a minute to land: the autonomy's own
+                              // flight-time guard must not end a 20-minute hunt at 10 min.
+                              .max_flight_time_s = std::min(scenario.time_limit_s + 60.0, 7200.0)};
   for (std::size_t i = 0; i < mavs.size(); ++i) {
-    if (mavs[i]->setup.start_autonomy) autonomies[i]->start(launch, *radio, world.origin);
+    // Each MAV's mission draws its random choices from the scenario's seed.
+    AutonomyLaunch mav_launch = launch;
+    mav_launch.mission_seed =
+        world.world->derive_seed(mavs[i]->setup.id + "/mission") & ((1ULL << 62) - 1);
+    if (mavs[i]->setup.start_autonomy) autonomies[i]->start(mav_launch, *radio, world.origin);
   }
 }
 

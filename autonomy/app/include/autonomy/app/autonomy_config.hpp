@@ -53,6 +53,9 @@ struct AutonomyConfig {
   double field_height_m = 0;
   double field_x_bearing_deg = 90;
   std::string mission = "landing";
+  //! Seeds the mission's random choices (the treasure hunt's spiral starts); none: the
+  //! mission file's exploration_seed. The rig writes one derived from the scenario's seed.
+  std::optional<std::uint64_t> mission_seed{};
   std::optional<std::string> downlink{};      //!< udp:HOST:PORT
   std::optional<std::string> corrections{};   //!< udp:HOST:PORT to listen on for GNSS corrections
   std::optional<std::string> payload_bus{};   //!< the payload node's CAN bus (udp: or socketcan:)

@@ -73,6 +73,8 @@ struct TreasureHuntParams {
   double disk_radius_m = 0.1;                                 //!< r: r1 = r1_fraction * r
   double sink_r1_fraction = 0.8;                              //!< paper: 20 % margin
   double sink_timeout_s = 12.0;      //!< alignment not reached this long: failed [s]
+  double sink_fast_above_m = 1.5;    //!< magnet this high over the disk: normal climb limit [m]
+  double sink_max_speed_m_s = 0.15;  //!< below h2, descend only this slow relative to the disk
   double lost_timeout_s = 1.0;       //!< object unseen this long while sinking [s]
   double magnet_depth_m = 0.39;      //!< magnet face below the body origin [m]
   double disk_top_m = 0.02;          //!< disk top above the ground [m]
@@ -85,6 +87,7 @@ struct TreasureHuntParams {
   double transfer_height_m = 8.0;          //!< paper: enter the drop zone at 8 m
   double box_search_radius_m = 2.0;        //!< square search around the zone centre [m]
   double box_search_timeout_s = 15.0;      //!< paper: 15 s
+  double box_search_dwell_s = 2.0;         //!< held steady at each search point this long [s]
   int box_confirmations = 3;               //!< sightings before descending to the box
   double drop_height_above_rim_m = 1.0;    //!< paper: 1 m
   double box_rim_height_m = 0.3;           //!< the box's walls [m]
@@ -122,8 +125,9 @@ struct TreasureHuntInputs {
   std::optional<std::array<double, 2>> drop_box_world_m;  //!< a box detection since then
   bool rod_switch_closed = false;                         //!< the gripper's rod touches something
   bool payload_alive = true;                              //!< the payload node's status arrives
-  std::optional<double> battery_fraction;                 //!< remaining charge (0..1) when known
-  bool drop_zone_occupied = false;                        //!< a teammate is in the drop zone
+  bool magnet_timed_out = false;  //!< a status since then: magnet forced off (command timeout)
+  std::optional<double> battery_fraction;  //!< remaining charge (0..1) when known
+  bool drop_zone_occupied = false;         //!< a teammate is in the drop zone
 };
 
 struct TreasureHuntOutputs {
@@ -210,8 +214,13 @@ class TreasureHuntMission {
   bool holding_ = false;  //!< a disk is believed to hang from the gripper
   double last_target_seen_s_ = -1e300;
   double last_attached_s_ = -1e300;
+  //! Where a disk let go now would land: the MAV's position carried on by the fall [m].
+  std::array<double, 2> landing_point(const TreasureHuntInputs& in) const;
+  std::array<double, 2> last_attached_p_{};  //!< landing point when last seen hanging [m]
+  std::array<double, 2> payload_heard_p_{};  //!< landing point when the node was last heard [m]
   double aligned_since_s_ = -1e300;
-  double sink_z_m_ = 0;  //!< the descending height target [m]
+  double steady_since_s_ = -1;  //!< box search: steady at the current point since; < 0: not
+  double sink_z_m_ = 0;         //!< the descending height target [m]
   int attached_yes_ = 0, attached_answers_ = 0;
   int box_sightings_ = 0;
   std::array<double, 2> box_world_m_{};

@@ -30,6 +30,8 @@ struct AutonomyDevices {
   std::optional<std::pair<std::string, std::string>> picking_camera{};
   bool synchronous_perception = false;  //!< lockstep: every frame before its control step
   std::uint16_t downlink_port = 0;      //!< the MAV's port at the rig's radio relay
+  std::uint64_t mission_seed = 1;       //!< seeds the mission's random choices
+  double max_flight_time_s = 600;       //!< the autonomy's flight-time guard
   std::optional<std::uint16_t> corrections_port{};  //!< where it listens for GNSS corrections
   std::optional<std::string>
       payload_bus{};  //!< picking MAV: the payload node's bus, as a host opens it

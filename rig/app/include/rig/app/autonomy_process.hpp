@@ -25,6 +25,8 @@ struct AutonomyLaunch {
   std::filesystem::path out_dir{};     //!< the run folder
   bool lockstep = true;                //!< synchronous perception (frames before the broadcast)
   double control_period_s = 0.02;      //!< the scenario's, written into the configuration
+  std::uint64_t mission_seed = 1;      //!< the mission's random choices (from the scenario's seed)
+  double max_flight_time_s = 600;      //!< the autonomy lands after this long in the air
 };
 
 class AutonomyLine final : public ReplySource {
