@@ -9,9 +9,13 @@ into DIR (default RUN_FOLDER):
   top_view.png           arena, track, MAV and target trajectories with a marker
                          every 250 ms and a ring at each mission state transition
                          (as the paper's Fig. 17); in a treasure hunt the zones, the
-                         drop box, the bases' circles and the disks at start and end
+                         drop box, the bases' circles and the disks at start and end.
+                         A MAV with more than LONG_RUN_TRANSITIONS transitions (a hunt)
+                         gets its path coloured by the phase of its mission (PHASES)
+                         instead, picks as triangles up and releases as triangles down
   height_<body>.png      per MAV: true, barometric, corrected and LIDAR heights over
-                         time, state transitions as vertical lines (as Fig. 21)
+                         time, state transitions as vertical lines (as Fig. 21); in a
+                         long run the phases as shaded bands instead
 
 Figures have a fixed size (top view 10 x 7.5 in, heights 10 x 5 in) so that
 pictures of different runs line up. Rows that cannot be parsed are counted,
@@ -33,6 +37,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 MARKER_PERIOD_S = 0.25
+# Beyond this many state transitions of one MAV, rings and labels would hide the path.
+LONG_RUN_TRANSITIONS = 30
+# The treasure hunt's states (autonomy/missions/treasure_hunt_mission.hpp) by phase.
+PHASES = [
+    ("explore", "tab:blue", ("take_off", "explore", "wait_for_control", "regain_control")),
+    ("approach and confirm", "tab:orange", ("approach", "confirm")),
+    ("pick", "tab:red", ("sink", "lift", "check_attached")),
+    ("carry and deliver", "tab:brown",
+     ("transfer", "wait_in_front", "search_drop_box", "drop_over_box", "drop_at_centre",
+      "safe_delivery")),
+    ("leave, home", "0.45", ("leave_drop_zone", "return_home", "land_at_home", "done")),
+]
 TOP_VIEW_SIZE_IN = (10.0, 7.5)
 HEIGHT_SIZE_IN = (10.0, 5.0)
 
@@ -174,6 +190,43 @@ def shape_label(name):
     return name
 
 
+def phase_of(state):
+    for name, color, states in PHASES:
+        if state in states:
+            return name, color
+    return "other", "0.7"
+
+
+def plot_phases(ax, samples, events):
+    """The path in runs of one phase each, picks (into lift) and releases (into leave)."""
+    runs = []  # (phase, color, [samples])
+    k = 0
+    state = events[0]["state"] if events else None
+    for smp in samples:
+        while k < len(events) and events[k]["t_s"] <= smp["t_s"]:
+            state = events[k]["state"]
+            k += 1
+        phase, color = phase_of(state)
+        if not runs or runs[-1][0] != phase:
+            if runs:
+                runs[-1][2].append(smp)  # join the runs
+            runs.append((phase, color, []))
+        runs[-1][2].append(smp)
+    labelled = set()
+    for phase, color, pts in runs:
+        ax.plot([q["p_x_m"] for q in pts], [q["p_y_m"] for q in pts], color=color,
+                linewidth=1.2, label=None if phase in labelled else phase)
+        labelled.add(phase)
+    for state, marker, label in (("lift", "^", "pick (contact)"),
+                                 ("leave_drop_zone", "v", "release")):
+        pts = [position_at(samples, ev["t_s"]) for ev in events if ev["state"] == state]
+        pts = [q for q in pts if q is not None]
+        if pts:
+            ax.plot([q[0] for q in pts], [q[1] for q in pts], linestyle="none", marker=marker,
+                    markersize=9, markerfacecolor="white", markeredgecolor="black",
+                    markeredgewidth=1.2, label=f"{label} ({len(pts)})")
+
+
 def plot_top_view(data, out_path, dpi):
     fig, ax = plt.subplots(figsize=TOP_VIEW_SIZE_IN, dpi=dpi)
     for name, pts in group(data["arena"].rows, "shape").items():
@@ -190,6 +243,10 @@ def plot_top_view(data, out_path, dpi):
             mav_index += 1
         else:
             color = OTHER_COLORS.get(kind, "0.4")
+        body_events = events.get(body, [])
+        if kind == "mav" and len(body_events) > LONG_RUN_TRANSITIONS:
+            plot_phases(ax, samples, body_events)
+            continue
         xs = [s["p_x_m"] for s in samples]
         ys = [s["p_y_m"] for s in samples]
         ax.plot(xs, ys, color=color, linewidth=1.0, label=f"{body} ({kind})")
@@ -202,7 +259,7 @@ def plot_top_view(data, out_path, dpi):
             markersize=2.5,
             color=color,
         )
-        for ev in events.get(body, []):
+        for ev in body_events:
             p = position_at(samples, ev["t_s"])
             if p is None:
                 continue
@@ -217,7 +274,9 @@ def plot_top_view(data, out_path, dpi):
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m] (field frame)")
     ax.set_ylabel("y [m]")
-    ax.set_title(f"Top view; markers every {int(MARKER_PERIOD_S * 1000)} ms, "
+    long_run = any(len(e) > LONG_RUN_TRANSITIONS for e in events.values())
+    ax.set_title("Top view; paths coloured by mission phase" if long_run else
+                 f"Top view; markers every {int(MARKER_PERIOD_S * 1000)} ms, "
                  "rings at mission state transitions")
     ax.grid(True, linewidth=0.3)
     ax.legend(loc="upper right", fontsize=8)
@@ -242,11 +301,21 @@ def plot_heights(body, samples, events, out_path, dpi):
         if all(math.isnan(v) for v in values):
             continue  # e.g. no LIDAR on this MAV
         ax.plot(t, values, label=label, **style)
-    for ev in events:
-        ax.axvline(ev["t_s"], color="0.6", linewidth=0.6)
-        ax.annotate(ev["state"], (ev["t_s"], 1.0), xycoords=("data", "axes fraction"),
-                    xytext=(3, -4), textcoords="offset points", fontsize=7, rotation=90,
-                    va="top", color="0.4")
+    if len(events) > LONG_RUN_TRANSITIONS:
+        # A hunt: each phase as a faint band, one legend entry per phase.
+        labelled = set()
+        for i, ev in enumerate(events):
+            end = events[i + 1]["t_s"] if i + 1 < len(events) else t[-1] if t else ev["t_s"]
+            phase, color = phase_of(ev["state"])
+            ax.axvspan(ev["t_s"], end, color=color, alpha=0.12, linewidth=0,
+                       label=None if phase in labelled else phase)
+            labelled.add(phase)
+    else:
+        for ev in events:
+            ax.axvline(ev["t_s"], color="0.6", linewidth=0.6)
+            ax.annotate(ev["state"], (ev["t_s"], 1.0), xycoords=("data", "axes fraction"),
+                        xytext=(3, -4), textcoords="offset points", fontsize=7, rotation=90,
+                        va="top", color="0.4")
     ax.set_xlabel("simulated time [s]")
     ax.set_ylabel("height above ground [m]")
     ax.set_title(f"{body}: height estimates")

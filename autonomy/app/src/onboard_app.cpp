@@ -384,6 +384,8 @@ void OnboardApp::send_downlink(const FcState& s, const missions::MissionOutputs&
   sample.target = last_target_;
   if (tracker_ && tracker_->height_corrected())
     sample.height_offset_m = tracker_->height_offset_m();
+  // The treasure hunt's laser-corrected height (s.mav already carries it).
+  if (hunt_ && hunt_->laser().valid()) sample.height_offset_m = hunt_->laser().offset_m();
   const std::string datagram =
       firmware_bridge::telemetry::encode(downlink_composer_->compose(sample));
   downlink_->send_to(
