@@ -174,9 +174,10 @@ TEST_F(ObjectDetectorTest, UpHighTheCoarseSearchFindsWhatTheFullImageShows) {
     ASSERT_NE(c, rc.detections.end()) << i;
     ASSERT_NE(w, rs.detections.end()) << i;
     EXPECT_EQ(c->colour, w->colour);
-    // The same blob at the same scale: the same position; the contrast is read on the
-    // coarse image's circle, so close to the single pass's.
-    EXPECT_LT((c->p_rel_ground_m - w->p_rel_ground_m).norm(), 1e-3) << c->colour;
+    // The same blob at the same scale: the same position within a third of a pixel (the
+    // window's grid starts on another pixel: 7 mm per pixel here); the contrast is read on
+    // the coarse image's circle, so close to the single pass's.
+    EXPECT_LT((c->p_rel_ground_m - w->p_rel_ground_m).norm(), 2e-3) << c->colour;
     EXPECT_NEAR(c->contrast, w->contrast, 0.1) << c->colour;
   }
 }

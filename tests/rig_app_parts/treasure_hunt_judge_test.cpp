@@ -282,6 +282,12 @@ TEST(TreasureHuntJudge, ADescentWithTheMagnetOnThatClimbsAwayEmptyFailed) {
   judge.observe(at(t += 1, 3.0, true, 0));
   EXPECT_EQ(judge.failed_picks(), 1);
   EXPECT_EQ(judge.picks(), 1);
+  // A weak magnet letting the disk go and catching it again for a few steps: one pick.
+  for (int k = 0; k < 5; ++k) {
+    judge.observe(at(t += 0.001, 3.0, true, -1));
+    judge.observe(at(t += 0.001, 3.0, true, 0));
+  }
+  EXPECT_EQ(judge.picks(), 1);
 }
 
 TEST(TreasureHuntJudge, EachClimbAboveTheCeilingIsAViolation) {

@@ -235,7 +235,10 @@ void TreasureHuntMission::confirm(const TreasureHuntInputs& in, TreasureHuntOutp
   } else if (in.base.t_s - entered_s_ > p_.confirm_timeout_s) {
     // Hovering over where it was, the colour is not there: a false detection, or a
     // moving disk gone on. Nothing was tried: the object leaves the list, no retry.
-    out.base.events.push_back("not_confirmed #" + std::to_string(*target_id_));
+    char text[128];
+    std::snprintf(text, sizeof text, "not_confirmed #%d %s at (%.2f, %.2f), %d sightings",
+                  *target_id_, o->colour.c_str(), p[0], p[1], o->sightings);
+    out.base.events.push_back(text);
     objects_.not_found(*target_id_);
     target_id_.reset();
     decide_next(in, out);

@@ -151,7 +151,9 @@ void TreasureHuntJudge::observe(const RunSample& sample) {
     DiskState& s = disks_[i];
     if (d.held_by >= 0) {
       if (s.place != Place::held) {
-        ++picks_;
+        // Caught again while still falling (a weak magnet lets go and pulls it back
+        // within a few steps): the same pick, not another.
+        if (s.place != Place::falling) ++picks_;
         s.ever_picked = true;
         s.place = Place::held;
         s.t_delivered_s.reset();
