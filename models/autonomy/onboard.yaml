@@ -11,6 +11,7 @@ gnss_correction:
   stale_timeout_s: {value: 3.0, unit: s, min: 0.1, max: 600.0, description: "the base station's correction is applied while its last correcting message is at most this old in flight-controller time (three 1 Hz broadcasts: two may be lost); then the raw GNSS position is used until the next one"}
   max_field_mismatch_m: {value: 1.0, unit: m, min: 0.0, max: 1000.0, description: messages whose field centre lies farther than this from the configured one are refused (another field or a misconfigured station)}
   max_bearing_mismatch_deg: {value: 1.0, unit: deg, min: 0.0, max: 180.0, description: messages whose field x bearing differs from the configured one by more than this are refused}
+  blend_s: {value: 1.0, unit: s, min: 0.0, max: 10.0, description: "a new offset is blended in linearly over this long from the one in effect instead of applied as a step (the offsets arrive at 1 Hz and the atmosphere behind them moves about 0.2 m per second: a step each second moved a visual servo's stale target off the disk); 0: steps"}
   adopt_grid_s: {value: 0.25, unit: s, min: 0.02, max: 10.0, description: "a received correction is adopted at the first control step of each cell of this length in flight-controller time, so a datagram delivered up to a cell late (loopback UDP trailing the pty under load) changes nothing and lockstep runs repeat exactly; the 1 Hz offset changes slowly"}
 
 # Periodic work, in flight-controller time from the first control step (the same rates

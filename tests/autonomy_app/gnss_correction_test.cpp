@@ -89,7 +89,9 @@ TEST(GnssCorrection, GoesStaleAfterTheTimeoutAndComesBack) {
 
 TEST(GnssCorrection, RefusesGarbageAnotherFieldAndOldMessages) {
   const FieldFrame field = enu_field();
-  GnssCorrection c(GnssCorrectionParams::load(kOnboard), field);
+  auto params = GnssCorrectionParams::load(kOnboard);
+  params.blend_s = 0;  // each adopted offset at once: what was adopted shows at the step
+  GnssCorrection c(params, field);
   c.on_datagram(bytes("{\"type\":\"downlink\"}"));
   EXPECT_EQ(c.counters().malformed, 1u);
   EXPECT_EQ(c.last_error(), "type: expected \"gnss_correction\"");
@@ -110,6 +112,38 @@ TEST(GnssCorrection, RefusesGarbageAnotherFieldAndOldMessages) {
   c.on_datagram(bytes(datagram(103.0, {3, 0, 0})));
   c.step(1.75);
   EXPECT_NEAR(c.offset_field_m().y(), 3.0, 1e-12);
+}
+
+// A new offset comes in over blend_s, from the one in effect, for the position now and for
+// a camera frame's past time alike; the first one after none applies at once.
+TEST(GnssCorrection, ANewOffsetIsBlendedInFromTheOneInEffect) {
+  const FieldFrame field = enu_field();
+  const auto params = GnssCorrectionParams::load(kOnboard);
+  ASSERT_DOUBLE_EQ(params.blend_s, 1.0);
+  GnssCorrection c(params, field);
+  c.on_datagram(bytes(datagram(100.0, {1.0, 0, 0})));  // 1 m north
+  c.step(10.0);
+  EXPECT_NEAR(c.offset_field_m().y(), 1.0, 1e-12) << "the first at once";
+  c.on_datagram(bytes(datagram(101.0, {1.4, 0, 0})));
+  c.step(11.0);
+  EXPECT_NEAR(c.offset_field_m().y(), 1.0, 1e-12) << "the blend starts from the one in effect";
+  c.step(11.25);
+  EXPECT_NEAR(c.offset_field_m().y(), 1.1, 1e-12);
+  planning::MavState mav;
+  mav.p_world_m = {0, 10, 4};
+  c.apply(mav);
+  EXPECT_NEAR(mav.p_world_m[1], 8.9, 1e-12);
+  c.step(11.5);
+  EXPECT_NEAR(c.offset_field_m().y(), 1.2, 1e-12);
+  // A newer one half way through: from where the blend had got to.
+  c.on_datagram(bytes(datagram(102.0, {0.2, 0, 0})));
+  c.step(11.75);
+  EXPECT_NEAR(c.offset_field_m().y(), 1.3, 1e-12);
+  c.step(12.75);
+  EXPECT_NEAR(c.offset_field_m().y(), 0.2, 1e-12);
+  // The past: a frame at 11.25 s had 1.1 m, one at 12.25 s half way from 1.3 to 0.2.
+  EXPECT_NEAR(c.offset_field_at(11.25).y(), 1.1, 1e-12);
+  EXPECT_NEAR(c.offset_field_at(12.25).y(), 0.75, 1e-12);
 }
 
 // Lockstep determinism: a datagram read a few steps later (UDP trailing the pty

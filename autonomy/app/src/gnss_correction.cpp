@@ -1,5 +1,6 @@
 #include "autonomy/app/gnss_correction.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -17,6 +18,7 @@ GnssCorrectionParams GnssCorrectionParams::load(const std::filesystem::path& onb
   p.max_field_mismatch_m = node.number("max_field_mismatch_m");
   p.max_bearing_mismatch_deg = node.number("max_bearing_mismatch_deg");
   p.adopt_grid_s = node.number("adopt_grid_s");
+  p.blend_s = node.number("blend_s");
   return p;
 }
 
@@ -61,15 +63,18 @@ GnssCorrection::Change GnssCorrection::step(double t_s) {
   const long cell = std::lround(std::floor(t_s / params_.adopt_grid_s));
   const bool first_of_cell = !last_grid_cell_ || cell > *last_grid_cell_;
   last_grid_cell_ = cell;
+  last_step_s_ = t_s;
   if (pending_ && first_of_cell) {
     const auto& o = *pending_->offset_ned_m;
-    const Eigen::Vector3d d = field_.field_from_ned({o[0], o[1], o[2]});
-    offset_field_m_ = d.head<2>();
+    const Eigen::Vector2d offset = field_.field_from_ned({o[0], o[1], o[2]}).head<2>();
+    // Blended in from the offset in effect; none in effect (or a stale one): at once.
+    const bool fresh = adopted_at_s_ && t_s - *adopted_at_s_ <= params_.stale_timeout_s;
+    const Eigen::Vector2d from = fresh ? offset_field_at(t_s) : offset;
     adopted_at_s_ = t_s;
     last_t_utc_s_ = pending_->t_utc_s;
     pending_.reset();
     ++counters_.adopted;
-    adoptions_.push_back({t_s, offset_field_m_});
+    adoptions_.push_back({t_s, from, offset});
     while (adoptions_.size() > 2 && adoptions_.front().t_s < t_s - params_.stale_timeout_s - 5.0)
       adoptions_.pop_front();
   }
@@ -83,23 +88,30 @@ GnssCorrection::Change GnssCorrection::step(double t_s) {
   return Change::stopped;
 }
 
+Eigen::Vector2d GnssCorrection::Adoption::at(double t, double blend_s) const {
+  const double w = blend_s > 0 ? std::clamp((t - t_s) / blend_s, 0.0, 1.0) : 1.0;
+  return from_field_m + w * (offset_field_m - from_field_m);
+}
+
 Eigen::Vector2d GnssCorrection::offset_field_m() const {
-  return active_ ? offset_field_m_ : Eigen::Vector2d::Zero();
+  return active_ && !adoptions_.empty() ? adoptions_.back().at(last_step_s_, params_.blend_s)
+                                        : Eigen::Vector2d::Zero();
 }
 
 Eigen::Vector2d GnssCorrection::offset_field_at(double t_s) const {
   for (auto it = adoptions_.rbegin(); it != adoptions_.rend(); ++it) {
     if (it->t_s > t_s) continue;
     if (t_s - it->t_s > params_.stale_timeout_s) return Eigen::Vector2d::Zero();
-    return it->offset_field_m;
+    return it->at(t_s, params_.blend_s);
   }
   return Eigen::Vector2d::Zero();
 }
 
 void GnssCorrection::apply(planning::MavState& mav) const {
   if (!active_) return;
-  mav.p_world_m[0] -= offset_field_m_.x();
-  mav.p_world_m[1] -= offset_field_m_.y();
+  const Eigen::Vector2d o = offset_field_m();
+  mav.p_world_m[0] -= o.x();
+  mav.p_world_m[1] -= o.y();
 }
 
 }  // namespace autonomy::app

@@ -6,6 +6,12 @@
 // subtracted from the GNSS-derived horizontal position. The height comes from
 // the barometer and is left alone.
 //
+// A new offset is not applied as a step: it is blended in linearly over `blend_s` from
+// the offset in effect when it was adopted (the atmosphere behind it drifts about
+// 0.2 m per second, so each 1 Hz correction moves the position by as much at once; a
+// visual servo low over a disk, between two sightings, saw its target jump by that).
+// The first offset after none, or after a stale one, applies at once.
+//
 // Determinism: what a step sees must not depend on when, in wall time, a
 // datagram was read (loopback UDP can trail the flight controller's pty under
 // load). So corrections are adopted only at the first control step of each
@@ -34,6 +40,7 @@ struct GnssCorrectionParams {
   double max_field_mismatch_m = 1.0;      //!< refuse another field centre beyond this [m]
   double max_bearing_mismatch_deg = 1.0;  //!< refuse another field x bearing beyond this [deg]
   double adopt_grid_s = 0.25;             //!< adopt at the first step of each such cell [s]
+  double blend_s = 0.0;                   //!< a new offset is blended in over this long [s]
   //! Reads the gnss_correction map of models/autonomy/onboard.yaml.
   static GnssCorrectionParams load(const std::filesystem::path& onboard_yaml);
 };
@@ -79,12 +86,14 @@ class GnssCorrection {
   const firmware_bridge::field_frame::FieldFrame& field_;
   std::optional<firmware_bridge::telemetry::GnssCorrectionMessage> pending_;
   std::optional<double> last_t_utc_s_;
-  Eigen::Vector2d offset_field_m_ = Eigen::Vector2d::Zero();
   std::optional<double> adopted_at_s_;
+  double last_step_s_ = 0;
   std::optional<long> last_grid_cell_;
   struct Adoption {
     double t_s;
+    Eigen::Vector2d from_field_m;  //!< the offset in effect when it was adopted
     Eigen::Vector2d offset_field_m;
+    Eigen::Vector2d at(double t_s, double blend_s) const;
   };
   std::deque<Adoption> adoptions_;  // oldest first
   bool active_ = false;
