@@ -41,7 +41,10 @@ struct HuntOptions {
   // hears no command, forces the magnet off 0.5 s later (the disk falls) and reports the
   // command timeout in its first status after the bus is back.
   double bus_off_after_s = -1, bus_off_s = 5.0;
-  bool attached_check_blind_carrying = false;  // no attached answers from the pick to a loss
+  bool attached_check_blind_carrying = false;
+  // A gust pushes the MAV this far sideways, once, the first time it sinks below 0.7 m:
+  // the disk leaves the close view.
+  double push_low_m = 0;  // no attached answers from the pick to a loss
   bool box_visible = true;
   bool magnet_never_holds = false;
   double battery_drain_per_s = 0;
@@ -92,7 +95,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
   Hunt h;
   h.disks = std::move(disks);
   double held_since = -1, bus_off_from = -1, picked_at = -1;
-  bool weak_dropped = false;
+  bool weak_dropped = false, pushed = false;
   bool magnet_on = false;
   PerceptionRequest perception;
   for (double t = 0; t < time_limit_s; t += dt) {
@@ -224,6 +227,11 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
       mav.step(c, dt, 9.81);
       // The rod pushed in to its stop: the MAV rests on the gripper.
       mav.p[2] = std::max(mav.p[2], p.magnet_depth_m - 0.12);
+      if (opt.push_low_m > 0 && !pushed && mav.p[2] < 0.7 &&
+          perception.mode == PerceptionRequest::Mode::track_colour) {
+        mav.p[0] += opt.push_low_m;
+        pushed = true;
+      }
     } else if (mav.status == FcStatus::landing) {
       mav.p[2] = std::max(0.0, mav.p[2] - 1.0 * dt);
       if (mav.p[2] == 0.0) mav.status = FcStatus::standby, mav.armed = false;
@@ -358,6 +366,17 @@ TEST(TreasureHunt, AMagnetTimedOutOnTheNodeMeansTheDiskFell) {
   EXPECT_EQ(h.count("picked blue"), 2);
   EXPECT_EQ(h.in_box(), 1);
   EXPECT_EQ(h.count("released"), 1) << "nothing released over the box before the retry";
+}
+
+// Pushed off the disk low down, out of the camera's close view: the MAV climbs back over
+// where it saw it, finds it again and picks it in the same attempt.
+TEST(TreasureHunt, ADiskLostFromTheCloseViewIsFoundAgainByClimbing) {
+  HuntOptions o;
+  o.push_low_m = 0.45;
+  const Hunt h = hunt({{"red", {-30, -22}}}, 400, o);
+  EXPECT_FALSE(h.has("pick_failed")) << h.count("pick_failed");
+  EXPECT_EQ(h.count("confirmed red"), 1);
+  EXPECT_EQ(h.in_box(), 1);
 }
 
 TEST(TreasureHunt, AnUnpickableDiskIsTriedTwiceThenSkipped) {

@@ -255,11 +255,18 @@ void TreasureHuntMission::sink(const TreasureHuntInputs& in, TreasureHuntOutputs
     lift(in, out);
     return;
   }
-  if (t - last_target_seen_s_ > p_.lost_timeout_s) {
+  const double unseen_s = t - std::max(last_target_seen_s_, entered_s_);
+  if (unseen_s > p_.lost_timeout_s) {
     pick_failed(in, out, "object_lost");
     return;
   }
   const auto p = o->predicted(t);
+  if (unseen_s > p_.reacquire_after_s && in.height_above_ground_m < p_.reacquire_height_m) {
+    // Out of the close view: back up over where it was seen until it is seen again.
+    fly_to(p, p_.reacquire_height_m, planning::OperationMode::kPicking, out, o->v_world_m_s);
+    aligned_since_s_ = t;
+    return;
+  }
   const double h = in.height_above_ground_m - p_.magnet_depth_m - p_.disk_top_m;
   const double relative_speed = std::hypot(in.base.mav.v_world_m_s[0] - o->v_world_m_s[0],
                                            in.base.mav.v_world_m_s[1] - o->v_world_m_s[1]);

@@ -54,6 +54,8 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.sink_fast_above_m = k.number("sink_fast_above_m");
   p.sink_max_speed_m_s = k.number("sink_max_speed_m_s");
   p.lost_timeout_s = k.number("lost_timeout_s");
+  p.reacquire_after_s = k.number("reacquire_after_s");
+  p.reacquire_height_m = k.number("reacquire_height_m");
   p.magnet_depth_m = k.number("magnet_depth_m");
   p.disk_top_m = k.number("disk_top_m");
   p.safety_height_m = k.number("safety_height_m");

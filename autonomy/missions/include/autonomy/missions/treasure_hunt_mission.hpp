@@ -19,7 +19,10 @@
 //   MAV descends only inside it. The descent stops when the gripper's rod switch
 //   closes, when the laser-corrected height falls below the safety height (a rod
 //   switch stuck open), or when the disk is not seen for lost_timeout_s; or when the
-//   alignment cannot be reached for sink_timeout_s. The magnet is on from the sink on.
+//   alignment cannot be reached for sink_timeout_s. Unseen for reacquire_after_s below
+//   reacquire_height_m (drifted off it, out of the close view), the MAV climbs back
+//   there over its last position and goes on when it sees it again. The magnet is on
+//   from the sink on.
 // - Lift to the exploration height; check with the attached-object detection that a
 //   disk hangs from the gripper. A failed pick is retried (max_attempts per object),
 //   then the object is skipped.
@@ -75,7 +78,9 @@ struct TreasureHuntParams {
   double sink_timeout_s = 12.0;      //!< alignment not reached this long: failed [s]
   double sink_fast_above_m = 1.5;    //!< magnet this high over the disk: normal climb limit [m]
   double sink_max_speed_m_s = 0.15;  //!< below h2, descend only this slow relative to the disk
-  double lost_timeout_s = 1.0;       //!< object unseen this long while sinking [s]
+  double lost_timeout_s = 4.0;       //!< object unseen this long while sinking: failed [s]
+  double reacquire_after_s = 0.3;    //!< unseen this long low down: climb to see it again [s]
+  double reacquire_height_m = 1.5;   //!< the climb's height (body, laser-corrected) [m]
   double magnet_depth_m = 0.39;      //!< magnet face below the body origin [m]
   double disk_top_m = 0.02;          //!< disk top above the ground [m]
   double safety_height_m = 0.38;     //!< body origin never lower (laser-corrected) [m]
