@@ -66,6 +66,8 @@ delivery:
   safe_delivery_inset_m: {value: 0.5, unit: m, min: 0.0, max: 10.0, description: the safe delivery releases this far inside the zone's border}
 objects:
   association_radius_m: {value: 1.0, unit: m, min: 0.05, max: 20.0, description: a detection this close to a known object of its colour is that object}
+  max_object_speed_m_s: {value: 1.5, unit: m/s, min: 0.0, max: 20.0, description: "the association radius grows by this speed times the time the object was not seen (the rules' moving bases: at most 5 km/h): a disk on a moving base seen again before its motion is known is still the same object (in flight one was added anew five times, 2 m on each time, and each copy was hovered over and not confirmed)"}
+  association_growth_s: {value: 2.0, unit: s, min: 0.0, max: 60.0, description: "for at most this long (a radius of 4 m), so that a stale object does not swallow another disk of its colour"}
   velocity_window_s: {value: 2.0, unit: s, min: 0.1, max: 60.0, description: sightings this recent give an object's velocity}
   moving_speed_m_s: {value: 0.15, unit: m/s, min: 0.0, max: 10.0, description: faster than this an object is moving and is intercepted with its velocity}
   stale_after_s: {value: 120.0, unit: s, min: 1.0, max: 3600.0, description: objects not seen for this long are chosen after all fresher ones}

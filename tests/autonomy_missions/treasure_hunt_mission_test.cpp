@@ -318,6 +318,12 @@ TEST(TreasureHunt, ObjectListAssociatesEstimatesVelocityAndSkipsAfterRetries) {
   EXPECT_TRUE(list.failed_pick(a));  // the retry failed too: skipped
   EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
   EXPECT_NE(list.nearest_available({1, 1}, 20.0), std::optional<int>(a));
+  // Seen once, then 2 s later 2.5 m on (a base at 1.25 m/s, its motion not known yet):
+  // the same disk; a green one 6 m from a stale green one is another.
+  const int base = list.add({30.0, "yellow", true, {20.0, -10.0}, 0.9});
+  EXPECT_EQ(list.add({32.0, "yellow", true, {22.5, -10.0}, 0.9}), base);
+  const int g = list.add({30.0, "green", true, {20.0, 10.0}, 0.9});
+  EXPECT_NE(list.add({40.0, "green", true, {26.0, 10.0}, 0.9}), g);
 }
 
 TEST(TreasureHunt, PicksADiskAndDropsItIntoTheBox) {

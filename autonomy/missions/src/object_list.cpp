@@ -1,5 +1,6 @@
 #include "autonomy/missions/object_list.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,11 +19,13 @@ std::array<double, 2> KnownObject::predicted(double t_s) const {
 
 int ObjectList::add(const ObjectSighting& s) {
   KnownObject* best = nullptr;
-  double best_d = p_.association_radius_m;
+  double best_d = std::numeric_limits<double>::infinity();
   for (KnownObject& o : objects_) {
     if (o.colour != s.colour || o.status == ObjectStatus::delivered) continue;
     const double d = distance(o.predicted(s.stamp_s), s.p_world_m);
-    if (d <= best_d) best = &o, best_d = d;
+    const double unseen_s = std::clamp(s.stamp_s - o.last_seen_s, 0.0, p_.association_growth_s);
+    const double radius = p_.association_radius_m + p_.max_object_speed_m_s * unseen_s;
+    if (d <= radius && d < best_d) best = &o, best_d = d;
   }
   if (!best) {
     KnownObject o;

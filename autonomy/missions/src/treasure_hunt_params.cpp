@@ -84,6 +84,8 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
 
   const auto o = root.child("objects");
   p.objects.association_radius_m = o.number("association_radius_m");
+  p.objects.max_object_speed_m_s = o.number("max_object_speed_m_s");
+  p.objects.association_growth_s = o.number("association_growth_s");
   p.objects.velocity_window_s = o.number("velocity_window_s");
   p.objects.moving_speed_m_s = o.number("moving_speed_m_s");
   p.objects.stale_after_s = o.number("stale_after_s");

@@ -20,10 +20,14 @@ namespace autonomy::missions {
 
 struct ObjectListParams {
   double association_radius_m = 1.0;  //!< a sighting this close to a known object is it [m]
-  double velocity_window_s = 2.0;     //!< sightings used for the velocity [s]
-  double moving_speed_m_s = 0.15;     //!< faster than this the object is moving [m/s]
-  double stale_after_s = 120.0;       //!< not seen this long: chosen last [s]
-  int max_attempts = 2;               //!< failed picks before the object is skipped
+  //! The radius grows by this speed times the time since the object was last seen, for at
+  //! most association_growth_s: a disk on a moving base not yet known to move is still it.
+  double max_object_speed_m_s = 1.5;
+  double association_growth_s = 2.0;
+  double velocity_window_s = 2.0;  //!< sightings used for the velocity [s]
+  double moving_speed_m_s = 0.15;  //!< faster than this the object is moving [m/s]
+  double stale_after_s = 120.0;    //!< not seen this long: chosen last [s]
+  int max_attempts = 2;            //!< failed picks before the object is skipped
 };
 
 //! One detection in the field frame.
