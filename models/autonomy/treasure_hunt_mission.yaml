@@ -23,7 +23,7 @@ flight:
   exploration_seed: {value: 1, unit: "1", min: 0, max: 4611686018427387904, description: "seed of the spiral's random start after the first round (a scenario overrides it)"}
   max_exploration_rounds: {value: 3, unit: "1", min: 1, max: 1000, description: after this many rounds with nothing left to pick the MAV goes home}
   regain_control_interval_s: {value: 1.0, unit: s, min: 0.1, max: 60.0, description: control authority lost in flight is asked for again this often}
-  return_battery_fraction: {value: 0.2, unit: "1", min: 0.0, max: 1.0, description: below this battery charge the MAV flies home and lands}
+  return_battery_fraction: {value: 0.15, unit: "1", min: 0.0, max: 1.0, description: "below this battery charge the MAV flies home and lands (from the arena's far corner home is 10 s and the landing 15 s, under 3 % of the TB47D; a hunt at 0.2 landed after 14:20 with 80 % spent)"}
   home_arrival_radius_m: {value: 1.0, unit: m, min: 0.1, max: 10.0, description: home reached within this}
 picking:
   confirm_radius_m: {value: 0.6, unit: m, min: 0.05, max: 5.0, description: over the object within this the colour is confirmed and tracking starts}
