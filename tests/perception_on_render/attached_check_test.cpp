@@ -4,13 +4,15 @@
 // joint, level, swung a few centimetres), from just after the lift to the transfer
 // height, the MAV tilted as it accelerates, over sand and over the arena's paint. The
 // check must say "attached" for the held colour and only for it, and "not attached"
-// with nothing held.
+// with nothing held, nor over the disk still on the ground after a failed pick.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <random>
+#include <utility>
 
 #include "autonomy/perception/object_detector.hpp"
 #include "autonomy/perception_tool/camera_catalogue.hpp"
@@ -37,9 +39,11 @@ struct Renderings {
   // `swing_body_m` from hanging straight down.
   cv::Mat frame(const rr::Pose& mav, std::optional<rr::DiskColour> colour,
                 const Eigen::Vector3d& swing_body_m, std::uint64_t seed, double exposure_s,
-                const std::array<double, 3>& white_balance) {
+                const std::array<double, 3>& white_balance,
+                std::optional<std::pair<rr::DiskColour, Eigen::Vector2d>> below = {}) {
     rr::Scene scene;
     rr::add_mav_shadow(scene, mav.p_world_m, look.mav_diameter_m);
+    if (below) rr::add_treasure_disk(scene, look, below->first, below->second);
     if (colour)
       rr::add_held_disk(scene, mav, rr::kDefaultMagnetBody_m + swing_body_m, look.disk_diameter_m,
                         look.disk(*colour), &look.gripper);
@@ -69,7 +73,7 @@ TEST(AttachedCheckOnRender, EachHeldColourIsSeenAndNoOtherAndNothingWhenEmpty) {
   for (int c = 0; c < 4; ++c) {
     const int index = config.colours.index_of(names[c]);
     ASSERT_GE(index, 0) << names[c];
-    int seen = 0, other_colour = 0, empty = 0;
+    int seen = 0, other_colour = 0, empty = 0, failed = 0;
     for (int i = 0; i < kPoses; ++i) {
       rr::Pose mav;
       // Over the arena's middle (its paint) and beside it, 1.5 m to 8 m up.
@@ -93,12 +97,24 @@ TEST(AttachedCheckOnRender, EachHeldColourIsSeenAndNoOtherAndNothingWhenEmpty) {
         if (o != c) other_colour += det.attached(held, config.colours.index_of(names[o])).attached;
       empty += det.attached(r.frame(mav, std::nullopt, swing, 100 + i, exposure_s, balance), index)
                    .attached;
+      // A pick that failed: the disk still on the ground under the MAV, 1.5 m to 4 m below.
+      rr::Pose low = mav;
+      low.p_world_m.z() = std::min(mav.p_world_m.z(), 4.0);
+      const Eigen::Vector2d under =
+          low.p_world_m.head<2>() + Eigen::Vector2d(0.3 * unit(rng), 0.3 * unit(rng));
+      failed += det.attached(r.frame(low, std::nullopt, swing, 200 + i, exposure_s, balance,
+                                     std::make_pair(static_cast<rr::DiskColour>(c), under)),
+                             index)
+                    .attached;
     }
-    std::printf("%-6s attached %d/%d, as another colour %d, with nothing held %d\n", names[c], seen,
-                kPoses, other_colour, empty);
+    std::printf(
+        "%-6s attached %d/%d, as another colour %d, with nothing held %d, over the disk "
+        "not held %d\n",
+        names[c], seen, kPoses, other_colour, empty, failed);
     EXPECT_GE(seen, kPoses - 1) << names[c];
     EXPECT_EQ(other_colour, 0) << names[c];
     EXPECT_EQ(empty, 0) << names[c];
+    EXPECT_EQ(failed, 0) << names[c] << ": a failed pick taken for a disk held";
   }
 }
 

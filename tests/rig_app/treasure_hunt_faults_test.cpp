@@ -16,9 +16,16 @@ using namespace hilrig_test;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-long count_of(const std::string& text, const std::string& needle) {
+// The releases the mission reported ("[autonomy mav1 t=68.12] released ...") at least
+// `before_end_s` before `end_s`: a disk let go in the last second is still falling when
+// the trial ends, and the judge counts it nowhere.
+long releases_before(const std::string& log, double end_s, double before_end_s) {
   long n = 0;
-  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  const std::string needle = "] released";
+  for (auto at = log.find(needle); at != std::string::npos; at = log.find(needle, at + 1)) {
+    const auto t_at = log.rfind("t=", at);
+    if (t_at != std::string::npos && std::stod(log.substr(t_at + 2)) < end_s - before_end_s) ++n;
+  }
   return n;
 }
 
@@ -32,8 +39,9 @@ void expect_survived(const Run& r) {
   EXPECT_EQ(hunt["collisions"], 0);
   EXPECT_EQ(hunt["ceiling_violations"], 0);
   EXPECT_EQ(r.result["missed_deadlines"], 0);
-  EXPECT_EQ(count_of(r.autonomy_log, "] released"), hunt["delivered"].get<long>())
-      << "each release lands a disk in the zone" << hunt.dump(2);
+  EXPECT_EQ(releases_before(r.autonomy_log, r.result["sim_time_s"].get<double>(), 3.0),
+            hunt["delivered"].get<long>())
+      << "each release lands a disk in the zone" << hunt.dump(2) << r.autonomy_log;
   EXPECT_GE(hunt["delivered"].get<int>(), 1) << hunt.dump(2) << r.autonomy_log;
 }
 
@@ -51,7 +59,7 @@ TEST(TreasureHuntFaults, LidarSunlightTheMavNeverClimbsAwayAndStillDelivers) {
   const auto at = r.autonomy_log.rfind("rejected ");
   ASSERT_NE(at, std::string::npos) << r.autonomy_log;
   EXPECT_GT(std::stol(r.autonomy_log.substr(at + 9)), 10) << r.autonomy_log.substr(at, 80);
-  fs::remove_all(r.out);
+  if (!HasFailure()) fs::remove_all(r.out);  // kept for a look when it failed
 }
 
 TEST(TreasureHuntFaults, RodSwitchStuckOpenTheDescentStopsOnTheSafetyHeight) {
@@ -60,7 +68,7 @@ TEST(TreasureHuntFaults, RodSwitchStuckOpenTheDescentStopsOnTheSafetyHeight) {
   EXPECT_THAT(r.autonomy_log, HasSubstr("] safety_height"));
   EXPECT_THAT(r.autonomy_log, Not(HasSubstr("] contact")));
   EXPECT_THAT(r.autonomy_log, HasSubstr("] picked"));  // judged by the attached check alone
-  fs::remove_all(r.out);
+  if (!HasFailure()) fs::remove_all(r.out);            // kept for a look when it failed
 }
 
 TEST(TreasureHuntFaults, WeakMagnetTheFallenDiskIsNoticedAndPickedAgain) {
@@ -72,7 +80,7 @@ TEST(TreasureHuntFaults, WeakMagnetTheFallenDiskIsNoticedAndPickedAgain) {
   ASSERT_NE(lost_at, std::string::npos) << r.autonomy_log;
   EXPECT_NE(r.autonomy_log.find("] picked", lost_at), std::string::npos)
       << "a pick after the loss" << r.autonomy_log;
-  fs::remove_all(r.out);
+  if (!HasFailure()) fs::remove_all(r.out);  // kept for a look when it failed
 }
 
 TEST(TreasureHuntFaults, CanBusOffDuringTheCarryNothingIsReleasedOverTheWrongPlace) {
@@ -84,7 +92,7 @@ TEST(TreasureHuntFaults, CanBusOffDuringTheCarryNothingIsReleasedOverTheWrongPla
   const auto lost_at = r.autonomy_log.find("] disk_lost");
   ASSERT_NE(lost_at, std::string::npos) << r.autonomy_log;
   EXPECT_NE(r.autonomy_log.find("] picked", lost_at), std::string::npos) << r.autonomy_log;
-  fs::remove_all(r.out);
+  if (!HasFailure()) fs::remove_all(r.out);  // kept for a look when it failed
 }
 
 }  // namespace
