@@ -25,8 +25,10 @@ detector:
   track_window_m: {value: 0.8, unit: m, min: 0.05, max: 100, description: half side of the tracking window on the object plane}
   track_max_misses: {value: 5, unit: frames, min: 0, max: 1000, description: frames without the tracked object before the whole image is searched again}
   attached_scale: {value: 0.125, unit: "1", min: 0.01, max: 1, description: the attached-object check works on the source image reduced by this}
-  attached_min_area_fraction: {value: 0.04, unit: "1", min: 0, max: 1, description: "a blob of the picked colour covering this share of the image means a disk hangs from the gripper"}
+  attached_min_area_fraction: {value: 0.06, unit: "1", min: 0, max: 1, description: "a blob of the picked colour covering this share of the image means a disk hangs from the gripper (held disks cover 0.09-0.16 in the rendered test frames: swung, tilted, cut by the image's edge)"}
   attached_likelihood: {value: 0.1, unit: "1", min: 0, max: 1, description: "likelihood of a pixel counted in the attached-object blob: low, because the held disk under the MAV sits in its shadow and the camera's white balance and exposure drift over a hunt (at 0.5 a held yellow disk was missed in half the frames with the walk at its bound; 0.05 took a bare view for one; tests/perception_on_render/attached_check_test.cpp)"}
+  attached_disk_body_m: {value: [0.0, 0.0, 0.39], unit: m, description: "where a held disk's top centre hangs in the body frame (FRD): the magnet's face at the extended rod (models/vehicles/picking_payload.yaml, models/devices/gripper.yaml)"}
+  attached_max_offset_m: {value: 0.12, unit: m, min: 0, max: 10, description: "the blob counts only if its centroid lies this close to there (the magnet swings a few centimetres on its ball joint; the image's bottom edge cuts the disk, which moves the visible part's centroid up to 4 cm): a large patch of the colour on the sand below is not a held disk (at likelihood 0.1 a green patch seen from 6 m was, and a disk that had fallen went unnoticed)"}
 
 disk:
   length_m: {value: 0.2, unit: m, min: 0.01, max: 10, description: disk diameter (rules)}

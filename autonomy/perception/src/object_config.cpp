@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "autonomy/perception/object_detector.hpp"
+#include "firmware_bridge/params/eigen_values.hpp"
 #include "firmware_bridge/params/parameter_file.hpp"
 
 namespace autonomy::perception {
@@ -50,6 +51,8 @@ ObjectDetectorParams load_detector(const ParameterNode& n) {
   p.attached_scale = n.number("attached_scale", 0.01, 1.0);
   p.attached_min_area_fraction = n.number("attached_min_area_fraction", 0.0, 1.0);
   p.attached_likelihood = likelihood_byte(n, "attached_likelihood");
+  p.attached_disk_body_m = firmware_bridge::params::vector3(n, "attached_disk_body_m");
+  p.attached_max_offset_m = n.number("attached_max_offset_m", 0.0, 10.0);
   return p;
 }
 

@@ -437,8 +437,21 @@ AttachedCheck ObjectDetector::attached(const cv::Mat& rgb, int colour_index) {
   cv::Mat mask, labels, stats, centroids;
   cv::threshold(lik.front(), mask, p.attached_likelihood - 1, 255, cv::THRESH_BINARY);
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  // Where the held disk's centre appears in the reduced image, and the allowed offset.
+  const Eigen::Vector3d disk_camera =
+      camera_.R_body_camera.transpose() * (p.attached_disk_body_m - camera_.p_body_camera_m);
+  std::vector<cv::Point2d> uv;
+  project_points(camera_, {cv::Point3d(disk_camera.x(), disk_camera.y(), disk_camera.z())}, uv);
+  const double s = static_cast<double>(small_.cols) / rgb.cols;
+  const cv::Point2d expected(uv[0].x * s, uv[0].y * s);
+  const double max_offset_px =
+      p.attached_max_offset_m * camera_.K()(0, 0) / std::max(disk_camera.z(), 0.05) * s;
   int largest = 0;
-  for (int i = 1; i < n; ++i) largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
+  for (int i = 1; i < n; ++i) {
+    const cv::Point2d c(centroids.at<double>(i, 0), centroids.at<double>(i, 1));
+    if (std::hypot(c.x - expected.x, c.y - expected.y) > max_offset_px) continue;
+    largest = std::max(largest, stats.at<int>(i, cv::CC_STAT_AREA));
+  }
   AttachedCheck check;
   check.area_fraction = static_cast<double>(largest) / (small_.cols * small_.rows);
   check.attached = check.area_fraction >= p.attached_min_area_fraction;
