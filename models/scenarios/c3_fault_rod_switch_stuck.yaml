@@ -9,7 +9,7 @@ arena: mbzirc2017
 treasure_hunt: c3_treasure_hunt
 seed: 1
 clock: lockstep
-time_limit_s: {value: 200, unit: s, min: 1, max: 1200, description: "long enough for the fault, the mission's answer and a delivery (seed 1)"}
+time_limit_s: {value: 150, unit: s, min: 1, max: 1200, description: "long enough for the fault, the mission's answer and a delivery (seed 1)"}
 control_period_s: {value: 0.02, unit: s, min: 0.005, max: 0.1, description: lockstep period (the autonomy's 50 Hz control step)}
 reply_timeout_s: {value: 1.0, unit: s, min: 0.01, max: 30, description: lockstep wait for each autonomy's reply per period (wall clock) before a missed deadline is counted}
 sensors: realistic
