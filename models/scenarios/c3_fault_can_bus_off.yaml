@@ -1,4 +1,4 @@
-# The payload node's CAN controller bus-off for 5 s from the first climb above 6 m (the
+# The payload node's CAN controller bus-off for 5 s from the first climb above 5.5 m (the
 # carry): the node hears no magnet command and its 0.5 s command timeout switches the
 # magnet off (docs/protocols/payload-node.md), so the disk falls. The mission keeps
 # commanding the magnet on, notices the loss (the timeout bit, the attached check),
@@ -38,4 +38,4 @@ vehicles:
     mission: treasure_hunt
     start_autonomy: true
 faults:
-  - {device: mav1/payload, kind: can_bus_off, when: {height_above_m: 6}, duration_s: 5}
+  - {device: mav1/payload, kind: can_bus_off, when: {height_above_m: 5.5}, duration_s: 5}

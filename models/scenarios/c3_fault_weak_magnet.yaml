@@ -1,4 +1,4 @@
-# The gripper's electromagnet weakened (force_scale) from the first climb above 6 m (the
+# The gripper's electromagnet weakened (force_scale) from the first climb above 5.5 m (the
 # carry to the drop zone at 8 m) for 10 s: the disk may fall on the way. The mission must
 # notice (the attached-object check), go back, find the disk and pick it again once the
 # magnet is back (docs/treasure-hunt-mission.md). The scale: the gripper holds with
@@ -40,4 +40,4 @@ vehicles:
     mission: treasure_hunt
     start_autonomy: true
 faults:
-  - {device: mav1/gripper, kind: weak_magnet, when: {height_above_m: 6}, duration_s: 10, force_scale: 0.05}
+  - {device: mav1/gripper, kind: weak_magnet, when: {height_above_m: 5.5}, duration_s: 10, force_scale: 0.05}

@@ -39,8 +39,10 @@ void expect_survived(const Run& r) {
   EXPECT_EQ(hunt["collisions"], 0);
   EXPECT_EQ(hunt["ceiling_violations"], 0);
   EXPECT_EQ(r.result["missed_deadlines"], 0);
-  EXPECT_EQ(releases_before(r.autonomy_log, r.result["sim_time_s"].get<double>(), 3.0),
-            hunt["delivered"].get<long>())
+  // (A disk let go later may land in time or not; one the node's timeout dropped over
+  // the zone counts without a release: so at least, not exactly.)
+  EXPECT_GE(hunt["delivered"].get<long>(),
+            releases_before(r.autonomy_log, r.result["sim_time_s"].get<double>(), 3.0))
       << "each release lands a disk in the zone" << hunt.dump(2) << r.autonomy_log;
   EXPECT_GE(hunt["delivered"].get<int>(), 1) << hunt.dump(2) << r.autonomy_log;
 }
