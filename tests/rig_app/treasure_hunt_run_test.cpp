@@ -17,23 +17,13 @@
 #include "node_reader.hpp"  // the independent reader, @mcap/core with Ajv (tests/rig_record)
 #include "rig/record/mcap_reader.hpp"
 #include "rig/supervisor/child_process.hpp"
+#include "scenario_run.hpp"  // kSource, kBinary, read_text
 
 namespace {
 
-namespace fs = std::filesystem;
+using namespace hilrig_test;
 using namespace std::chrono_literals;
 using rig::supervisor::ChildProcess;
-
-const fs::path kSource = HILRIG_TEST_SOURCE_DIR;
-const fs::path kBinary = HILRIG_TEST_BINARY_DIR;
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The scenario as written, but a `limit_s`-second trial (and without the autonomy
 // unless `autonomy`).
 fs::path short_scenario(const fs::path& dir, int limit_s, bool autonomy = false) {

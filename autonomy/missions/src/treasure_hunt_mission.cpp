@@ -90,6 +90,12 @@ void TreasureHuntMission::fly_to(const std::array<double, 2>& p, double z,
   out.base.mode = mode;
 }
 
+double TreasureHuntMission::speed_relative_to(const TreasureHuntInputs& in,
+                                              const KnownObject& o) const {
+  return std::hypot(in.base.mav.v_world_m_s[0] - o.v_world_m_s[0],
+                    in.base.mav.v_world_m_s[1] - o.v_world_m_s[1]);
+}
+
 double TreasureHuntMission::distance_to(const TreasureHuntInputs& in,
                                         const std::array<double, 2>& p) const {
   return hypot2({in.base.mav.p_world_m[0], in.base.mav.p_world_m[1]}, p);
@@ -216,8 +222,7 @@ void TreasureHuntMission::approach(const TreasureHuntInputs& in, TreasureHuntOut
   }
   const auto p = o->predicted(in.base.t_s);
   fly_to(p, p_.exploration_height_m, planning::OperationMode::kNormal, out, o->v_world_m_s);
-  const double relative_speed = std::hypot(in.base.mav.v_world_m_s[0] - o->v_world_m_s[0],
-                                           in.base.mav.v_world_m_s[1] - o->v_world_m_s[1]);
+  const double relative_speed = speed_relative_to(in, *o);
   if (distance_to(in, p) < p_.confirm_radius_m && relative_speed < p_.confirm_max_speed_m_s) {
     last_target_seen_s_ = -1e300;
     enter(State::confirm, in.base.t_s, out);
@@ -268,8 +273,7 @@ void TreasureHuntMission::sink(const TreasureHuntInputs& in, TreasureHuntOutputs
     return;
   }
   const double h = in.height_above_ground_m - p_.magnet_depth_m - p_.disk_top_m;
-  const double relative_speed = std::hypot(in.base.mav.v_world_m_s[0] - o->v_world_m_s[0],
-                                           in.base.mav.v_world_m_s[1] - o->v_world_m_s[1]);
+  const double relative_speed = speed_relative_to(in, *o);
   const bool aligned = distance_to(in, p) < allowed_alignment_error_m(h) &&
                        (h > p_.sink_h2_m || relative_speed < p_.sink_max_speed_m_s);
   if (aligned) aligned_since_s_ = t;
@@ -341,12 +345,12 @@ std::array<double, 2> TreasureHuntMission::landing_point(const TreasureHuntInput
 }
 
 bool TreasureHuntMission::disk_fell(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
-  const std::array<double, 2> mav = landing_point(in);
+  const std::array<double, 2> landing = landing_point(in);
   if (in.attached && *in.attached) {
     last_attached_s_ = in.base.t_s;
-    last_attached_p_ = mav;
+    last_attached_p_ = landing;
   }
-  if (in.payload_alive && !in.magnet_timed_out) payload_heard_p_ = mav;
+  if (in.payload_alive && !in.magnet_timed_out) payload_heard_p_ = landing;
   // The node switched the magnet off by itself (it heard no command: a bus-off): the
   // disk is gone, whatever the camera shows in the next frames.
   const bool not_seen =

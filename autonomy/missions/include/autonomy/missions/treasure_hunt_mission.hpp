@@ -106,7 +106,7 @@ struct TreasureHuntParams {
   double wait_timeout_s = 60.0;            //!< waiting in front this long: safe delivery [s]
   double safe_delivery_inset_m = 0.5;      //!< released this far inside the border [m]
   // Battery and home
-  double return_battery_fraction = 0.2;  //!< go home below this charge [1]
+  double return_battery_fraction = 0.15;  //!< go home below this charge [1]
   double home_arrival_radius_m = 1.0;
   ObjectListParams objects;
 
@@ -184,6 +184,8 @@ class TreasureHuntMission {
   void fly_to(const std::array<double, 2>& p, double z, planning::OperationMode mode,
               TreasureHuntOutputs& out, const std::array<double, 2>& v = {0, 0}) const;
   double distance_to(const TreasureHuntInputs& in, const std::array<double, 2>& p) const;
+  //! The MAV's horizontal speed relative to the object's [m/s].
+  double speed_relative_to(const TreasureHuntInputs& in, const KnownObject& o) const;
   bool carrying_state() const;
   void note_sightings(const TreasureHuntInputs& in);
   bool check_authority(const TreasureHuntInputs& in, TreasureHuntOutputs& out);

@@ -68,13 +68,13 @@ struct ObjectDetectorParams {
   int track_max_misses = 5;     //!< misses before searching the whole frame again [frames]
   // Attached object
   double attached_scale = 0.125;             //!< the source image is reduced by this [1]
-  double attached_min_area_fraction = 0.04;  //!< largest blob over the reduced image's area [1]
+  double attached_min_area_fraction = 0.06;  //!< that blob over the reduced image's area [1]
   //! Where a held disk's top centre hangs, body FRD [m], and how far its blob's centroid may
   //! lie from there (the magnet's swing, the image's edge cutting the disk) [m]: a blob of
   //! the colour elsewhere (paint on the sand below) is not a held disk.
   Eigen::Vector3d attached_disk_body_m{0.0, 0.0, 0.39};
   double attached_max_offset_m = 0.12;
-  std::uint8_t attached_likelihood = 128;  //!< likelihood byte of an attached-colour pixel
+  std::uint8_t attached_likelihood = 26;  //!< likelihood byte of an attached-colour pixel
 };
 
 struct ObjectPerceptionConfig {
