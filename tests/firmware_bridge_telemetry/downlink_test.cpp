@@ -64,6 +64,23 @@ TEST(Downlink, MalformedDatagramsNameTheField) {
   EXPECT_EQ(error, "datagram: expected a JSON object");
 }
 
+// Found by fuzz_downlink: a sequence number beyond 2^64 as a double overflowed
+// the cast to uint64 (undefined behaviour). Integers above 2^53 are not exact
+// as JSON doubles, so they are refused like negative ones.
+TEST(Downlink, SequenceNumbersBeyondExactDoublesAreRefused) {
+  std::mt19937_64 rng(2);
+  const std::string good = encode(random_message(rng));
+  const auto at = good.find("\"seq\":") + 6;
+  const auto end = good.find(',', at);
+  for (const char* seq : {"18446744073709551615", "1e300", "-1", "0.5", "9007199254740993"}) {
+    std::string bad = good;
+    bad.replace(at, end - at, seq);
+    std::string error;
+    EXPECT_FALSE(decode_downlink(bytes(bad), &error)) << bad;
+    EXPECT_EQ(error, "seq: expected a non-negative integer") << bad;
+  }
+}
+
 TEST(Downlink, CarriesOnlyTheNewestDetections) {
   std::mt19937_64 rng(3);
   auto m = random_message(rng);

@@ -39,9 +39,7 @@ DownlinkMessage parse(const json& j) {
   if (number(j, "version") != kDownlinkVersion) throw FieldError{"version: expected 1"};
   DownlinkMessage m;
   m.vehicle = text(j, "vehicle");
-  const double seq = number(j, "seq");
-  if (seq < 0 || std::floor(seq) != seq) throw FieldError{"seq: expected a non-negative integer"};
-  m.seq = static_cast<std::uint64_t>(seq);
+  m.seq = count(j, "seq");
   m.t_fc_s = number(j, "t_fc_s");
   m.mission_state = text(j, "mission_state");
   m.p_world_m = numbers<3>(j, "p_world_m");

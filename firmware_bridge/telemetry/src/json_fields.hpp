@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <span>
@@ -52,12 +53,19 @@ inline std::string text(const json& object, const char* key) {
   return v.get<std::string>();
 }
 
-//! A non-negative integer written as a JSON number.
+//! A non-negative integer written as a JSON number, at most 2^53 so that
+//! every reader (JavaScript's included) sees the same value.
 inline std::uint64_t count(const json& object, const char* key) {
-  const double v = number(object, key);
-  if (v < 0 || std::floor(v) != v || v > 9.007199254740992e15)
-    throw FieldError{std::string(key) + ": expected a non-negative integer"};
-  return static_cast<std::uint64_t>(v);
+  constexpr std::uint64_t kLargestExact = std::uint64_t{1} << 53;
+  const json& v = field(object, key);
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() <= kLargestExact)
+    return v.get<std::uint64_t>();
+  if (v.is_number_float()) {
+    const double d = v.get<double>();
+    if (d >= 0 && d <= static_cast<double>(kLargestExact) && std::floor(d) == d)
+      return static_cast<std::uint64_t>(d);
+  }
+  throw FieldError{std::string(key) + ": expected a non-negative integer"};
 }
 
 //! A nested object.
