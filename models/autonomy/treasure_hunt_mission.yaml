@@ -72,3 +72,4 @@ objects:
   moving_speed_m_s: {value: 0.15, unit: m/s, min: 0.0, max: 10.0, description: faster than this an object is moving and is intercepted with its velocity}
   stale_after_s: {value: 120.0, unit: s, min: 1.0, max: 3600.0, description: objects not seen for this long are chosen after all fresher ones}
   max_attempts: {value: 2, unit: "1", min: 1, max: 100, description: "failed picks before an object is skipped (issue: retried once)"}
+  retry_skipped_after_s: {value: 60.0, unit: s, min: 1.0, max: 3600.0, description: "a skipped object seen again this long after it was skipped is tried once more, the wait doubling with each skip (arena 1 of the third round: the last five disks, a moving one not confirmed and skipped for good among them, were flown over within 1.4 m for 356 s and never tried again)"}

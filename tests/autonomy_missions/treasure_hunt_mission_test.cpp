@@ -56,6 +56,7 @@ struct HuntOptions {
 struct Hunt {
   std::vector<Disk> disks;
   std::vector<std::string> events;
+  std::vector<double> event_t_s;  //!< when each event was sent [s]
   std::string final_state;
   bool finished = false;
   double t_end = 0;
@@ -73,6 +74,13 @@ struct Hunt {
   int count(const std::string& prefix) const {
     return std::count_if(events.begin(), events.end(),
                          [&](const std::string& e) { return e.rfind(prefix, 0) == 0; });
+  }
+  //! When the events that start with `prefix` were sent [s].
+  std::vector<double> times(const std::string& prefix) const {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < events.size(); ++i)
+      if (events[i].rfind(prefix, 0) == 0) out.push_back(event_t_s[i]);
+    return out;
   }
 };
 
@@ -156,6 +164,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
 
     const TreasureHuntOutputs out = mission.step(in);
     h.events.insert(h.events.end(), out.base.events.begin(), out.base.events.end());
+    h.event_t_s.insert(h.event_t_s.end(), out.base.events.size(), t);
     if (picked_at < 0 && h.has("picked")) picked_at = t;
     // HUNT_EVENTS=1: every mission event with the MAV's state, for debugging.
     if (std::getenv("HUNT_EVENTS"))
@@ -314,8 +323,8 @@ TEST(TreasureHunt, ObjectListAssociatesEstimatesVelocityAndSkipsAfterRetries) {
   EXPECT_NEAR(m->v_world_m_s[0], 0.5, 0.01);
   EXPECT_NEAR(m->predicted(14.0)[0], -5 + 1.0 + 0.5 * 2.0, 0.03);
   EXPECT_FALSE(list.get(a)->moving);
-  EXPECT_FALSE(list.failed_pick(a));
-  EXPECT_TRUE(list.failed_pick(a));  // the retry failed too: skipped
+  EXPECT_FALSE(list.failed_pick(a, 0.3));
+  EXPECT_TRUE(list.failed_pick(a, 0.4));  // the retry failed too: skipped
   EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
   EXPECT_NE(list.nearest_available({1, 1}, 20.0), std::optional<int>(a));
   // Seen once, then 2 s later 2.5 m on (a base at 1.25 m/s, its motion not known yet):
@@ -324,6 +333,41 @@ TEST(TreasureHunt, ObjectListAssociatesEstimatesVelocityAndSkipsAfterRetries) {
   EXPECT_EQ(list.add({32.0, "yellow", true, {22.5, -10.0}, 0.9}), base);
   const int g = list.add({30.0, "green", true, {20.0, 10.0}, 0.9});
   EXPECT_NE(list.add({40.0, "green", true, {26.0, 10.0}, 0.9}), g);
+}
+
+TEST(TreasureHunt, ASkippedObjectSeenAgainIsTriedOnceMoreAfterAWaitThatDoubles) {
+  const ObjectListParams p = params().objects;
+  ASSERT_GE(p.max_attempts, 1);
+  ObjectList list(p);
+  const int a = list.add({0.0, "red", true, {1.0, 1.0}, 0.9});
+  for (int i = 0; i < p.max_attempts; ++i) list.failed_pick(a, 10.0);
+  ASSERT_EQ(list.get(a)->status, ObjectStatus::skipped);
+  const double wait_s = p.retry_skipped_after_s;
+  // Seen before the wait is over: still skipped.
+  EXPECT_EQ(list.add({10.0 + 0.9 * wait_s, "red", true, {1.1, 1.0}, 0.9}), a);
+  EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
+  EXPECT_FALSE(list.nearest_available({1, 1}, 10.0 + wait_s));
+  // Seen after it: available, for one more try.
+  EXPECT_EQ(list.add({10.0 + 1.01 * wait_s, "red", true, {1.1, 1.0}, 0.9}), a);
+  EXPECT_EQ(list.get(a)->status, ObjectStatus::available);
+  EXPECT_EQ(list.nearest_available({1, 1}, 10.0 + wait_s), std::optional<int>(a));
+  const double t2 = 20.0 + wait_s;
+  EXPECT_TRUE(list.failed_pick(a, t2));
+  // Skipped a second time: twice the wait.
+  list.add({t2 + 1.5 * wait_s, "red", true, {1.0, 1.0}, 0.9});
+  EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
+  list.add({t2 + 2.01 * wait_s, "red", true, {1.0, 1.0}, 0.9});
+  EXPECT_EQ(list.get(a)->status, ObjectStatus::available);
+  // Not found where it was looked for (a moving disk gone on): skipped alike, and
+  // only a sighting brings it back, not the time alone.
+  const double t3 = t2 + 3 * wait_s;
+  list.not_found(a, t3);
+  EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
+  EXPECT_FALSE(list.nearest_available({1, 1}, t3 + 100 * wait_s));
+  EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
+  // A delivered object never comes back.
+  list.delivered(a);
+  EXPECT_NE(list.add({t3 + 100 * wait_s, "red", true, {1.0, 1.0}, 0.9}), a);
 }
 
 TEST(TreasureHunt, PicksADiskAndDropsItIntoTheBox) {
@@ -385,21 +429,37 @@ TEST(TreasureHunt, ADiskLostFromTheCloseViewIsFoundAgainByClimbing) {
   EXPECT_EQ(h.in_box(), 1);
 }
 
-TEST(TreasureHunt, AnUnpickableDiskIsTriedTwiceThenSkipped) {
+TEST(TreasureHunt, AnUnpickableDiskIsTriedTwiceSkippedThenTriedAgainLater) {
   HuntOptions o;
   o.magnet_never_holds = true;
   const Hunt h = hunt({{"yellow", {-30, -22}}}, 300, o);
-  EXPECT_EQ(h.count("pick_failed not_attached"), 2);
-  EXPECT_TRUE(h.has("pick_failed not_attached #1 (skipped)"));
+  // Tried twice, skipped; tried once more when seen again a minute later, skipped
+  // again; then not before two minutes more.
+  const auto failed = h.times("pick_failed not_attached");
+  const auto skipped = h.times("pick_failed not_attached #1 (skipped)");
+  ASSERT_GE(failed.size(), 3U);
+  ASSERT_GE(skipped.size(), 2U);
+  EXPECT_EQ(skipped[0], failed[1]);
+  EXPECT_EQ(skipped[1], failed[2]);
+  const double wait_s = params().objects.retry_skipped_after_s;
+  EXPECT_GE(failed[2] - failed[1], wait_s);
+  if (failed.size() > 3) {
+    EXPECT_GE(failed[3] - failed[2], 2 * wait_s);
+  }
   EXPECT_FALSE(h.has("picked"));
 }
 
-TEST(TreasureHunt, AFalseDetectionIsDroppedWhenTrackingDoesNotSeeIt) {
+TEST(TreasureHunt, AFalseDetectionIsSkippedWhenTrackingDoesNotSeeIt) {
   HuntOptions o;
   o.phantom_red = std::array<double, 2>{-34.0, -24.0};  // near the start, seen first
   const Hunt h = hunt({{"blue", {-30, -22}}}, 400, o);
-  EXPECT_EQ(h.count("not_confirmed"), 1);  // once: it leaves the list
-  EXPECT_FALSE(h.has("pick_failed"));      // nothing was tried on it
+  // Skipped when not confirmed; looked at again only after waits that double.
+  const auto not_confirmed = h.times("not_confirmed");
+  ASSERT_GE(not_confirmed.size(), 1U);
+  const double wait_s = params().objects.retry_skipped_after_s;
+  for (std::size_t i = 1; i < not_confirmed.size(); ++i)
+    EXPECT_GE(not_confirmed[i] - not_confirmed[i - 1], wait_s * (1 << (i - 1))) << i;
+  EXPECT_FALSE(h.has("pick_failed"));  // nothing was tried on it
   EXPECT_EQ(h.in_box(), 1);
 }
 

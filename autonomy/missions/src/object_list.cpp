@@ -36,6 +36,7 @@ int ObjectList::add(const ObjectSighting& s) {
     objects_.push_back(o);
     best = &objects_.back();
   }
+  retry_if_due(*best, s.stamp_s);
   best->p_world_m = s.p_world_m;
   best->last_seen_s = std::max(best->last_seen_s, s.stamp_s);
   ++best->sightings;
@@ -77,15 +78,29 @@ std::optional<int> ObjectList::nearest_available(const std::array<double, 2>& p_
   return best;
 }
 
-bool ObjectList::failed_pick(int id) {
+void ObjectList::skip(KnownObject& o, double t_s) {
+  o.status = ObjectStatus::skipped;
+  o.skipped_s = t_s;
+  ++o.skips;
+}
+
+void ObjectList::retry_if_due(KnownObject& o, double t_s) const {
+  if (o.status != ObjectStatus::skipped) return;
+  const double wait_s = p_.retry_skipped_after_s * std::ldexp(1.0, std::min(o.skips - 1, 30));
+  if (t_s - o.skipped_s < wait_s) return;
+  o.status = ObjectStatus::available;
+  o.attempts = std::max(0, p_.max_attempts - 1);  // one more try, then skipped again
+}
+
+bool ObjectList::failed_pick(int id, double t_s) {
   KnownObject* o = find(id);
   if (!o) return false;
-  if (++o->attempts >= p_.max_attempts) o->status = ObjectStatus::skipped;
+  if (++o->attempts >= p_.max_attempts) skip(*o, t_s);
   return o->status == ObjectStatus::skipped;
 }
 
-void ObjectList::not_found(int id) {
-  if (KnownObject* o = find(id)) o->status = ObjectStatus::skipped;
+void ObjectList::not_found(int id, double t_s) {
+  if (KnownObject* o = find(id)) skip(*o, t_s);
 }
 
 void ObjectList::delivered(int id) {

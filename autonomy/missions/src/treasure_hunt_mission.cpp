@@ -244,7 +244,7 @@ void TreasureHuntMission::confirm(const TreasureHuntInputs& in, TreasureHuntOutp
     std::snprintf(text, sizeof text, "not_confirmed #%d %s at (%.2f, %.2f), %d sightings",
                   *target_id_, o->colour.c_str(), p[0], p[1], o->sightings);
     out.base.events.push_back(text);
-    objects_.not_found(*target_id_);
+    objects_.not_found(*target_id_, in.base.t_s);
     target_id_.reset();
     decide_next(in, out);
   }
@@ -325,7 +325,7 @@ void TreasureHuntMission::pick_failed(const TreasureHuntInputs& in, TreasureHunt
                                       const char* why) {
   ++failed_picks_;
   out.magnet_on = false;
-  const bool skipped = objects_.failed_pick(*target_id_);
+  const bool skipped = objects_.failed_pick(*target_id_, in.base.t_s);
   out.base.events.push_back(std::string("pick_failed ") + why + " #" + std::to_string(*target_id_) +
                             (skipped ? " (skipped)" : ""));
   target_id_.reset();

@@ -90,6 +90,7 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.objects.moving_speed_m_s = o.number("moving_speed_m_s");
   p.objects.stale_after_s = o.number("stale_after_s");
   p.objects.max_attempts = static_cast<int>(o.integer("max_attempts", 1, 100));
+  p.objects.retry_skipped_after_s = o.number("retry_skipped_after_s");
   return p;
 }
 

@@ -7,7 +7,11 @@
 // slow enough that it needed none, ours may move at the rules' 5 km/h.
 //
 // Objects are never forgotten: a failed pick is counted on the object, after
-// max_attempts it is skipped; a delivered one is done. What was not seen for
+// max_attempts it is skipped, as is one not found where it was looked for; a
+// delivered one is done. A skipped object seen again retry_skipped_after_s after
+// it was skipped is available again for one more try, the wait doubling with
+// every skip: a disk that moved on or was missed twice is not lost for the rest
+// of the hunt, and a false detection costs ever less. What was not seen for
 // stale_after_s is still listed (the MAV may come back) but no longer chosen
 // while fresher ones exist.
 #include <array>
@@ -28,6 +32,9 @@ struct ObjectListParams {
   double moving_speed_m_s = 0.15;  //!< faster than this the object is moving [m/s]
   double stale_after_s = 120.0;    //!< not seen this long: chosen last [s]
   int max_attempts = 2;            //!< failed picks before the object is skipped
+  //! A skipped object seen again this long after its first skip is tried once more [s];
+  //! the wait doubles with each further skip.
+  double retry_skipped_after_s = 60.0;
 };
 
 //! One detection in the field frame.
@@ -52,6 +59,8 @@ struct KnownObject {
   int sightings = 0;
   int attempts = 0;  //!< failed picks so far
   ObjectStatus status = ObjectStatus::available;
+  int skips = 0;                                               //!< times skipped
+  double skipped_s = 0.0;                                      //!< when last skipped [s]
   std::deque<std::pair<double, std::array<double, 2>>> track;  //!< recent (stamp, position)
   //! The position predicted to `t_s` with the velocity.
   std::array<double, 2> predicted(double t_s) const;
@@ -65,11 +74,11 @@ class ObjectList {
   int add(const ObjectSighting& s);
   //! The available pickable object nearest to `p_world_m` at `t_s`, fresh ones first.
   std::optional<int> nearest_available(const std::array<double, 2>& p_world_m, double t_s) const;
-  //! Counts a failed pick; after max_attempts the object is skipped. Returns true then.
-  bool failed_pick(int id);
+  //! Counts a failed pick at `t_s`; after max_attempts the object is skipped. Returns true then.
+  bool failed_pick(int id, double t_s);
   void delivered(int id);
-  //! Looked for where it was and not seen: skipped (a false detection or gone on).
-  void not_found(int id);
+  //! Looked for where it was at `t_s` and not seen: skipped (a false detection or gone on).
+  void not_found(int id, double t_s);
   //! A held disk fell near `p_world_m`: the object is there again, available.
   void dropped(int id, const std::array<double, 2>& p_world_m, double t_s);
   const KnownObject* get(int id) const;
@@ -78,6 +87,8 @@ class ObjectList {
 
  private:
   KnownObject* find(int id);
+  static void skip(KnownObject& o, double t_s);
+  void retry_if_due(KnownObject& o, double t_s) const;
   void update_velocity(KnownObject& o) const;
 
   ObjectListParams p_;
