@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
 
 #include "autonomy/planning/mpc.hpp"
@@ -51,6 +52,12 @@ struct HuntOptions {
   // A red marking the detector takes for a disk from 4 m, but not in tracking mode.
   std::optional<std::array<double, 2>> phantom_red;
   bool drop_zone_occupied_until_s = false;
+  // The MAV's position estimate errs by a fresh N(0, sigma) per axis every 0.2 s (GNSS
+  // epochs); sightings are made from the estimate, as the tracker makes them.
+  double position_noise_m = 0;
+  bool sightings_from_body = true;  // sightings carry the image's own body-relative offset
+  double camera_period_s = 0.02;    // a frame every this long
+  double camera_latency_s = 0.0;    // exposed this long before the step that sees it
 };
 
 struct Hunt {
@@ -106,10 +113,44 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
   bool weak_dropped = false, pushed = false;
   bool magnet_on = false;
   PerceptionRequest perception;
+  std::array<double, 2> estimate_error{};
+  double next_epoch_s = 0, next_frame_s = 0;
+  struct Exposure {
+    double t_s;
+    std::array<double, 3> p_true, p_estimate;
+  };
+  std::deque<Exposure> exposures;
   for (double t = 0; t < time_limit_s; t += dt) {
+    if (opt.position_noise_m > 0 && t >= next_epoch_s) {
+      std::normal_distribution<double> epoch(0.0, opt.position_noise_m);
+      estimate_error = {epoch(rng), epoch(rng)};
+      next_epoch_s = t + 0.2;
+    }
+    const std::array<double, 3> p_estimate{mav.p[0] + estimate_error[0],
+                                           mav.p[1] + estimate_error[1], mav.p[2]};
+    // The frame seen in this step was exposed camera_latency_s ago.
+    exposures.push_back({t, mav.p, p_estimate});
+    while (exposures.size() > 1 && exposures[1].t_s <= t - opt.camera_latency_s + 1e-9)
+      exposures.pop_front();
+    const Exposure& image = exposures.front();
+    const bool frame = t >= next_frame_s - 1e-9;
+    if (frame) next_frame_s = t + opt.camera_period_s;
+    // A detection of a centre at `q` (truth) as the tracker makes it: the offset the
+    // image measures, placed from the position estimate at the exposure.
+    const auto sighting = [&](const std::string& colour, const std::array<double, 2>& q,
+                              double score) {
+      const std::array<double, 2> from_body{q[0] - image.p_true[0] + noise(rng),
+                                            q[1] - image.p_true[1] + noise(rng)};
+      ObjectSighting s{
+          image.t_s, colour,
+          true,      {image.p_estimate[0] + from_body[0], image.p_estimate[1] + from_body[1]},
+          score,     {}};
+      if (opt.sightings_from_body) s.p_from_body_m = from_body;
+      return s;
+    };
     TreasureHuntInputs in;
     in.base.t_s = t;
-    in.base.mav.p_world_m = mav.p;
+    in.base.mav.p_world_m = p_estimate;
     in.base.mav.v_world_m_s = mav.v;
     in.base.mav.a_world_m_s2 = mav.a;
     in.base.mav.yaw_rad = mav.yaw;
@@ -119,24 +160,25 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
     in.battery_fraction = 1.0 - opt.battery_drain_per_s * t;
     in.drop_zone_occupied = false;
     // The camera: what lies in its footprint (69 x 85 deg), yaw stays near 0.
-    const double hx = mav.p[2] * std::tan(0.6) - 0.1, hy = mav.p[2] * std::tan(0.74) - 0.1;
+    const auto& seen_from = image.p_true;
+    const double hx = seen_from[2] * std::tan(0.6) - 0.1, hy = seen_from[2] * std::tan(0.74) - 0.1;
     const auto in_view = [&](const std::array<double, 2>& q) {
-      return std::fabs(q[0] - mav.p[0]) < hx && std::fabs(q[1] - mav.p[1]) < hy;
+      return std::fabs(q[0] - seen_from[0]) < hx && std::fabs(q[1] - seen_from[1]) < hy;
     };
     for (const Disk& d : h.disks) {
-      if (d.held || d.in_box || d.in_zone || !in_view(d.p)) continue;
+      if (!frame || d.held || d.in_box || d.in_zone || !in_view(d.p)) continue;
       if (perception.mode == PerceptionRequest::Mode::all_colours && mav.p[2] > 1.0) {
-        in.objects.push_back({t, d.colour, true, {d.p[0] + noise(rng), d.p[1] + noise(rng)}, 0.9});
+        in.objects.push_back(sighting(d.colour, d.p, 0.9));
       } else if (perception.mode == PerceptionRequest::Mode::track_colour &&
                  d.colour == perception.colour && mav.p[2] > 0.3 &&
                  std::hypot(d.p[0] - perception.p_world_m[0], d.p[1] - perception.p_world_m[1]) <
                      0.8) {
-        in.objects.push_back({t, d.colour, true, {d.p[0] + noise(rng), d.p[1] + noise(rng)}, 0.9});
+        in.objects.push_back(sighting(d.colour, d.p, 0.9));
       }
     }
-    if (opt.phantom_red && perception.mode == PerceptionRequest::Mode::all_colours &&
+    if (frame && opt.phantom_red && perception.mode == PerceptionRequest::Mode::all_colours &&
         mav.p[2] > 1.0 && in_view(*opt.phantom_red))
-      in.objects.push_back({t, "red", true, *opt.phantom_red, 0.6});
+      in.objects.push_back(sighting("red", *opt.phantom_red, 0.6));
     if (perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible &&
         in_view(box_world) && mav.p[2] > 2.0)
       in.drop_box_world_m =
@@ -309,14 +351,14 @@ TEST(TreasureHunt, LaterRoundsStartAtARandomWaypoint) {
 
 TEST(TreasureHunt, ObjectListAssociatesEstimatesVelocityAndSkipsAfterRetries) {
   ObjectList list(params().objects);
-  const int a = list.add({0.0, "red", true, {1.0, 1.0}, 0.9});
-  EXPECT_EQ(list.add({0.1, "red", true, {1.2, 1.1}, 0.9}), a);
-  EXPECT_NE(list.add({0.1, "blue", true, {1.2, 1.1}, 0.9}), a);  // colour matters
-  EXPECT_NE(list.add({0.2, "red", true, {5.0, 1.0}, 0.9}), a);   // so does distance
+  const int a = list.add({0.0, "red", true, {1.0, 1.0}, 0.9, {}});
+  EXPECT_EQ(list.add({0.1, "red", true, {1.2, 1.1}, 0.9, {}}), a);
+  EXPECT_NE(list.add({0.1, "blue", true, {1.2, 1.1}, 0.9, {}}), a);  // colour matters
+  EXPECT_NE(list.add({0.2, "red", true, {5.0, 1.0}, 0.9, {}}), a);   // so does distance
   // A disk on a base at 0.5 m/s along x, seen at 10 Hz.
   int moving = 0;
   for (int i = 0; i <= 20; ++i)
-    moving = list.add({10 + 0.1 * i, "yellow", true, {-5 + 0.05 * i, 3}, 0.9});
+    moving = list.add({10 + 0.1 * i, "yellow", true, {-5 + 0.05 * i, 3}, 0.9, {}});
   const KnownObject* m = list.get(moving);
   ASSERT_TRUE(m);
   EXPECT_TRUE(m->moving);
@@ -329,34 +371,34 @@ TEST(TreasureHunt, ObjectListAssociatesEstimatesVelocityAndSkipsAfterRetries) {
   EXPECT_NE(list.nearest_available({1, 1}, 20.0), std::optional<int>(a));
   // Seen once, then 2 s later 2.5 m on (a base at 1.25 m/s, its motion not known yet):
   // the same disk; a green one 6 m from a stale green one is another.
-  const int base = list.add({30.0, "yellow", true, {20.0, -10.0}, 0.9});
-  EXPECT_EQ(list.add({32.0, "yellow", true, {22.5, -10.0}, 0.9}), base);
-  const int g = list.add({30.0, "green", true, {20.0, 10.0}, 0.9});
-  EXPECT_NE(list.add({40.0, "green", true, {26.0, 10.0}, 0.9}), g);
+  const int base = list.add({30.0, "yellow", true, {20.0, -10.0}, 0.9, {}});
+  EXPECT_EQ(list.add({32.0, "yellow", true, {22.5, -10.0}, 0.9, {}}), base);
+  const int g = list.add({30.0, "green", true, {20.0, 10.0}, 0.9, {}});
+  EXPECT_NE(list.add({40.0, "green", true, {26.0, 10.0}, 0.9, {}}), g);
 }
 
 TEST(TreasureHunt, ASkippedObjectSeenAgainIsTriedOnceMoreAfterAWaitThatDoubles) {
   const ObjectListParams p = params().objects;
   ASSERT_GE(p.max_attempts, 1);
   ObjectList list(p);
-  const int a = list.add({0.0, "red", true, {1.0, 1.0}, 0.9});
+  const int a = list.add({0.0, "red", true, {1.0, 1.0}, 0.9, {}});
   for (int i = 0; i < p.max_attempts; ++i) list.failed_pick(a, 10.0);
   ASSERT_EQ(list.get(a)->status, ObjectStatus::skipped);
   const double wait_s = p.retry_skipped_after_s;
   // Seen before the wait is over: still skipped.
-  EXPECT_EQ(list.add({10.0 + 0.9 * wait_s, "red", true, {1.1, 1.0}, 0.9}), a);
+  EXPECT_EQ(list.add({10.0 + 0.9 * wait_s, "red", true, {1.1, 1.0}, 0.9, {}}), a);
   EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
   EXPECT_FALSE(list.nearest_available({1, 1}, 10.0 + wait_s));
   // Seen after it: available, for one more try.
-  EXPECT_EQ(list.add({10.0 + 1.01 * wait_s, "red", true, {1.1, 1.0}, 0.9}), a);
+  EXPECT_EQ(list.add({10.0 + 1.01 * wait_s, "red", true, {1.1, 1.0}, 0.9, {}}), a);
   EXPECT_EQ(list.get(a)->status, ObjectStatus::available);
   EXPECT_EQ(list.nearest_available({1, 1}, 10.0 + wait_s), std::optional<int>(a));
   const double t2 = 20.0 + wait_s;
   EXPECT_TRUE(list.failed_pick(a, t2));
   // Skipped a second time: twice the wait.
-  list.add({t2 + 1.5 * wait_s, "red", true, {1.0, 1.0}, 0.9});
+  list.add({t2 + 1.5 * wait_s, "red", true, {1.0, 1.0}, 0.9, {}});
   EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
-  list.add({t2 + 2.01 * wait_s, "red", true, {1.0, 1.0}, 0.9});
+  list.add({t2 + 2.01 * wait_s, "red", true, {1.0, 1.0}, 0.9, {}});
   EXPECT_EQ(list.get(a)->status, ObjectStatus::available);
   // Not found where it was looked for (a moving disk gone on): skipped alike, and
   // only a sighting brings it back, not the time alone.
@@ -367,7 +409,36 @@ TEST(TreasureHunt, ASkippedObjectSeenAgainIsTriedOnceMoreAfterAWaitThatDoubles) 
   EXPECT_EQ(list.get(a)->status, ObjectStatus::skipped);
   // A delivered object never comes back.
   list.delivered(a);
-  EXPECT_NE(list.add({t3 + 100 * wait_s, "red", true, {1.0, 1.0}, 0.9}), a);
+  EXPECT_NE(list.add({t3 + 100 * wait_s, "red", true, {1.0, 1.0}, 0.9, {}}), a);
+}
+
+// The position estimate moves 0.15 m (sigma) from one GNSS epoch to the next; a disk's
+// field position carries that noise, the image's offset from the MAV does not. (At 0.15 m
+// the descents on the field position took 29.8 s for three disks, on the image 17.9 s;
+// at 0.25 m both fail: the objects' velocities from the noisy field track.)
+TEST(TreasureHunt, TheDescentServosOnTheImageNotOnTheNoisyPositionEstimate) {
+  HuntOptions o;
+  o.position_noise_m = 0.15;  // the rig's fused and corrected position: 0.1-0.3 m per epoch
+  o.camera_period_s = 0.1;    // 10 frames/s, each 0.1 s old when it is seen
+  o.camera_latency_s = 0.1;
+  const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
+  const Hunt servo = hunt(disks, 400, o);
+  o.sightings_from_body = false;
+  const Hunt field = hunt(disks, 400, o);
+  const auto sink_s = [](const Hunt& h) {
+    const auto start = h.times("confirmed"), end = h.times("contact");
+    double total = 0;
+    for (std::size_t i = 0; i < std::min(start.size(), end.size()); ++i) total += end[i] - start[i];
+    return total;
+  };
+  RecordProperty("sink_s_servo", std::to_string(sink_s(servo)));
+  RecordProperty("sink_s_field", std::to_string(sink_s(field)));
+  EXPECT_EQ(servo.in_box(), 3) << servo.final_state;
+  EXPECT_EQ(servo.count("pick_failed"), 0);
+  EXPECT_EQ(servo.count("contact"), 3);
+  // On the field position the descent is slower or fails.
+  EXPECT_TRUE(field.count("pick_failed") > 0 || sink_s(field) > 1.3 * sink_s(servo))
+      << sink_s(field) << " s against " << sink_s(servo) << " s";
 }
 
 TEST(TreasureHunt, PicksADiskAndDropsItIntoTheBox) {

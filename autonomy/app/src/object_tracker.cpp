@@ -113,8 +113,10 @@ void ObjectTracker::process(const camera_source::CameraFrame& frame, double heig
         d.objects.stop_tracking();
       }
       for (const auto& o : d.objects.detect(rgb, nav->q_ned_frd, height_m).detections) {
+        const Eigen::Vector3d from_body = R * o.p_rel_ground_m;
         out.objects.push_back({stamp_s, o.colour, o.kind == perception::ObjectKind::disk,
-                               to_world(o.p_rel_ground_m), o.score});
+                               to_world(o.p_rel_ground_m), o.score,
+                               std::array<double, 2>{from_body.x(), from_body.y()}});
         ++stats_.sightings;
       }
     } else if (request_.mode == Mode::drop_box) {

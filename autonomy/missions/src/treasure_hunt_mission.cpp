@@ -96,6 +96,19 @@ double TreasureHuntMission::speed_relative_to(const TreasureHuntInputs& in,
                     in.base.mav.v_world_m_s[1] - o.v_world_m_s[1]);
 }
 
+std::array<double, 2> TreasureHuntMission::servo_target(const TreasureHuntInputs& in,
+                                                        const KnownObject& o) const {
+  const double t = in.base.t_s;
+  const double age_s = t - o.p_from_body_stamp_s;
+  if (!o.p_from_body_m || age_s > p_.servo_max_age_s) return o.predicted(t);
+  // Where the newest image put the disk from the MAV, moved on by both velocities since.
+  const double dt = std::max(0.0, age_s);
+  const auto& p = in.base.mav.p_world_m;
+  const auto& v = in.base.mav.v_world_m_s;
+  return {p[0] + (*o.p_from_body_m)[0] + (o.v_world_m_s[0] - v[0]) * dt,
+          p[1] + (*o.p_from_body_m)[1] + (o.v_world_m_s[1] - v[1]) * dt};
+}
+
 double TreasureHuntMission::distance_to(const TreasureHuntInputs& in,
                                         const std::array<double, 2>& p) const {
   return hypot2({in.base.mav.p_world_m[0], in.base.mav.p_world_m[1]}, p);
@@ -274,7 +287,8 @@ void TreasureHuntMission::sink(const TreasureHuntInputs& in, TreasureHuntOutputs
   }
   const double h = in.height_above_ground_m - p_.magnet_depth_m - p_.disk_top_m;
   const double relative_speed = speed_relative_to(in, *o);
-  const bool aligned = distance_to(in, p) < allowed_alignment_error_m(h) &&
+  const auto servo = servo_target(in, *o);
+  const bool aligned = distance_to(in, servo) < allowed_alignment_error_m(h) &&
                        (h > p_.sink_h2_m || relative_speed < p_.sink_max_speed_m_s);
   if (aligned) aligned_since_s_ = t;
   if (t - aligned_since_s_ > p_.sink_timeout_s) {
@@ -284,7 +298,7 @@ void TreasureHuntMission::sink(const TreasureHuntInputs& in, TreasureHuntOutputs
   // Inside the cone: down towards (not past) the safety height; outside: hold height.
   // High above the disk the cone is wide and nothing touches: the normal climb limit.
   const double z = aligned ? p_.safety_height_m - 0.1 : in.base.mav.p_world_m[2];
-  fly_to(p, z,
+  fly_to(servo, z,
          h > p_.sink_fast_above_m ? planning::OperationMode::kNormal
                                   : planning::OperationMode::kPicking,
          out, o->v_world_m_s);

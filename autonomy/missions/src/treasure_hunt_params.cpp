@@ -55,6 +55,7 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.sink_max_speed_m_s = k.number("sink_max_speed_m_s");
   p.lost_timeout_s = k.number("lost_timeout_s");
   p.reacquire_after_s = k.number("reacquire_after_s");
+  p.servo_max_age_s = k.number("servo_max_age_s");
   p.reacquire_height_m = k.number("reacquire_height_m");
   p.magnet_depth_m = k.number("magnet_depth_m");
   p.disk_top_m = k.number("disk_top_m");

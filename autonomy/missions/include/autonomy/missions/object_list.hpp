@@ -44,6 +44,9 @@ struct ObjectSighting {
   bool pickable = true;               //!< a disk (the orange objects are not for one MAV)
   std::array<double, 2> p_world_m{};  //!< centre on the ground [m]
   double score = 0;                   //!< detector score [1]
+  //! The centre relative to the body origin at the image time, in field axes [m]: what
+  //! the image itself measures, without the position estimate's noise (none: unknown).
+  std::optional<std::array<double, 2>> p_from_body_m;
 };
 
 enum class ObjectStatus { available, skipped, delivered };
@@ -62,6 +65,10 @@ struct KnownObject {
   int skips = 0;                                               //!< times skipped
   double skipped_s = 0.0;                                      //!< when last skipped [s]
   std::deque<std::pair<double, std::array<double, 2>>> track;  //!< recent (stamp, position)
+  //! The newest sighting's centre relative to the body (ObjectSighting::p_from_body_m) and
+  //! its image time [m, s].
+  std::optional<std::array<double, 2>> p_from_body_m;
+  double p_from_body_stamp_s = 0.0;
   //! The position predicted to `t_s` with the velocity.
   std::array<double, 2> predicted(double t_s) const;
 };

@@ -80,6 +80,7 @@ struct TreasureHuntParams {
   double sink_max_speed_m_s = 0.15;  //!< below h2, descend only this slow relative to the disk
   double lost_timeout_s = 4.0;       //!< object unseen this long while sinking: failed [s]
   double reacquire_after_s = 0.3;    //!< unseen this long low down: climb to see it again [s]
+  double servo_max_age_s = 0.5;      //!< the descent servos on images at most this old [s]
   double reacquire_height_m = 1.5;   //!< the climb's height (body, laser-corrected) [m]
   double magnet_depth_m = 0.39;      //!< magnet face below the body origin [m]
   double disk_top_m = 0.02;          //!< disk top above the ground [m]
@@ -186,6 +187,10 @@ class TreasureHuntMission {
   double distance_to(const TreasureHuntInputs& in, const std::array<double, 2>& p) const;
   //! The MAV's horizontal speed relative to the object's [m/s].
   double speed_relative_to(const TreasureHuntInputs& in, const KnownObject& o) const;
+  //! Visual servoing: the object where the newest image puts it relative to the MAV
+  //! (moved on by both velocities since), not older than servo_max_age_s; else its
+  //! predicted field position.
+  std::array<double, 2> servo_target(const TreasureHuntInputs& in, const KnownObject& o) const;
   bool carrying_state() const;
   void note_sightings(const TreasureHuntInputs& in);
   bool check_authority(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
