@@ -56,8 +56,13 @@ struct HuntOptions {
   // epochs); sightings are made from the estimate, as the tracker makes them.
   double position_noise_m = 0;
   bool sightings_from_body = true;  // sightings carry the image's own body-relative offset
-  double camera_period_s = 0.02;    // a frame every this long
-  double camera_latency_s = 0.0;    // exposed this long before the step that sees it
+  // The MAV's velocity estimate errs by a Gauss-Markov process of this sigma per axis
+  // and velocity_error_time_s (the rig's N1: 0.1 m/s, 2 s).
+  std::uint64_t seed = 7;  // of the noise
+  double velocity_error_m_s = 0;
+  double velocity_error_time_s = 2.0;
+  double camera_period_s = 0.02;  // a frame every this long
+  double camera_latency_s = 0.0;  // exposed this long before the step that sees it
 };
 
 struct Hunt {
@@ -104,7 +109,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
   PointMassMav mav;
   mav.p = {-38, -23, 0};  // in the start zone
   const std::array<double, 2> box_world = box_in(p);
-  std::mt19937_64 rng(7);
+  std::mt19937_64 rng(opt.seed);
   std::normal_distribution<double> noise(0.0, 0.03);
   constexpr double dt = 0.02;
   Hunt h;
@@ -113,7 +118,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
   bool weak_dropped = false, pushed = false;
   bool magnet_on = false;
   PerceptionRequest perception;
-  std::array<double, 2> estimate_error{};
+  std::array<double, 2> estimate_error{}, velocity_error{};
   double next_epoch_s = 0, next_frame_s = 0;
   struct Exposure {
     double t_s;
@@ -148,10 +153,16 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
       if (opt.sightings_from_body) s.p_from_body_m = from_body;
       return s;
     };
+    if (opt.velocity_error_m_s > 0) {
+      const double k = dt / opt.velocity_error_time_s;
+      std::normal_distribution<double> drive(0.0, opt.velocity_error_m_s * std::sqrt(2 * k));
+      for (double& e : velocity_error) e += -e * k + drive(rng);
+    }
     TreasureHuntInputs in;
     in.base.t_s = t;
     in.base.mav.p_world_m = p_estimate;
-    in.base.mav.v_world_m_s = mav.v;
+    in.base.mav.v_world_m_s = {mav.v[0] + velocity_error[0], mav.v[1] + velocity_error[1],
+                               mav.v[2]};
     in.base.mav.a_world_m_s2 = mav.a;
     in.base.mav.yaw_rad = mav.yaw;
     in.base.fc_status = mav.status;
@@ -412,6 +423,14 @@ TEST(TreasureHunt, ASkippedObjectSeenAgainIsTriedOnceMoreAfterAWaitThatDoubles) 
   EXPECT_NE(list.add({t3 + 100 * wait_s, "red", true, {1.0, 1.0}, 0.9, {}}), a);
 }
 
+//! Time from each "confirmed" to its "contact", summed [s].
+double descent_s(const Hunt& h) {
+  const auto start = h.times("confirmed"), end = h.times("contact");
+  double total = 0;
+  for (std::size_t i = 0; i < std::min(start.size(), end.size()); ++i) total += end[i] - start[i];
+  return total;
+}
+
 // The position estimate moves 0.15 m (sigma) from one GNSS epoch to the next; a disk's
 // field position carries that noise, the image's offset from the MAV does not. (At 0.15 m
 // the descents on the field position took 29.8 s for three disks, on the image 17.9 s;
@@ -425,20 +444,50 @@ TEST(TreasureHunt, TheDescentServosOnTheImageNotOnTheNoisyPositionEstimate) {
   const Hunt servo = hunt(disks, 400, o);
   o.sightings_from_body = false;
   const Hunt field = hunt(disks, 400, o);
-  const auto sink_s = [](const Hunt& h) {
-    const auto start = h.times("confirmed"), end = h.times("contact");
-    double total = 0;
-    for (std::size_t i = 0; i < std::min(start.size(), end.size()); ++i) total += end[i] - start[i];
-    return total;
-  };
-  RecordProperty("sink_s_servo", std::to_string(sink_s(servo)));
-  RecordProperty("sink_s_field", std::to_string(sink_s(field)));
+  RecordProperty("sink_s_servo", std::to_string(descent_s(servo)));
+  RecordProperty("sink_s_field", std::to_string(descent_s(field)));
   EXPECT_EQ(servo.in_box(), 3) << servo.final_state;
   EXPECT_EQ(servo.count("pick_failed"), 0);
   EXPECT_EQ(servo.count("contact"), 3);
   // On the field position the descent is slower or fails.
-  EXPECT_TRUE(field.count("pick_failed") > 0 || sink_s(field) > 1.3 * sink_s(servo))
-      << sink_s(field) << " s against " << sink_s(servo) << " s";
+  EXPECT_TRUE(field.count("pick_failed") > 0 || descent_s(field) > 1.3 * descent_s(servo))
+      << descent_s(field) << " s against " << descent_s(servo) << " s";
+}
+
+// The flight controller's velocity errs by 0.1 m/s for seconds: the MPC flies the
+// estimated velocity to the target's and the MAV drifts at the error, and "slower than
+// sink_max_speed_m_s relative to the disk" is judged on the error. The servo estimates
+// the error from the offset's drift between images. Eight noise seeds, three disks each
+// (on this machine: 195 s of descents and no failed pick with the estimate, 281 s and
+// 8 failed picks without it).
+TEST(TreasureHunt, TheDescentServoEstimatesTheVelocityError) {
+  HuntOptions o;
+  o.position_noise_m = 0.15;
+  o.velocity_error_m_s = 0.1;
+  o.camera_period_s = 0.1;
+  o.camera_latency_s = 0.1;
+  const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
+  TreasureHuntParams without_estimate = params();
+  ASSERT_GT(without_estimate.servo.bias_gain_1_s, 0.0);
+  without_estimate.servo.bias_gain_1_s = 0;
+  double sink_with_s = 0, sink_without_s = 0;
+  int failed_with = 0, failed_without = 0, delivered_with = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    o.seed = seed;
+    const Hunt with = hunt(disks, 400, o);
+    const Hunt without = hunt(disks, 400, o, without_estimate);
+    sink_with_s += descent_s(with);
+    sink_without_s += descent_s(without);
+    failed_with += with.count("pick_failed");
+    failed_without += without.count("pick_failed");
+    delivered_with += with.in_box();
+  }
+  RecordProperty("descents_with_s", std::to_string(sink_with_s));
+  RecordProperty("descents_without_s", std::to_string(sink_without_s));
+  EXPECT_EQ(delivered_with, 8 * 3);
+  EXPECT_EQ(failed_with, 0);
+  EXPECT_GT(failed_without, 0);
+  EXPECT_LT(sink_with_s, 0.8 * sink_without_s) << sink_with_s << " s against " << sink_without_s;
 }
 
 TEST(TreasureHunt, PicksADiskAndDropsItIntoTheBox) {

@@ -344,6 +344,7 @@ void OnboardApp::hunt_step(const DueStep& step, FcState s) {
   in.commanded_climb_m_s = last_command_.climb_rate_m_s;
   const auto out = hunt_->step(s, in);
   payload_->set_magnet(out.magnet_on);
+  last_target_ = out.target;
   finish_step(step, s, out.base);
 }
 

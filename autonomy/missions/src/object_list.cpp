@@ -37,10 +37,6 @@ int ObjectList::add(const ObjectSighting& s) {
     best = &objects_.back();
   }
   retry_if_due(*best, s.stamp_s);
-  if (s.p_from_body_m && (!best->p_from_body_m || s.stamp_s >= best->p_from_body_stamp_s)) {
-    best->p_from_body_m = s.p_from_body_m;
-    best->p_from_body_stamp_s = s.stamp_s;
-  }
   best->p_world_m = s.p_world_m;
   best->last_seen_s = std::max(best->last_seen_s, s.stamp_s);
   ++best->sightings;

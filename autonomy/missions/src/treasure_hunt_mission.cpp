@@ -62,6 +62,7 @@ const char* TreasureHuntMission::name(State s) {
 TreasureHuntMission::TreasureHuntMission(const TreasureHuntParams& params)
     : p_(params),
       objects_(params.objects),
+      servo_(params.servo),
       pattern_(spiral_waypoints(params.sector, params.lane_spacing_m, params.border_margin_m),
                params.exploration_seed),
       rng_(params.exploration_seed + 1) {}
@@ -96,17 +97,15 @@ double TreasureHuntMission::speed_relative_to(const TreasureHuntInputs& in,
                     in.base.mav.v_world_m_s[1] - o.v_world_m_s[1]);
 }
 
-std::array<double, 2> TreasureHuntMission::servo_target(const TreasureHuntInputs& in,
-                                                        const KnownObject& o) const {
+std::pair<std::array<double, 2>, std::array<double, 2>> TreasureHuntMission::servo_target(
+    const TreasureHuntInputs& in, const KnownObject& o) const {
   const double t = in.base.t_s;
-  const double age_s = t - o.p_from_body_stamp_s;
-  if (!o.p_from_body_m || age_s > p_.servo_max_age_s) return o.predicted(t);
-  // Where the newest image put the disk from the MAV, moved on by both velocities since.
-  const double dt = std::max(0.0, age_s);
+  if (!servo_.fresh(t)) return {o.predicted(t), o.v_world_m_s};
   const auto& p = in.base.mav.p_world_m;
-  const auto& v = in.base.mav.v_world_m_s;
-  return {p[0] + (*o.p_from_body_m)[0] + (o.v_world_m_s[0] - v[0]) * dt,
-          p[1] + (*o.p_from_body_m)[1] + (o.v_world_m_s[1] - v[1]) * dt};
+  const auto& offset = servo_.offset_m();
+  const auto& error = servo_.velocity_error_m_s();
+  return {{p[0] + offset[0], p[1] + offset[1]},
+          {o.v_world_m_s[0] + error[0], o.v_world_m_s[1] + error[1]}};
 }
 
 double TreasureHuntMission::distance_to(const TreasureHuntInputs& in,
@@ -144,8 +143,9 @@ void TreasureHuntMission::note_sightings(const TreasureHuntInputs& in) {
     // What lies in the drop zone has been delivered (or fell there): not to be picked.
     if (inside_drop_zone(s.p_world_m, -p_.drop_zone_ignore_margin_m)) continue;
     const int id = objects_.add(s);
-    if (target_id_ && id == *target_id_)
-      last_target_seen_s_ = std::max(last_target_seen_s_, s.stamp_s);
+    if (!target_id_ || id != *target_id_) continue;
+    last_target_seen_s_ = std::max(last_target_seen_s_, s.stamp_s);
+    if (state_ == State::sink && s.p_from_body_m) servo_.correct(s.stamp_s, *s.p_from_body_m);
   }
 }
 
@@ -249,6 +249,7 @@ void TreasureHuntMission::confirm(const TreasureHuntInputs& in, TreasureHuntOutp
   if (last_target_seen_s_ >= entered_s_) {
     out.base.events.push_back("confirmed " + o->colour + " #" + std::to_string(o->id));
     aligned_since_s_ = in.base.t_s;
+    servo_.reset(in.base.t_s);
     enter(State::sink, in.base.t_s, out);
   } else if (in.base.t_s - entered_s_ > p_.confirm_timeout_s) {
     // Hovering over where it was, the colour is not there: a false detection, or a
@@ -286,9 +287,14 @@ void TreasureHuntMission::sink(const TreasureHuntInputs& in, TreasureHuntOutputs
     return;
   }
   const double h = in.height_above_ground_m - p_.magnet_depth_m - p_.disk_top_m;
-  const double relative_speed = speed_relative_to(in, *o);
-  const auto servo = servo_target(in, *o);
-  const bool aligned = distance_to(in, servo) < allowed_alignment_error_m(h) &&
+  // The flight controller's velocity errs by about 0.1 m/s: while images come, the
+  // servo's relative velocity (that error taken out) says how still the MAV is.
+  const double relative_speed = servo_.fresh(t) ? std::hypot(servo_.relative_velocity_m_s()[0],
+                                                             servo_.relative_velocity_m_s()[1])
+                                                : speed_relative_to(in, *o);
+  const auto [aim, aim_velocity] = servo_target(in, *o);
+  out.target = TargetEstimate{aim, aim_velocity, 0.0, 0.0, servo_.fresh(t), last_target_seen_s_};
+  const bool aligned = distance_to(in, aim) < allowed_alignment_error_m(h) &&
                        (h > p_.sink_h2_m || relative_speed < p_.sink_max_speed_m_s);
   if (aligned) aligned_since_s_ = t;
   if (t - aligned_since_s_ > p_.sink_timeout_s) {
@@ -298,10 +304,10 @@ void TreasureHuntMission::sink(const TreasureHuntInputs& in, TreasureHuntOutputs
   // Inside the cone: down towards (not past) the safety height; outside: hold height.
   // High above the disk the cone is wide and nothing touches: the normal climb limit.
   const double z = aligned ? p_.safety_height_m - 0.1 : in.base.mav.p_world_m[2];
-  fly_to(servo, z,
+  fly_to(aim, z,
          h > p_.sink_fast_above_m ? planning::OperationMode::kNormal
                                   : planning::OperationMode::kPicking,
-         out, o->v_world_m_s);
+         out, aim_velocity);
 }
 
 void TreasureHuntMission::lift(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
@@ -505,6 +511,11 @@ void TreasureHuntMission::return_home(const TreasureHuntInputs& in, TreasureHunt
 
 TreasureHuntOutputs TreasureHuntMission::step(const TreasureHuntInputs& in) {
   TreasureHuntOutputs out;
+  if (state_ == State::sink && target_id_) {
+    if (const KnownObject* o = objects_.get(*target_id_))
+      servo_.predict(in.base.t_s, {in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]},
+                     o->v_world_m_s);
+  }
   note_sightings(in);
   out.magnet_on = holding_ && !released_;
   if (check_authority(in, out)) return out;

@@ -55,7 +55,10 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.sink_max_speed_m_s = k.number("sink_max_speed_m_s");
   p.lost_timeout_s = k.number("lost_timeout_s");
   p.reacquire_after_s = k.number("reacquire_after_s");
-  p.servo_max_age_s = k.number("servo_max_age_s");
+  p.servo.max_image_age_s = k.number("servo_max_age_s");
+  p.servo.position_gain = k.number("servo_position_gain", 0.0, 1.0);
+  p.servo.bias_gain_1_s = k.number("servo_bias_gain_1_s");
+  p.servo.max_bias_m_s = k.number("servo_max_bias_m_s");
   p.reacquire_height_m = k.number("reacquire_height_m");
   p.magnet_depth_m = k.number("magnet_depth_m");
   p.disk_top_m = k.number("disk_top_m");

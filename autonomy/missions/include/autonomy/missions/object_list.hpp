@@ -65,10 +65,6 @@ struct KnownObject {
   int skips = 0;                                               //!< times skipped
   double skipped_s = 0.0;                                      //!< when last skipped [s]
   std::deque<std::pair<double, std::array<double, 2>>> track;  //!< recent (stamp, position)
-  //! The newest sighting's centre relative to the body (ObjectSighting::p_from_body_m) and
-  //! its image time [m, s].
-  std::optional<std::array<double, 2>> p_from_body_m;
-  double p_from_body_stamp_s = 0.0;
   //! The position predicted to `t_s` with the velocity.
   std::array<double, 2> predicted(double t_s) const;
 };

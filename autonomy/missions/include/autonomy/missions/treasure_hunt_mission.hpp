@@ -46,6 +46,7 @@
 #include "autonomy/missions/exploration_pattern.hpp"
 #include "autonomy/missions/mission_io.hpp"
 #include "autonomy/missions/object_list.hpp"
+#include "autonomy/missions/relative_servo.hpp"
 
 namespace autonomy::missions {
 
@@ -80,7 +81,7 @@ struct TreasureHuntParams {
   double sink_max_speed_m_s = 0.15;  //!< below h2, descend only this slow relative to the disk
   double lost_timeout_s = 4.0;       //!< object unseen this long while sinking: failed [s]
   double reacquire_after_s = 0.3;    //!< unseen this long low down: climb to see it again [s]
-  double servo_max_age_s = 0.5;      //!< the descent servos on images at most this old [s]
+  RelativeServoParams servo;         //!< visual servoing of the descent
   double reacquire_height_m = 1.5;   //!< the climb's height (body, laser-corrected) [m]
   double magnet_depth_m = 0.39;      //!< magnet face below the body origin [m]
   double disk_top_m = 0.02;          //!< disk top above the ground [m]
@@ -140,6 +141,9 @@ struct TreasureHuntOutputs {
   MissionOutputs base;
   bool magnet_on = false;
   PerceptionRequest perception;
+  //! The object being approached or picked, where the mission aims at it (the descent's
+  //! visual servo while images come): for the downlink and the live view.
+  std::optional<TargetEstimate> target;
 };
 
 class TreasureHuntMission {
@@ -187,10 +191,11 @@ class TreasureHuntMission {
   double distance_to(const TreasureHuntInputs& in, const std::array<double, 2>& p) const;
   //! The MAV's horizontal speed relative to the object's [m/s].
   double speed_relative_to(const TreasureHuntInputs& in, const KnownObject& o) const;
-  //! Visual servoing: the object where the newest image puts it relative to the MAV
-  //! (moved on by both velocities since), not older than servo_max_age_s; else its
-  //! predicted field position.
-  std::array<double, 2> servo_target(const TreasureHuntInputs& in, const KnownObject& o) const;
+  //! Visual servoing: where the descent aims (position and velocity, field frame): the
+  //! MAV's position plus the servo's offset, at the object's velocity plus the velocity
+  //! error, while images come; else the object's predicted field position and velocity.
+  std::pair<std::array<double, 2>, std::array<double, 2>> servo_target(const TreasureHuntInputs& in,
+                                                                       const KnownObject& o) const;
   bool carrying_state() const;
   void note_sightings(const TreasureHuntInputs& in);
   bool check_authority(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
@@ -216,6 +221,7 @@ class TreasureHuntMission {
 
   TreasureHuntParams p_;
   ObjectList objects_;
+  RelativeServo servo_;
   ExplorationPattern pattern_;
   State state_ = State::wait_for_control;
   State resume_state_ = State::explore;  //!< after regaining control
