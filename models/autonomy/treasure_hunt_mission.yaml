@@ -64,6 +64,7 @@ delivery:
   box_max_tilt_deg: {value: 5.0, unit: deg, min: 0.1, max: 45.0, description: "box detections count only while the body is this level (while tilting, the attitude's timing error at the frame moves the box: 1 deg at 8 m is 14 cm)"}
   box_max_speed_m_s: {value: 1.0, unit: m/s, min: 0.01, max: 20.0, description: and while the MAV is this slow}
   box_servo_gain: {value: 0.3, unit: "1", min: 0.0, max: 1.0, description: "over the box, each new detection moves the target by this fraction of its difference (visual servoing: the GNSS error changes between the search at 8 m and the release)"}
+  box_servo_max_age_s: {value: 4.0, unit: s, min: 0.0, max: 30.0, description: "over the box the descent steers on the box's offset from the MAV (the descent's servo, with its velocity error estimate from the search's images) for this long after the last image: the detector finds the box down to about 3 m, the release is at 1.6 m. The box's field position carries the GNSS drift since it was seen: releases 0.2-1.1 m off the box's centre (a 1 m box) in the fourth round's arena 2"}
   release_s: {value: 1.0, unit: s, min: 0.0, max: 30.0, description: the magnet is off this long before the MAV leaves}
   drop_zone_ignore_margin_m: {value: 1.0, unit: m, min: 0.0, max: 20.0, description: "disks seen inside the drop zone or this close around it are not picked: they were delivered, or fell on the way in"}
   wait_timeout_s: {value: 60.0, unit: s, min: 1.0, max: 1200.0, description: "waiting in front of an occupied zone this long: safe delivery just inside its border"}

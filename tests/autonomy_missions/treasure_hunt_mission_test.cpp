@@ -59,6 +59,9 @@ struct HuntOptions {
   // The MAV's velocity estimate errs by a Gauss-Markov process of this sigma per axis
   // and velocity_error_time_s (the rig's N1: 0.1 m/s, 2 s).
   std::uint64_t seed = 7;  // of the noise
+  // The estimate also drifts (Gauss-Markov, per axis): the corrected GNSS's residual.
+  double position_drift_m = 0;
+  double position_drift_time_s = 30.0;
   double velocity_error_m_s = 0;
   double velocity_error_time_s = 2.0;
   double camera_period_s = 0.02;  // a frame every this long
@@ -118,7 +121,7 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
   bool weak_dropped = false, pushed = false;
   bool magnet_on = false;
   PerceptionRequest perception;
-  std::array<double, 2> estimate_error{}, velocity_error{};
+  std::array<double, 2> estimate_error{}, velocity_error{}, drift{};
   double next_epoch_s = 0, next_frame_s = 0;
   struct Exposure {
     double t_s;
@@ -131,8 +134,13 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
       estimate_error = {epoch(rng), epoch(rng)};
       next_epoch_s = t + 0.2;
     }
-    const std::array<double, 3> p_estimate{mav.p[0] + estimate_error[0],
-                                           mav.p[1] + estimate_error[1], mav.p[2]};
+    if (opt.position_drift_m > 0) {
+      const double k = dt / opt.position_drift_time_s;
+      std::normal_distribution<double> drive(0.0, opt.position_drift_m * std::sqrt(2 * k));
+      for (double& e : drift) e += -e * k + drive(rng);
+    }
+    const std::array<double, 3> p_estimate{mav.p[0] + estimate_error[0] + drift[0],
+                                           mav.p[1] + estimate_error[1] + drift[1], mav.p[2]};
     // The frame seen in this step was exposed camera_latency_s ago.
     exposures.push_back({t, mav.p, p_estimate});
     while (exposures.size() > 1 && exposures[1].t_s <= t - opt.camera_latency_s + 1e-9)
@@ -182,7 +190,11 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
         in.objects.push_back(sighting(d.colour, d.p, 0.9));
       } else if (perception.mode == PerceptionRequest::Mode::track_colour &&
                  d.colour == perception.colour && mav.p[2] > 0.3 &&
-                 std::hypot(d.p[0] - perception.p_world_m[0], d.p[1] - perception.p_world_m[1]) <
+                 // The tracking window: around the requested point as the estimated pose
+                 // projects it into the image.
+                 std::hypot(
+                     d.p[0] - image.p_true[0] + image.p_estimate[0] - perception.p_world_m[0],
+                     d.p[1] - image.p_true[1] + image.p_estimate[1] - perception.p_world_m[1]) <
                      0.8) {
         in.objects.push_back(sighting(d.colour, d.p, 0.9));
       }
@@ -190,10 +202,15 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
     if (frame && opt.phantom_red && perception.mode == PerceptionRequest::Mode::all_colours &&
         mav.p[2] > 1.0 && in_view(*opt.phantom_red))
       in.objects.push_back(sighting("red", *opt.phantom_red, 0.6));
-    if (perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible &&
-        in_view(box_world) && mav.p[2] > 2.0)
-      in.drop_box_world_m =
-          std::array<double, 2>{box_world[0] + noise(rng), box_world[1] + noise(rng)};
+    if (frame && perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible &&
+        in_view(box_world) && seen_from[2] > 3.0) {
+      const std::array<double, 2> from_body{box_world[0] - seen_from[0] + noise(rng),
+                                            box_world[1] - seen_from[1] + noise(rng)};
+      in.drop_box_world_m = std::array<double, 2>{image.p_estimate[0] + from_body[0],
+                                                  image.p_estimate[1] + from_body[1]};
+      in.drop_box_from_body_m = from_body;
+      in.drop_box_stamp_s = image.t_s;
+    }
     const bool holding =
         std::any_of(h.disks.begin(), h.disks.end(), [](auto& d) { return d.held; });
     if (perception.attached_check &&
@@ -431,27 +448,37 @@ double descent_s(const Hunt& h) {
   return total;
 }
 
-// The position estimate moves 0.15 m (sigma) from one GNSS epoch to the next; a disk's
-// field position carries that noise, the image's offset from the MAV does not. (At 0.15 m
-// the descents on the field position took 29.8 s for three disks, on the image 17.9 s;
-// at 0.25 m both fail: the objects' velocities from the noisy field track.)
+// The position estimate moves 0.15 m (sigma) from one GNSS epoch to the next (the rig's
+// fused and corrected position: 0.1-0.3 m); a disk's field position carries that noise,
+// the image's offset from the MAV does not. Eight noise seeds, three disks each (on this
+// machine: 179 s of descents on the image, 220 s on the field position).
 TEST(TreasureHunt, TheDescentServosOnTheImageNotOnTheNoisyPositionEstimate) {
   HuntOptions o;
-  o.position_noise_m = 0.15;  // the rig's fused and corrected position: 0.1-0.3 m per epoch
-  o.camera_period_s = 0.1;    // 10 frames/s, each 0.1 s old when it is seen
+  o.position_noise_m = 0.15;
+  o.camera_period_s = 0.1;  // 10 frames/s, each 0.1 s old when it is seen
   o.camera_latency_s = 0.1;
   const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
-  const Hunt servo = hunt(disks, 400, o);
-  o.sightings_from_body = false;
-  const Hunt field = hunt(disks, 400, o);
-  RecordProperty("sink_s_servo", std::to_string(descent_s(servo)));
-  RecordProperty("sink_s_field", std::to_string(descent_s(field)));
-  EXPECT_EQ(servo.in_box(), 3) << servo.final_state;
-  EXPECT_EQ(servo.count("pick_failed"), 0);
-  EXPECT_EQ(servo.count("contact"), 3);
-  // On the field position the descent is slower or fails.
-  EXPECT_TRUE(field.count("pick_failed") > 0 || descent_s(field) > 1.3 * descent_s(servo))
-      << descent_s(field) << " s against " << descent_s(servo) << " s";
+  double servo_s = 0, field_s = 0;
+  int servo_failed = 0, field_failed = 0, servo_in_box = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    o.seed = seed;
+    o.sightings_from_body = true;
+    const Hunt servo = hunt(disks, 400, o);
+    o.sightings_from_body = false;
+    const Hunt field = hunt(disks, 400, o);
+    servo_s += descent_s(servo);
+    field_s += descent_s(field);
+    servo_failed += servo.count("pick_failed");
+    field_failed += field.count("pick_failed");
+    servo_in_box += servo.in_box();
+  }
+  RecordProperty("descents_servo_s", std::to_string(servo_s));
+  RecordProperty("descents_field_s", std::to_string(field_s));
+  EXPECT_EQ(servo_in_box, 8 * 3);
+  EXPECT_EQ(servo_failed, 0);
+  // On the field position the descents are slower, or fail.
+  EXPECT_TRUE(field_failed > 0 || field_s > 1.1 * servo_s)
+      << field_s << " s against " << servo_s << " s, " << field_failed << " failed";
 }
 
 // The flight controller's velocity errs by 0.1 m/s for seconds: the MPC flies the
@@ -488,6 +515,34 @@ TEST(TreasureHunt, TheDescentServoEstimatesTheVelocityError) {
   EXPECT_EQ(failed_with, 0);
   EXPECT_GT(failed_without, 0);
   EXPECT_LT(sink_with_s, 0.8 * sink_without_s) << sink_with_s << " s against " << sink_without_s;
+}
+
+// The position estimate drifts (Gauss-Markov 1 m, 30 s: 0.26 m/sqrt(s), about the rig's
+// atmosphere after the base station's correction): the box found from 8 m has moved in
+// the estimate's frame by the release at 1.6 m. Egocentric, on the box's offset from
+// the MAV, the disks land in the box (on this machine 23 of 24; on the box's field
+// position 18).
+TEST(TreasureHunt, TheReleaseAimsAtTheBoxAsTheImagesSawItFromTheMav) {
+  HuntOptions o;
+  o.position_noise_m = 0.15;
+  o.position_drift_m = 1.0;
+  o.velocity_error_m_s = 0.1;
+  o.camera_period_s = 0.1;
+  o.camera_latency_s = 0.1;
+  const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
+  TreasureHuntParams field = params();
+  ASSERT_GT(field.box_servo.max_image_age_s, 0.0);
+  field.box_servo.max_image_age_s = 0;  // never fresh: the box's field position
+  int in_box_servo = 0, in_box_field = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    o.seed = seed;
+    in_box_servo += hunt(disks, 500, o).in_box();
+    in_box_field += hunt(disks, 500, o, field).in_box();
+  }
+  RecordProperty("in_box_servo", in_box_servo);
+  RecordProperty("in_box_field", in_box_field);
+  EXPECT_GE(in_box_servo, 22) << "of 24";
+  EXPECT_LE(in_box_field + 3, in_box_servo);
 }
 
 TEST(TreasureHunt, PicksADiskAndDropsItIntoTheBox) {

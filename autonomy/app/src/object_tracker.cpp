@@ -122,6 +122,9 @@ void ObjectTracker::process(const camera_source::CameraFrame& frame, double heig
     } else if (request_.mode == Mode::drop_box) {
       if (const auto box = d.drop_box.detect(rgb, nav->q_ned_frd, height_m)) {
         out.drop_box_world_m = to_world(box->p_rel_ground_m);
+        const Eigen::Vector3d from_body = R * box->p_rel_ground_m;
+        out.drop_box_from_body_m = std::array<double, 2>{from_body.x(), from_body.y()};
+        out.drop_box_stamp_s = stamp_s;
         ++stats_.boxes;
       }
     }

@@ -48,6 +48,8 @@ missions::TreasureHuntOutputs TreasureHuntRunner::step(FcState& s,
   hunt.objects = seen.objects;
   hunt.attached = seen.attached;
   hunt.drop_box_world_m = seen.drop_box_world_m;
+  hunt.drop_box_from_body_m = seen.drop_box_from_body_m;
+  hunt.drop_box_stamp_s = seen.drop_box_stamp_s;
   hunt.rod_switch_closed = in.payload && in.payload->rod_switch_closed;
   hunt.payload_alive = in.payload_alive;
   for (const firmware_bridge::payload::Status& st : in.statuses)

@@ -63,6 +63,7 @@ TreasureHuntMission::TreasureHuntMission(const TreasureHuntParams& params)
     : p_(params),
       objects_(params.objects),
       servo_(params.servo),
+      box_servo_(params.box_servo),
       pattern_(spiral_waypoints(params.sector, params.lane_spacing_m, params.border_margin_m),
                params.exploration_seed),
       rng_(params.exploration_seed + 1) {}
@@ -402,6 +403,7 @@ void TreasureHuntMission::transfer(const TreasureHuntInputs& in, TreasureHuntOut
     box_sightings_ = 0;
     box_search_index_ = 0;
     steady_since_s_ = -1;
+    box_servo_.reset(in.base.t_s);
     enter(State::search_drop_box, in.base.t_s, out);
   }
 }
@@ -464,13 +466,43 @@ void TreasureHuntMission::search_drop_box(const TreasureHuntInputs& in, Treasure
   fly_to(w, p_.transfer_height_m, planning::OperationMode::kExploration, out);
 }
 
+void TreasureHuntMission::note_box(const TreasureHuntInputs& in) {
+  if (state_ != State::search_drop_box && state_ != State::drop_over_box) return;
+  box_servo_.predict(in.base.t_s, {in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]}, {0, 0});
+  if (in.drop_box_from_body_m && !released_ && steady_for_box(in))
+    box_servo_.correct(in.drop_box_stamp_s, *in.drop_box_from_body_m);
+}
+
+void TreasureHuntMission::drop_over_box(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
+  const double height_m = p_.box_rim_height_m + p_.drop_height_above_rim_m;
+  if (box_servo_.fresh(in.base.t_s)) {
+    // Egocentric (the paper's argument, Sec. 6.2): where the images put the box from
+    // the MAV, carried on below the detector's last image by the velocities.
+    const auto& p = in.base.mav.p_world_m;
+    const auto& offset = box_servo_.offset_m();
+    const auto& v_rel = box_servo_.relative_velocity_m_s();
+    release_over(in, out, {p[0] + offset[0], p[1] + offset[1]}, height_m,
+                 box_servo_.velocity_error_m_s(), std::hypot(v_rel[0], v_rel[1]));
+    return;
+  }
+  // Visual servoing on the field position: the newest detections, not the position found
+  // from 8 m, whose GNSS error has moved on since.
+  if (in.drop_box_world_m && !released_ && steady_for_box(in))
+    for (int i = 0; i < 2; ++i)
+      box_world_m_[i] += p_.box_servo_gain * ((*in.drop_box_world_m)[i] - box_world_m_[i]);
+  release_over(in, out, box_world_m_, height_m);
+}
+
 void TreasureHuntMission::release_over(const TreasureHuntInputs& in, TreasureHuntOutputs& out,
-                                       const std::array<double, 2>& p, double release_height_m) {
+                                       const std::array<double, 2>& p, double release_height_m,
+                                       const std::array<double, 2>& v,
+                                       std::optional<double> relative_speed) {
   const double t = in.base.t_s;
   // Nothing below to touch: the normal climb limit (1 m/s) down from the 8 m search.
-  fly_to(p, release_height_m, planning::OperationMode::kNormal, out);
+  fly_to(p, release_height_m, planning::OperationMode::kNormal, out, v);
   out.magnet_on = !released_;
-  const double speed = std::hypot(in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]);
+  const double speed =
+      relative_speed.value_or(std::hypot(in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]));
   if (!released_ && distance_to(in, p) < p_.drop_align_m && speed < p_.release_max_speed_m_s &&
       std::fabs(in.base.mav.p_world_m[2] - release_height_m) < 0.3) {
     released_ = true;
@@ -517,6 +549,7 @@ TreasureHuntOutputs TreasureHuntMission::step(const TreasureHuntInputs& in) {
                      o->v_world_m_s);
   }
   note_sightings(in);
+  note_box(in);
   out.magnet_on = holding_ && !released_;
   if (check_authority(in, out)) return out;
   if (carrying_state() && disk_fell(in, out)) return out;
@@ -560,12 +593,7 @@ TreasureHuntOutputs TreasureHuntMission::step(const TreasureHuntInputs& in) {
       search_drop_box(in, out);
       break;
     case State::drop_over_box:
-      // Visual servoing: the newest detections, not the position found from 8 m, whose
-      // GNSS error has moved on since (the paper's egocentric argument, Sec. 6.2).
-      if (in.drop_box_world_m && !released_ && steady_for_box(in))
-        for (int i = 0; i < 2; ++i)
-          box_world_m_[i] += p_.box_servo_gain * ((*in.drop_box_world_m)[i] - box_world_m_[i]);
-      release_over(in, out, box_world_m_, p_.box_rim_height_m + p_.drop_height_above_rim_m);
+      drop_over_box(in, out);
       break;
     case State::drop_at_centre:
       release_over(in, out, p_.drop_zone_centre_world_m, p_.drop_height_above_rim_m);

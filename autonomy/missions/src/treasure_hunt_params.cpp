@@ -69,6 +69,8 @@ TreasureHuntParams TreasureHuntParams::load(const firmware_bridge::params::Param
   p.drop_detect_s = k.number("drop_detect_s");
 
   const auto d = root.child("delivery");
+  p.box_servo = p.servo;
+  p.box_servo.max_image_age_s = d.number("box_servo_max_age_s");
   p.transfer_height_m = d.number("transfer_height_m");
   p.box_search_radius_m = d.number("box_search_radius_m");
   p.box_search_timeout_s = d.number("box_search_timeout_s");

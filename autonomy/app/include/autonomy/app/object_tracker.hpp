@@ -48,6 +48,9 @@ struct ObjectTrackerStep {
   std::vector<missions::ObjectSighting> objects;
   std::optional<bool> attached;                           //!< newest attached-check answer
   std::optional<std::array<double, 2>> drop_box_world_m;  //!< newest box centre [m]
+  //! Its centre relative to the body origin (field axes) [m], and the exposure time [s].
+  std::optional<std::array<double, 2>> drop_box_from_body_m;
+  double drop_box_stamp_s = 0;
 };
 
 class ObjectTracker {

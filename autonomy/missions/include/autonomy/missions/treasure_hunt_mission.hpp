@@ -82,6 +82,7 @@ struct TreasureHuntParams {
   double lost_timeout_s = 4.0;       //!< object unseen this long while sinking: failed [s]
   double reacquire_after_s = 0.3;    //!< unseen this long low down: climb to see it again [s]
   RelativeServoParams servo;         //!< visual servoing of the descent
+  RelativeServoParams box_servo;     //!< visual servoing over the drop box
   double reacquire_height_m = 1.5;   //!< the climb's height (body, laser-corrected) [m]
   double magnet_depth_m = 0.39;      //!< magnet face below the body origin [m]
   double disk_top_m = 0.02;          //!< disk top above the ground [m]
@@ -130,9 +131,12 @@ struct TreasureHuntInputs {
   std::vector<ObjectSighting> objects;  //!< detections since the last step (field frame)
   std::optional<bool> attached;         //!< attached check of a frame since the last step
   std::optional<std::array<double, 2>> drop_box_world_m;  //!< a box detection since then
-  bool rod_switch_closed = false;                         //!< the gripper's rod touches something
-  bool payload_alive = true;                              //!< the payload node's status arrives
-  bool magnet_timed_out = false;  //!< a status since then: magnet forced off (command timeout)
+  //! That detection's centre relative to the body origin (field axes) and exposure time.
+  std::optional<std::array<double, 2>> drop_box_from_body_m;
+  double drop_box_stamp_s = 0;
+  bool rod_switch_closed = false;  //!< the gripper's rod touches something
+  bool payload_alive = true;       //!< the payload node's status arrives
+  bool magnet_timed_out = false;   //!< a status since then: magnet forced off (command timeout)
   std::optional<double> battery_fraction;  //!< remaining charge (0..1) when known
   bool drop_zone_occupied = false;         //!< a teammate is in the drop zone
 };
@@ -213,8 +217,17 @@ class TreasureHuntMission {
   void wait_in_front(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
   void search_drop_box(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
   bool steady_for_box(const TreasureHuntInputs& in) const;
+  //! Descends to `release_height_m` over `p` (moving at `v`) and releases there, once
+  //! within drop_align_m and slower than release_max_speed_m_s (`speed`: relative to the
+  //! place; none: the MAV's own).
   void release_over(const TreasureHuntInputs& in, TreasureHuntOutputs& out,
-                    const std::array<double, 2>& p, double release_height_m);
+                    const std::array<double, 2>& p, double release_height_m,
+                    const std::array<double, 2>& v = {0, 0},
+                    std::optional<double> speed = std::nullopt);
+  //! Over the box: on the box servo's offset while it is fresh, else on the box's field
+  //! position moved by each detection.
+  void drop_over_box(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
+  void note_box(const TreasureHuntInputs& in);
   void leave_drop_zone(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
   void return_home(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
   bool inside_drop_zone(const std::array<double, 2>& p, double inset_m = 0) const;
@@ -222,6 +235,7 @@ class TreasureHuntMission {
   TreasureHuntParams p_;
   ObjectList objects_;
   RelativeServo servo_;
+  RelativeServo box_servo_;
   ExplorationPattern pattern_;
   State state_ = State::wait_for_control;
   State resume_state_ = State::explore;  //!< after regaining control
