@@ -17,7 +17,9 @@ namespace {
 using namespace std::chrono_literals;
 constexpr std::int64_t kMs = 1'000'000;
 
-// A fake autonomy: waits for each period's FC broadcast, thinks, replies.
+// A fake autonomy: waits for each period's FC broadcast, thinks, replies. In its slow
+// period it replies only once released (after the loop gave up on it): no race with the
+// loop's timeout however loaded the machine is.
 class FakeAutonomy {
  public:
   FakeAutonomy(LockstepBarrier& b, int id, std::int64_t slow_period)
@@ -26,9 +28,18 @@ class FakeAutonomy {
     {
       std::lock_guard<std::mutex> l(m_);
       stop_ = true;
+      released_ = true;
     }
     cv_.notify_all();
     thread_.join();
+  }
+  //! Lets the slow period's reply go.
+  void release() {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      released_ = true;
+    }
+    cv_.notify_all();
   }
   void broadcast(std::int64_t period) {
     {
@@ -46,8 +57,8 @@ class FakeAutonomy {
       cv_.wait(l, [&] { return stop_ || latest_ > done; });
       if (stop_) return;
       done = latest_;
+      if (done == slow_period_) cv_.wait(l, [&] { return released_; });
       l.unlock();
-      if (done == slow_period_) std::this_thread::sleep_for(400ms);  // longer than the timeout
       barrier_.mark_reply(id_, done);
     }
   }
@@ -58,6 +69,7 @@ class FakeAutonomy {
   std::condition_variable cv_;
   std::int64_t latest_ = -1;
   bool stop_ = false;
+  bool released_ = false;
   std::thread thread_;
 };
 
@@ -72,7 +84,8 @@ TEST(ControlLoop, LockstepWritesInOrderWaitsForRepliesAndCountsMisses) {
   const int b = barrier.add_participant("mav2");
   FakeAutonomy mav1(barrier, a, -1);
   FakeAutonomy mav2(barrier, b, 3);  // slow in period 3
-  ControlLoop loop(clock, schedule, &barrier, {20 * kMs, 200ms});
+  // A timeout far beyond a reply's time on a loaded machine: only the slow period misses.
+  ControlLoop loop(clock, schedule, &barrier, {20 * kMs, 2s});
   std::int64_t physics_steps = 0;
   std::int64_t last_stamp = -1;
   int camera_frames = 0;
@@ -95,6 +108,7 @@ TEST(ControlLoop, LockstepWritesInOrderWaitsForRepliesAndCountsMisses) {
       EXPECT_FALSE(r.wait.all_replied);
       ASSERT_EQ(r.wait.missed.size(), 1u);
       EXPECT_EQ(r.wait.missed[0], b);
+      mav2.release();  // its late reply arrives during the next period
     } else {
       EXPECT_TRUE(r.wait.all_replied) << "period " << period;
     }
