@@ -448,6 +448,32 @@ double descent_s(const Hunt& h) {
   return total;
 }
 
+// Eight noise seeds of one hunt: the descents' time, the failed picks and the disks in
+// the box, summed.
+struct OverSeeds {
+  double descents_s = 0;
+  int failed = 0, in_box = 0;
+};
+OverSeeds over_seeds(HuntOptions o, double time_limit_s, const TreasureHuntParams& p = params()) {
+  const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
+  OverSeeds total;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    o.seed = seed;
+    const Hunt h = hunt(disks, time_limit_s, o, p);
+    total.descents_s += descent_s(h);
+    total.failed += h.count("pick_failed");
+    total.in_box += h.in_box();
+  }
+  return total;
+}
+
+//! The camera of the servo tests: 10 frames/s, each 0.1 s old when it is seen.
+HuntOptions with_a_real_camera(HuntOptions o) {
+  o.camera_period_s = 0.1;
+  o.camera_latency_s = 0.1;
+  return o;
+}
+
 // The position estimate moves 0.15 m (sigma) from one GNSS epoch to the next (the rig's
 // fused and corrected position: 0.1-0.3 m); a disk's field position carries that noise,
 // the image's offset from the MAV does not. Eight noise seeds, three disks each (on this
@@ -455,30 +481,17 @@ double descent_s(const Hunt& h) {
 TEST(TreasureHunt, TheDescentServosOnTheImageNotOnTheNoisyPositionEstimate) {
   HuntOptions o;
   o.position_noise_m = 0.15;
-  o.camera_period_s = 0.1;  // 10 frames/s, each 0.1 s old when it is seen
-  o.camera_latency_s = 0.1;
-  const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
-  double servo_s = 0, field_s = 0;
-  int servo_failed = 0, field_failed = 0, servo_in_box = 0;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    o.seed = seed;
-    o.sightings_from_body = true;
-    const Hunt servo = hunt(disks, 400, o);
-    o.sightings_from_body = false;
-    const Hunt field = hunt(disks, 400, o);
-    servo_s += descent_s(servo);
-    field_s += descent_s(field);
-    servo_failed += servo.count("pick_failed");
-    field_failed += field.count("pick_failed");
-    servo_in_box += servo.in_box();
-  }
-  RecordProperty("descents_servo_s", std::to_string(servo_s));
-  RecordProperty("descents_field_s", std::to_string(field_s));
-  EXPECT_EQ(servo_in_box, 8 * 3);
-  EXPECT_EQ(servo_failed, 0);
+  const OverSeeds servo = over_seeds(with_a_real_camera(o), 400);
+  o.sightings_from_body = false;
+  const OverSeeds field = over_seeds(with_a_real_camera(o), 400);
+  RecordProperty("descents_servo_s", std::to_string(servo.descents_s));
+  RecordProperty("descents_field_s", std::to_string(field.descents_s));
+  EXPECT_EQ(servo.in_box, 8 * 3);
+  EXPECT_EQ(servo.failed, 0);
   // On the field position the descents are slower, or fail.
-  EXPECT_TRUE(field_failed > 0 || field_s > 1.1 * servo_s)
-      << field_s << " s against " << servo_s << " s, " << field_failed << " failed";
+  EXPECT_TRUE(field.failed > 0 || field.descents_s > 1.1 * servo.descents_s)
+      << field.descents_s << " s against " << servo.descents_s << " s, " << field.failed
+      << " failed";
 }
 
 // The flight controller's velocity errs by 0.1 m/s for seconds: the MPC flies the
@@ -491,30 +504,18 @@ TEST(TreasureHunt, TheDescentServoEstimatesTheVelocityError) {
   HuntOptions o;
   o.position_noise_m = 0.15;
   o.velocity_error_m_s = 0.1;
-  o.camera_period_s = 0.1;
-  o.camera_latency_s = 0.1;
-  const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
   TreasureHuntParams without_estimate = params();
   ASSERT_GT(without_estimate.servo.bias_gain_1_s, 0.0);
   without_estimate.servo.bias_gain_1_s = 0;
-  double sink_with_s = 0, sink_without_s = 0;
-  int failed_with = 0, failed_without = 0, delivered_with = 0;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    o.seed = seed;
-    const Hunt with = hunt(disks, 400, o);
-    const Hunt without = hunt(disks, 400, o, without_estimate);
-    sink_with_s += descent_s(with);
-    sink_without_s += descent_s(without);
-    failed_with += with.count("pick_failed");
-    failed_without += without.count("pick_failed");
-    delivered_with += with.in_box();
-  }
-  RecordProperty("descents_with_s", std::to_string(sink_with_s));
-  RecordProperty("descents_without_s", std::to_string(sink_without_s));
-  EXPECT_EQ(delivered_with, 8 * 3);
-  EXPECT_EQ(failed_with, 0);
-  EXPECT_GT(failed_without, 0);
-  EXPECT_LT(sink_with_s, 0.8 * sink_without_s) << sink_with_s << " s against " << sink_without_s;
+  const OverSeeds with = over_seeds(with_a_real_camera(o), 400);
+  const OverSeeds without = over_seeds(with_a_real_camera(o), 400, without_estimate);
+  RecordProperty("descents_with_s", std::to_string(with.descents_s));
+  RecordProperty("descents_without_s", std::to_string(without.descents_s));
+  EXPECT_EQ(with.in_box, 8 * 3);
+  EXPECT_EQ(with.failed, 0);
+  EXPECT_GT(without.failed, 0);
+  EXPECT_LT(with.descents_s, 0.8 * without.descents_s)
+      << with.descents_s << " s against " << without.descents_s;
 }
 
 // The position estimate drifts (Gauss-Markov 1 m, 30 s: 0.26 m/sqrt(s), about the rig's
@@ -527,18 +528,11 @@ TEST(TreasureHunt, TheReleaseAimsAtTheBoxAsTheImagesSawItFromTheMav) {
   o.position_noise_m = 0.15;
   o.position_drift_m = 1.0;
   o.velocity_error_m_s = 0.1;
-  o.camera_period_s = 0.1;
-  o.camera_latency_s = 0.1;
-  const std::vector<Disk> disks{{"red", {-30, -22}}, {"green", {-20, -10}}, {"blue", {-10, 5}}};
   TreasureHuntParams field = params();
   ASSERT_GT(field.box_servo.max_image_age_s, 0.0);
   field.box_servo.max_image_age_s = 0;  // never fresh: the box's field position
-  int in_box_servo = 0, in_box_field = 0;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    o.seed = seed;
-    in_box_servo += hunt(disks, 500, o).in_box();
-    in_box_field += hunt(disks, 500, o, field).in_box();
-  }
+  const int in_box_servo = over_seeds(with_a_real_camera(o), 500).in_box;
+  const int in_box_field = over_seeds(with_a_real_camera(o), 500, field).in_box;
   RecordProperty("in_box_servo", in_box_servo);
   RecordProperty("in_box_field", in_box_field);
   EXPECT_GE(in_box_servo, 22) << "of 24";
