@@ -24,8 +24,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 def rate_axes(ax, groups, title):
     names = [g["name"] for g in groups]
     rates = [100.0 * g["passed"] / g["runs"] if g["runs"] else 0.0 for g in groups]
-    lo = [r - 100.0 * g["wilson95"][0] for r, g in zip(rates, groups)]
-    hi = [100.0 * g["wilson95"][1] - r for r, g in zip(rates, groups)]
+    # Error bars are lengths: never negative, even if a bound is off by rounding.
+    lo = [max(0.0, r - 100.0 * g["wilson95"][0]) for r, g in zip(rates, groups)]
+    hi = [max(0.0, 100.0 * g["wilson95"][1] - r) for r, g in zip(rates, groups)]
     ax.set_title(title)
     if not groups:
         ax.text(0.5, 0.5, "no data", ha="center", va="center", transform=ax.transAxes)

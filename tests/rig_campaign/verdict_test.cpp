@@ -24,6 +24,11 @@ TEST(Wilson, MatchesPublishedIntervals) {
     EXPECT_NEAR(i.lo, c.lo, 5e-7) << c.x << "/" << c.n;
     EXPECT_NEAR(i.hi, c.hi, 5e-7) << c.x << "/" << c.n;
   }
+  // Exactly, not within rounding (a plot's error bar of rate - lo must not be negative).
+  for (int n : {1, 6, 7, 13, 200}) {
+    EXPECT_EQ(wilson_interval(0, n).lo, 0.0) << n;
+    EXPECT_EQ(wilson_interval(n, n).hi, 1.0) << n;
+  }
   const auto none = wilson_interval(0, 0);
   EXPECT_EQ(none.lo, 0.0);
   EXPECT_EQ(none.hi, 1.0);

@@ -76,7 +76,10 @@ Interval wilson_interval(int passed, int n, double z) {
   const double denominator = 1.0 + z2 / nn;
   const double centre = (p + z2 / (2.0 * nn)) / denominator;
   const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / denominator;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // At 0 and n passed the bounds are exactly 0 and 1; the formula leaves rounding there
+  // (2.8e-17 at 0 of 6), which a plot's error bar then reads as a negative length.
+  return {passed <= 0 ? 0.0 : std::max(0.0, centre - half),
+          passed >= n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 }  // namespace rig::campaign
