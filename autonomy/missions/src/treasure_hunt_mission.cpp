@@ -466,6 +466,13 @@ void TreasureHuntMission::search_drop_box(const TreasureHuntInputs& in, Treasure
   fly_to(w, p_.transfer_height_m, planning::OperationMode::kExploration, out);
 }
 
+void TreasureHuntMission::advance_descent_servo(const TreasureHuntInputs& in) {
+  if (state_ != State::sink || !target_id_) return;
+  if (const KnownObject* o = objects_.get(*target_id_))
+    servo_.predict(in.base.t_s, {in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]},
+                   o->v_world_m_s);
+}
+
 void TreasureHuntMission::note_box(const TreasureHuntInputs& in) {
   if (state_ != State::search_drop_box && state_ != State::drop_over_box) return;
   box_servo_.predict(in.base.t_s, {in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]}, {0, 0});
@@ -543,11 +550,7 @@ void TreasureHuntMission::return_home(const TreasureHuntInputs& in, TreasureHunt
 
 TreasureHuntOutputs TreasureHuntMission::step(const TreasureHuntInputs& in) {
   TreasureHuntOutputs out;
-  if (state_ == State::sink && target_id_) {
-    if (const KnownObject* o = objects_.get(*target_id_))
-      servo_.predict(in.base.t_s, {in.base.mav.v_world_m_s[0], in.base.mav.v_world_m_s[1]},
-                     o->v_world_m_s);
-  }
+  advance_descent_servo(in);
   note_sightings(in);
   note_box(in);
   out.magnet_on = holding_ && !released_;

@@ -227,6 +227,9 @@ class TreasureHuntMission {
   //! Over the box: on the box servo's offset while it is fresh, else on the box's field
   //! position moved by each detection.
   void drop_over_box(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
+  //! The descent's servo carried to this step (before the step's sightings correct it).
+  void advance_descent_servo(const TreasureHuntInputs& in);
+  //! The box servo carried to this step and corrected by the step's box detection.
   void note_box(const TreasureHuntInputs& in);
   void leave_drop_zone(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
   void return_home(const TreasureHuntInputs& in, TreasureHuntOutputs& out);
