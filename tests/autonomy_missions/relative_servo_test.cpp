@@ -19,8 +19,11 @@ struct Motion {
   double latency_s = 0.1;
 };
 
-// Runs `seconds` at 50 Hz with an image every 0.1 s; returns the true offset at the end.
-std::array<double, 2> run(RelativeServo& servo, const Motion& m, double seconds) {
+// Runs `seconds` at 50 Hz with an image every `image_period_s`; returns the true offset
+// at the end.
+std::array<double, 2> run(RelativeServo& servo, const Motion& m, double seconds,
+                          double image_period_s = 0.1) {
+  const int ticks_per_image = static_cast<int>(std::lround(image_period_s / 0.02));
   const double dt = 0.02;
   std::deque<std::pair<double, std::array<double, 2>>> exposed;  // (t, true offset)
   std::array<double, 2> offset = m.offset0_m;
@@ -32,7 +35,7 @@ std::array<double, 2> run(RelativeServo& servo, const Motion& m, double seconds)
         m.v_disk_m_s);
     exposed.emplace_back(t, offset);
     while (exposed.size() > 1 && exposed[1].first <= t - m.latency_s + 1e-9) exposed.pop_front();
-    if (tick % 5 == 0 && exposed.front().first <= t - m.latency_s + 1e-9)
+    if (tick % ticks_per_image == 0 && exposed.front().first <= t - m.latency_s + 1e-9)
       servo.correct(exposed.front().first, exposed.front().second);
     for (int i = 0; i < 2; ++i) offset[i] += (m.v_disk_m_s[i] - m.v_mav_true_m_s[i]) * dt;
   }
@@ -49,8 +52,9 @@ TEST(RelativeServo, CarriesTheOffsetOverTheImagesLatency) {
   m.v_mav_true_m_s = {0.5, 0.2};  // the MAV moves, the images are 0.1 s old
   const auto truth = run(servo, m, 3.0);
   EXPECT_TRUE(servo.fresh(3.0));
-  EXPECT_NEAR(servo.offset_m()[0], truth[0], 0.01);
-  EXPECT_NEAR(servo.offset_m()[1], truth[1], 0.01);
+  // Within a control step's motion (0.5 m/s for 20 ms).
+  EXPECT_NEAR(servo.offset_m()[0], truth[0], 0.012);
+  EXPECT_NEAR(servo.offset_m()[1], truth[1], 0.012);
   EXPECT_NEAR(servo.velocity_error_m_s()[0], 0.0, 0.01);
   EXPECT_NEAR(servo.relative_velocity_m_s()[0], -0.5, 0.01);
 }
@@ -68,6 +72,27 @@ TEST(RelativeServo, EstimatesTheFlightControllersVelocityError) {
   EXPECT_NEAR(servo.relative_velocity_m_s()[1], 0.0, 0.01);
   EXPECT_NEAR(servo.offset_m()[0], truth[0], 0.01);
   EXPECT_NEAR(servo.offset_m()[1], truth[1], 0.01);
+}
+
+// The box search takes its images only while level and slow, seconds apart: the same
+// error is found, without overshooting to the clip.
+TEST(RelativeServo, SparseImagesGiveTheSameErrorWithoutOvershoot) {
+  RelativeServoParams p = params();
+  p.max_image_age_s = 5.0;
+  RelativeServo servo(p);
+  Motion m;
+  m.v_mav_error_m_s = {0.2, -0.1};
+  // Runs of 3, 6, ... 30 s from the start (run() resets): the estimate along the way.
+  double most = 0;
+  std::array<double, 2> truth{};
+  for (int i = 1; i <= 10; ++i) {
+    truth = run(servo, m, 3.0 * i, 2.5);
+    most = std::max(most, std::fabs(servo.velocity_error_m_s()[0]));
+  }
+  EXPECT_NEAR(servo.velocity_error_m_s()[0], 0.2, 0.02);
+  EXPECT_NEAR(servo.velocity_error_m_s()[1], -0.1, 0.02);
+  EXPECT_LT(most, 0.25);
+  EXPECT_NEAR(servo.offset_m()[0], truth[0], 0.05);
 }
 
 TEST(RelativeServo, ClipsTheErrorAndForgetsItOnReset) {

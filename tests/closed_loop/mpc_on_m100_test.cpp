@@ -134,7 +134,7 @@ TEST(MpcOnM100, OnTheTruthHoldsAPointLowDownInGustyWind) {
 // loop wanders about twice as far (rms 0.071 m, 0.138 m at most): the MPC flies the
 // estimated velocity to the target's. The mission's servo, fed 10 images/s of the
 // point, estimates the error and takes a third of that out (rms 0.047 m, at most
-// 0.118 m; bias gain 1: 0.058 m, 3: 0.048 m).
+// 0.118 m; with the gain at 1/s: 0.058 m, at 3/s: 0.048 m).
 TEST(MpcOnM100, TheServoTakesOutTheFlightControllersVelocityError) {
   const Errors n1{0.1, 0.0087};
   const Hold plain = hold_low(n1, nullptr);

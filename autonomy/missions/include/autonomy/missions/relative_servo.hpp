@@ -24,8 +24,10 @@
 namespace autonomy::missions {
 
 struct RelativeServoParams {
-  double position_gain = 0.5;    //!< share of an image's innovation taken into the offset [1]
-  double bias_gain_1_s = 2.0;    //!< velocity error change per metre of innovation [1/s]
+  double position_gain = 0.5;  //!< share of an image's innovation taken into the offset [1]
+  //! Rate at which the velocity error estimate follows the error the images imply (an
+  //! image's innovation over the time since the previous one) [1/s]; at most all of it.
+  double bias_gain_1_s = 2.0;
   double max_bias_m_s = 0.4;     //!< the velocity error estimate is clipped to this [m/s]
   double max_image_age_s = 0.5;  //!< older than this, the offset is not used [s]
 };
@@ -54,6 +56,7 @@ class RelativeServo {
   bool initialised_ = false;
   double t_s_ = 0.0;
   double last_image_s_ = -1e300;
+  bool have_image_ = false;
   std::array<double, 2> offset_m_{};
   std::array<double, 2> bias_m_s_{};
   std::array<double, 2> v_relative_m_s_{};  // last predicted relative velocity
