@@ -11,7 +11,6 @@ constexpr double kMinImageGapS = 0.01;  // two images closer than this: as if th
 
 void RelativeServo::reset(double t_s) {
   initialised_ = false;
-  have_image_ = false;
   t_s_ = t_s;
   last_image_s_ = -1e300;
   bias_m_s_ = {0, 0};
@@ -42,7 +41,6 @@ void RelativeServo::correct(double stamp_s, const std::array<double, 2>& p_from_
     history_.clear();
     history_.emplace_back(t_s_, offset_m_);
     last_image_s_ = stamp_s;
-    have_image_ = true;
     return;
   }
   // The offset predicted for the exposure: the newest not after it.

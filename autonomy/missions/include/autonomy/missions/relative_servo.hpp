@@ -56,7 +56,6 @@ class RelativeServo {
   bool initialised_ = false;
   double t_s_ = 0.0;
   double last_image_s_ = -1e300;
-  bool have_image_ = false;
   std::array<double, 2> offset_m_{};
   std::array<double, 2> bias_m_s_{};
   std::array<double, 2> v_relative_m_s_{};  // last predicted relative velocity
