@@ -66,6 +66,10 @@ struct HuntOptions {
   double velocity_error_time_s = 2.0;
   double camera_period_s = 0.02;  // a frame every this long
   double camera_latency_s = 0.0;  // exposed this long before the step that sees it
+  // The box as the detector places it from above 5 m is off by this (a height error in
+  // the projection; in the rig's arena 1 the box moved by up to 1.5 m between searches):
+  // below, it is where it is, and the servo meets the jump on the way down.
+  std::array<double, 2> box_offset_high_m{0, 0};
 };
 
 struct Hunt {
@@ -202,10 +206,15 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
     if (frame && opt.phantom_red && perception.mode == PerceptionRequest::Mode::all_colours &&
         mav.p[2] > 1.0 && in_view(*opt.phantom_red))
       in.objects.push_back(sighting("red", *opt.phantom_red, 0.6));
+    // The box detector finds the box wholly in view from 2 m up (c3_perception_evaluation
+    // --box-only --box-height 2 --camera-scale 0.5: 10 of 12; from 3 m 19 of 19; from
+    // 1.6 m 0 of 2): at the release, 1.3 m over the rim, the servo carries its last image.
     if (frame && perception.mode == PerceptionRequest::Mode::drop_box && opt.box_visible &&
-        in_view(box_world) && seen_from[2] > 3.0) {
-      const std::array<double, 2> from_body{box_world[0] - seen_from[0] + noise(rng),
-                                            box_world[1] - seen_from[1] + noise(rng)};
+        in_view(box_world) && seen_from[2] > 2.0) {
+      const bool high = seen_from[2] > 5.0;
+      const std::array<double, 2> from_body{
+          box_world[0] - seen_from[0] + noise(rng) + (high ? opt.box_offset_high_m[0] : 0.0),
+          box_world[1] - seen_from[1] + noise(rng) + (high ? opt.box_offset_high_m[1] : 0.0)};
       in.drop_box_world_m = std::array<double, 2>{image.p_estimate[0] + from_body[0],
                                                   image.p_estimate[1] + from_body[1]};
       in.drop_box_from_body_m = from_body;
@@ -282,8 +291,15 @@ Hunt hunt(std::vector<Disk> disks, double time_limit_s, const HuntOptions& opt =
         if (!magnet_on || weak || forced_off) {
           weak_dropped = weak_dropped || weak;
           d.held = false;
-          d.in_box =
-              std::fabs(d.p[0] - box_world[0]) < 0.5 && std::fabs(d.p[1] - box_world[1]) < 0.5;
+          // It falls from the magnet with the MAV's true velocity and lands in the box
+          // only if it clears the walls: its centre within the inner half-width (1 m
+          // outer, 2 cm walls) less its own 0.1 m radius (the rig: 0.38 m).
+          const double fall_m = std::max(0.0, mav.p[2] - p.magnet_depth_m);
+          const double fall_s = std::sqrt(2.0 * fall_m / 9.81);
+          for (int i = 0; i < 2; ++i) d.p[i] += mav.v[i] * fall_s;
+          constexpr double kClearsTheWallsM = 0.5 - 0.02 - 0.1;
+          d.in_box = std::fabs(d.p[0] - box_world[0]) < kClearsTheWallsM &&
+                     std::fabs(d.p[1] - box_world[1]) < kClearsTheWallsM;
           d.in_zone =
               !d.in_box &&
               std::fabs(d.p[0] - p.drop_zone_centre_world_m[0]) <= p.drop_zone_half_size_m &&
@@ -521,8 +537,7 @@ TEST(TreasureHunt, TheDescentServoEstimatesTheVelocityError) {
 // The position estimate drifts (Gauss-Markov 1 m, 30 s: 0.26 m/sqrt(s), about the rig's
 // atmosphere after the base station's correction): the box found from 8 m has moved in
 // the estimate's frame by the release at 1.6 m. Egocentric, on the box's offset from
-// the MAV, the disks land in the box (on this machine 23 of 24; on the box's field
-// position 18).
+// the MAV, the disks land in the box (24 of 24; on the box's field position 17).
 TEST(TreasureHunt, TheReleaseAimsAtTheBoxAsTheImagesSawItFromTheMav) {
   HuntOptions o;
   o.position_noise_m = 0.15;
@@ -536,6 +551,26 @@ TEST(TreasureHunt, TheReleaseAimsAtTheBoxAsTheImagesSawItFromTheMav) {
   RecordProperty("in_box_servo", in_box_servo);
   RecordProperty("in_box_field", in_box_field);
   EXPECT_GE(in_box_servo, 22) << "of 24";
+  EXPECT_LE(in_box_field + 3, in_box_servo);
+}
+
+// The detector places the box 0.67 m off from above 5 m (a height error in the
+// projection) and right below: the servo takes the jump on the way down (in the
+// rig's arena 1 the box moved by up to 1.5 m between searches) and still puts the
+// disks over the box, where they clear the walls falling with the MAV's true velocity.
+TEST(TreasureHunt, ABoxSeenOffFromHighUpIsFollowedOnTheWayDown) {
+  HuntOptions o;
+  o.position_noise_m = 0.15;
+  o.position_drift_m = 1.0;
+  o.velocity_error_m_s = 0.1;
+  o.box_offset_high_m = {0.6, -0.3};
+  TreasureHuntParams field = params();
+  field.box_servo.max_image_age_s = 0;  // never fresh: the box's field position
+  const int in_box_servo = over_seeds(with_a_real_camera(o), 500).in_box;
+  const int in_box_field = over_seeds(with_a_real_camera(o), 500, field).in_box;
+  RecordProperty("in_box_servo", in_box_servo);
+  RecordProperty("in_box_field", in_box_field);
+  EXPECT_GE(in_box_servo, 20) << "of 24";
   EXPECT_LE(in_box_field + 3, in_box_servo);
 }
 
