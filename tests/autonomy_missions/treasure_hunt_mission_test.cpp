@@ -393,6 +393,32 @@ TEST(TreasureHunt, LaterRoundsStartAtARandomWaypoint) {
   EXPECT_EQ(again.index(), starts_a.front());  // and the same seed repeats
 }
 
+TEST(TreasureHunt, TheSpiralResumesWhereItWasLeft) {
+  ExplorationPattern pattern(spiral_waypoints({{-10, -10}, {10, 10}}, 4, 1), 1);
+  const auto first = pattern.current();
+  pattern.leave_at({-9, -3});
+  EXPECT_EQ(pattern.current(), (std::array<double, 2>{-9, -3}));
+  pattern.leave_at({5, 5});  // left again on the way back: the lane's gap is still at -3
+  EXPECT_EQ(pattern.current(), (std::array<double, 2>{-9, -3}));
+  pattern.advance();  // back there: on to the waypoint it was flying to
+  EXPECT_EQ(pattern.current(), first);
+  EXPECT_EQ(pattern.index(), 0u);
+  for (std::size_t i = 0; i < pattern.size(); ++i) pattern.advance();
+  EXPECT_EQ(pattern.rounds_completed(), 1);  // the resume point is not a waypoint of the round
+}
+
+// Two disks on the spiral's first lane: the second lies beyond where the first made
+// the MAV leave the lane, far from the straight line from the drop zone to the lane's
+// end. Flown straight there after the delivery, it is found a round (minutes) later;
+// resuming where the exploration was left, at once.
+TEST(TreasureHunt, AfterADeliveryTheExplorationGoesOnWhereItWasLeft) {
+  const Hunt h = hunt({{"red", {-42.5, 0}}, {"blue", {-42.5, 10}}}, 400);
+  const auto picked = h.times("picked");
+  ASSERT_EQ(picked.size(), 2u) << h.final_state;
+  RecordProperty("second_pick_s", std::to_string(picked[1]));
+  EXPECT_LT(picked[1], picked[0] + 100.0);
+}
+
 TEST(TreasureHunt, ObjectListAssociatesEstimatesVelocityAndSkipsAfterRetries) {
   ObjectList list(params().objects);
   const int a = list.add({0.0, "red", true, {1.0, 1.0}, 0.9, {}});

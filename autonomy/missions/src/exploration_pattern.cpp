@@ -41,6 +41,10 @@ std::vector<std::array<double, 2>> spiral_waypoints(const SectorRect& sector, do
 }
 
 void ExplorationPattern::advance() {
+  if (resume_world_m_) {
+    resume_world_m_.reset();
+    return;
+  }
   ++flown_in_round_;
   index_ = (index_ + 1) % waypoints_.size();
   if (flown_in_round_ >= waypoints_.size()) {

@@ -219,6 +219,7 @@ void TreasureHuntMission::decide_next(const TreasureHuntInputs& in, TreasureHunt
 void TreasureHuntMission::explore(const TreasureHuntInputs& in, TreasureHuntOutputs& out) {
   // "Immediately after object detection, we approach the closest object."
   if (objects_.available_count() > 0 || pattern_.rounds_completed() >= p_.max_exploration_rounds) {
+    pattern_.leave_at({in.base.mav.p_world_m[0], in.base.mav.p_world_m[1]});
     decide_next(in, out);
     return;
   }

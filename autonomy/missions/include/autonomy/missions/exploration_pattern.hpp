@@ -4,10 +4,13 @@
 // lane_spacing_m apart (less than the camera's footprint at that height, so that
 // every object is seen whole at least once). After the first round the pattern
 // starts at a random waypoint (seeded), so that an object that cannot be picked at
-// the start does not waste time after every reset; after a pick the exploration
-// goes on at the next waypoint.
+// the start does not waste time after every reset. After a pick the exploration
+// goes on where it was left, then to the waypoint it was flying to: flown straight
+// to that waypoint from the drop zone, the rest of the lane went unseen for a round
+// (issue 18's arenas: 40-44 % of a hunt was exploring).
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -26,10 +29,18 @@ class ExplorationPattern {
   ExplorationPattern(std::vector<std::array<double, 2>> waypoints, std::uint64_t seed)
       : waypoints_(std::move(waypoints)), rng_(seed) {}
 
-  //! The waypoint to fly to now.
-  const std::array<double, 2>& current() const { return waypoints_[index_]; }
-  //! Reached: the next one; at the end of a round a new round starts at a random waypoint.
+  //! The point to fly to now: where the exploration was left, else the waypoint.
+  const std::array<double, 2>& current() const {
+    return resume_world_m_ ? *resume_world_m_ : waypoints_[index_];
+  }
+  //! Reached: the waypoint after a resume point, else the next one; at the end of a
+  //! round a new round starts at a random waypoint.
   void advance();
+  //! The exploration is left at `p_world_m` (an object to pick): it resumes there. Left
+  //! again before getting back there, it still resumes at the first such point.
+  void leave_at(const std::array<double, 2>& p_world_m) {
+    if (!resume_world_m_) resume_world_m_ = p_world_m;
+  }
   int rounds_completed() const { return rounds_; }
   std::size_t index() const { return index_; }
   std::size_t size() const { return waypoints_.size(); }
@@ -37,6 +48,7 @@ class ExplorationPattern {
  private:
   std::vector<std::array<double, 2>> waypoints_;
   std::mt19937_64 rng_;
+  std::optional<std::array<double, 2>> resume_world_m_;
   std::size_t index_ = 0;
   std::size_t start_ = 0;
   std::size_t flown_in_round_ = 0;
