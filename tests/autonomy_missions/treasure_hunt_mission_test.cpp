@@ -563,21 +563,31 @@ TEST(TreasureHunt, TheDescentServoEstimatesTheVelocityError) {
 // The position estimate drifts (Gauss-Markov 1 m, 30 s: 0.26 m/sqrt(s), about the rig's
 // atmosphere after the base station's correction): the box found from 8 m has moved in
 // the estimate's frame by the release at 1.6 m. Egocentric, on the box's offset from
-// the MAV, the disks land in the box (24 of 24; on the box's field position 17).
-TEST(TreasureHunt, TheReleaseAimsAtTheBoxAsTheImagesSawItFromTheMav) {
-  HuntOptions o;
+// the MAV, the disks land in the box (23 of 24; on the box's field position 16).
+//
+// Disks in the box over eight seeds, with the release on the box servo and on the box's
+// field position (a servo never fresh), the estimate noisy and drifting.
+struct BoxReleases {
+  int servo = 0, field = 0;
+};
+BoxReleases box_releases(HuntOptions o) {
   o.position_noise_m = 0.15;
   o.position_drift_m = 1.0;
   o.velocity_error_m_s = 0.1;
   TreasureHuntParams field = params();
-  ASSERT_GT(field.box_servo.max_image_age_s, 0.0);
-  field.box_servo.max_image_age_s = 0;  // never fresh: the box's field position
-  const int in_box_servo = over_seeds(with_a_real_camera(o), 500).in_box;
-  const int in_box_field = over_seeds(with_a_real_camera(o), 500, field).in_box;
-  RecordProperty("in_box_servo", in_box_servo);
-  RecordProperty("in_box_field", in_box_field);
-  EXPECT_GE(in_box_servo, 22) << "of 24";
-  EXPECT_LE(in_box_field + 3, in_box_servo);
+  EXPECT_GT(field.box_servo.max_image_age_s, 0.0);
+  field.box_servo.max_image_age_s = 0;
+  const BoxReleases r{over_seeds(with_a_real_camera(o), 500).in_box,
+                      over_seeds(with_a_real_camera(o), 500, field).in_box};
+  ::testing::Test::RecordProperty("in_box_servo", r.servo);
+  ::testing::Test::RecordProperty("in_box_field", r.field);
+  return r;
+}
+
+TEST(TreasureHunt, TheReleaseAimsAtTheBoxAsTheImagesSawItFromTheMav) {
+  const BoxReleases r = box_releases({});
+  EXPECT_GE(r.servo, 22) << "of 24";
+  EXPECT_LE(r.field + 3, r.servo);
 }
 
 // The detector places the box 0.67 m off from above 5 m (a height error in the
@@ -586,18 +596,10 @@ TEST(TreasureHunt, TheReleaseAimsAtTheBoxAsTheImagesSawItFromTheMav) {
 // disks over the box, where they clear the walls falling with the MAV's true velocity.
 TEST(TreasureHunt, ABoxSeenOffFromHighUpIsFollowedOnTheWayDown) {
   HuntOptions o;
-  o.position_noise_m = 0.15;
-  o.position_drift_m = 1.0;
-  o.velocity_error_m_s = 0.1;
   o.box_offset_high_m = {0.6, -0.3};
-  TreasureHuntParams field = params();
-  field.box_servo.max_image_age_s = 0;  // never fresh: the box's field position
-  const int in_box_servo = over_seeds(with_a_real_camera(o), 500).in_box;
-  const int in_box_field = over_seeds(with_a_real_camera(o), 500, field).in_box;
-  RecordProperty("in_box_servo", in_box_servo);
-  RecordProperty("in_box_field", in_box_field);
-  EXPECT_GE(in_box_servo, 20) << "of 24";
-  EXPECT_LE(in_box_field + 3, in_box_servo);
+  const BoxReleases r = box_releases(o);
+  EXPECT_GE(r.servo, 20) << "of 24";
+  EXPECT_LE(r.field + 3, r.servo);
 }
 
 TEST(TreasureHunt, PicksADiskAndDropsItIntoTheBox) {
